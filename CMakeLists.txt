@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(cavoid VERSION 0.1.0
+  DESCRIPTION "Spacecraft collision-avoidance manoeuvre planning (impulsive CW box exit, electrostatic)"
+  LANGUAGES CXX)
+
+option(CAVOID_BUILD_TESTS "Build the ctest suite" ${PROJECT_IS_TOP_LEVEL})
+option(CAVOID_BUILD_APPS "Build the command-line tools" ${PROJECT_IS_TOP_LEVEL})
+option(CAVOID_BUILD_BENCHMARKS "Build the benchmark programs (not run by ctest)" ${PROJECT_IS_TOP_LEVEL})
+option(CAVOID_WARNINGS_AS_ERRORS "Treat compiler warnings as errors on cavoid's own targets" OFF)
+option(CAVOID_SANITIZE "Build cavoid's own targets with address+undefined sanitizers" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/CavoidTargetOptions.cmake)
+
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(NLopt 2.7 CONFIG REQUIRED)
+find_package(SUNDIALS 6 CONFIG REQUIRED COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
+if(TARGET NLopt::nlopt)
+  set(CAVOID_NLOPT_TARGET NLopt::nlopt)
+else()
+  set(CAVOID_NLOPT_TARGET NLopt::nlopt_cxx)
+endif()
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
+
+add_library(cavoid
+  src/csv_writer.cpp
+  src/cvode_integrator.cpp
+  src/impulsive_sweep.cpp
+  src/nlopt_planner.cpp
+  src/regimes.cpp
+  src/thrusters.cpp)
+add_library(cavoid::cavoid ALIAS cavoid)
+target_compile_features(cavoid PUBLIC cxx_std_17)
+target_include_directories(cavoid PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(cavoid
+  PUBLIC Eigen3::Eigen
+  PRIVATE ${CAVOID_NLOPT_TARGET} SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint)
+set_target_properties(cavoid PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  POSITION_INDEPENDENT_CODE ON EXPORT_NAME cavoid)
+cavoid_target_options(cavoid)
+
+if(CAVOID_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(CAVOID_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(CAVOID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install / package -------------------------------------------------------
+install(TARGETS cavoid EXPORT cavoidTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/cavoid DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cavoid)
+set(CAVOID_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cavoid)
+install(EXPORT cavoidTargets NAMESPACE cavoid:: DESTINATION ${CAVOID_CMAKE_DIR})
+configure_package_config_file(cmake/cavoidConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cavoidConfig.cmake INSTALL_DESTINATION ${CAVOID_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cavoidConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cavoidConfig.cmake ${PROJECT_BINARY_DIR}/cavoidConfigVersion.cmake
+  DESTINATION ${CAVOID_CMAKE_DIR})

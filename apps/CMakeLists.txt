@@ -1,0 +1,6 @@
+find_package(CLI11 2.1 CONFIG REQUIRED)
+
+add_executable(cavoid-sweep cavoid_sweep.cpp)
+target_link_libraries(cavoid-sweep PRIVATE cavoid::cavoid CLI11::CLI11)
+cavoid_target_options(cavoid-sweep)
+install(TARGETS cavoid-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,21 @@
+#pragma once
+/// @file constants.hpp
+/// Physical constants, SI units. Values that come from the Gavigan (2013) memo say so.
+
+namespace cavoid::constants {
+
+/// pi to double precision (M_PI is not standard C++).
+inline constexpr double pi = 3.14159265358979323846;
+
+/// Earth's gravitational parameter [m^3/s^2]: the memo's value, 3.986004356e5 km^3/s^2
+/// (Annex A). Note that it differs from EGM96/WGS-84 (3.986004418e14) in the 8th digit.
+inline constexpr double earth_mu_m3ps2 = 3.986004356e14;
+
+/// Earth equatorial radius [m] (WGS-84), used to turn altitudes into semi-major axes.
+inline constexpr double earth_equatorial_radius_m = 6378137.0;
+
+/// Standard gravity used by the memo to convert specific impulse to exhaust velocity,
+/// Eq. (2): v_e = I_sp g_0 with g_0 = 9.81 m/s^2 (Annex A), not the exact 9.80665.
+inline constexpr double memo_g0_mps2 = 9.81;
+
+}  // namespace cavoid::constants

@@ -1,0 +1,51 @@
+#pragma once
+/// @file csv_writer.hpp
+/// Minimal CSV output (numbers printed shortest-round-trip, so no digit is lost) and an
+/// output file that appears only when complete: written to a temporary file beside the
+/// target, renamed into place on commit(), removed if never committed.
+
+#include <fstream>
+#include <ostream>
+#include <string>
+
+namespace cavoid {
+
+class CsvWriter {
+ public:
+  explicit CsvWriter(std::ostream& out) : out_(out) {}
+  CsvWriter& field(double value);
+  CsvWriter& field(long long value);
+  CsvWriter& field(const std::string& text);
+  /// An empty cell (a quantity that does not apply to this row).
+  CsvWriter& empty();
+  void end_row();
+
+ private:
+  void separator();
+  std::ostream& out_;
+  bool row_started_ = false;
+};
+
+/// Shortest decimal text that reads back as exactly `value` ("nan", "inf", "-inf" for non-finite).
+std::string format_shortest(double value);
+
+class AtomicOutputFile {
+ public:
+  /// `path` "-" means standard output (nothing to commit).
+  explicit AtomicOutputFile(std::string path);
+  ~AtomicOutputFile();
+  AtomicOutputFile(const AtomicOutputFile&) = delete;
+  AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
+
+  std::ostream& stream();
+  /// Flushes and renames the temporary file onto the target; throws std::runtime_error on I/O failure.
+  void commit();
+
+ private:
+  std::string path_;
+  std::string temporary_path_;
+  std::ofstream file_;
+  bool committed_ = false;
+};
+
+}  // namespace cavoid

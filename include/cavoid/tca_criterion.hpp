@@ -1,0 +1,77 @@
+#pragma once
+/// @file tca_criterion.hpp
+/// What a manoeuvre must achieve at the time of closest approach (TCA), as a pluggable
+/// constraint on the CW relative position r_tca [m] (radial / in-track / cross-track).
+///
+/// The feasible set is a union of "branches", each a smooth inequality g_k(r) <= 0. The
+/// memo's box exit (Eq. 4) is a disjunction of six half-spaces; a future criterion (say a
+/// collision-probability threshold) may have a single branch. The optimiser in
+/// nlopt_planner.hpp solves every branch from several starts and keeps the best.
+
+#include <cstddef>
+#include <string>
+
+#include "cavoid/eigen_types.hpp"
+#include "cavoid/proximity_box.hpp"
+
+namespace cavoid {
+
+class TcaCriterion {
+ public:
+  virtual ~TcaCriterion() = default;
+
+  /// Short identifier, e.g. "box_exit".
+  virtual std::string name() const = 0;
+
+  /// Number of smooth branches whose union is the feasible set.
+  virtual std::size_t branch_count() const = 0;
+
+  /// Human-readable branch label, e.g. "+intrack".
+  virtual std::string branch_label(std::size_t branch) const = 0;
+
+  /// g_k(r): dimensionless, <= 0 where branch k is satisfied. If grad is non-null it
+  /// receives dg_k/dr [1/m].
+  virtual double branch_constraint(std::size_t branch, const Vector3d& r_tca_m, Vector3d* grad) const = 0;
+
+  /// True when g_k is affine in r. The optimiser then decides exactly, before solving,
+  /// whether the branch can be reached within the impulse bounds at a fixed burn time.
+  virtual bool branch_is_affine(std::size_t /*branch*/) const { return false; }
+
+  /// True when some branch is satisfied to within tolerance (g_k <= tolerance).
+  bool is_satisfied(const Vector3d& r_tca_m, double tolerance) const {
+    for (std::size_t k = 0; k < branch_count(); ++k)
+      if (branch_constraint(k, r_tca_m, nullptr) <= tolerance) return true;
+    return false;
+  }
+};
+
+/// The memo's box-exit criterion, Eq. (4): |r_i| >= p_i for some axis i.
+/// Branch 2i is the + face of axis i (g = 1 - r_i / p_i), branch 2i+1 the - face.
+class BoxExitCriterion final : public TcaCriterion {
+ public:
+  explicit BoxExitCriterion(const ProximityBox& box) : box_(box) { box_.validate(); }
+
+  const ProximityBox& box() const { return box_; }
+
+  std::string name() const override { return "box_exit"; }
+  std::size_t branch_count() const override { return 6; }
+  std::string branch_label(std::size_t branch) const override {
+    return std::string(branch % 2 == 0 ? "+" : "-") + axis_name(static_cast<Axis>(branch / 2));
+  }
+  double branch_constraint(std::size_t branch, const Vector3d& r_tca_m, Vector3d* grad) const override {
+    const int axis = static_cast<int>(branch / 2);
+    const double sign = branch % 2 == 0 ? 1.0 : -1.0;
+    const double half = box_.half_size_m(axis);
+    if (grad) {
+      grad->setZero();
+      (*grad)(axis) = -sign / half;
+    }
+    return 1.0 - sign * r_tca_m(axis) / half;
+  }
+  bool branch_is_affine(std::size_t /*branch*/) const override { return true; }
+
+ private:
+  ProximityBox box_;
+};
+
+}  // namespace cavoid
