@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -13,6 +14,19 @@
 #include "cavoid/cavoid.hpp"
 
 namespace {
+
+/// CLI::PositiveNumber lets "nan" through (NaN <= 0 is false); this does not.
+const CLI::Validator finite_positive(
+    [](std::string& text) -> std::string {
+      try {
+        std::size_t used = 0;
+        const double value = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(value) && value > 0.0) return {};
+      } catch (const std::exception&) {
+      }
+      return "value " + text + " is not a finite number > 0";
+    },
+    "POSITIVE");
 
 struct Summary {
   std::size_t points = 0;
@@ -58,7 +72,9 @@ int main(int argc, char** argv) {
       "exit_axis,dv_intrack_theory_mps (memo Eq. 6, in-track only),ddv_dt_mps_per_h (d dv_min /\n"
       "d t_before_tca; negative: waiting costs delta-v), then with NLopt dv_nlopt_mps,nlopt_rel_gap\n"
       "(dv_nlopt/dv_min - 1),nlopt_status (ok|uncertified|failed), then with --thruster propellant_kg.\n"
-      "The impulse shown exits through the + face of exit_axis; its negative costs the same.",
+      "The impulse shown exits through the + face of exit_axis; its negative costs the same.\n\n"
+      "Exit status: 0 success; 2 bad input (nothing written); 1 other error such as I/O (nothing\n"
+      "written); 3 NLopt not certified at some points (the CSV is written; see nlopt_status).",
       "cavoid-sweep"};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
 
@@ -78,26 +94,26 @@ int main(int argc, char** argv) {
   app.add_option("--regime", regime, "Orbit case: leo, geo or both (default both); sets altitude and box")
       ->check(CLI::IsMember({"leo", "geo", "both"}));
   app.add_option("--altitude-km", altitude_km, "Circular-orbit altitude [km]; overrides the regime's")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive);
   app.add_option("--box-km", box_km, "Proximity box half sizes R,I,C [km] (radial,in-track,cross-track); overrides the regime's")
       ->expected(3)
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
-  app.add_option("--earth-radius-km", earth_radius_km, "Earth equatorial radius [km] for altitude -> semi-major axis")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--mu-km3ps2", mu_km3ps2, "Earth gravitational parameter [km^3/s^2]")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--from-h", from_h, "First (earliest) burn time before TCA [h]")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--to-h", to_h, "Last burn time before TCA [h] (0.05 h = 3 min)")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--step-s", settings.step_s, "Step between burn times [s]")->capture_default_str()->check(CLI::PositiveNumber);
+      ->check(finite_positive);
+  app.add_option("--earth-radius-km", earth_radius_km,
+                 "Earth equatorial radius [km] for altitude -> semi-major axis (default 6378.137, WGS-84)")
+      ->check(finite_positive);
+  app.add_option("--mu-km3ps2", mu_km3ps2,
+                 "Earth gravitational parameter [km^3/s^2] (default 3.986004356e5, the memo's value)")
+      ->check(finite_positive);
+  app.add_option("--from-h", from_h, "First (earliest) burn time before TCA [h]")->capture_default_str()->check(finite_positive);
+  app.add_option("--to-h", to_h, "Last burn time before TCA [h] (0.05 h = 3 min)")->capture_default_str()->check(finite_positive);
+  app.add_option("--step-s", settings.step_s, "Step between burn times [s]")->capture_default_str()->check(finite_positive);
   app.add_option("--method", method, "closed (exact only), nlopt or both (exact + NLopt checked against it)")
       ->capture_default_str()
       ->check(CLI::IsMember({"closed", "nlopt", "both"}));
   app.add_option("--dv-max-mps", settings.dv_max_mps, "Bound on each impulse component for NLopt [m/s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive);
   app.add_option("--seed", settings.nlopt.seed, "Seed of NLopt's start points")->capture_default_str();
   app.add_option("--starts", settings.nlopt.starts_per_branch, "NLopt random starts per box face")
       ->capture_default_str()
@@ -107,14 +123,14 @@ int main(int argc, char** argv) {
                      cavoid::thruster_names());
   app.add_option("--mass-kg", settings.mass_kg, "Spacecraft mass before the burn [kg], for propellant_kg")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive);
   app.add_option("--out", out, "Output CSV file ('-' for standard output); written only when complete")->capture_default_str();
   app.add_flag("--quiet", quiet, "No progress or summary");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 2;  // CLI11 has printed the message and a pointer to --help
   }
 
   try {
@@ -176,9 +192,12 @@ int main(int argc, char** argv) {
                   << " points (see nlopt_status)\n";
         return 3;
       }
-  } catch (const std::exception& e) {
+  } catch (const cavoid::invalid_argument& e) {
     std::cerr << "cavoid-sweep: error: " << e.what() << "\nRun with --help for usage.\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cavoid-sweep: error: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

@@ -47,9 +47,11 @@ struct Scaling {
   double dv_scale_mps;
   double n_radps;
   double t_min_s;
+  double t_max_s;
   bool free_time;
 
-  double burn_time_s(const double* x) const { return free_time ? t_min_s + x[3] / n_radps : t_min_s; }
+  /// Clamped so that rounding at the far end never reports a time outside the window.
+  double burn_time_s(const double* x) const { return free_time ? std::min(t_min_s + x[3] / n_radps, t_max_s) : t_min_s; }
   Vector3d dv_mps(const double* x) const { return dv_scale_mps * Vector3d(x[0], x[1], x[2]); }
 };
 
@@ -176,7 +178,8 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
 
   std::vector<std::string> unsolved_branches;
   for (std::size_t branch = 0; branch < problem.criterion->branch_count(); ++branch) {
-    BranchContext ctx{problem.criterion, branch, {1.0, n, problem.t_min_before_tca_s, free_time}, &result.evaluations};
+    BranchContext ctx{problem.criterion, branch, {1.0, n, problem.t_min_before_tca_s, problem.t_max_before_tca_s, free_time},
+                      &result.evaluations};
     if (!free_time && problem.criterion->branch_is_affine(branch)) {
       // g(dv) = g(0) + grad . dv exactly; its minimum over |dv_i| <= dv_max is g(0) - dv_max |grad|_1.
       double grad[3];

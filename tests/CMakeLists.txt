@@ -1,1 +1,52 @@
+find_package(Catch2 2 CONFIG REQUIRED)
+include(Catch)
 
+# Catch2's main in its own object library, compiled once.
+add_library(cavoid_catch_main OBJECT catch_main.cpp)
+target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
+
+add_executable(cavoid_tests
+  box_exit.test.cpp
+  csv_writer.test.cpp
+  cvode_integrator.test.cpp
+  cw.test.cpp
+  impulsive_sweep.test.cpp
+  nlopt_planner.test.cpp
+  propellant.test.cpp
+  tca_criterion.test.cpp
+  thrusters.test.cpp)
+target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2)
+cavoid_target_options(cavoid_tests)
+catch_discover_tests(cavoid_tests)
+
+# ---- CLI behaviour: exit codes, messages, no partial output ----------------------
+if(CAVOID_BUILD_APPS)
+  set(cli_check ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.cmake)
+  function(cavoid_cli_test name expect_exit expect_text)
+    add_test(NAME cli.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-sweep> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name}
+              -DEXPECT_EXIT=${expect_exit} "-DEXPECT_TEXT=${expect_text}" "-DARGS=${ARGN}" -P ${cli_check})
+  endfunction()
+  cavoid_cli_test(help 0 "CSV columns" --help)
+  cavoid_cli_test(defaults_leo_closed 0 "leo: a = 7178.14 km" --regime leo --method closed --step-s 3600)
+  cavoid_cli_test(unknown_flag 2 "--bogus" --bogus 1)
+  cavoid_cli_test(negative_box 2 "--box-km" --box-km 1,-1,1)
+  cavoid_cli_test(nan_altitude 2 "--altitude-km" --altitude-km nan)
+  cavoid_cli_test(zero_altitude 2 "--altitude-km" --altitude-km 0)
+  cavoid_cli_test(empty_window 2 "to_before_tca_s = 72000" --from-h 1 --to-h 20)
+  cavoid_cli_test(unknown_thruster 2 "unknown thruster 'warp'" --thruster warp)
+  cavoid_cli_test(unknown_regime 2 "--regime" --regime meo)
+  cavoid_cli_test(box_wrong_count 2 "--box-km" --box-km 1,1)
+  cavoid_cli_test(unwritable_output 1 "cannot open" --out /nonexistent-dir/x.csv)
+  cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
+endif()
+
+# ---- The installed package works for a consumer project -------------------------
+# Skipped under sanitizers: the consumer is built without them and cannot link an
+# instrumented static libcavoid.
+if(NOT CAVOID_SANITIZE)
+  add_test(NAME install.consumer_project
+    COMMAND ${CMAKE_COMMAND} -DCAVOID_BUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DGENERATOR=${CMAKE_GENERATOR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()
