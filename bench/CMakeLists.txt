@@ -1,1 +1,4 @@
-
+# Benchmarks print timings; they are not tests and ctest does not run them.
+add_executable(cavoid-bench-impulsive bench_impulsive.cpp)
+target_link_libraries(cavoid-bench-impulsive PRIVATE cavoid::cavoid)
+cavoid_target_options(cavoid-bench-impulsive)
