@@ -6,6 +6,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "cavoid/errors.hpp"
@@ -13,8 +14,16 @@
 namespace cavoid {
 
 namespace {
-void check_flag(int flag, const char* call) {
-  if (flag < 0) throw integration_error(std::string(call) + " failed: " + CVodeGetReturnFlagName(flag));
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+  std::string text = name ? name : "unknown flag";
+  std::free(name);
+  return text;
+}
+
+void check_flag(int flag, const char* call, const std::string& detail = {}) {
+  if (flag < 0)
+    throw integration_error(std::string(call) + " failed: " + flag_name(flag) + (detail.empty() ? "" : " (" + detail + ")"));
 }
 }  // namespace
 
@@ -26,12 +35,18 @@ struct CvodeIntegrator::Impl {
   N_Vector y = nullptr;
   SUNNonlinearSolver nonlinear_solver = nullptr;
   void* cvode = nullptr;
+  /// CVODE's last error message, kept for the exception instead of being printed.
+  std::string last_error;
 
   ~Impl() {
     if (cvode) CVodeFree(&cvode);
     if (nonlinear_solver) SUNNonlinSolFree(nonlinear_solver);
     if (y) N_VDestroy(y);
     if (context) SUNContext_Free(&context);
+  }
+
+  static void on_error(int, const char* module, const char* function, char* message, void* data) {
+    static_cast<Impl*>(data)->last_error = std::string(module) + "::" + function + ": " + message;
   }
 
   static int evaluate(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -69,6 +84,7 @@ CvodeIntegrator::CvodeIntegrator(Rhs rhs, const Eigen::VectorXd& y0, double t0, 
   if (!s.cvode) throw integration_error("CVodeCreate failed");
   check_flag(CVodeInit(s.cvode, &Impl::evaluate, t0, s.y), "CVodeInit");
   check_flag(CVodeSetUserData(s.cvode, &s), "CVodeSetUserData");
+  check_flag(CVodeSetErrHandlerFn(s.cvode, &Impl::on_error, &s), "CVodeSetErrHandlerFn");
   check_flag(CVodeSStolerances(s.cvode, options.relative_tolerance, options.absolute_tolerance), "CVodeSStolerances");
   check_flag(CVodeSetMaxNumSteps(s.cvode, options.max_steps), "CVodeSetMaxNumSteps");
   s.nonlinear_solver = SUNNonlinSol_FixedPoint(s.y, options.fixed_point_acceleration, s.context);
@@ -88,7 +104,7 @@ void CvodeIntegrator::advance_to(double t_out) {
   double t_reached = s.t;
   while (t_reached != t_out) {
     const int flag = CVode(s.cvode, t_out, s.y, &t_reached, CV_NORMAL);
-    check_flag(flag, "CVode");
+    check_flag(flag, "CVode", s.last_error);
   }
   s.t = t_reached;
 }

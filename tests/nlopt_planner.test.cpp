@@ -98,3 +98,42 @@ TEST_CASE("solve_nlopt rejects bad problems - naming the value", "[nlopt][errors
   zero_starts.starts_per_branch = 0;
   CHECK_THROWS_WITH(solve_nlopt({leo, &criterion, 60, 60}, zero_starts), Contains("starts_per_branch = 0"));
 }
+
+TEST_CASE("a local solve stopped early is rejected by the certificate", "[nlopt][certificate]") {
+  // One evaluation per start: SLSQP returns MAXEVAL_REACHED (a "success" code) at its start.
+  const auto leo = CircularOrbit::from_altitude(800e3);
+  const BoxExitCriterion criterion(ProximityBox{Vector3d(200, 1000, 1000)});
+  NloptOptions one_evaluation;
+  one_evaluation.max_evaluations_per_start = 1;
+  const auto solved = solve_nlopt({leo, &criterion, 7200, 7200}, one_evaluation);
+  CHECK(solved.status != SolveStatus::ok);
+  CHECK(solved.failed_starts == solved.starts);
+}
+
+namespace {
+/// The box, except that the +radial face reports a wrong (zero) gradient, so no local
+/// solve on it can be certified although the other faces solve normally.
+class BrokenRadialFace final : public TcaCriterion {
+ public:
+  explicit BrokenRadialFace(const ProximityBox& box) : box_(box) {}
+  std::string name() const override { return "broken"; }
+  std::size_t branch_count() const override { return box_.branch_count(); }
+  std::string branch_label(std::size_t k) const override { return box_.branch_label(k); }
+  double branch_constraint(std::size_t k, const Vector3d& r, Vector3d* grad) const override {
+    const double g = box_.branch_constraint(k, r, grad);
+    if (k == 0 && grad) grad->setZero();
+    return g;
+  }
+
+ private:
+  BoxExitCriterion box_;
+};
+}  // namespace
+
+TEST_CASE("an uncertifiable branch makes the whole answer uncertified", "[nlopt][certificate]") {
+  const auto leo = CircularOrbit::from_altitude(800e3);
+  const BrokenRadialFace criterion(ProximityBox{Vector3d(200, 1000, 1000)});
+  const auto solved = solve_nlopt({leo, &criterion, 7200, 7200});
+  CHECK(solved.status == SolveStatus::uncertified);
+  CHECK_THAT(solved.message, Catch::Matchers::Contains("+radial"));
+}
