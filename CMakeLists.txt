@@ -29,6 +29,8 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/charge_schedule.cpp
+  src/charged_simulation.cpp
   src/csv_writer.cpp
   src/cvode_integrator.cpp
   src/impulsive_sweep.cpp

@@ -35,6 +35,8 @@ struct CvodeIntegrator::Impl {
   N_Vector y = nullptr;
   SUNNonlinearSolver nonlinear_solver = nullptr;
   void* cvode = nullptr;
+  RootFunction roots;
+  int root_count = 0;
   /// CVODE's last error message, kept for the exception instead of being printed.
   std::string last_error;
 
@@ -47,6 +49,18 @@ struct CvodeIntegrator::Impl {
 
   static void on_error(int, const char* module, const char* function, char* message, void* data) {
     static_cast<Impl*>(data)->last_error = std::string(module) + "::" + function + ": " + message;
+  }
+
+  static int evaluate_roots(realtype t, N_Vector y, realtype* gout, void* user_data) {
+    auto* self = static_cast<Impl*>(user_data);
+    Eigen::Map<const Eigen::VectorXd> y_map(N_VGetArrayPointer(y), self->size);
+    Eigen::Map<Eigen::VectorXd> g_map(gout, self->root_count);
+    try {
+      self->roots(t, y_map, g_map);
+    } catch (...) {
+      return -1;
+    }
+    return 0;
   }
 
   static int evaluate(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -97,16 +111,40 @@ CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
 CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
 
 void CvodeIntegrator::advance_to(double t_out) {
+  Impl& s = *impl_;
+  const int saved = s.root_count;
+  if (saved > 0) check_flag(CVodeRootInit(s.cvode, 0, nullptr), "CVodeRootInit");
+  s.root_count = 0;
+  advance_to_root_or(t_out);
+  s.root_count = saved;
+  if (saved > 0) check_flag(CVodeRootInit(s.cvode, saved, &Impl::evaluate_roots), "CVodeRootInit");
+}
+
+void CvodeIntegrator::set_root_functions(int count, RootFunction g) {
+  Impl& s = *impl_;
+  if (count < 0) detail::throw_invalid("root function count", count, "must be >= 0");
+  if (count > 0 && !g) throw invalid_argument("set_root_functions: empty root function");
+  s.roots = std::move(g);
+  s.root_count = count;
+  check_flag(CVodeRootInit(s.cvode, count, count > 0 ? &Impl::evaluate_roots : nullptr), "CVodeRootInit");
+}
+
+bool CvodeIntegrator::advance_to_root_or(double t_out) {
   detail::require_finite("t_out", t_out);
   Impl& s = *impl_;
-  if (t_out == s.t) return;
+  if (t_out == s.t) return false;
   check_flag(CVodeSetStopTime(s.cvode, t_out), "CVodeSetStopTime");
   double t_reached = s.t;
   while (t_reached != t_out) {
     const int flag = CVode(s.cvode, t_out, s.y, &t_reached, CV_NORMAL);
     check_flag(flag, "CVode", s.last_error);
+    if (flag == CV_ROOT_RETURN) {
+      s.t = t_reached;
+      return true;
+    }
   }
   s.t = t_reached;
+  return false;
 }
 
 void CvodeIntegrator::reinitialise(double t0, const Eigen::VectorXd& y0) {

@@ -41,8 +41,18 @@ class CvodeIntegrator {
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
+  /// g(t, y) whose sign changes CVODE locates (root finding), e.g. r . v for closest approach.
+  using RootFunction =
+      std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> g)>;
+
   /// Integrates to exactly t_out (forwards or backwards); throws cavoid::integration_error.
+  /// Roots, if set, are ignored.
   void advance_to(double t_out);
+  /// Sets `count` root functions (0 removes them).
+  void set_root_functions(int count, RootFunction g);
+  /// Integrates towards t_out but stops at the first root of the root functions; returns
+  /// true if it stopped at a root (time() is then the root), false on reaching t_out.
+  bool advance_to_root_or(double t_out);
   /// Restarts from a new state without reallocating.
   void reinitialise(double t0, const Eigen::VectorXd& y0);
 
