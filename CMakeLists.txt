@@ -29,6 +29,7 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/charge_cost.cpp
   src/charge_schedule.cpp
   src/charged_simulation.cpp
   src/csv_writer.cpp

@@ -98,29 +98,32 @@ struct PhaseTwo {
 
 /// Solves Eq. (43) for mu_II and checks that the chosen root really puts B at
 /// f_B,II = -BOD (periapsis D) or pi - BOD (apoapsis D): the duality of Eq. (44).
-std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_AOD, double f_A, ScheduleBranch branch,
-                                  double rho) {
+std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_AOD, double f_A, const Vector3d& axis_hat,
+                                  ScheduleBranch branch, double rho) {
   const double angle_BOD = angle_AOD - (f_B - f_A);  // Eqs. (33)-(34)
   if (!(angle_BOD > 0.0 && angle_BOD < 0.5 * constants::pi)) return std::nullopt;
   PhaseTwo p;
   p.at_B = state_at_true_anomaly(phase1, f_B);
   p.angle_BOD = angle_BOD;
-  const double r_B = p.at_B.r_m.norm(), v_B = p.at_B.v_mps.norm(), h = phase1.h;
-  const double s2 = std::sin(angle_BOD) * std::sin(angle_BOD), c2 = 1.0 - s2;
-  // Eq. (43): s2 mu^2 - (2 h^2 / r_B) s2 mu + (h^4 / r_B^2 - c2 v_B^2 h^2) = 0.
-  const double l1 = s2, l2 = -2.0 * h * h / r_B * s2, l3 = h * h * h * h / (r_B * r_B) - c2 * v_B * v_B * h * h;
-  const double disc = l2 * l2 - 4.0 * l1 * l3;
-  if (disc < 0.0) return std::nullopt;
-  // Eq. (44): mu(2) (minus) gives h^2/r_B - mu > 0, i.e. cos f_B,II > 0 (periapsis D);
+  const double r_B = p.at_B.r_m.norm(), h = phase1.h;
+  // Eq. (43): sin^2(BOD) mu^2 - (2 h^2 / r_B) sin^2(BOD) mu + (h^4 / r_B^2 - cos^2(BOD) v_B^2 h^2) = 0.
+  // Its discriminant factors exactly: l2^2 - 4 l1 l3 = 4 sin^2 cos^2 h^2 v_r^2 (v_B^2 - h^2/r_B^2
+  // = v_r^2, the radial speed squared), so Eq. (44) is mu = h^2/r_B -+ h |v_r| cot(BOD). This
+  // form has no cancellation as B nears the Phase I periapsis (v_r -> 0), where the
+  // printed form loses every digit.
+  // mu(2) (minus) gives h^2/r_B - mu > 0, i.e. cos f_B,II > 0 (periapsis D, Eq. 39);
   // mu(1) (plus) gives cos f_B,II < 0 (apoapsis D).
-  const double root = std::sqrt(disc) / (2.0 * s2);
+  const double v_r = p.at_B.v_mps.dot(p.at_B.r_m) / r_B;
+  const double root = h * std::abs(v_r) / std::tan(angle_BOD);
   p.mu_II = h * h / r_B + (branch == ScheduleBranch::apoapsis ? root : -root);
   if (!(p.mu_II > 0.0)) return std::nullopt;
   p.conic = conic_from_state(p.at_B, p.mu_II);
   if (branch == ScheduleBranch::apoapsis && p.conic.type != ConicType::ellipse) return std::nullopt;
-  const double expected_f = branch == ScheduleBranch::apoapsis ? constants::pi - angle_BOD : -angle_BOD;
-  const double f_B_II = true_anomaly(p.conic, p.at_B.r_m);
-  if (std::abs(std::remainder(f_B_II - expected_f, 2.0 * constants::pi)) > 1e-7) return std::nullopt;  // wrong root
+  // The right root puts the Phase II periapsis on the axis (D periapsis) or opposite to
+  // it (D apoapsis): c_II = +-|c_II| axis_hat. Compared as vectors relative to mu_II, the
+  // test stays meaningful as Phase II tends to a circle, where the anomaly of B is undefined.
+  const Vector3d expected_c = (branch == ScheduleBranch::apoapsis ? -1.0 : 1.0) * p.conic.c_vec.norm() * axis_hat;
+  if ((p.conic.c_vec - expected_c).norm() > 1e-7 * p.mu_II) return std::nullopt;  // the wrong root of Eq. (44)
   p.g = p.conic.periapsis_radius_m() - rho;
   return p;
 }
@@ -143,6 +146,8 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
   s.t_A_s = trigger.t_A_s;
   s.at_A = A;
   const double v_hat_dot_r = A.r_m.dot(A.v_mps.normalized());
+  // Unit vector of the symmetry axis OD: the part of r_A normal to the drift velocity.
+  const Vector3d axis_hat = (A.r_m - v_hat_dot_r * A.v_mps.normalized()).normalized();
   s.angle_AOD_rad = std::atan2(std::abs(v_hat_dot_r), trigger.impact_parameter_m);  // Eq. (18) corrected: acos(d / r_A)
 
   const double mu_I = request.branch == ScheduleBranch::circular ? mu_c : request.mu_I_m3ps2;
@@ -180,25 +185,34 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
     const double f_asymptote = std::acos(1.0 / phase1.e);
     const double f_lo = before ? f_A : 0.0;
     const double f_hi = before ? 0.0 : std::min(f_A + s.angle_AOD_rad, f_asymptote);
-    auto eval_f = [&](double f) { return phase_two(phase1, f, s.angle_AOD_rad, f_A, request.branch, rho); };
+    auto eval_f = [&](double f) { return phase_two(phase1, f, s.angle_AOD_rad, f_A, axis_hat, request.branch, rho); };
     auto eval = [&](double tau) { return eval_f(true_anomaly_at_time(phase1, tau)); };
     const int scan = 32;
     double a = 0, b = 0, ga = 0, gb = 0;
     bool bracketed = false;
+    std::optional<PhaseTwo> at_b;
     std::optional<PhaseTwo> previous;
     double previous_f = 0.0;
-    for (int k = 1; k < scan && !bracketed; ++k) {
-      const double f = f_lo + (f_hi - f_lo) * k / scan;
+    for (int k = 1; k <= scan && !bracketed; ++k) {
+      // The last point sits just short of the interval's end, where the root lies when
+      // |mu_I| is close to |mu_I,c| (the schedule then tends to the circular transition).
+      const double f = k == scan ? f_hi - 1e-9 * (f_hi - f_lo) : f_lo + (f_hi - f_lo) * k / scan;
       const auto p = eval_f(f);
       if (p && previous && (p->g == 0.0 || (p->g > 0.0) != (previous->g > 0.0))) {
         a = time_from_periapsis_s(phase1, previous_f), ga = previous->g;
         b = time_from_periapsis_s(phase1, f), gb = p->g;
+        at_b = p;
         bracketed = true;
       }
       if (p) previous = p, previous_f = f;
     }
+    if (!bracketed)
+      throw invalid_argument(std::string("no ") + branch_name(request.branch) + "-branch schedule exists for mu_I = " +
+                             detail::format_value(mu_I) + " m^3/s^2 (r_p,II never reaches gamma r_s = " +
+                             detail::format_value(rho) + " m on the admissible t_B range)");
     int it = 0;
     double x = b, gx = gb;
+    two = at_b;
     for (; it < 100; ++it) {
       if (std::abs(gx) <= request.tolerance_m) break;
       double next = b - gb * (b - a) / (gb - ga);  // secant on the bracket ends (regula falsi)
@@ -219,7 +233,6 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
       b = x, gb = gx;
       two = p;
     }
-    if (!two) two = eval(x);
     if (!two || std::abs(two->g) > request.tolerance_m)
       throw invalid_argument("t_B search did not converge: |g| = " + detail::format_value(two ? two->g : NAN) + " m");
     s.t_B_s = x - t_A_from_periapsis;

@@ -90,3 +90,21 @@ inline double equal_split_charge_c(double q_c2) {
 }
 
 }  // namespace cavoid
+
+namespace cavoid {
+
+/// Inertial two-craft equations of motion, Eqs. (4a)-(4b): state [R1, R2, V1, V2] (12)
+/// [m, m/s], charge product Q [C^2]; returns its time derivative.
+template <class Scalar>
+Eigen::Matrix<Scalar, 12, 1> charged_two_body_derivative(const Eigen::Matrix<Scalar, 12, 1>& state, const Scalar& q_c2,
+                                                         const ChargedPair& pair, double debye_length_m) {
+  const Vector3<Scalar> r12 = state.template segment<3>(3) - state.template segment<3>(0);
+  const Vector3<Scalar> force_on_1 = coulomb_force_on_first(r12, q_c2, debye_length_m, pair.coulomb_constant);
+  Eigen::Matrix<Scalar, 12, 1> d;
+  d.template head<6>() = state.template tail<6>();
+  d.template segment<3>(6) = force_on_1 / Scalar(pair.m1_kg);
+  d.template segment<3>(9) = -force_on_1 / Scalar(pair.m2_kg);
+  return d;
+}
+
+}  // namespace cavoid
