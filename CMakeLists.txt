@@ -31,8 +31,10 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version
 add_library(cavoid
   src/charge_cost.cpp
   src/charge_schedule.cpp
+  src/charge_sweeps.cpp
   src/charged_simulation.cpp
   src/csv_writer.cpp
+  src/debye_compensation.cpp
   src/cvode_integrator.cpp
   src/impulsive_sweep.cpp
   src/nlopt_planner.cpp

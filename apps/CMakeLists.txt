@@ -4,3 +4,8 @@ add_executable(cavoid-sweep cavoid_sweep.cpp)
 target_link_libraries(cavoid-sweep PRIVATE cavoid::cavoid CLI11::CLI11)
 cavoid_target_options(cavoid-sweep)
 install(TARGETS cavoid-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(cavoid-charge cavoid_charge.cpp)
+target_link_libraries(cavoid-charge PRIVATE cavoid::cavoid CLI11::CLI11)
+cavoid_target_options(cavoid-charge)
+install(TARGETS cavoid-charge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,11 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(cavoid_tests
   box_exit.test.cpp
+  charge_cost.test.cpp
+  charge_schedule.test.cpp
+  charged_simulation.test.cpp
+  conic.test.cpp
+  coulomb.test.cpp
   csv_writer.test.cpp
   cvode_integrator.test.cpp
   cw.test.cpp

@@ -3,11 +3,18 @@
 /// Umbrella header: everything in cavoid.
 
 #include "cavoid/box_exit.hpp"
+#include "cavoid/charge_cost.hpp"
+#include "cavoid/charge_schedule.hpp"
+#include "cavoid/charge_sweeps.hpp"
+#include "cavoid/charged_simulation.hpp"
 #include "cavoid/circular_orbit.hpp"
+#include "cavoid/conic.hpp"
 #include "cavoid/constants.hpp"
+#include "cavoid/coulomb.hpp"
 #include "cavoid/csv_writer.hpp"
 #include "cavoid/cvode_integrator.hpp"
 #include "cavoid/cw.hpp"
+#include "cavoid/debye_compensation.hpp"
 #include "cavoid/eigen_types.hpp"
 #include "cavoid/errors.hpp"
 #include "cavoid/impulsive_sweep.hpp"

@@ -11,10 +11,20 @@
 
 namespace cavoid {
 
+/// How the equations of motion are posed to CVODE.
+///  * encke: per phase, integrate only the deviation delta = r - r_conic(t) from the
+///    analytic conic of that phase's charge product (Encke's method): delta'' =
+///    a(r_conic + delta) - a_kepler(r_conic). Without shielding delta stays exactly zero;
+///    with it, delta is smooth and ~1 % of the motion, so CVODE takes few steps.
+///  * cowell: integrate r'' = a(r) directly (the independent check of encke).
+enum class Formulation { encke, cowell };
+
 struct SimulationOptions {
-  /// Tolerances of the CVODE (Adams) integration; the defaults reproduce the conic
-  /// propagation to 1e-9 m at E when lambda_d = inf (tests/charged_simulation.test.cpp).
-  CvodeOptions cvode{1e-13, 1e-13, 1000000, 0};
+  Formulation formulation = Formulation::encke;
+  /// Tolerances of the CVODE (Adams) integration: relative, and absolute [m, m/s]. The
+  /// defaults keep the final position within 1e-9 m of a tighter-tolerance reference at
+  /// lambda_d = 50 m (tests/charged_simulation.test.cpp).
+  CvodeOptions cvode{1e-10, 1e-13, 1000000, 0};
   /// If > 0, record the state every sample_interval_s [s] (and at every switch).
   double sample_interval_s = 0.0;
 };

@@ -84,26 +84,21 @@ namespace detail {
 /// bisection maintains (never diverges, converges quadratically near the root).
 template <class F, class DF>
 double solve_increasing(F&& f, DF&& df, double target, double lo, double hi) {
-  double x = 0.5 * (lo + hi);
+  // Start at the upper end: for the convex anomaly equations used here (x >= 0) Newton
+  // from the right then approaches the root monotonically.
+  double x = hi;
   for (int it = 0; it < 200; ++it) {
     const double fx = f(x) - target;
     if (fx == 0.0) return x;
     (fx > 0.0 ? hi : lo) = x;
     double next = x - fx / df(x);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - x) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x))) return next;
     x = next;
   }
   return x;
 }
 
-/// Bracket [0, hi] with F(hi) >= target > 0 for an increasing F with F(0) = 0.
-template <class F>
-double upper_bracket(F&& f, double target) {
-  double hi = 1.0;
-  while (f(hi) < target && hi < 1e6) hi *= 2.0;
-  return hi;
-}
 }  // namespace detail
 
 /// The conic through (r, v) for gravitational parameter mu (either sign, non-zero).
@@ -208,15 +203,17 @@ inline double true_anomaly_at_time(const Conic& k, double t_from_periapsis_s) {
       return sign * (f + 2.0 * constants::pi * revolutions);
     }
     case ConicType::attractive_hyperbola: {
-      auto F = [e](double x) { return e * std::sinh(x) - x; };
-      const double H = detail::solve_increasing(F, [e](double x) { return e * std::cosh(x) - 1.0; }, m, 0.0,
-                                                detail::upper_bracket(F, m));
+      // e sinh H - H = M brackets H: (e-1) sinh H <= M and e sinh H >= M.
+      const double H = detail::solve_increasing([e](double x) { return e * std::sinh(x) - x; },
+                                                [e](double x) { return e * std::cosh(x) - 1.0; }, m,
+                                                std::asinh(m / e), std::asinh(m / (e - 1.0)));
       return sign * 2.0 * std::atan(std::sqrt((e + 1.0) / (e - 1.0)) * std::tanh(0.5 * H));
     }
     case ConicType::repulsive_hyperbola: {
-      auto F = [e](double x) { return e * std::sinh(x) + x; };
-      const double H = detail::solve_increasing(F, [e](double x) { return e * std::cosh(x) + 1.0; }, m, 0.0,
-                                                detail::upper_bracket(F, m));
+      // e sinh H + H = M brackets H: (e+1) sinh H >= M and e sinh H <= M.
+      const double H = detail::solve_increasing([e](double x) { return e * std::sinh(x) + x; },
+                                                [e](double x) { return e * std::cosh(x) + 1.0; }, m,
+                                                std::asinh(m / (e + 1.0)), std::asinh(m / e));
       return sign * 2.0 * std::atan(std::sqrt((e - 1.0) / (e + 1.0)) * std::tanh(0.5 * H));
     }
     case ConicType::parabola: break;
