@@ -2,3 +2,7 @@
 add_executable(cavoid-bench-impulsive bench_impulsive.cpp)
 target_link_libraries(cavoid-bench-impulsive PRIVATE cavoid::cavoid)
 cavoid_target_options(cavoid-bench-impulsive)
+
+add_executable(cavoid-bench-charge bench_charge.cpp)
+target_link_libraries(cavoid-bench-charge PRIVATE cavoid::cavoid)
+cavoid_target_options(cavoid-bench-charge)

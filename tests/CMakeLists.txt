@@ -27,10 +27,16 @@ catch_discover_tests(cavoid_tests)
 # ---- CLI behaviour: exit codes, messages, no partial output ----------------------
 if(CAVOID_BUILD_APPS)
   set(cli_check ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.cmake)
-  function(cavoid_cli_test name expect_exit expect_text)
-    add_test(NAME cli.${name}
-      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-sweep> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name}
+  function(cavoid_cli_test_of exe name expect_exit expect_text)
+    add_test(NAME cli.${exe}.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${exe}/${name}
               -DEXPECT_EXIT=${expect_exit} "-DEXPECT_TEXT=${expect_text}" "-DARGS=${ARGN}" -P ${cli_check})
+  endfunction()
+  function(cavoid_cli_test name expect_exit expect_text)
+    cavoid_cli_test_of(cavoid-sweep ${name} ${expect_exit} "${expect_text}" ${ARGN})
+  endfunction()
+  function(charge_cli_test name expect_exit expect_text)
+    cavoid_cli_test_of(cavoid-charge ${name} ${expect_exit} "${expect_text}" ${ARGN})
   endfunction()
   cavoid_cli_test(help 0 "CSV columns" --help)
   cavoid_cli_test(defaults_leo_closed 0 "leo: a = 7178.14 km" --regime leo --method closed --step-s 3600)
@@ -44,6 +50,23 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(box_wrong_count 2 "--box-km" --box-km 1,1)
   cavoid_cli_test(unwritable_output 1 "cannot open" --out /nonexistent-dir/x.csv)
   cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
+
+  charge_cli_test(help 0 "DURATIONS" --help)
+  charge_cli_test(no_subcommand 2 "subcommand")
+  charge_cli_test(plan_defaults 0 "t_A_s,t_B_s,t_II_s,t_III_s,mu_I_m3ps2,mu_II_m3ps2,Q_I_uC2,Q_II_uC2,Q_III_uC2,r_D_m,r_min_ideal_m,r_min_debye_m,exit_angle_debye_deg,J1_uC2,J2_uC2" plan)
+  charge_cli_test(plan_compensated 0 "debye_compensated" plan --debye-m 50 --compensate-debye --sphere-radius-m 1)
+  charge_cli_test(plan_optimize 0 "lower" plan --optimize j2)
+  charge_cli_test(sweep_d 0 "d_m,solution" sweep --kind d --points 5)
+  charge_cli_test(simulate 0 "r2_x_m" simulate --debye-m 50 --sample-s 60)
+  charge_cli_test(rs_not_below_ro 2 "must be < r_o" plan --r-s-m 15 --out plan.csv)
+  charge_cli_test(mu_too_small 2 "below the minimum" plan --mu-I-m3ps2 -0.001 --out plan.csv)
+  charge_cli_test(receding 2 "never reaches r_o" plan --v2-mps -0.02,0,0 --out plan.csv)
+  charge_cli_test(no_threat 2 "no collision to avoid" plan --r2-m -16,7.5,0 --out plan.csv)
+  charge_cli_test(negative_mass 2 "--m1-kg" plan --m1-kg -5 --out plan.csv)
+  charge_cli_test(negative_debye 2 "--debye-m" plan --debye-m -50 --out plan.csv)
+  charge_cli_test(nan_state 2 "--r2-m" plan --r2-m nan,3,0 --out plan.csv)
+  charge_cli_test(compensate_without_debye 2 "needs --debye-m" plan --compensate-debye --out plan.csv)
+  charge_cli_test(optimize_and_mu 2 "excludes" plan --optimize j1 --mu-I-m3ps2 -0.01 --out plan.csv)
 endif()
 
 # ---- The installed package works for a consumer project -------------------------
