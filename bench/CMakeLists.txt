@@ -6,3 +6,7 @@ cavoid_target_options(cavoid-bench-impulsive)
 add_executable(cavoid-bench-charge bench_charge.cpp)
 target_link_libraries(cavoid-bench-charge PRIVATE cavoid::cavoid)
 cavoid_target_options(cavoid-bench-charge)
+
+add_executable(cavoid-bench-compare bench_compare.cpp)
+target_link_libraries(cavoid-bench-compare PRIVATE cavoid::cavoid)
+cavoid_target_options(cavoid-bench-compare)

@@ -130,7 +130,8 @@ Certificate certify(const BranchContext& ctx, const std::vector<double>& x, doub
   if (ctx.scaling.free_time) {
     // lambda = |x| / |grad_x g|; dL/dx3 = lambda dg/dx3. Relative to |grad f| = |x|:
     const double rel = grad[3] / gn;
-    const bool at_lower = x[3] <= 0.0, at_upper = x[3] >= upper_time;
+    const double bound_slack = 1e-9 * std::max(1.0, upper_time);  // "on the bound" within rounding
+    const bool at_lower = x[3] <= bound_slack, at_upper = x[3] >= upper_time - bound_slack;
     const bool ok = (at_lower && rel >= -options.kkt_tolerance) || (at_upper && rel <= options.kkt_tolerance) ||
                     std::abs(rel) <= options.kkt_tolerance;
     if (!ok) {
@@ -147,6 +148,9 @@ Certificate certify(const BranchContext& ctx, const std::vector<double>& x, doub
 NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& options) {
   problem.validate();
   if (options.starts_per_branch < 1) detail::throw_invalid("starts_per_branch", options.starts_per_branch, "must be >= 1");
+  if (options.starts_per_burn_time < 1)
+    detail::throw_invalid("starts_per_burn_time", options.starts_per_burn_time, "must be >= 1");
+  if (options.restarts < 0) detail::throw_invalid("restarts", options.restarts, "must be >= 0");
   if (options.burn_time_starts_per_period < 1)
     detail::throw_invalid("burn_time_starts_per_period", options.burn_time_starts_per_period, "must be >= 1");
   if (options.max_burn_time_starts < 2) detail::throw_invalid("max_burn_time_starts", options.max_burn_time_starts, "must be >= 2");
@@ -178,6 +182,7 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
 
   std::vector<std::string> unsolved_branches;
   for (std::size_t branch = 0; branch < problem.criterion->branch_count(); ++branch) {
+    if (problem.criterion->mirror_of(branch)) continue;  // solved through its mirror image
     BranchContext ctx{problem.criterion, branch, {1.0, n, problem.t_min_before_tca_s, problem.t_max_before_tca_s, free_time},
                       &result.evaluations};
     if (!free_time && problem.criterion->branch_is_affine(branch)) {
@@ -215,7 +220,8 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
       opt.set_lower_bounds(lower);
       opt.set_upper_bounds(upper);
 
-      for (int s = 0; s < options.starts_per_branch; ++s) {
+      const int impulse_starts = free_time ? options.starts_per_burn_time : options.starts_per_branch;
+      for (int s = 0; s < impulse_starts; ++s) {
         std::vector<double> x(dim);
         for (int i = 0; i < 3; ++i) x[static_cast<std::size_t>(i)] = std::clamp(unit(rng), -bound, bound);
         if (free_time) x[3] = time_start;
@@ -223,19 +229,31 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
         double f = 0.0;
         nlopt::result code = nlopt::FAILURE;
         std::string error;
-        try {
-          code = opt.optimize(x, f);
-        } catch (const nlopt::roundoff_limited&) {
-          code = nlopt::ROUNDOFF_LIMITED;
-        } catch (const std::exception& e) {
-          error = e.what();
+        Certificate cert;
+        // SLSQP can stall short of the minimum when a bound and the constraint are both
+        // active (seen for burn times at the window's end); restarting it from where it
+        // stopped resets its quasi-Newton matrix. Up to options.restarts restarts.
+        for (int attempt = 0; attempt <= options.restarts; ++attempt) {
+          error.clear();
+          try {
+            code = opt.optimize(x, f);
+          } catch (const nlopt::roundoff_limited&) {
+            code = nlopt::ROUNDOFF_LIMITED;
+          } catch (const std::exception& e) {
+            // NLopt leaves its last iterate in x. NLopt 2.7.1's SLSQP sometimes throws
+            // "bounds ... fail" for an iterate a rounding error outside a bound: clamp it.
+            error = e.what();
+            for (unsigned i = 0; i < dim; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
+          }
+          cert = certify(ctx, x, upper_time, options);
+          if (cert.feasible && cert.kkt) break;
         }
-        const Certificate cert = error.empty() ? certify(ctx, x, upper_time, options) : Certificate{};
+        // A start is accepted on its certificate alone (feasible and KKT-stationary,
+        // recomputed here), whatever NLopt's return code: ROUNDOFF_LIMITED and the bounds
+        // glitch above can leave a perfectly good minimum, and a "success" code such as
+        // MAXEVAL_REACHED can leave a bad one.
         const double dv_norm = ctx.scaling.dv_mps(x.data()).norm();
-        // ROUNDOFF_LIMITED means SLSQP ran into floating-point precision before xtol_rel;
-        // the point is accepted only if it passes the same independent certificate.
-        const bool converged = code > 0 || code == nlopt::ROUNDOFF_LIMITED;
-        if (converged && cert.feasible && cert.kkt) {
+        if (cert.feasible && cert.kkt) {
           branch_solved = true;
           if (dv_norm < best_dv) {
             best_dv = dv_norm;

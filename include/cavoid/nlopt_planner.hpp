@@ -6,7 +6,8 @@
 /// Decision variables: the impulse dv [m/s] (CW frame at the burn) and, when the burn
 /// window has t_min < t_max, the burn time t [s before TCA]. Objective |dv|^2 / 2 (same
 /// minimiser as the memo's Eq. 3, smooth at 0). Constraint: the criterion at TCA, solved
-/// branch by branch (for the box, each of its six faces) with SLSQP and analytic
+/// branch by branch (for the box, each of its six faces; a face that mirrors another
+/// through dv -> -dv is not solved again) with SLSQP and analytic
 /// gradients, from several seeded starts. Every returned point is re-checked: it must
 /// satisfy the criterion and the first-order optimality (KKT) conditions of its branch.
 
@@ -39,16 +40,22 @@ struct ImpulsiveProblem {
 struct NloptOptions {
   /// Seed of the start-point generator (std::mt19937_64): same seed, same answer.
   std::uint64_t seed = 20131101;
-  /// Random impulse starts per branch and per burn-time start.
+  /// Random impulse starts per branch at a fixed burn time.
   int starts_per_branch = 2;
-  /// Burn-time starts per orbital period when the burn time is free (plus both ends).
-  int burn_time_starts_per_period = 8;
+  /// Random impulse starts per branch and burn-time start when the burn time is free
+  /// (the burn-time grid already spreads the starts).
+  int starts_per_burn_time = 1;
+  /// Burn-time starts per orbital period when the burn time is free (plus both ends):
+  /// the local minima in burn time are about one period apart.
+  int burn_time_starts_per_period = 4;
   /// Hard cap on burn-time starts for very long windows.
   int max_burn_time_starts = 2000;
   /// SLSQP stopping tolerances on the scaled variables and objective.
   double xtol_rel = 1e-12;
   double ftol_rel = 0.0;
   int max_evaluations_per_start = 200;
+  /// Restarts of SLSQP from its own end point when that point fails the certificate.
+  int restarts = 2;
   /// A point is feasible when its branch constraint g <= this (g is relative to the box size).
   double constraint_tolerance = 1e-9;
   /// KKT check: largest allowed sine of the angle between dv and the constraint normal,

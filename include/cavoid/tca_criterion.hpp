@@ -9,6 +9,7 @@
 /// nlopt_planner.hpp solves every branch from several starts and keeps the best.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "cavoid/eigen_types.hpp"
@@ -36,6 +37,11 @@ class TcaCriterion {
   /// True when g_k is affine in r. The optimiser then decides exactly, before solving,
   /// whether the branch can be reached within the impulse bounds at a fixed burn time.
   virtual bool branch_is_affine(std::size_t /*branch*/) const { return false; }
+
+  /// If branch k is branch j seen through r -> -r (g_k(r) = g_j(-r)), returns j < k.
+  /// Because the CW position at TCA is odd in the impulse (r = Phi_rv dv), the optimiser
+  /// then solves only j: the minimum on k is the negated impulse at the same cost.
+  virtual std::optional<std::size_t> mirror_of(std::size_t /*branch*/) const { return std::nullopt; }
 
   /// True when some branch is satisfied to within tolerance (g_k <= tolerance).
   bool is_satisfied(const Vector3d& r_tca_m, double tolerance) const {
@@ -69,6 +75,10 @@ class BoxExitCriterion final : public TcaCriterion {
     return 1.0 - sign * r_tca_m(axis) / half;
   }
   bool branch_is_affine(std::size_t /*branch*/) const override { return true; }
+  /// The - face of an axis mirrors its + face.
+  std::optional<std::size_t> mirror_of(std::size_t branch) const override {
+    return branch % 2 == 1 ? std::optional<std::size_t>(branch - 1) : std::nullopt;
+  }
 
  private:
   ProximityBox box_;
