@@ -9,32 +9,12 @@
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
+#include "cli_validators.hpp"
 
 namespace {
 
-const CLI::Validator finite_positive(
-    [](std::string& text) -> std::string {
-      try {
-        std::size_t used = 0;
-        const double value = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(value) && value > 0.0) return {};
-      } catch (const std::exception&) {
-      }
-      return "value " + text + " is not a finite number > 0";
-    },
-    "POSITIVE");
-
-const CLI::Validator finite_number(
-    [](std::string& text) -> std::string {
-      try {
-        std::size_t used = 0;
-        const double value = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(value)) return {};
-      } catch (const std::exception&) {
-      }
-      return "value " + text + " is not a finite number";
-    },
-    "NUMBER");
+using cavoid::cli::finite_number;
+using cavoid::cli::finite_positive;
 
 /// Options shared by the subcommands; defaults are the paper's Eqs. (64)-(65).
 struct Inputs {

@@ -12,21 +12,11 @@
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
+#include "cli_validators.hpp"
 
 namespace {
 
-/// CLI::PositiveNumber lets "nan" through (NaN <= 0 is false); this does not.
-const CLI::Validator finite_positive(
-    [](std::string& text) -> std::string {
-      try {
-        std::size_t used = 0;
-        const double value = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(value) && value > 0.0) return {};
-      } catch (const std::exception&) {
-      }
-      return "value " + text + " is not a finite number > 0";
-    },
-    "POSITIVE");
+using cavoid::cli::finite_positive;
 
 struct Summary {
   std::size_t points = 0;

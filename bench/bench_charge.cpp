@@ -3,27 +3,14 @@
 // tighter-tolerance reference, 1000-point J1/J2 sweep <= 50 ms). Medians of repetitions;
 // answers are checked so that a fast wrong result fails.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <vector>
 
+#include "bench_timing.hpp"
 #include "cavoid/cavoid.hpp"
 
-namespace {
-using Clock = std::chrono::steady_clock;
-template <class F>
-double median_seconds(int repetitions, F&& f) {
-  std::vector<double> s;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto t0 = Clock::now();
-    f();
-    s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  std::sort(s.begin(), s.end());
-  return s[s.size() / 2];
-}
-volatile double sink = 0.0;
-}  // namespace
+using cavoid::bench::median_seconds;
+using cavoid::bench::sink;
 
 int main() {
   using namespace cavoid;

@@ -4,34 +4,23 @@
 //   cavoid-bench-compare window leo|geo REPS  burn time free in [1 h, 72 h]
 //   cavoid-bench-compare charged REPS         Eq. (64)-(65), mu_I = -0.01, lambda_d = 50 m
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "bench_timing.hpp"
 #include "cavoid/cavoid.hpp"
 
 namespace {
-using Clock = std::chrono::steady_clock;
-template <class F>
-double median_seconds(int repetitions, F&& f) {
-  std::vector<double> s;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto t0 = Clock::now();
-    f();
-    s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  std::sort(s.begin(), s.end());
-  return s[s.size() / 2];
-}
 void print_array(const char* name, const std::vector<double>& v) {
   std::printf("\"%s\": [", name);
   for (std::size_t i = 0; i < v.size(); ++i) std::printf("%s%s", i ? ", " : "", cavoid::format_shortest(v[i]).c_str());
   std::printf("]");
 }
-volatile double sink = 0;
 }  // namespace
+using cavoid::bench::median_seconds;
+using cavoid::bench::sink;
 
 int main(int argc, char** argv) {
   using namespace cavoid;

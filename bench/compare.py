@@ -294,6 +294,29 @@ NOTES = """## Setup
   heyoka's JIT compilation is done once before timing.
 * Sweep: `cavoid-sweep --method both` as a process, against `bench/scipy_sweep.py`, which
   runs the scipy multistart above at every one of the same 8 636 points.
+
+## Where cavoid falls short of the targets
+
+* **Free burn time** (target: NLopt >= 100x scipy). cavoid's NLopt starts SLSQP from four
+  burn times per orbit in the window (about 170 in 72 h of LEO, 12 in GEO) on each pair
+  of box faces, because the minimum over burn time has one local minimum per orbit and
+  only that coverage finds the global one whatever the window; scipy's 20 random starts
+  found it here because the optimum sits at the window's far end, where most starts
+  drift. Per local solve cavoid is about 250x faster than scipy; per problem the ratio
+  is the table's. The exact window optimum (`box_exit_window_optimum`) is the fast path
+  and is what a user should call for the box; the NLopt path exists for criteria without
+  a closed form.
+* **Charged two-body integration** (targets: no slower than heyoka, >= 50x DOP853). Not
+  met: heyoka's Taylor integrator is about 40x faster than cavoid's CVODE at far better
+  accuracy, and scipy's DOP853 only about 8x slower. A callgrind profile of cavoid's run
+  (see docs/wang-schaub-reproduction.md): 70 % of the instructions are CVODE's own per-step
+  work (N_Vector operations on a 6-vector, the fixed-point corrector, ~20 000
+  instructions per step), 17 % the right-hand side, 9 % the closest-approach root
+  function; 278 steps are needed for 1e-9 m. Integrating only the deviation from each
+  phase's conic (Encke) makes the unshielded case exact in 9 steps but does not cut the
+  steps under shielding, whose effect evolves on the orbital time scale. Meeting the
+  target needs a different integrator than CVODE (which the design prescribes), e.g. a
+  Taylor method.
 """
 
 if __name__ == "__main__":
