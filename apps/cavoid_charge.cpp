@@ -154,7 +154,13 @@ void write_plan(std::ostream& out, const Inputs& in) {
 void write_simulation(std::ostream& out, const Inputs& in, double sample_s) {
   cavoid::ChargeSchedule s = plan(in);
   const double debye = in.debye_m ? *in.debye_m : cavoid::constants::no_shielding;
-  if (in.compensate) s = cavoid::compensate_debye(s, in.pair(), in.r_o_m, in.gamma * in.r_s_m, debye).schedule;
+  if (in.compensate) {
+    const auto c = cavoid::compensate_debye(s, in.pair(), in.r_o_m, in.gamma * in.r_s_m, debye);
+    if (!c.converged)
+      throw std::runtime_error("Debye compensation did not converge: residual " + cavoid::format_shortest(c.residual) +
+                               " after " + std::to_string(c.iterations) + " iterations");
+    s = c.schedule;
+  }
   cavoid::SimulationOptions options;
   options.sample_interval_s = sample_s;
   const auto result = cavoid::simulate_schedule(s, debye, options);

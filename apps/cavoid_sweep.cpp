@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(finite_positive);
   app.add_option("--seed", settings.nlopt.seed, "Seed of NLopt's start points")->capture_default_str();
-  app.add_option("--starts", settings.nlopt.starts_per_branch, "NLopt random starts per box face")
+  app.add_option("--starts", settings.nlopt.starts_per_branch, "NLopt random starts per pair of opposite box faces (a - face mirrors its + face)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   app.add_option("--thruster", thruster,

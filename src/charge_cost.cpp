@@ -13,6 +13,7 @@ MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, 
     throw invalid_argument("optimize_mu_I: the circular branch has no free parameter (mu_I = mu_I,c)");
   pair.validate();
   request.validate();
+  if (std::isnan(mu_I_max_abs)) detail::throw_invalid("mu_I_max_abs", mu_I_max_abs, "must be a number (<= 0 for the default)");
   const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
   const double mu_c_abs = std::abs(circular_mu_I(trigger.at_A, request.gamma * request.r_s_m));
   const double hi = mu_I_max_abs > 0.0 ? mu_I_max_abs : 100.0 * mu_c_abs;
@@ -26,7 +27,7 @@ MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, 
     try {
       ChargeSchedule s = plan_three_phase(initial, pair, request);
       return std::make_pair(cost == ChargeCost::j1 ? s.J1_c2() : s.J2_c2(), s);
-    } catch (const invalid_argument&) {
+    } catch (const no_solution&) {
       return std::nullopt;  // no schedule of this branch for this mu_I
     }
   };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 namespace cavoid {
@@ -40,6 +41,10 @@ double ChargeSchedule::J2_c2() const {
 
 TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
   detail::require_positive("r_o_m", r_o_m);
+  for (int i = 0; i < 3; ++i) {
+    detail::require_finite("initial relative position [m]", rel.r_m(i));
+    detail::require_finite("initial relative velocity [m/s]", rel.v_mps(i));
+  }
   const double v2 = rel.v_mps.squaredNorm();
   const double r0 = rel.r_m.norm();
   if (!(v2 > 0.0)) throw invalid_argument("relative velocity is zero: the drift never reaches r_o");
@@ -58,6 +63,12 @@ TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
 }
 
 double circular_mu_I(const KeplerState& a, double rho) {
+  detail::require_positive("rho (gamma r_s) [m]", rho);
+  for (int i = 0; i < 3; ++i) {
+    detail::require_finite("position at A [m]", a.r_m(i));
+    detail::require_finite("velocity at A [m/s]", a.v_mps(i));
+  }
+  if (!(rho < a.r_m.norm())) detail::throw_invalid("rho (gamma r_s) [m]", rho, "must be below |r_A|");
   // r_p,I = h^2 / (|c| - |mu|) = rho with |c|^2 = mu^2 + 2 |mu| h^2 / r + v^2 h^2 (because
   // (v x h) . r_hat = h^2 / r and |v x h| = v h), so |mu| = (v^2 - h^2/rho^2) / (2 (1/rho - 1/r)).
   const double r = a.r_m.norm(), v = a.v_mps.norm(), h = a.r_m.cross(a.v_mps).norm();
@@ -73,6 +84,12 @@ double critical_impact_parameter_m(double r_o_m, double r_s_m) {
 
 double minimum_phase_I_charge_product_c2(const ChargedPair& pair, double r_o, double r_s, double d, double v0) {
   pair.validate();
+  detail::require_positive("r_o_m", r_o);
+  detail::require_positive("r_s_m", r_s);
+  detail::require_non_negative("impact parameter d [m]", d);
+  detail::require_positive("v0_mps", v0);
+  if (!(r_s < r_o)) detail::throw_invalid("r_s_m", r_s, "must be < r_o_m");
+  if (!(d < r_s)) detail::throw_invalid("impact parameter d [m]", d, "must be < r_s for a collision threat");
   const double mu_c = r_o * v0 * v0 * (d * d - r_s * r_s) / (2.0 * r_s * (r_o - r_s));  // Eq. (53)
   return pair.charge_product_from_mu(mu_c);
 }
@@ -80,6 +97,10 @@ double minimum_phase_I_charge_product_c2(const ChargedPair& pair, double r_o, do
 double maximum_relative_speed_mps(const ChargedPair& pair, double q_max, double r_o, double r_s, double d) {
   pair.validate();
   detail::require_positive("Q_I,max [C^2]", q_max);
+  detail::require_positive("r_o_m", r_o);
+  detail::require_positive("r_s_m", r_s);
+  detail::require_non_negative("impact parameter d [m]", d);
+  if (!(r_s < r_o)) detail::throw_invalid("r_s_m", r_s, "must be < r_o_m");
   if (!(d < r_s)) detail::throw_invalid("impact parameter d [m]", d, "must be < r_s for a collision threat");
   return std::sqrt(2.0 * q_max * pair.coulomb_constant * (pair.m1_kg + pair.m2_kg) * r_s * (r_o - r_s) /
                    (pair.m1_kg * pair.m2_kg * r_o * (r_s * r_s - d * d)));
@@ -151,7 +172,8 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
   s.angle_AOD_rad = std::atan2(std::abs(v_hat_dot_r), trigger.impact_parameter_m);  // Eq. (18) corrected: acos(d / r_A)
 
   const double mu_I = request.branch == ScheduleBranch::circular ? mu_c : request.mu_I_m3ps2;
-  if (request.branch != ScheduleBranch::circular && !(std::abs(mu_I) >= std::abs(mu_c)))
+  // (A relative 1e-12 of slack lets Q_I = Q_I,c, converted through Eq. 6 and back, pass.)
+  if (request.branch != ScheduleBranch::circular && !(std::abs(mu_I) >= std::abs(mu_c) * (1.0 - 1e-12)))
     throw invalid_argument("|mu_I| = " + detail::format_value(std::abs(mu_I)) +
                            " m^3/s^2 is below the minimum |mu_I,c| = " + detail::format_value(std::abs(mu_c)) +
                            " m^3/s^2 that keeps the Phase I periapsis at gamma r_s (Eq. 24)");
@@ -168,7 +190,7 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
     p.at_B = state_at_true_anomaly(phase1, 0.0);
     p.angle_BOD = s.angle_AOD_rad + f_A;  // Eq. (27): AOD - |f_A,I|
     if (!(p.angle_BOD > 0.0))
-      throw invalid_argument("circular branch: the Phase I periapsis lies beyond the symmetry axis (angle BOD = " +
+      throw no_solution("circular branch: the Phase I periapsis lies beyond the symmetry axis (angle BOD = " +
                              detail::format_value(p.angle_BOD) + " rad)");
     p.mu_II = phase1.h * phase1.h / p.at_B.r_m.norm();  // Eq. (25)
     p.conic = conic_from_state(p.at_B, p.mu_II);
@@ -207,7 +229,7 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
       if (p) previous = p, previous_f = f;
     }
     if (!bracketed)
-      throw invalid_argument(std::string("no ") + branch_name(request.branch) + "-branch schedule exists for mu_I = " +
+      throw no_solution(std::string("no ") + branch_name(request.branch) + "-branch schedule exists for mu_I = " +
                              detail::format_value(mu_I) + " m^3/s^2 (r_p,II never reaches gamma r_s = " +
                              detail::format_value(rho) + " m on the admissible t_B range)");
     int it = 0;
@@ -221,7 +243,7 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
       if (!p) {
         next = 0.5 * (a + b);
         p = eval(next);
-        if (!p) throw invalid_argument("t_B search left the admissible set (internal)");
+        if (!p) throw std::runtime_error("t_B search left the admissible set (internal error)");
       }
       x = next, gx = p->g;
       // Illinois modification: keep the bracket, halve the stale end's weight.
@@ -234,7 +256,7 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
       two = p;
     }
     if (!two || std::abs(two->g) > request.tolerance_m)
-      throw invalid_argument("t_B search did not converge: |g| = " + detail::format_value(two ? two->g : NAN) + " m");
+      throw std::runtime_error("t_B search did not converge: |g| = " + detail::format_value(two ? two->g : NAN) + " m");
     s.t_B_s = x - t_A_from_periapsis;
     s.iterations = it;
   }

@@ -7,9 +7,16 @@ namespace cavoid {
 std::vector<ImpactParameterPoint> sweep_impact_parameter(const TwoCraftState& base, const ChargedPair& pair,
                                                          const ScheduleRequest& request, double d_min_m, double d_max_m,
                                                          int points, const std::vector<double>& q_multiples) {
+  pair.validate();
+  ScheduleRequest checked = request;
+  checked.branch = ScheduleBranch::circular;  // the sweep sets mu_I and the branch itself
+  checked.validate();
   detail::require_positive("d_min_m", d_min_m);
   detail::require_positive("d_max_m", d_max_m);
   if (d_min_m > d_max_m) detail::throw_invalid("d_min_m", d_min_m, "must be <= d_max_m");
+  if (!(d_max_m < request.gamma * request.r_s_m))
+    detail::throw_invalid("d_max_m", d_max_m, "must be below gamma r_s = " + detail::format_value(request.gamma * request.r_s_m) +
+                                                  " m (no collision to avoid beyond it)");
   if (points < 1) detail::throw_invalid("points", points, "must be >= 1");
   const KeplerState rel = base.relative();
   const Vector3d v_hat = rel.v_mps.normalized();
@@ -29,7 +36,7 @@ std::vector<ImpactParameterPoint> sweep_impact_parameter(const TwoCraftState& ba
       const ChargeSchedule c = plan_three_phase(s, pair, circular);
       out.push_back({d, true, c.Q_I_c2, c.Q_II_c2});
       q_c = c.Q_I_c2;
-    } catch (const invalid_argument&) {
+    } catch (const no_solution&) {
       continue;
     }
     for (double k : q_multiples) {
@@ -39,7 +46,7 @@ std::vector<ImpactParameterPoint> sweep_impact_parameter(const TwoCraftState& ba
       try {
         const ChargeSchedule g = plan_three_phase(s, pair, general);
         out.push_back({d, false, g.Q_I_c2, g.Q_II_c2});
-      } catch (const invalid_argument&) {
+      } catch (const no_solution&) {
       }
     }
   }
@@ -49,6 +56,10 @@ std::vector<ImpactParameterPoint> sweep_impact_parameter(const TwoCraftState& ba
 std::vector<MuIPoint> sweep_mu_I(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request,
                                  double mu_min_abs, double mu_max_abs, int points) {
   if (points < 2) detail::throw_invalid("points", points, "must be >= 2");
+  pair.validate();
+  request.validate();
+  if (std::isnan(mu_min_abs)) detail::throw_invalid("mu_min_abs", mu_min_abs, "must be a number (<= 0 for the default)");
+  if (std::isnan(mu_max_abs)) detail::throw_invalid("mu_max_abs", mu_max_abs, "must be a number (<= 0 for the default)");
   const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
   const double mu_c = std::abs(circular_mu_I(trigger.at_A, request.gamma * request.r_s_m));
   const double lo = mu_min_abs > 0.0 ? mu_min_abs : mu_c * (1.0 + 1e-9);
@@ -62,7 +73,7 @@ std::vector<MuIPoint> sweep_mu_I(const TwoCraftState& initial, const ChargedPair
     r.mu_I_m3ps2 = -mu;
     try {
       out.push_back({mu, plan_three_phase(initial, pair, r)});
-    } catch (const invalid_argument&) {
+    } catch (const no_solution&) {
     }
   }
   return out;

@@ -50,6 +50,16 @@ SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_
                  {schedule.mu_II_m3ps2, schedule.t_II_s},
                  {schedule.mu_III_m3ps2, schedule.t_III_s}};
   const bool encke = options.formulation == Formulation::encke;
+  for (const auto& phase : phases) {
+    detail::require_non_negative("phase duration [s]", phase.duration);
+    detail::require_finite("phase mu [m^3/s^2]", phase.mu);
+    if (phase.mu == 0.0) throw invalid_argument("phase mu = 0: a charged phase needs a non-zero charge product");
+  }
+  detail::require_non_negative("sample_interval_s", options.sample_interval_s);
+  for (int i = 0; i < 3; ++i) {
+    detail::require_finite("state at A: position [m]", schedule.at_A.r_m(i));
+    detail::require_finite("state at A: velocity [m/s]", schedule.at_A.v_mps(i));
+  }
 
   double mu = phases[0].mu;
   double t_phase = 0.0;                // phase start (from A)

@@ -72,11 +72,13 @@ AtomicOutputFile::~AtomicOutputFile() {
   }
 }
 
-std::ostream& AtomicOutputFile::stream() { return path_ == "-" ? std::cout : static_cast<std::ostream&>(file_); }
+std::ostream& AtomicOutputFile::stream() { return path_ == "-" ? static_cast<std::ostream&>(buffer_) : file_; }
 
 void AtomicOutputFile::commit() {
   if (path_ == "-") {
+    std::cout << buffer_.str();
     std::cout.flush();
+    if (!std::cout) throw std::runtime_error("error while writing to standard output");
     committed_ = true;
     return;
   }

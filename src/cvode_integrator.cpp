@@ -37,8 +37,10 @@ struct CvodeIntegrator::Impl {
   void* cvode = nullptr;
   RootFunction roots;
   int root_count = 0;
-  /// CVODE's last error message, kept for the exception instead of being printed.
+  /// CVODE's last error message, kept for the exception instead of being printed, and
+  /// what the right-hand side threw, if it did.
   std::string last_error;
+  std::string rhs_error;
 
   ~Impl() {
     if (cvode) CVodeFree(&cvode);
@@ -69,8 +71,12 @@ struct CvodeIntegrator::Impl {
     Eigen::Map<Eigen::VectorXd> ydot_map(N_VGetArrayPointer(ydot), self->size);
     try {
       self->rhs(t, y_map, ydot_map);
-    } catch (...) {
+    } catch (const std::exception& e) {
+      self->rhs_error = e.what();
       return -1;  // unrecoverable: CVODE stops with CV_RHSFUNC_FAIL
+    } catch (...) {
+      self->rhs_error = "unknown exception";
+      return -1;
     }
     return 0;
   }
@@ -113,11 +119,22 @@ CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = defaul
 void CvodeIntegrator::advance_to(double t_out) {
   Impl& s = *impl_;
   const int saved = s.root_count;
-  if (saved > 0) check_flag(CVodeRootInit(s.cvode, 0, nullptr), "CVodeRootInit");
+  if (saved == 0) {
+    advance_to_root_or(t_out);
+    return;
+  }
+  check_flag(CVodeRootInit(s.cvode, 0, nullptr), "CVodeRootInit");
   s.root_count = 0;
+  // Restore the root functions even when the integration throws.
+  struct Restore {
+    Impl& s;
+    int count;
+    ~Restore() {
+      s.root_count = count;
+      CVodeRootInit(s.cvode, count, &Impl::evaluate_roots);
+    }
+  } restore{s, saved};
   advance_to_root_or(t_out);
-  s.root_count = saved;
-  if (saved > 0) check_flag(CVodeRootInit(s.cvode, saved, &Impl::evaluate_roots), "CVodeRootInit");
 }
 
 void CvodeIntegrator::set_root_functions(int count, RootFunction g) {
@@ -136,8 +153,9 @@ bool CvodeIntegrator::advance_to_root_or(double t_out) {
   check_flag(CVodeSetStopTime(s.cvode, t_out), "CVodeSetStopTime");
   double t_reached = s.t;
   while (t_reached != t_out) {
+    s.rhs_error.clear();
     const int flag = CVode(s.cvode, t_out, s.y, &t_reached, CV_NORMAL);
-    check_flag(flag, "CVode", s.last_error);
+    check_flag(flag, "CVode", s.rhs_error.empty() ? s.last_error : s.last_error + "; right-hand side: " + s.rhs_error);
     if (flag == CV_ROOT_RETURN) {
       s.t = t_reached;
       return true;

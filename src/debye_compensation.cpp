@@ -76,17 +76,19 @@ CompensatedSchedule compensate_debye(const ChargeSchedule& ideal, const ChargedP
     const Vec5 step = -jacobian.transpose() * (jacobian * jacobian.transpose()).ldlt().solve(f);
     // Backtrack if the full step does not reduce the residual (keeps durations positive too).
     double lambda = 1.0;
-    for (int k = 0; k < 20; ++k, lambda *= 0.5) {
+    bool improved = false;
+    for (int k = 0; k < 20 && !improved; ++k, lambda *= 0.5) {
       try {
         const Vec3 trial = shoot.residual(x + lambda * step);
         if (trial.norm() < f.norm()) {
           x += lambda * step;
           f = trial;
-          break;
+          improved = true;
         }
       } catch (const invalid_argument&) {
       }
     }
+    if (!improved) break;  // no step along the Gauss-Newton direction helps: report non-convergence
   }
   out.iterations = it;
   out.residual = f.cwiseAbs().maxCoeff();

@@ -115,6 +115,12 @@ Certificate certify(const BranchContext& ctx, const std::vector<double>& x, doub
     c.why = "constraint violated (g = " + detail::format_value(g) + ")";
     return c;
   }
+  // A minimum of |dv| has its constraint active; a feasible point well inside (a larger
+  // impulse along the same normal) is not one.
+  if (g < -options.constraint_tolerance) {
+    c.why = "constraint not active (g = " + detail::format_value(g) + ")";
+    return c;
+  }
   const Vector3d xv(x[0], x[1], x[2]);
   const Vector3d normal = -Vector3d(grad[0], grad[1], grad[2]);  // direction that decreases g
   const double xn = xv.norm(), gn = normal.norm();
@@ -151,6 +157,12 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
   if (options.starts_per_burn_time < 1)
     detail::throw_invalid("starts_per_burn_time", options.starts_per_burn_time, "must be >= 1");
   if (options.restarts < 0) detail::throw_invalid("restarts", options.restarts, "must be >= 0");
+  if (options.max_evaluations_per_start < 1)
+    detail::throw_invalid("max_evaluations_per_start", options.max_evaluations_per_start, "must be >= 1");
+  detail::require_positive("constraint_tolerance", options.constraint_tolerance);
+  detail::require_positive("kkt_tolerance", options.kkt_tolerance);
+  detail::require_non_negative("xtol_rel", options.xtol_rel);
+  detail::require_non_negative("ftol_rel", options.ftol_rel);
   if (options.burn_time_starts_per_period < 1)
     detail::throw_invalid("burn_time_starts_per_period", options.burn_time_starts_per_period, "must be >= 1");
   if (options.max_burn_time_starts < 2) detail::throw_invalid("max_burn_time_starts", options.max_burn_time_starts, "must be >= 2");
@@ -163,8 +175,8 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
   std::vector<double> time_starts{0.0};
   if (free_time) {
     const double periods = upper_time / (2.0 * constants::pi);
-    const int count = std::clamp(static_cast<int>(std::ceil(periods * options.burn_time_starts_per_period)) + 1, 2,
-                                 options.max_burn_time_starts);
+    const double wanted = std::ceil(periods * options.burn_time_starts_per_period) + 1.0;  // clamp before the cast
+    const int count = static_cast<int>(std::clamp(wanted, 2.0, static_cast<double>(options.max_burn_time_starts)));
     time_starts.resize(static_cast<std::size_t>(count));
     for (int i = 0; i < count; ++i) time_starts[static_cast<std::size_t>(i)] = upper_time * i / (count - 1);
   }

@@ -67,6 +67,12 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(nan_state 2 "--r2-m" plan --r2-m nan,3,0 --out plan.csv)
   charge_cli_test(compensate_without_debye 2 "needs --debye-m" plan --compensate-debye --out plan.csv)
   charge_cli_test(optimize_and_mu 2 "excludes" plan --optimize j1 --mu-I-m3ps2 -0.01 --out plan.csv)
+  charge_cli_test(sweep_bad_gamma 2 "gamma = 0.5" sweep --gamma 0.5 --out sweep.csv)
+  charge_cli_test(sweep_d_beyond_threat 2 "d_max_m = 6" sweep --kind d --to 6 --out sweep.csv)
+  charge_cli_test(sweep_mu_below_minimum 2 "below the minimum" sweep --from 1e-6 --out sweep.csv)
+  # Fails after the ideal row is ready: nothing may reach standard output or a file.
+  charge_cli_test(compensation_fails_stdout 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out -)
+  charge_cli_test(compensation_fails_file 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out plan.csv)
 endif()
 
 # ---- The installed package works for a consumer project -------------------------

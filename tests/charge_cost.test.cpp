@@ -19,8 +19,9 @@ TEST_CASE("Fig. 10 case: the J1 optimum is inside the range at Q_I = |Q_II|", "[
   CHECK_FALSE(o.on_upper_edge);
   CHECK(test::close(o.schedule.Q_I_c2, std::abs(o.schedule.Q_II_c2), 1e-6));
   // No point of a dense sweep does better.
-  for (const auto& p : sweep_mu_I(eq67, pair50, ScheduleRequest{}, 0, 0, 400))
-    CHECK(p.schedule.J1_c2() >= o.cost_c2 * (1 - 1e-9));
+  const auto sweep = sweep_mu_I(eq67, pair50, ScheduleRequest{}, 0, 0, 400);
+  REQUIRE(sweep.size() >= 390);
+  for (const auto& p : sweep) CHECK(p.schedule.J1_c2() >= o.cost_c2 * (1 - 1e-9));
 }
 
 TEST_CASE("Fig. 10 case: the J2 optimum is at the edge - the circular transition", "[charge][cost]") {
@@ -52,12 +53,15 @@ TEST_CASE("Fig. 8 sweep: |Q_II| > Q_I occurs only for d > d*", "[charge][sweep]"
   q.r_s_m = 5;
   const double d_star = critical_impact_parameter_m(15, 5);
   const auto rows = sweep_impact_parameter(base, pair50, q, 0.2, 4.9, 60, {1.0, 1.05, 1.2, 1.5, 2, 3});
-  int above = 0;
+  int above = 0, general = 0;
   for (const auto& r : rows) {
+    if (r.circular) continue;  // Fig. 8(b) is about the general solutions
+    ++general;
     if (std::abs(r.Q_II_c2) > r.Q_I_c2) {
       ++above;
       CHECK(r.d_m > d_star);
     }
   }
+  CHECK(general > 100);
   CHECK(above > 0);
 }

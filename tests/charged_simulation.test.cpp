@@ -29,6 +29,34 @@ TEST_CASE("without shielding CVODE flies every branch onto the conic solution to
   }
 }
 
+TEST_CASE("the direct (Cowell) CVODE integration agrees with the conics without shielding", "[charge][cvode]") {
+  // Encke integrates the deviation from the conic, which is identically zero here, so the
+  // check above cannot see a dynamics error; this one integrates r'' = a(r) itself.
+  SimulationOptions cowell;
+  cowell.formulation = Formulation::cowell;
+  cowell.cvode.relative_tolerance = 1e-14;
+  cowell.cvode.absolute_tolerance = 1e-15;
+  for (auto branch : {ScheduleBranch::periapsis, ScheduleBranch::apoapsis}) {
+    const ChargeSchedule s = plan(-0.01, branch);
+    const SimulationResult r = simulate_schedule(s, constants::no_shielding, cowell);
+    INFO(branch_name(branch) << ": |r_E - conic| = " << (r.at_E.r_m - s.at_E.r_m).norm() << " m");
+    CHECK((r.at_E.r_m - s.at_E.r_m).norm() <= cvode_vs_conic_m);
+    CHECK(std::abs(r.r_min_m - s.r_min_ideal_m) <= cvode_vs_conic_m);
+  }
+}
+
+TEST_CASE("Encke and Cowell agree under Debye shielding", "[charge][cvode]") {
+  SimulationOptions cowell;
+  cowell.formulation = Formulation::cowell;
+  cowell.cvode.relative_tolerance = 1e-14;
+  cowell.cvode.absolute_tolerance = 1e-15;
+  const ChargeSchedule s = plan(-0.01);
+  const SimulationResult e = simulate_schedule(s, 50.0), c = simulate_schedule(s, 50.0, cowell);
+  INFO("|r_E(Encke) - r_E(Cowell)| = " << (e.at_E.r_m - c.at_E.r_m).norm() << " m");
+  CHECK((e.at_E.r_m - c.at_E.r_m).norm() <= 1e-9);  // the default Encke tolerances' target
+  CHECK(std::abs(e.r_min_m - c.r_min_m) <= 1e-9);
+}
+
 TEST_CASE("Debye shielding lambda_d = 50 m: the paper's Fig. 11 undershoot", "[charge][cvode][paper]") {
   // Paper: minimum distance 0.254 m (about 3.6 %) below gamma r_s, exit direction 3.98 deg off.
   // cavoid: 0.254115 m (3.630 %) and 3.9504 deg. The distance matches to the printed digits;

@@ -51,6 +51,41 @@ TEST_CASE("Kepler's equation round trips: anomaly to time and back", "[conic][pr
   }
 }
 
+TEST_CASE("parabolic timing (Barker) round trips far from periapsis on both sides", "[conic]") {
+  const KeplerState parabolic{Vector3d(5, 0, 0), Vector3d(0, std::sqrt(2 * 1e-3 / 5), 0)};
+  const Conic k = conic_from_state(parabolic, 1e-3);
+  REQUIRE(k.type == ConicType::parabola);
+  for (double f : {-3.1, -2.5, -1.0, -0.1, 0.0, 0.1, 1.0, 2.5, 3.1}) {
+    INFO("f = " << f);
+    CHECK(std::abs(true_anomaly_at_time(k, time_from_periapsis_s(k, f)) - f) <= 1e-12);
+  }
+}
+
+TEST_CASE("ellipses propagate over several revolutions like CVODE", "[conic][cvode]") {
+  const auto all = cases();
+  const auto& c = all[0];  // the ellipse, period ~3 900 s
+  const Conic k = conic_from_state(c.state, c.mu);
+  const double period = 2 * constants::pi / k.mean_motion_radps();
+  CvodeOptions options;
+  options.relative_tolerance = 1e-13;
+  options.absolute_tolerance = 1e-14;
+  Eigen::VectorXd y0(6);
+  y0 << c.state.r_m, c.state.v_mps;
+  const double mu = c.mu;
+  CvodeIntegrator integrator(
+      [mu](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> d) {
+        const Vector3d r = y.head<3>();
+        d.head<3>() = y.tail<3>();
+        d.tail<3>() = -mu * r / std::pow(r.norm(), 3);
+      },
+      y0, 0.0, options);
+  integrator.advance_to(3.3 * period);
+  const KeplerState conic = propagate_conic(c.state, c.mu, 3.3 * period);
+  CHECK((integrator.state().head<3>() - conic.r_m).norm() <= 1e-8 * conic.r_m.norm());
+  // And exactly one period returns to the start.
+  CHECK((propagate_conic(c.state, c.mu, period).r_m - c.state.r_m).norm() <= 1e-10 * c.state.r_m.norm());
+}
+
 TEST_CASE("propagating forwards then backwards returns the state", "[conic][property]") {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> dt(-400.0, 400.0);
@@ -107,4 +142,6 @@ TEST_CASE("conics reject degenerate input", "[conic][errors]") {
   CHECK_THROWS_WITH(conic_from_state({Vector3d(1, 0, 0), Vector3d(0, 1, 0)}, 0.0), Contains("mu_m3ps2 = 0"));
   CHECK_THROWS_WITH(conic_from_state({Vector3d(0, 0, 0), Vector3d(0, 1, 0)}, 1.0), Contains("origin"));
   CHECK_THROWS_WITH(propagate_conic({Vector3d(1, 0, 0), Vector3d(0, 1, 0)}, 1.0, std::nan("")), Contains("dt_s = nan"));
+  const Conic repulsive = conic_from_state(cases()[2].state, cases()[2].mu);
+  CHECK_THROWS_WITH(time_from_periapsis_s(repulsive, 3.0), Contains("beyond the asymptotes"));
 }

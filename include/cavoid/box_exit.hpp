@@ -132,7 +132,10 @@ inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, 
   };
   std::vector<double> candidates{t_min_s, t_max_s};
   const double period = orbit.period_s();
-  const int intervals = std::max(1, static_cast<int>(std::ceil((t_max_s - t_min_s) / period * grid_points_per_period)));
+  const double wanted = std::ceil((t_max_s - t_min_s) / period * grid_points_per_period);
+  if (wanted > 1e8)
+    throw invalid_argument("burn window of " + detail::format_value(t_max_s - t_min_s) + " s spans more than 1e8 grid points");
+  const int intervals = std::max(1, static_cast<int>(wanted));
   const double h = (t_max_s - t_min_s) / intervals;
   for (int axis = 0; axis < 3; ++axis) {
     double t_left = t_min_s;

@@ -154,6 +154,7 @@ inline KeplerState state_at_true_anomaly(const Conic& k, double f) {
 /// Time [s] from periapsis to true anomaly f (negative before periapsis; for an ellipse,
 /// within half a period).
 inline double time_from_periapsis_s(const Conic& k, double f) {
+  if (!std::isfinite(k.radius_at(f))) detail::throw_invalid("true anomaly f [rad]", f, "lies beyond the asymptotes");
   const double e = k.e;
   const double half = std::tan(0.5 * f);
   switch (k.type) {
@@ -179,13 +180,15 @@ inline double time_from_periapsis_s(const Conic& k, double f) {
 
 /// True anomaly [rad] reached t seconds after periapsis (t may be negative).
 inline double true_anomaly_at_time(const Conic& k, double t_from_periapsis_s) {
+  detail::require_finite("t_from_periapsis_s", t_from_periapsis_s);
   const double e = k.e;
   if (k.type == ConicType::parabola) {
     // Barker: D + D^3/3 = B, solved in closed form.
     const double q = k.p_m / 2.0;
     const double B = t_from_periapsis_s / std::sqrt(2.0 * q * q * q / k.mu_m3ps2);
-    const double w = std::cbrt(1.5 * B + std::sqrt(1.0 + 2.25 * B * B));
-    return 2.0 * std::atan(w - 1.0 / w);
+    // D(B) is odd: solve for |B|, where the cube root has no cancellation.
+    const double w = std::cbrt(1.5 * std::abs(B) + std::sqrt(1.0 + 2.25 * B * B));
+    return (B < 0.0 ? -2.0 : 2.0) * std::atan(w - 1.0 / w);
   }
   const double M = k.mean_motion_radps() * t_from_periapsis_s;
   const double sign = M < 0.0 ? -1.0 : 1.0;

@@ -1,11 +1,14 @@
 #pragma once
 /// @file csv_writer.hpp
 /// Minimal CSV output (numbers printed shortest-round-trip, so no digit is lost) and an
-/// output file that appears only when complete: written to a temporary file beside the
-/// target, renamed into place on commit(), removed if never committed.
+/// output that appears only when complete: a file is written to a temporary file beside
+/// the target and renamed into place on commit() (removed if never committed); standard
+/// output is buffered in memory and written on commit(), so a run that fails half-way
+/// prints nothing.
 
 #include <fstream>
 #include <ostream>
+#include <sstream>
 #include <string>
 
 namespace cavoid {
@@ -38,13 +41,15 @@ class AtomicOutputFile {
   AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
 
   std::ostream& stream();
-  /// Flushes and renames the temporary file onto the target; throws std::runtime_error on I/O failure.
+  /// Renames the temporary file onto the target (or writes the buffer to standard
+  /// output); throws std::runtime_error on any I/O failure.
   void commit();
 
  private:
   std::string path_;
   std::string temporary_path_;
   std::ofstream file_;
+  std::ostringstream buffer_;  // for "-"
   bool committed_ = false;
 };
 

@@ -45,8 +45,9 @@ class CvodeIntegrator {
   using RootFunction =
       std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> g)>;
 
-  /// Integrates to exactly t_out (forwards or backwards); throws cavoid::integration_error.
-  /// Roots, if set, are ignored.
+  /// Integrates to exactly t_out, in the direction of integration (forwards or backwards
+  /// from the initial time; to reverse, reinitialise() first). Throws
+  /// cavoid::integration_error. Roots, if set, are ignored during this call.
   void advance_to(double t_out);
   /// Sets `count` root functions (0 removes them).
   void set_root_functions(int count, RootFunction g);

@@ -16,6 +16,14 @@ class invalid_argument : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// Valid input for which the requested kind of solution does not exist (e.g. no
+/// periapsis-branch charge schedule for this mu_I). Sweeps and optimisers skip such
+/// values; every other invalid_argument is a caller error and propagates.
+class no_solution : public invalid_argument {
+ public:
+  using invalid_argument::invalid_argument;
+};
+
 namespace detail {
 
 /// Formats a double with enough digits to be reproduced exactly.
