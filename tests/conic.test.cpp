@@ -24,6 +24,21 @@ std::vector<Case> cases() {
       {"near-circular ellipse", 5e-4, {Vector3d(7, 0, 0), Vector3d(0, std::sqrt(5e-4 / 7) * 1.0000001, 0)}, ConicType::ellipse},
   };
 }
+/// CVODE integrating r'' = -mu r / r^3 from `state` (the independent check of the conics).
+CvodeIntegrator kepler_integrator(const KeplerState& state, double mu) {
+  CvodeOptions options;
+  options.relative_tolerance = 1e-13;
+  options.absolute_tolerance = 1e-14;
+  Eigen::VectorXd y0(6);
+  y0 << state.r_m, state.v_mps;
+  return CvodeIntegrator(
+      [mu](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> d) {
+        const Vector3d r = y.head<3>();
+        d.head<3>() = y.tail<3>();
+        d.tail<3>() = -mu * r / std::pow(r.norm(), 3);
+      },
+      y0, 0.0, options);
+}
 }  // namespace
 
 TEST_CASE("conic types are recognised", "[conic]") {
@@ -66,19 +81,7 @@ TEST_CASE("ellipses propagate over several revolutions like CVODE", "[conic][cvo
   const auto& c = all[0];  // the ellipse, period ~3 900 s
   const Conic k = conic_from_state(c.state, c.mu);
   const double period = 2 * constants::pi / k.mean_motion_radps();
-  CvodeOptions options;
-  options.relative_tolerance = 1e-13;
-  options.absolute_tolerance = 1e-14;
-  Eigen::VectorXd y0(6);
-  y0 << c.state.r_m, c.state.v_mps;
-  const double mu = c.mu;
-  CvodeIntegrator integrator(
-      [mu](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> d) {
-        const Vector3d r = y.head<3>();
-        d.head<3>() = y.tail<3>();
-        d.tail<3>() = -mu * r / std::pow(r.norm(), 3);
-      },
-      y0, 0.0, options);
+  CvodeIntegrator integrator = kepler_integrator(c.state, c.mu);
   integrator.advance_to(3.3 * period);
   const KeplerState conic = propagate_conic(c.state, c.mu, 3.3 * period);
   CHECK((integrator.state().head<3>() - conic.r_m).norm() <= 1e-8 * conic.r_m.norm());
@@ -102,20 +105,8 @@ TEST_CASE("propagating forwards then backwards returns the state", "[conic][prop
 }
 
 TEST_CASE("conic propagation agrees with a CVODE integration of r'' = -mu r / r^3", "[conic][cvode]") {
-  CvodeOptions options;
-  options.relative_tolerance = 1e-13;
-  options.absolute_tolerance = 1e-14;
   for (const auto& c : cases()) {
-    Eigen::VectorXd y0(6);
-    y0 << c.state.r_m, c.state.v_mps;
-    const double mu = c.mu;
-    CvodeIntegrator integrator(
-        [mu](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> d) {
-          const Vector3d r = y.head<3>();
-          d.head<3>() = y.tail<3>();
-          d.tail<3>() = -mu * r / std::pow(r.norm(), 3);
-        },
-        y0, 0.0, options);
+    CvodeIntegrator integrator = kepler_integrator(c.state, c.mu);
     for (double t : {50.0, 300.0, 900.0}) {
       integrator.advance_to(t);
       const KeplerState conic = propagate_conic(c.state, c.mu, t);
