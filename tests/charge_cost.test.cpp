@@ -3,15 +3,13 @@
 #include "cavoid/charge_cost.hpp"
 #include "cavoid/charge_sweeps.hpp"
 #include "tolerances.hpp"
+#include "wang_schaub_cases.hpp"
 
 using namespace cavoid;
 
-namespace {
-const ChargedPair pair50{50, 50};
-/// Eq. (67): d = 6 m > d* = 4.87 m for r_o = 15, r_s = 7.
-const TwoCraftState eq67{Vector3d(0, 0, 0), Vector3d(0, 0, 0), Vector3d(-16, 6, 0), Vector3d(0.03, 0, 0)};
-const TwoCraftState eq65{Vector3d(0, 0, 0), Vector3d(0, 0, 0), Vector3d(-16, 3, 0), Vector3d(0.02, 0, 0)};
-}  // namespace
+using test::eq65;
+using test::eq67;
+using test::pair50;
 
 TEST_CASE("Fig. 10 case: the J1 optimum is inside the range at Q_I = |Q_II|", "[charge][cost]") {
   const MuIOptimum o = optimize_mu_I(eq67, pair50, ScheduleRequest{}, ChargeCost::j1);

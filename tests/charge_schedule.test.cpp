@@ -3,18 +3,14 @@
 #include "cavoid/charge_schedule.hpp"
 #include "cavoid/charged_simulation.hpp"
 #include "tolerances.hpp"
+#include "wang_schaub_cases.hpp"
 
 using namespace cavoid;
+using test::eq65;
+using test::pair50;
+using test::request;
 
 namespace {
-/// Wang & Schaub Eqs. (64)-(65).
-const TwoCraftState eq65{Vector3d(0, 0, 0), Vector3d(0, 0, 0), Vector3d(-16, 3, 0), Vector3d(0.02, 0, 0)};
-const ChargedPair pair50{50, 50};
-ScheduleRequest request(double mu_I, ScheduleBranch branch = ScheduleBranch::periapsis) {
-  ScheduleRequest q;
-  q.r_o_m = 15, q.r_s_m = 7, q.gamma = 1, q.mu_I_m3ps2 = mu_I, q.branch = branch;
-  return q;
-}
 /// Symmetry of a returned schedule, checked by conic propagation (exit radius r_o, exit
 /// velocity parallel to the entry velocity): rounding of a few conic evaluations.
 constexpr double symmetry_tolerance = 1e-9;

@@ -3,16 +3,14 @@
 #include "cavoid/charged_simulation.hpp"
 #include "cavoid/debye_compensation.hpp"
 #include "tolerances.hpp"
+#include "wang_schaub_cases.hpp"
 
 using namespace cavoid;
+using test::pair50;
 
 namespace {
-const TwoCraftState eq65{Vector3d(0, 0, 0), Vector3d(0, 0, 0), Vector3d(-16, 3, 0), Vector3d(0.02, 0, 0)};
-const ChargedPair pair50{50, 50};
 ChargeSchedule plan(double mu_I, ScheduleBranch branch = ScheduleBranch::periapsis) {
-  ScheduleRequest q;
-  q.mu_I_m3ps2 = mu_I, q.branch = branch;
-  return plan_three_phase(eq65, pair50, q);
+  return plan_three_phase(test::eq65, pair50, test::request(mu_I, branch));
 }
 /// The requirement for CVODE against conics with no shielding [m].
 constexpr double cvode_vs_conic_m = 1e-9;
