@@ -8,8 +8,11 @@ option(CAVOID_BUILD_APPS "Build the command-line tools" ${PROJECT_IS_TOP_LEVEL})
 option(CAVOID_BUILD_BENCHMARKS "Build the benchmark programs (not run by ctest)" ${PROJECT_IS_TOP_LEVEL})
 option(CAVOID_WARNINGS_AS_ERRORS "Treat compiler warnings as errors on cavoid's own targets" OFF)
 option(CAVOID_SANITIZE "Build cavoid's own targets with address+undefined sanitizers" OFF)
+option(CAVOID_INSTALL "Generate cavoid's install rules and CMake package" ${PROJECT_IS_TOP_LEVEL})
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A default build type only when cavoid is the top-level project: a parent project's
+# choice (or its lack of one) is its own business.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -29,17 +32,19 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
-  src/charge_cost.cpp
-  src/charge_schedule.cpp
-  src/charge_sweeps.cpp
-  src/charged_simulation.cpp
-  src/csv_writer.cpp
-  src/debye_compensation.cpp
-  src/cvode_integrator.cpp
-  src/impulsive_sweep.cpp
-  src/nlopt_planner.cpp
-  src/regimes.cpp
-  src/thrusters.cpp)
+  src/electrostatic/charge_cost.cpp
+  src/electrostatic/charge_schedule.cpp
+  src/electrostatic/charge_sweeps.cpp
+  src/electrostatic/charged_simulation.cpp
+  src/electrostatic/debye_compensation.cpp
+  src/impulsive/gavigan_cases.cpp
+  src/impulsive/nlopt_planner.cpp
+  src/impulsive/sweep.cpp
+  src/impulsive/thrusters.cpp
+  src/io/csv_writer.cpp
+  src/io/output_file.cpp
+  src/io/sweep_csv.cpp
+  src/numerics/cvode_integrator.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)
 target_compile_features(cavoid PUBLIC cxx_std_17)
 target_include_directories(cavoid PUBLIC
@@ -65,19 +70,25 @@ if(CAVOID_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# ---- install / package -------------------------------------------------------
-install(TARGETS cavoid EXPORT cavoidTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/cavoid DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cavoid)
+# ---- build-tree package: find_package(cavoid) against this build directory ----------
 set(CAVOID_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cavoid)
-install(EXPORT cavoidTargets NAMESPACE cavoid:: DESTINATION ${CAVOID_CMAKE_DIR})
 configure_package_config_file(cmake/cavoidConfig.cmake.in
   ${PROJECT_BINARY_DIR}/cavoidConfig.cmake INSTALL_DESTINATION ${CAVOID_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/cavoidConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
+export(TARGETS cavoid NAMESPACE cavoid:: FILE ${PROJECT_BINARY_DIR}/cavoidTargets.cmake)
+
+# ---- install / package -------------------------------------------------------
+if(NOT CAVOID_INSTALL)
+  return()
+endif()
+install(TARGETS cavoid EXPORT cavoidTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/cavoid DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cavoid)
+install(EXPORT cavoidTargets NAMESPACE cavoid:: DESTINATION ${CAVOID_CMAKE_DIR})
 install(FILES ${PROJECT_BINARY_DIR}/cavoidConfig.cmake ${PROJECT_BINARY_DIR}/cavoidConfigVersion.cmake
   DESTINATION ${CAVOID_CMAKE_DIR})

@@ -3,9 +3,11 @@ find_package(CLI11 2.1 CONFIG REQUIRED)
 add_executable(cavoid-sweep cavoid_sweep.cpp)
 target_link_libraries(cavoid-sweep PRIVATE cavoid::cavoid CLI11::CLI11)
 cavoid_target_options(cavoid-sweep)
-install(TARGETS cavoid-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(cavoid-charge cavoid_charge.cpp)
 target_link_libraries(cavoid-charge PRIVATE cavoid::cavoid CLI11::CLI11)
 cavoid_target_options(cavoid-charge)
-install(TARGETS cavoid-charge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(CAVOID_INSTALL)
+  install(TARGETS cavoid-sweep cavoid-charge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

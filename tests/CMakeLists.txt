@@ -6,23 +6,33 @@ add_library(cavoid_catch_main OBJECT catch_main.cpp)
 target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(cavoid_tests
-  box_exit.test.cpp
-  charge_cost.test.cpp
-  charge_schedule.test.cpp
-  charged_simulation.test.cpp
-  conic.test.cpp
-  coulomb.test.cpp
-  csv_writer.test.cpp
-  cvode_integrator.test.cpp
-  cw.test.cpp
-  impulsive_sweep.test.cpp
-  nlopt_planner.test.cpp
-  propellant.test.cpp
-  tca_criterion.test.cpp
-  thrusters.test.cpp)
+  astro/conic.test.cpp
+  conjunction/tca_criterion.test.cpp
+  electrostatic/charge_cost.test.cpp
+  electrostatic/charge_schedule.test.cpp
+  electrostatic/charged_simulation.test.cpp
+  electrostatic/coulomb.test.cpp
+  impulsive/box_exit.test.cpp
+  impulsive/nlopt_planner.test.cpp
+  impulsive/propellant.test.cpp
+  impulsive/sweep.test.cpp
+  impulsive/thrusters.test.cpp
+  io/csv_writer.test.cpp
+  numerics/cvode_integrator.test.cpp
+  relative/cw.test.cpp)
+target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2)
 cavoid_target_options(cavoid_tests)
 catch_discover_tests(cavoid_tests)
+
+# ---- Layering: the include rule of docs/architecture.md, and a fixture that breaks it ----
+set(include_rules ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_include_rules.cmake)
+add_test(NAME architecture.include_rules COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${include_rules})
+# The checker must reject a tree with forbidden includes (else the test above cannot fail).
+add_test(NAME architecture.include_rules_reject_forbidden
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/forbidden -P ${include_rules})
+set_tests_properties(architecture.include_rules_reject_forbidden PROPERTIES
+  PASS_REGULAR_EXPRESSION "area 'core' may not include 'impulsive'.*area 'impulsive' may not include 'io'")
 
 # ---- CLI behaviour: exit codes, messages, no partial output ----------------------
 if(CAVOID_BUILD_APPS)
@@ -78,7 +88,7 @@ endif()
 # ---- The installed package works for a consumer project -------------------------
 # Skipped under sanitizers: the consumer is built without them and cannot link an
 # instrumented static libcavoid.
-if(NOT CAVOID_SANITIZE)
+if(CAVOID_INSTALL AND NOT CAVOID_SANITIZE)
   add_test(NAME install.consumer_project
     COMMAND ${CMAKE_COMMAND} -DCAVOID_BUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -DGENERATOR=${CMAKE_GENERATOR}

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's test cases (Wang & Schaub 2009), shared by the electrostatic tests.
-#include "cavoid/charge_schedule.hpp"
+#include "cavoid/electrostatic/charge_schedule.hpp"
 
 namespace cavoid::test {
 

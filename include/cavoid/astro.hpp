@@ -1,0 +1,6 @@
+#pragma once
+/// @file astro.hpp
+/// Umbrella header of the astro area. Two-body astrodynamics: conics for both signs of mu, the circular reference orbit.
+
+#include "cavoid/astro/circular_orbit.hpp"
+#include "cavoid/astro/conic.hpp"

@@ -1,0 +1,7 @@
+#pragma once
+/// @file core.hpp
+/// Umbrella header of the core area. Errors, constants and Eigen aliases: what every area uses.
+
+#include "cavoid/core/constants.hpp"
+#include "cavoid/core/eigen_types.hpp"
+#include "cavoid/core/errors.hpp"

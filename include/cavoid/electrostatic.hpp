@@ -1,0 +1,10 @@
+#pragma once
+/// @file electrostatic.hpp
+/// Umbrella header of the electrostatic area. Electrostatic avoidance (Wang & Schaub 2009): charge schedules, costs, flight, compensation.
+
+#include "cavoid/electrostatic/charge_cost.hpp"
+#include "cavoid/electrostatic/charge_schedule.hpp"
+#include "cavoid/electrostatic/charge_sweeps.hpp"
+#include "cavoid/electrostatic/charged_simulation.hpp"
+#include "cavoid/electrostatic/coulomb.hpp"
+#include "cavoid/electrostatic/debye_compensation.hpp"

@@ -1,0 +1,166 @@
+#pragma once
+/// @file box_exit.hpp
+/// Exact (closed-form) minimum impulsive delta-v that puts the spacecraft outside its
+/// proximity box at TCA, for a burn t_before_tca_s seconds before TCA.
+///
+/// Derivation (re-derived from memo Eq. 1, not taken from the memo): with zero initial
+/// relative position the position at TCA is linear in the impulse, r = Phi_rv(t) dv.
+/// Leaving the box means |a_i . dv| >= p_i for some axis i, where a_i is row i of Phi_rv.
+/// The smallest dv reaching face i is the minimum-norm solution of a_i . dv = p_i,
+/// dv = p_i a_i / |a_i|^2 with |dv| = p_i / |a_i|; the global minimum is the face that is
+/// cheapest to reach: dv_min = min_i p_i / |a_i|. The optimal impulse is along a_i, which
+/// for the in-track face has a radial part 2(cos nt - 1)/n: in-track thrust alone
+/// (memo Eq. 5-6) is close to optimal but never exactly optimal (see docs).
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "cavoid/astro/circular_orbit.hpp"
+#include "cavoid/relative/cw.hpp"
+#include "cavoid/core/errors.hpp"
+#include "cavoid/conjunction/proximity_box.hpp"
+
+namespace cavoid {
+
+/// Closed-form box-exit manoeuvre at one burn time.
+template <class Scalar>
+struct BoxExitManoeuvre {
+  /// Optimal impulse [m/s] in the CW frame at the burn (radial, in-track, cross-track).
+  /// It exits through the + face of exit_axis; -dv_mps (the - face) costs the same.
+  Vector3<Scalar> dv_mps;
+  /// |dv_mps| [m/s].
+  Scalar dv_norm_mps;
+  /// The face reached: the axis with the smallest p_i / |a_i|.
+  Axis exit_axis;
+  /// d|dv| / d(t_before_tca) [m/s per s]: negative where waiting costs delta-v.
+  Scalar ddv_dt_mps_per_s;
+};
+
+namespace detail {
+/// p_i / |a_i(t)| for each axis; +inf where the face cannot be reached (a_i = 0).
+template <class Scalar>
+Vector3<Scalar> face_costs_mps(const Matrix3<Scalar>& phi_rv, const ProximityBox& box) {
+  Vector3<Scalar> cost;
+  for (int i = 0; i < 3; ++i) {
+    const Scalar row_norm = phi_rv.row(i).norm();
+    cost(i) = row_norm > Scalar(0) ? Scalar(box.half_size_m(i)) / row_norm
+                                   : std::numeric_limits<Scalar>::infinity();
+  }
+  return cost;
+}
+
+inline void check_box_exit_inputs(double n_radps, double t_before_tca_s, const ProximityBox& box) {
+  require_positive("mean motion n [rad/s]", n_radps);
+  require_positive("t_before_tca_s", t_before_tca_s);
+  box.validate();
+}
+}  // namespace detail
+
+/// Exact minimum-delta-v box exit for a burn t_before_tca_s (> 0) seconds before TCA on a
+/// circular orbit of mean motion n_radps. Lean kernel: no argument checks.
+template <class Scalar>
+BoxExitManoeuvre<Scalar> box_exit_min_dv_unchecked(const Scalar& n_radps, const Scalar& t_before_tca_s,
+                                                   const ProximityBox& box) {
+  const Matrix3<Scalar> phi_rv = cw_phi_rv(n_radps, t_before_tca_s);
+  const Vector3<Scalar> cost = detail::face_costs_mps(phi_rv, box);
+  int axis = 0;
+  for (int i = 1; i < 3; ++i)
+    if (cost(i) < cost(axis)) axis = i;
+  const Vector3<Scalar> a = phi_rv.row(axis).transpose();
+  const Scalar a2 = a.squaredNorm();
+  const Scalar p = Scalar(box.half_size_m(axis));
+  // d a / dt is row `axis` of Phi_vv (Phi_vv = d Phi_rv / dt); d(p/|a|)/dt = -p (a . a') / |a|^3.
+  const Vector3<Scalar> a_dot = cw_phi_vv(n_radps, t_before_tca_s).row(axis).transpose();
+  BoxExitManoeuvre<Scalar> m;
+  m.dv_mps = (p / a2) * a;
+  m.dv_norm_mps = cost(axis);
+  m.exit_axis = static_cast<Axis>(axis);
+  m.ddv_dt_mps_per_s = -p * a.dot(a_dot) / (a2 * std::sqrt(a2));
+  return m;
+}
+
+/// Checked version of box_exit_min_dv_unchecked for double: throws cavoid::invalid_argument
+/// for a non-positive or non-finite mean motion, burn time or box size.
+inline BoxExitManoeuvre<double> box_exit_min_dv(const CircularOrbit& orbit, double t_before_tca_s,
+                                                const ProximityBox& box) {
+  orbit.validate();
+  const double n = orbit.mean_motion_radps();
+  detail::check_box_exit_inputs(n, t_before_tca_s, box);
+  return box_exit_min_dv_unchecked(n, t_before_tca_s, box);
+}
+
+/// The memo's "theoretical in-track manoeuvre", Eq. (6): the in-track-only impulse that
+/// reaches the in-track face, |dv| = y_p / |4 sin(nt)/n - 3t| [m/s]. Eq. (6) as printed
+/// gives the signed ydot_0, negative (retrograde) for n t > 1.2757; this returns the
+/// magnitude, +inf where 4 sin(nt) = 3 nt (in-track thrust cannot move y at TCA there).
+template <class Scalar>
+Scalar intrack_theory_dv_mps(const Scalar& n_radps, const Scalar& t_before_tca_s, const Scalar& intrack_half_m) {
+  using std::abs;
+  using std::sin;
+  const Scalar denominator = abs(Scalar(4) * sin(n_radps * t_before_tca_s) / n_radps - Scalar(3) * t_before_tca_s);
+  return denominator > Scalar(0) ? intrack_half_m / denominator : std::numeric_limits<Scalar>::infinity();
+}
+
+/// Best burn time in a window and its manoeuvre.
+struct BoxExitWindowOptimum {
+  double t_before_tca_s;
+  BoxExitManoeuvre<double> manoeuvre;
+};
+
+/// Exact optimum over burn times t in [t_min_s, t_max_s] before TCA (0 < t_min <= t_max).
+///
+/// Minimising p_i/|a_i(t)| is maximising f_i(t) = |a_i(t)|^2 / p_i^2, a trigonometric
+/// polynomial in n t plus secular terms. Its critical points are bracketed on a grid of
+/// grid_points_per_period points per orbit (at least 16; critical points of f_i are at
+/// least about a quarter period apart) and refined by bisection on df_i/dt to machine
+/// precision; the end points are candidates too.
+inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, double t_min_s, double t_max_s,
+                                                    const ProximityBox& box, int grid_points_per_period = 64) {
+  orbit.validate();
+  const double n = orbit.mean_motion_radps();
+  detail::check_box_exit_inputs(n, t_min_s, box);
+  detail::require_positive("t_max_s", t_max_s);
+  if (t_min_s > t_max_s)
+    throw invalid_argument("burn window is empty: t_min_s = " + detail::format_value(t_min_s) +
+                           " > t_max_s = " + detail::format_value(t_max_s));
+  if (grid_points_per_period < 16) detail::throw_invalid("grid_points_per_period", grid_points_per_period, "must be >= 16");
+
+  // df_i/dt = 2 a_i . a_i' / p_i^2; the sign is all the bisection needs.
+  auto slope = [&](int axis, double t) {
+    return cw_phi_rv(n, t).row(axis).dot(cw_phi_vv(n, t).row(axis));
+  };
+  std::vector<double> candidates{t_min_s, t_max_s};
+  const double period = orbit.period_s();
+  const double wanted = std::ceil((t_max_s - t_min_s) / period * grid_points_per_period);
+  if (wanted > 1e8)
+    throw invalid_argument("burn window of " + detail::format_value(t_max_s - t_min_s) + " s spans more than 1e8 grid points");
+  const int intervals = std::max(1, static_cast<int>(wanted));
+  const double h = (t_max_s - t_min_s) / intervals;
+  for (int axis = 0; axis < 3; ++axis) {
+    double t_left = t_min_s;
+    double s_left = slope(axis, t_left);
+    for (int k = 1; k <= intervals; ++k) {
+      const double t_right = k == intervals ? t_max_s : t_min_s + k * h;
+      const double s_right = slope(axis, t_right);
+      if (s_left > 0.0 && s_right <= 0.0) {  // a local maximum of f_axis is bracketed
+        double lo = t_left, hi = t_right;
+        for (int it = 0; it < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * hi; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (slope(axis, mid) > 0.0 ? lo : hi) = mid;
+        }
+        candidates.push_back(0.5 * (lo + hi));
+      }
+      t_left = t_right;
+      s_left = s_right;
+    }
+  }
+  BoxExitWindowOptimum best{candidates.front(), box_exit_min_dv_unchecked(n, candidates.front(), box)};
+  for (double t : candidates) {
+    const auto m = box_exit_min_dv_unchecked(n, t, box);
+    if (m.dv_norm_mps < best.manoeuvre.dv_norm_mps) best = {t, m};
+  }
+  return best;
+}
+
+}  // namespace cavoid

@@ -1,0 +1,28 @@
+#pragma once
+/// @file gavigan_cases.hpp
+/// The memo's two orbital regimes (Section 4 and Table 1) as named presets.
+
+#include <string>
+#include <vector>
+
+#include "cavoid/core/eigen_types.hpp"
+#include "cavoid/conjunction/proximity_box.hpp"
+
+namespace cavoid {
+
+struct RegimePreset {
+  /// "leo" or "geo".
+  std::string name;
+  /// Altitude above the Earth's equatorial radius [m].
+  double altitude_m;
+  /// Proximity box half sizes [m], Table 1.
+  ProximityBox box;
+};
+
+/// LEO: 800 km altitude, box 0.2 / 1 / 1 km. GEO: 35 786 km altitude, box 10 / 10 / 10 km.
+const std::vector<RegimePreset>& regime_presets();
+
+/// The preset called `name`; throws cavoid::invalid_argument listing the known names.
+const RegimePreset& find_regime(const std::string& name);
+
+}  // namespace cavoid

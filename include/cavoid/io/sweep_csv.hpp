@@ -1,0 +1,21 @@
+#pragma once
+/// @file sweep_csv.hpp
+/// The CSV schema of cavoid-sweep: its columns and rows, in one place for every writer.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "cavoid/impulsive/sweep.hpp"
+
+namespace cavoid {
+
+/// Column names, in order: regime,t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,
+/// dv_crosstrack_mps,exit_axis,dv_intrack_theory_mps,ddv_dt_mps_per_h, then with NLopt
+/// dv_nlopt_mps,nlopt_rel_gap,nlopt_status, then with a thruster propellant_kg.
+std::vector<std::string> sweep_csv_columns(const SweepSettings& settings);
+
+void write_sweep_csv_header(std::ostream& out, const SweepSettings& settings);
+void write_sweep_csv_rows(std::ostream& out, const SweepSettings& settings, const std::vector<SweepRow>& rows);
+
+}  // namespace cavoid

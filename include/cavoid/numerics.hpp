@@ -1,0 +1,5 @@
+#pragma once
+/// @file numerics.hpp
+/// Umbrella header of the numerics area. Numerical building blocks: 1-D root finders and minimisers, the CVODE integrator.
+
+#include "cavoid/numerics/cvode_integrator.hpp"

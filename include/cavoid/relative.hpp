@@ -1,0 +1,5 @@
+#pragma once
+/// @file relative.hpp
+/// Umbrella header of the relative area. Relative motion about a reference orbit: Clohessy-Wiltshire.
+
+#include "cavoid/relative/cw.hpp"

@@ -1,0 +1,303 @@
+// Three-phase charge schedule (Wang & Schaub 2009); see charge_schedule.hpp.
+#include "cavoid/electrostatic/charge_schedule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace cavoid {
+
+const char* branch_name(ScheduleBranch branch) {
+  switch (branch) {
+    case ScheduleBranch::periapsis: return "periapsis";
+    case ScheduleBranch::apoapsis: return "apoapsis";
+    case ScheduleBranch::circular: return "circular";
+  }
+  return "unknown";
+}
+
+void ScheduleRequest::validate() const {
+  detail::require_positive("r_o_m", r_o_m);
+  detail::require_positive("r_s_m", r_s_m);
+  detail::require_finite("gamma", gamma);
+  if (!(gamma >= 1.0)) detail::throw_invalid("gamma", gamma, "must be >= 1");
+  if (!(r_s_m * gamma < r_o_m))
+    throw invalid_argument("gamma r_s = " + detail::format_value(gamma * r_s_m) + " m must be < r_o = " +
+                           detail::format_value(r_o_m) + " m");
+  detail::require_positive("tolerance_m", tolerance_m);
+  if (branch != ScheduleBranch::circular) {
+    detail::require_finite("mu_I_m3ps2", mu_I_m3ps2);
+    if (!(mu_I_m3ps2 < 0.0)) detail::throw_invalid("mu_I_m3ps2", mu_I_m3ps2, "must be < 0 (Phase I repels)");
+  }
+}
+
+double ChargeSchedule::J1_c2() const { return std::max(Q_I_c2, std::abs(Q_II_c2)); }
+
+double ChargeSchedule::J2_c2() const {
+  return (2.0 * t_B_s * Q_I_c2 + t_II_s * std::abs(Q_II_c2)) / (2.0 * t_B_s + t_II_s);
+}
+
+TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
+  detail::require_positive("r_o_m", r_o_m);
+  for (int i = 0; i < 3; ++i) {
+    detail::require_finite("initial relative position [m]", rel.r_m(i));
+    detail::require_finite("initial relative velocity [m/s]", rel.v_mps(i));
+  }
+  const double v2 = rel.v_mps.squaredNorm();
+  const double r0 = rel.r_m.norm();
+  if (!(v2 > 0.0)) throw invalid_argument("relative velocity is zero: the drift never reaches r_o");
+  const double rv = rel.r_m.dot(rel.v_mps);
+  const double d = rel.r_m.cross(rel.v_mps).norm() / std::sqrt(v2);
+  if (!(r0 > r_o_m))
+    throw invalid_argument("initial separation " + detail::format_value(r0) + " m is not outside r_o = " +
+                           detail::format_value(r_o_m) + " m");
+  if (rv >= 0.0 || d >= r_o_m)
+    throw invalid_argument("the free drift never reaches r_o = " + detail::format_value(r_o_m) +
+                           " m (closest approach " + detail::format_value(rv >= 0.0 ? r0 : d) + " m)");
+  // |r + v t| = r_o, first root: v^2 t^2 + 2 (r.v) t + r^2 - r_o^2 = 0.
+  const double disc = rv * rv - v2 * (r0 * r0 - r_o_m * r_o_m);
+  const double t = (r0 * r0 - r_o_m * r_o_m) / (-rv + std::sqrt(disc));  // stable form of (-rv - sqrt)/v^2
+  return {t, {rel.r_m + t * rel.v_mps, rel.v_mps}, d};
+}
+
+double circular_mu_I(const KeplerState& a, double rho) {
+  detail::require_positive("rho (gamma r_s) [m]", rho);
+  for (int i = 0; i < 3; ++i) {
+    detail::require_finite("position at A [m]", a.r_m(i));
+    detail::require_finite("velocity at A [m/s]", a.v_mps(i));
+  }
+  if (!(rho < a.r_m.norm())) detail::throw_invalid("rho (gamma r_s) [m]", rho, "must be below |r_A|");
+  // r_p,I = h^2 / (|c| - |mu|) = rho with |c|^2 = mu^2 + 2 |mu| h^2 / r + v^2 h^2 (because
+  // (v x h) . r_hat = h^2 / r and |v x h| = v h), so |mu| = (v^2 - h^2/rho^2) / (2 (1/rho - 1/r)).
+  const double r = a.r_m.norm(), v = a.v_mps.norm(), h = a.r_m.cross(a.v_mps).norm();
+  return -(v * v - h * h / (rho * rho)) / (2.0 * (1.0 / rho - 1.0 / r));
+}
+
+double critical_impact_parameter_m(double r_o_m, double r_s_m) {
+  detail::require_positive("r_o_m", r_o_m);
+  detail::require_positive("r_s_m", r_s_m);
+  if (!(r_s_m < r_o_m)) detail::throw_invalid("r_s_m", r_s_m, "must be < r_o_m");
+  return r_s_m * std::sqrt(r_o_m / (3.0 * r_o_m - 2.0 * r_s_m));
+}
+
+double minimum_phase_I_charge_product_c2(const ChargedPair& pair, double r_o, double r_s, double d, double v0) {
+  pair.validate();
+  detail::require_positive("r_o_m", r_o);
+  detail::require_positive("r_s_m", r_s);
+  detail::require_non_negative("impact parameter d [m]", d);
+  detail::require_positive("v0_mps", v0);
+  if (!(r_s < r_o)) detail::throw_invalid("r_s_m", r_s, "must be < r_o_m");
+  if (!(d < r_s)) detail::throw_invalid("impact parameter d [m]", d, "must be < r_s for a collision threat");
+  const double mu_c = r_o * v0 * v0 * (d * d - r_s * r_s) / (2.0 * r_s * (r_o - r_s));  // Eq. (53)
+  return pair.charge_product_from_mu(mu_c);
+}
+
+double maximum_relative_speed_mps(const ChargedPair& pair, double q_max, double r_o, double r_s, double d) {
+  pair.validate();
+  detail::require_positive("Q_I,max [C^2]", q_max);
+  detail::require_positive("r_o_m", r_o);
+  detail::require_positive("r_s_m", r_s);
+  detail::require_non_negative("impact parameter d [m]", d);
+  if (!(r_s < r_o)) detail::throw_invalid("r_s_m", r_s, "must be < r_o_m");
+  if (!(d < r_s)) detail::throw_invalid("impact parameter d [m]", d, "must be < r_s for a collision threat");
+  return std::sqrt(2.0 * q_max * pair.coulomb_constant * (pair.m1_kg + pair.m2_kg) * r_s * (r_o - r_s) /
+                   (pair.m1_kg * pair.m2_kg * r_o * (r_s * r_s - d * d)));
+}
+
+namespace {
+
+/// Everything that follows from (mu_I, t_B): the Phase II conic and the target g.
+struct PhaseTwo {
+  KeplerState at_B;
+  double angle_BOD;
+  double mu_II;
+  Conic conic;
+  double g;  // r_p,II - gamma r_s
+};
+
+/// Solves Eq. (43) for mu_II and checks that the chosen root really puts B at
+/// f_B,II = -BOD (periapsis D) or pi - BOD (apoapsis D): the duality of Eq. (44).
+std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_AOD, double f_A, const Vector3d& axis_hat,
+                                  ScheduleBranch branch, double rho) {
+  const double angle_BOD = angle_AOD - (f_B - f_A);  // Eqs. (33)-(34)
+  if (!(angle_BOD > 0.0 && angle_BOD < 0.5 * constants::pi)) return std::nullopt;
+  PhaseTwo p;
+  p.at_B = state_at_true_anomaly(phase1, f_B);
+  p.angle_BOD = angle_BOD;
+  const double r_B = p.at_B.r_m.norm(), h = phase1.h;
+  // Eq. (43): sin^2(BOD) mu^2 - (2 h^2 / r_B) sin^2(BOD) mu + (h^4 / r_B^2 - cos^2(BOD) v_B^2 h^2) = 0.
+  // Its discriminant factors exactly: l2^2 - 4 l1 l3 = 4 sin^2 cos^2 h^2 v_r^2 (v_B^2 - h^2/r_B^2
+  // = v_r^2, the radial speed squared), so Eq. (44) is mu = h^2/r_B -+ h |v_r| cot(BOD). This
+  // form has no cancellation as B nears the Phase I periapsis (v_r -> 0), where the
+  // printed form loses every digit.
+  // mu(2) (minus) gives h^2/r_B - mu > 0, i.e. cos f_B,II > 0 (periapsis D, Eq. 39);
+  // mu(1) (plus) gives cos f_B,II < 0 (apoapsis D).
+  const double v_r = p.at_B.v_mps.dot(p.at_B.r_m) / r_B;
+  const double root = h * std::abs(v_r) / std::tan(angle_BOD);
+  p.mu_II = h * h / r_B + (branch == ScheduleBranch::apoapsis ? root : -root);
+  if (!(p.mu_II > 0.0)) return std::nullopt;
+  p.conic = conic_from_state(p.at_B, p.mu_II);
+  if (branch == ScheduleBranch::apoapsis && p.conic.type != ConicType::ellipse) return std::nullopt;
+  // The right root puts the Phase II periapsis on the axis (D periapsis) or opposite to
+  // it (D apoapsis): c_II = +-|c_II| axis_hat. Compared as vectors relative to mu_II, the
+  // test stays meaningful as Phase II tends to a circle, where the anomaly of B is undefined.
+  const Vector3d expected_c = (branch == ScheduleBranch::apoapsis ? -1.0 : 1.0) * p.conic.c_vec.norm() * axis_hat;
+  if ((p.conic.c_vec - expected_c).norm() > 1e-7 * p.mu_II) return std::nullopt;  // the wrong root of Eq. (44)
+  p.g = p.conic.periapsis_radius_m() - rho;
+  return p;
+}
+
+}  // namespace
+
+ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request) {
+  pair.validate();
+  request.validate();
+  const double rho = request.gamma * request.r_s_m;
+  const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
+  if (!(trigger.impact_parameter_m < rho))
+    throw invalid_argument("impact parameter d = " + detail::format_value(trigger.impact_parameter_m) +
+                           " m is not below gamma r_s = " + detail::format_value(rho) + " m: no collision to avoid");
+  const KeplerState& A = trigger.at_A;
+  const double mu_c = circular_mu_I(A, rho);
+
+  ChargeSchedule s{};
+  s.branch = request.branch;
+  s.t_A_s = trigger.t_A_s;
+  s.at_A = A;
+  const double v_hat_dot_r = A.r_m.dot(A.v_mps.normalized());
+  // Unit vector of the symmetry axis OD: the part of r_A normal to the drift velocity.
+  const Vector3d axis_hat = (A.r_m - v_hat_dot_r * A.v_mps.normalized()).normalized();
+  s.angle_AOD_rad = std::atan2(std::abs(v_hat_dot_r), trigger.impact_parameter_m);  // Eq. (18) corrected: acos(d / r_A)
+
+  const double mu_I = request.branch == ScheduleBranch::circular ? mu_c : request.mu_I_m3ps2;
+  // (A relative 1e-12 of slack lets Q_I = Q_I,c, converted through Eq. 6 and back, pass.)
+  if (request.branch != ScheduleBranch::circular && !(std::abs(mu_I) >= std::abs(mu_c) * (1.0 - 1e-12)))
+    throw invalid_argument("|mu_I| = " + detail::format_value(std::abs(mu_I)) +
+                           " m^3/s^2 is below the minimum |mu_I,c| = " + detail::format_value(std::abs(mu_c)) +
+                           " m^3/s^2 that keeps the Phase I periapsis at gamma r_s (Eq. 24)");
+  const Conic phase1 = conic_from_state(A, mu_I);
+  const double f_A = true_anomaly(phase1, A.r_m);
+  const double t_A_from_periapsis = time_from_periapsis_s(phase1, f_A);  // negative: A precedes periapsis
+  s.t_periapsis_I_s = -t_A_from_periapsis;
+
+  std::optional<PhaseTwo> two;
+  if (request.branch == ScheduleBranch::circular) {
+    // B at the Phase I periapsis (Eq. 10), circular Phase II of radius rho (Eqs. 11, 25).
+    s.t_B_s = s.t_periapsis_I_s;
+    PhaseTwo p;
+    p.at_B = state_at_true_anomaly(phase1, 0.0);
+    p.angle_BOD = s.angle_AOD_rad + f_A;  // Eq. (27): AOD - |f_A,I|
+    if (!(p.angle_BOD > 0.0))
+      throw no_solution("circular branch: the Phase I periapsis lies beyond the symmetry axis (angle BOD = " +
+                             detail::format_value(p.angle_BOD) + " rad)");
+    p.mu_II = phase1.h * phase1.h / p.at_B.r_m.norm();  // Eq. (25)
+    p.conic = conic_from_state(p.at_B, p.mu_II);
+    p.g = 0.0;
+    two = p;
+    s.iterations = 0;
+  } else {
+    // Bracket g = r_p,II - gamma r_s by scanning the Phase I true anomaly of B on the side
+    // of the Phase I periapsis the branch requires (before it for periapsis D, after it
+    // for apoapsis D, up to the symmetry axis or the asymptote), then iterate on t_B with a
+    // secant step kept inside the bracket (Illinois). Bare Newton from alpha t_p,I (the
+    // paper's Step 1) can cross t_p,I or stop on the wrong root of Eq. (44).
+    const bool before = request.branch == ScheduleBranch::periapsis;
+    const double f_asymptote = std::acos(1.0 / phase1.e);
+    const double f_lo = before ? f_A : 0.0;
+    const double f_hi = before ? 0.0 : std::min(f_A + s.angle_AOD_rad, f_asymptote);
+    auto eval_f = [&](double f) { return phase_two(phase1, f, s.angle_AOD_rad, f_A, axis_hat, request.branch, rho); };
+    auto eval = [&](double tau) { return eval_f(true_anomaly_at_time(phase1, tau)); };
+    const int scan = 32;
+    double a = 0, b = 0, ga = 0, gb = 0;
+    bool bracketed = false;
+    std::optional<PhaseTwo> at_b;
+    std::optional<PhaseTwo> previous;
+    double previous_f = 0.0;
+    for (int k = 1; k <= scan && !bracketed; ++k) {
+      // The last point sits just short of the interval's end, where the root lies when
+      // |mu_I| is close to |mu_I,c| (the schedule then tends to the circular transition).
+      const double f = k == scan ? f_hi - 1e-9 * (f_hi - f_lo) : f_lo + (f_hi - f_lo) * k / scan;
+      const auto p = eval_f(f);
+      if (p && previous && (p->g == 0.0 || (p->g > 0.0) != (previous->g > 0.0))) {
+        a = time_from_periapsis_s(phase1, previous_f), ga = previous->g;
+        b = time_from_periapsis_s(phase1, f), gb = p->g;
+        at_b = p;
+        bracketed = true;
+      }
+      if (p) previous = p, previous_f = f;
+    }
+    if (!bracketed)
+      throw no_solution(std::string("no ") + branch_name(request.branch) + "-branch schedule exists for mu_I = " +
+                             detail::format_value(mu_I) + " m^3/s^2 (r_p,II never reaches gamma r_s = " +
+                             detail::format_value(rho) + " m on the admissible t_B range)");
+    int it = 0;
+    double x = b, gx = gb;
+    two = at_b;
+    for (; it < 100; ++it) {
+      if (std::abs(gx) <= request.tolerance_m) break;
+      double next = b - gb * (b - a) / (gb - ga);  // secant on the bracket ends (regula falsi)
+      if (!(next > std::min(a, b) && next < std::max(a, b))) next = 0.5 * (a + b);
+      auto p = eval(next);
+      if (!p) {
+        next = 0.5 * (a + b);
+        p = eval(next);
+        if (!p) throw std::runtime_error("t_B search left the admissible set (internal error)");
+      }
+      x = next, gx = p->g;
+      // Illinois modification: keep the bracket, halve the stale end's weight.
+      if ((gx > 0.0) == (gb > 0.0)) {
+        ga *= 0.5;
+      } else {
+        a = b, ga = gb;
+      }
+      b = x, gb = gx;
+      two = p;
+    }
+    if (!two || std::abs(two->g) > request.tolerance_m)
+      throw std::runtime_error("t_B search did not converge: |g| = " + detail::format_value(two ? two->g : NAN) + " m");
+    s.t_B_s = x - t_A_from_periapsis;
+    s.iterations = it;
+  }
+
+  const PhaseTwo& p = *two;
+  s.residual_m = std::abs(p.g);
+  s.at_B = p.at_B;
+  s.angle_BOD_rad = p.angle_BOD;
+  s.mu_I_m3ps2 = s.mu_III_m3ps2 = mu_I;
+  s.mu_II_m3ps2 = p.mu_II;
+  s.Q_I_c2 = s.Q_III_c2 = pair.charge_product_from_mu(mu_I);
+  s.Q_II_c2 = pair.charge_product_from_mu(p.mu_II);
+  s.t_III_s = s.t_B_s;
+
+  const Conic& k2 = p.conic;
+  const double f_B2 = true_anomaly(k2, p.at_B.r_m);
+  if (request.branch == ScheduleBranch::circular) {
+    // Eq. (26) corrected: t_II = angle BOC / n_II with n_II = sqrt(mu_II / r_B^3) (the paper
+    // calls sqrt(mu/r^3) the period). The circle's reference axis is r_B, so C is at 2 BOD.
+    s.t_II_s = 2.0 * p.angle_BOD / k2.mean_motion_radps();
+    s.r_D_m = p.at_B.r_m.norm();
+    s.r_min_ideal_m = s.r_D_m;
+    s.at_C = state_at_true_anomaly(k2, f_B2 + 2.0 * p.angle_BOD);
+  } else if (request.branch == ScheduleBranch::apoapsis) {
+    const double period = 2.0 * constants::pi / k2.mean_motion_radps();
+    s.t_II_s = period - 2.0 * time_from_periapsis_s(k2, f_B2);
+    s.r_D_m = k2.apoapsis_radius_m();
+    s.r_min_ideal_m = phase1.periapsis_radius_m();  // Theorem 1, Eq. (47)
+    s.at_C = state_at_true_anomaly(k2, 2.0 * constants::pi - f_B2);
+  } else {
+    s.t_II_s = -2.0 * time_from_periapsis_s(k2, f_B2);
+    s.r_D_m = k2.periapsis_radius_m();
+    s.r_min_ideal_m = s.r_D_m;  // Theorem 1, Eq. (46)
+    s.at_C = state_at_true_anomaly(k2, -f_B2);
+  }
+  s.at_E = propagate_conic(s.at_C, mu_I, s.t_III_s);
+  s.exit_radius_error_m = std::abs(s.at_E.r_m.norm() - request.r_o_m);
+  const double cos_exit = s.at_E.v_mps.normalized().dot(A.v_mps.normalized());
+  const double sin_exit = s.at_E.v_mps.normalized().cross(A.v_mps.normalized()).norm();
+  s.exit_direction_error_rad = std::atan2(sin_exit, cos_exit);
+  return s;
+}
+
+}  // namespace cavoid

@@ -1,0 +1,31 @@
+#include <catch2/catch.hpp>
+
+#include "cavoid/impulsive/propellant.hpp"
+#include "tolerances.hpp"
+
+using namespace cavoid;
+
+TEST_CASE("the two forms of the rocket equation agree: m_0 = m_f + m_p (Eq. 8)", "[propellant]") {
+  for (double dv : {1e-6, 0.01, 1.0, 100.0, 3000.0}) {
+    for (double ve : {110.0, 2982.24, 29430.0}) {
+      const double m_f = 123.0;
+      const double m_p = propellant_from_final_mass_kg(dv, ve, m_f);
+      CHECK(test::close(propellant_from_initial_mass_kg(dv, ve, m_f + m_p), m_p, test::closed_form_rel));
+      // Eq. (7): dv = v_e ln(m_0 / m_f)
+      CHECK(test::close(ve * std::log1p(m_p / m_f), dv, test::closed_form_rel));
+    }
+  }
+}
+
+TEST_CASE("tiny impulses keep every digit (expm1)", "[propellant]") {
+  // m_p ~ m dv / v_e for dv << v_e; the naive exp(x) - 1 would lose ~10 digits here.
+  const double m_p = propellant_from_initial_mass_kg(1e-6, 3000.0, 1.0);
+  CHECK(test::close(m_p, 1e-6 / 3000.0 * (1 - 0.5e-6 / 3000.0), 1e-15));
+}
+
+TEST_CASE("the rocket equation rejects bad input", "[propellant][errors]") {
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(propellant_from_final_mass_kg(-1, 300, 1), Contains("dv_mps = -1"));
+  CHECK_THROWS_WITH(propellant_from_final_mass_kg(1, 0, 1), Contains("exhaust_velocity_mps = 0"));
+  CHECK_THROWS_WITH(propellant_from_initial_mass_kg(1, 300, std::nan("")), Contains("initial_mass_kg = nan"));
+}
