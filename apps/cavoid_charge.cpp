@@ -1,7 +1,6 @@
 // cavoid-charge: three-phase electrostatic collision avoidance (Wang & Schaub 2009).
 // Subcommands plan, simulate and sweep; parses, calls the library, writes CSV.
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -38,7 +37,7 @@ struct Inputs {
   cavoid::ScheduleRequest request() const {
     cavoid::ScheduleRequest q;
     q.r_o_m = r_o_m, q.r_s_m = r_s_m, q.gamma = gamma, q.mu_I_m3ps2 = mu_I;
-    q.branch = branch == "apoapsis" ? cavoid::ScheduleBranch::apoapsis
+    q.branch = branch == "apoapsis"   ? cavoid::ScheduleBranch::apoapsis
                : branch == "circular" ? cavoid::ScheduleBranch::circular
                                       : cavoid::ScheduleBranch::periapsis;
     return q;
@@ -60,7 +59,9 @@ void add_common(CLI::App& app, Inputs& in, bool planning) {
       ->check(finite_positive)
       ->capture_default_str();
   app.add_option("--r-s-m", in.r_s_m, "Safety distance r_s [m]")->check(finite_positive)->capture_default_str();
-  app.add_option("--gamma", in.gamma, "Safety factor: closest approach gamma r_s (>= 1)")->check(finite_positive)->capture_default_str();
+  app.add_option("--gamma", in.gamma, "Safety factor: closest approach gamma r_s (>= 1)")
+      ->check(finite_positive)
+      ->capture_default_str();
   app.add_option("--coulomb-constant", in.coulomb_constant, "k_c [N m^2/C^2] (paper 8.99e9; CODATA 8.9875517923e9)")
       ->check(finite_positive);
   if (!planning) return;
@@ -96,10 +97,30 @@ void write_plan(std::ostream& out, const Inputs& in) {
   std::optional<cavoid::MuIOptimum> optimum;
   const cavoid::ChargeSchedule ideal = plan(in, &optimum);
   cavoid::CsvWriter csv(out);
-  for (const char* c : {"t_A_s", "t_B_s", "t_II_s", "t_III_s", "mu_I_m3ps2", "mu_II_m3ps2", "Q_I_uC2", "Q_II_uC2",
-                        "Q_III_uC2", "r_D_m", "r_min_ideal_m", "r_min_debye_m", "exit_angle_debye_deg", "J1_uC2", "J2_uC2",
-                        "schedule", "branch", "mu_III_m3ps2", "debye_m", "exit_speed_change_debye_mps",
-                        "optimum_on_edge", "V_I_V", "V_II_V", "V_III_V"})
+  for (const char* c : {"t_A_s",
+                        "t_B_s",
+                        "t_II_s",
+                        "t_III_s",
+                        "mu_I_m3ps2",
+                        "mu_II_m3ps2",
+                        "Q_I_uC2",
+                        "Q_II_uC2",
+                        "Q_III_uC2",
+                        "r_D_m",
+                        "r_min_ideal_m",
+                        "r_min_debye_m",
+                        "exit_angle_debye_deg",
+                        "J1_uC2",
+                        "J2_uC2",
+                        "schedule",
+                        "branch",
+                        "mu_III_m3ps2",
+                        "debye_m",
+                        "exit_speed_change_debye_mps",
+                        "optimum_on_edge",
+                        "V_I_V",
+                        "V_II_V",
+                        "V_III_V"})
     csv.field(std::string(c));
   csv.end_row();
   auto row = [&](const cavoid::ChargeSchedule& s, const char* kind, const cavoid::SimulationResult* check, double j1,
@@ -131,7 +152,8 @@ void write_plan(std::ostream& out, const Inputs& in) {
     }
     for (double q : {s.Q_I_c2, s.Q_II_c2, s.Q_III_c2}) {
       if (in.sphere_radius_m) {
-        csv.field(cavoid::sphere_potential_v(cavoid::equal_split_charge_c(q), *in.sphere_radius_m, in.coulomb_constant));
+        csv.field(
+            cavoid::sphere_potential_v(cavoid::equal_split_charge_c(q), *in.sphere_radius_m, in.coulomb_constant));
       } else {
         csv.empty();
       }
@@ -200,14 +222,18 @@ void write_sweep(std::ostream& out, const Inputs& in, const std::string& kind, d
     for (const char* c : {"d_m", "solution", "Q_I_uC2", "Q_II_uC2", "Q_II_abs_gt_Q_I"}) csv.field(std::string(c));
     csv.end_row();
     for (const auto& r : rows) {
-      csv.field(r.d_m).field(std::string(r.circular ? "circular" : "periapsis")).field(r.Q_I_c2 * 1e12).field(r.Q_II_c2 * 1e12);
+      csv.field(r.d_m)
+          .field(std::string(r.circular ? "circular" : "periapsis"))
+          .field(r.Q_I_c2 * 1e12)
+          .field(r.Q_II_c2 * 1e12);
       csv.field(static_cast<long long>(std::abs(r.Q_II_c2) > r.Q_I_c2));
       csv.end_row();
     }
     return;
   }
   const auto rows = cavoid::sweep_mu_I(in.state(), in.pair(), in.request(), lo, hi, points);
-  for (const char* c : {"mu_I_abs_m3ps2", "Q_I_uC2", "Q_II_uC2", "t_B_s", "t_II_s", "J1_uC2", "J2_uC2"}) csv.field(std::string(c));
+  for (const char* c : {"mu_I_abs_m3ps2", "Q_I_uC2", "Q_II_uC2", "t_B_s", "t_II_s", "J1_uC2", "J2_uC2"})
+    csv.field(std::string(c));
   csv.end_row();
   for (const auto& r : rows) {
     const auto& s = r.schedule;
@@ -234,20 +260,22 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   Inputs plan_in, sim_in, sweep_in;
-  auto* plan_cmd = app.add_subcommand("plan",
-                                      "Plan the three-phase schedule; one CSV row (two with --compensate-debye):\n"
-                                      "t_A_s,t_B_s,t_II_s,t_III_s,mu_I_m3ps2,mu_II_m3ps2,Q_I_uC2,Q_II_uC2,Q_III_uC2,r_D_m,\n"
-                                      "r_min_ideal_m,r_min_debye_m,exit_angle_debye_deg,J1_uC2,J2_uC2, then schedule,branch,\n"
-                                      "mu_III_m3ps2,debye_m,exit_speed_change_debye_mps,optimum_on_edge,V_I_V,V_II_V,V_III_V.\n"
-                                      "r_min_debye_m/exit_angle_debye_deg: CVODE flight at --debye-m, empty without it.");
+  auto* plan_cmd =
+      app.add_subcommand("plan",
+                         "Plan the three-phase schedule; one CSV row (two with --compensate-debye):\n"
+                         "t_A_s,t_B_s,t_II_s,t_III_s,mu_I_m3ps2,mu_II_m3ps2,Q_I_uC2,Q_II_uC2,Q_III_uC2,r_D_m,\n"
+                         "r_min_ideal_m,r_min_debye_m,exit_angle_debye_deg,J1_uC2,J2_uC2, then schedule,branch,\n"
+                         "mu_III_m3ps2,debye_m,exit_speed_change_debye_mps,optimum_on_edge,V_I_V,V_II_V,V_III_V.\n"
+                         "r_min_debye_m/exit_angle_debye_deg: CVODE flight at --debye-m, empty without it.");
   add_common(*plan_cmd, plan_in, true);
   plan_cmd->add_option("--out", plan_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
 
   double sample_s = 5.0;
-  auto* sim_cmd = app.add_subcommand("simulate",
-                                     "Fly the planned schedule with CVODE (at --debye-m, else unshielded) and write the\n"
-                                     "trajectory: t_s (from the given state), phase (0 drift, 1-3, 4 coast), relative\n"
-                                     "x_m..vz_mps, r_m, and inertial r1_*_m, r2_*_m.");
+  auto* sim_cmd =
+      app.add_subcommand("simulate",
+                         "Fly the planned schedule with CVODE (at --debye-m, else unshielded) and write the\n"
+                         "trajectory: t_s (from the given state), phase (0 drift, 1-3, 4 coast), relative\n"
+                         "x_m..vz_mps, r_m, and inertial r1_*_m, r2_*_m.");
   add_common(*sim_cmd, sim_in, true);
   sim_cmd->add_option("--sample-s", sample_s, "Sample interval [s]")->check(finite_positive)->capture_default_str();
   sim_cmd->add_option("--out", sim_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
@@ -255,19 +283,23 @@ int main(int argc, char** argv) {
   std::string kind = "mu-I";
   double lo = 0, hi = 0;
   int points = 200;
-  auto* sweep_cmd = app.add_subcommand("sweep",
-                                       "Design sweeps. --kind mu-I (paper Fig. 10; defaults Eq. 67: R2=(-16,6,0),\n"
-                                       "V2=(0.03,0,0), r_s=7): mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2.\n"
-                                       "--kind d (paper Fig. 8; defaults Eq. 62: R2=(20,d,0), V2=(-0.03,0,0), r_s=5):\n"
-                                       "d_m,solution (circular|periapsis),Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I, the periapsis\n"
-                                       "rows for Q_I = 1.0 ... 5.0 x Q_I,c.");
+  auto* sweep_cmd =
+      app.add_subcommand("sweep",
+                         "Design sweeps. --kind mu-I (paper Fig. 10; defaults Eq. 67: R2=(-16,6,0),\n"
+                         "V2=(0.03,0,0), r_s=7): mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2.\n"
+                         "--kind d (paper Fig. 8; defaults Eq. 62: R2=(20,d,0), V2=(-0.03,0,0), r_s=5):\n"
+                         "d_m,solution (circular|periapsis),Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I, the periapsis\n"
+                         "rows for Q_I = 1.0 ... 5.0 x Q_I,c.");
   add_common(*sweep_cmd, sweep_in, false);
   sweep_cmd->add_option("--kind", kind, "mu-I or d")->check(CLI::IsMember({"mu-I", "d"}))->capture_default_str();
-  sweep_cmd->add_option("--from", lo, "Sweep start: |mu_I| [m^3/s^2] (default just above |mu_I,c|) or d [m] (default 0.1)")
+  sweep_cmd
+      ->add_option("--from", lo, "Sweep start: |mu_I| [m^3/s^2] (default just above |mu_I,c|) or d [m] (default 0.1)")
       ->check(finite_positive);
   sweep_cmd->add_option("--to", hi, "Sweep end: |mu_I| (default 20 |mu_I,c|) or d [m] (default 0.999 gamma r_s)")
       ->check(finite_positive);
-  sweep_cmd->add_option("--points", points, "Number of sweep values")->check(CLI::Range(2, 1000000))->capture_default_str();
+  sweep_cmd->add_option("--points", points, "Number of sweep values")
+      ->check(CLI::Range(2, 1000000))
+      ->capture_default_str();
   sweep_cmd->add_option("--out", sweep_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
 
   try {

@@ -1,14 +1,14 @@
 // cavoid-sweep: minimum impulsive delta-v to leave the proximity box at TCA, swept over
 // burn times before TCA (Gavigan 2013). Parses, calls the library, writes CSV.
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"leo", "geo", "both"}));
   app.add_option("--altitude-km", altitude_km, "Circular-orbit altitude [km]; overrides the regime's")
       ->check(finite_positive);
-  app.add_option("--box-km", box_km, "Proximity box half sizes R,I,C [km] (radial,in-track,cross-track); overrides the regime's")
+  app.add_option("--box-km", box_km,
+                 "Proximity box half sizes R,I,C [km] (radial,in-track,cross-track); overrides the regime's")
       ->expected(3)
       ->delimiter(',')
       ->check(finite_positive);
@@ -95,9 +96,15 @@ int main(int argc, char** argv) {
   app.add_option("--mu-km3ps2", mu_km3ps2,
                  "Earth gravitational parameter [km^3/s^2] (default 3.986004356e5, the memo's value)")
       ->check(finite_positive);
-  app.add_option("--from-h", from_h, "First (earliest) burn time before TCA [h]")->capture_default_str()->check(finite_positive);
-  app.add_option("--to-h", to_h, "Last burn time before TCA [h] (0.05 h = 3 min)")->capture_default_str()->check(finite_positive);
-  app.add_option("--step-s", settings.step_s, "Step between burn times [s]")->capture_default_str()->check(finite_positive);
+  app.add_option("--from-h", from_h, "First (earliest) burn time before TCA [h]")
+      ->capture_default_str()
+      ->check(finite_positive);
+  app.add_option("--to-h", to_h, "Last burn time before TCA [h] (0.05 h = 3 min)")
+      ->capture_default_str()
+      ->check(finite_positive);
+  app.add_option("--step-s", settings.step_s, "Step between burn times [s]")
+      ->capture_default_str()
+      ->check(finite_positive);
   app.add_option("--method", method, "closed (exact only), nlopt or both (exact + NLopt checked against it)")
       ->capture_default_str()
       ->check(CLI::IsMember({"closed", "nlopt", "both"}));
@@ -105,7 +112,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(finite_positive);
   app.add_option("--seed", settings.nlopt.seed, "Seed of NLopt's start points")->capture_default_str();
-  app.add_option("--starts", settings.nlopt.starts_per_branch, "NLopt random starts per pair of opposite box faces (a - face mirrors its + face)")
+  app.add_option("--starts", settings.nlopt.starts_per_branch,
+                 "NLopt random starts per pair of opposite box faces (a - face mirrors its + face)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   app.add_option("--thruster", thruster,
@@ -114,7 +122,8 @@ int main(int argc, char** argv) {
   app.add_option("--mass-kg", settings.mass_kg, "Spacecraft mass before the burn [kg], for propellant_kg")
       ->capture_default_str()
       ->check(finite_positive);
-  app.add_option("--out", out, "Output CSV file ('-' for standard output); written only when complete")->capture_default_str();
+  app.add_option("--out", out, "Output CSV file ('-' for standard output); written only when complete")
+      ->capture_default_str();
   app.add_flag("--quiet", quiet, "No progress or summary");
 
   try {
@@ -126,7 +135,7 @@ int main(int argc, char** argv) {
   try {
     settings.from_before_tca_s = from_h * 3600.0;
     settings.to_before_tca_s = to_h * 3600.0;
-    settings.method = method == "closed" ? cavoid::SweepMethod::closed
+    settings.method = method == "closed"  ? cavoid::SweepMethod::closed
                       : method == "nlopt" ? cavoid::SweepMethod::nlopt
                                           : cavoid::SweepMethod::both;
     if (!thruster.empty()) settings.thruster = cavoid::find_thruster(thruster);
@@ -171,8 +180,8 @@ int main(int argc, char** argv) {
             << "  exit face: radial " << s.exit_counts[0] << ", intrack " << s.exit_counts[1] << ", crosstrack "
             << s.exit_counts[2] << " points\n";
         if (settings.uses_nlopt())
-          log << "  nlopt: " << s.points - s.nlopt_not_ok << "/" << s.points << " certified, worst |dv_nlopt/dv_min - 1| = "
-              << s.worst_gap << "\n";
+          log << "  nlopt: " << s.points - s.nlopt_not_ok << "/" << s.points
+              << " certified, worst |dv_nlopt/dv_min - 1| = " << s.worst_gap << "\n";
       }
       if (out != "-") log << "wrote " << out << "\n";
     }

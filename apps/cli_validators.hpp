@@ -1,7 +1,6 @@
 #pragma once
 // CLI11 validators shared by the cavoid command-line tools.
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <string>
 

@@ -46,16 +46,18 @@ int main() {
     });
     const double error = (r.at_E.r_m - truth.at_E.r_m).norm();
     if (formulation == Formulation::encke && error > 1e-9) ++failures;
-    std::printf("CVODE verification, lambda_d = 50 m, %s (rtol %g, atol %g): %.1f us, %ld steps, final position error %.2e m\n",
-                formulation == Formulation::encke ? "Encke" : "Cowell", options.cvode.relative_tolerance,
-                options.cvode.absolute_tolerance, sim_s / runs * 1e6, r.steps, error);
+    std::printf(
+        "CVODE verification, lambda_d = 50 m, %s (rtol %g, atol %g): %.1f us, %ld steps, final position error %.2e m\n",
+        formulation == Formulation::encke ? "Encke" : "Cowell", options.cvode.relative_tolerance,
+        options.cvode.absolute_tolerance, sim_s / runs * 1e6, r.steps, error);
   }
   const SimulationResult ideal = simulate_schedule(schedule, constants::no_shielding);
   std::printf("CVODE verification, no shielding, Encke: %ld steps, |r_E - conic| = %.2e m\n", ideal.steps,
               (ideal.at_E.r_m - schedule.at_E.r_m).norm());
 
   std::size_t points = 0;
-  const double sweep_s = median_seconds(7, [&] { points = sweep_mu_I(eq67, pair, ScheduleRequest{}, 0, 0, 1000).size(); });
+  const double sweep_s =
+      median_seconds(7, [&] { points = sweep_mu_I(eq67, pair, ScheduleRequest{}, 0, 0, 1000).size(); });
   if (points < 990) ++failures;
   std::printf("J1/J2 sweep over |mu_I| (Fig. 10 case), 1000 values (%zu feasible): %.2f ms\n", points, sweep_s * 1e3);
   if (failures) {

@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
         for (double t : times) acc += box_exit_min_dv_unchecked(n, t, preset.box).dv_norm_mps;
       sink = acc;
     });
-    for (std::size_t i = 0; i < times.size(); ++i) exact[i] = box_exit_min_dv_unchecked(n, times[i], preset.box).dv_norm_mps;
+    for (std::size_t i = 0; i < times.size(); ++i)
+      exact[i] = box_exit_min_dv_unchecked(n, times[i], preset.box).dv_norm_mps;
     const double t_nlopt = median_seconds(reps, [&] {
       for (std::size_t i = 0; i < times.size(); ++i) {
         const auto r = solve_nlopt({orbit, &criterion, times[i], times[i]});
@@ -77,7 +78,8 @@ int main(int argc, char** argv) {
       }
     });
     const double points = static_cast<double>(times.size());
-    std::printf("{\"tool\": \"cavoid-closed\", \"s_per_item\": %s, ", format_shortest(t_closed / (inner * points)).c_str());
+    std::printf("{\"tool\": \"cavoid-closed\", \"s_per_item\": %s, ",
+                format_shortest(t_closed / (inner * points)).c_str());
     print_array("dv", exact);
     std::printf("}\n{\"tool\": \"cavoid-nlopt\", \"s_per_item\": %s, ", format_shortest(t_nlopt / points).c_str());
     print_array("dv", solved);
@@ -89,10 +91,14 @@ int main(int argc, char** argv) {
   if (mode == "window") {
     BoxExitWindowOptimum exact{};
     NloptResult solved;
-    const double t_closed = median_seconds(reps, [&] { exact = box_exit_window_optimum(orbit, 3600.0, 72 * 3600.0, preset.box); });
-    const double t_nlopt = median_seconds(reps, [&] { solved = solve_nlopt({orbit, &criterion, 3600.0, 72 * 3600.0}); });
-    std::printf("{\"tool\": \"cavoid-closed\", \"s_per_item\": %s, \"dv\": [%s], \"t\": [%s]}\n", format_shortest(t_closed).c_str(),
-                format_shortest(exact.manoeuvre.dv_norm_mps).c_str(), format_shortest(exact.t_before_tca_s).c_str());
+    const double t_closed =
+        median_seconds(reps, [&] { exact = box_exit_window_optimum(orbit, 3600.0, 72 * 3600.0, preset.box); });
+    const double t_nlopt = median_seconds(reps, [&] {
+      solved = solve_nlopt({orbit, &criterion, 3600.0, 72 * 3600.0});
+    });
+    std::printf("{\"tool\": \"cavoid-closed\", \"s_per_item\": %s, \"dv\": [%s], \"t\": [%s]}\n",
+                format_shortest(t_closed).c_str(), format_shortest(exact.manoeuvre.dv_norm_mps).c_str(),
+                format_shortest(exact.t_before_tca_s).c_str());
     std::printf("{\"tool\": \"cavoid-nlopt\", \"s_per_item\": %s, \"dv\": [%s], \"t\": [%s], \"ok\": [%d]}\n",
                 format_shortest(t_nlopt).c_str(), format_shortest(solved.dv_norm_mps).c_str(),
                 format_shortest(solved.t_before_tca_s).c_str(), solved.status == SolveStatus::ok ? 1 : 0);

@@ -1,6 +1,7 @@
 #pragma once
 /// @file astro.hpp
-/// Umbrella header of the astro area. Two-body astrodynamics: conics for both signs of mu, the circular reference orbit.
+/// Umbrella header of the astro area. Two-body astrodynamics: conics for both signs of mu, the circular reference
+/// orbit.
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/astro/conic.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 /// @file electrostatic.hpp
-/// Umbrella header of the electrostatic area. Electrostatic avoidance (Wang & Schaub 2009): charge schedules, costs, flight, compensation.
+/// Umbrella header of the electrostatic area. Electrostatic avoidance (Wang & Schaub 2009): charge schedules, costs,
+/// flight, compensation.
 
 #include "cavoid/electrostatic/charge_cost.hpp"
 #include "cavoid/electrostatic/charge_schedule.hpp"

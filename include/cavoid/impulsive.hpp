@@ -1,6 +1,7 @@
 #pragma once
 /// @file impulsive.hpp
-/// Umbrella header of the impulsive area. Impulsive avoidance (Gavigan 2013): exact box exit, NLopt planner, propellant, sweeps.
+/// Umbrella header of the impulsive area. Impulsive avoidance (Gavigan 2013): exact box exit, NLopt planner,
+/// propellant, sweeps.
 
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"

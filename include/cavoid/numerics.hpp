@@ -1,5 +1,6 @@
 #pragma once
 /// @file numerics.hpp
-/// Umbrella header of the numerics area. Numerical building blocks: 1-D root finders and minimisers, the CVODE integrator.
+/// Umbrella header of the numerics area. Numerical building blocks: 1-D root finders and minimisers, the CVODE
+/// integrator.
 
 #include "cavoid/numerics/cvode_integrator.hpp"

@@ -7,18 +7,20 @@
 
 namespace cavoid {
 
-MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request, ChargeCost cost,
-                         double mu_I_max_abs) {
+MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
+                         ChargeCost cost, double mu_I_max_abs) {
   if (request.branch == ScheduleBranch::circular)
     throw invalid_argument("optimize_mu_I: the circular branch has no free parameter (mu_I = mu_I,c)");
   pair.validate();
   request.validate();
-  if (std::isnan(mu_I_max_abs)) detail::throw_invalid("mu_I_max_abs", mu_I_max_abs, "must be a number (<= 0 for the default)");
+  if (std::isnan(mu_I_max_abs))
+    detail::throw_invalid("mu_I_max_abs", mu_I_max_abs, "must be a number (<= 0 for the default)");
   const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
   const double mu_c_abs = std::abs(circular_mu_I(trigger.at_A, request.gamma * request.r_s_m));
   const double hi = mu_I_max_abs > 0.0 ? mu_I_max_abs : 100.0 * mu_c_abs;
   const double lo = mu_c_abs * (1.0 + 1e-9);
-  if (!(hi > lo)) detail::throw_invalid("mu_I_max_abs", mu_I_max_abs, "must exceed |mu_I,c| = " + detail::format_value(mu_c_abs));
+  if (!(hi > lo))
+    detail::throw_invalid("mu_I_max_abs", mu_I_max_abs, "must exceed |mu_I,c| = " + detail::format_value(mu_c_abs));
 
   int evaluations = 0;
   auto evaluate = [&](double log_mu) -> std::optional<std::pair<double, ChargeSchedule>> {

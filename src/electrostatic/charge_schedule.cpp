@@ -11,9 +11,12 @@ namespace cavoid {
 
 const char* branch_name(ScheduleBranch branch) {
   switch (branch) {
-    case ScheduleBranch::periapsis: return "periapsis";
-    case ScheduleBranch::apoapsis: return "apoapsis";
-    case ScheduleBranch::circular: return "circular";
+    case ScheduleBranch::periapsis:
+      return "periapsis";
+    case ScheduleBranch::apoapsis:
+      return "apoapsis";
+    case ScheduleBranch::circular:
+      return "circular";
   }
   return "unknown";
 }
@@ -24,8 +27,8 @@ void ScheduleRequest::validate() const {
   detail::require_finite("gamma", gamma);
   if (!(gamma >= 1.0)) detail::throw_invalid("gamma", gamma, "must be >= 1");
   if (!(r_s_m * gamma < r_o_m))
-    throw invalid_argument("gamma r_s = " + detail::format_value(gamma * r_s_m) + " m must be < r_o = " +
-                           detail::format_value(r_o_m) + " m");
+    throw invalid_argument("gamma r_s = " + detail::format_value(gamma * r_s_m) +
+                           " m must be < r_o = " + detail::format_value(r_o_m) + " m");
   detail::require_positive("tolerance_m", tolerance_m);
   if (branch != ScheduleBranch::circular) {
     detail::require_finite("mu_I_m3ps2", mu_I_m3ps2);
@@ -51,8 +54,8 @@ TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
   const double rv = rel.r_m.dot(rel.v_mps);
   const double d = rel.r_m.cross(rel.v_mps).norm() / std::sqrt(v2);
   if (!(r0 > r_o_m))
-    throw invalid_argument("initial separation " + detail::format_value(r0) + " m is not outside r_o = " +
-                           detail::format_value(r_o_m) + " m");
+    throw invalid_argument("initial separation " + detail::format_value(r0) +
+                           " m is not outside r_o = " + detail::format_value(r_o_m) + " m");
   if (rv >= 0.0 || d >= r_o_m)
     throw invalid_argument("the free drift never reaches r_o = " + detail::format_value(r_o_m) +
                            " m (closest approach " + detail::format_value(rv >= 0.0 ? r0 : d) + " m)");
@@ -119,8 +122,8 @@ struct PhaseTwo {
 
 /// Solves Eq. (43) for mu_II and checks that the chosen root really puts B at
 /// f_B,II = -BOD (periapsis D) or pi - BOD (apoapsis D): the duality of Eq. (44).
-std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_AOD, double f_A, const Vector3d& axis_hat,
-                                  ScheduleBranch branch, double rho) {
+std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_AOD, double f_A,
+                                  const Vector3d& axis_hat, ScheduleBranch branch, double rho) {
   const double angle_BOD = angle_AOD - (f_B - f_A);  // Eqs. (33)-(34)
   if (!(angle_BOD > 0.0 && angle_BOD < 0.5 * constants::pi)) return std::nullopt;
   PhaseTwo p;
@@ -191,7 +194,7 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
     p.angle_BOD = s.angle_AOD_rad + f_A;  // Eq. (27): AOD - |f_A,I|
     if (!(p.angle_BOD > 0.0))
       throw no_solution("circular branch: the Phase I periapsis lies beyond the symmetry axis (angle BOD = " +
-                             detail::format_value(p.angle_BOD) + " rad)");
+                        detail::format_value(p.angle_BOD) + " rad)");
     p.mu_II = phase1.h * phase1.h / p.at_B.r_m.norm();  // Eq. (25)
     p.conic = conic_from_state(p.at_B, p.mu_II);
     p.g = 0.0;
@@ -229,9 +232,10 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
       if (p) previous = p, previous_f = f;
     }
     if (!bracketed)
-      throw no_solution(std::string("no ") + branch_name(request.branch) + "-branch schedule exists for mu_I = " +
-                             detail::format_value(mu_I) + " m^3/s^2 (r_p,II never reaches gamma r_s = " +
-                             detail::format_value(rho) + " m on the admissible t_B range)");
+      throw no_solution(std::string("no ") + branch_name(request.branch) +
+                        "-branch schedule exists for mu_I = " + detail::format_value(mu_I) +
+                        " m^3/s^2 (r_p,II never reaches gamma r_s = " + detail::format_value(rho) +
+                        " m on the admissible t_B range)");
     int it = 0;
     double x = b, gx = gb;
     two = at_b;

@@ -15,8 +15,9 @@ std::vector<ImpactParameterPoint> sweep_impact_parameter(const TwoCraftState& ba
   detail::require_positive("d_max_m", d_max_m);
   if (d_min_m > d_max_m) detail::throw_invalid("d_min_m", d_min_m, "must be <= d_max_m");
   if (!(d_max_m < request.gamma * request.r_s_m))
-    detail::throw_invalid("d_max_m", d_max_m, "must be below gamma r_s = " + detail::format_value(request.gamma * request.r_s_m) +
-                                                  " m (no collision to avoid beyond it)");
+    detail::throw_invalid("d_max_m", d_max_m,
+                          "must be below gamma r_s = " + detail::format_value(request.gamma * request.r_s_m) +
+                              " m (no collision to avoid beyond it)");
   if (points < 1) detail::throw_invalid("points", points, "must be >= 1");
   const KeplerState rel = base.relative();
   const Vector3d v_hat = rel.v_mps.normalized();
@@ -58,8 +59,10 @@ std::vector<MuIPoint> sweep_mu_I(const TwoCraftState& initial, const ChargedPair
   if (points < 2) detail::throw_invalid("points", points, "must be >= 2");
   pair.validate();
   request.validate();
-  if (std::isnan(mu_min_abs)) detail::throw_invalid("mu_min_abs", mu_min_abs, "must be a number (<= 0 for the default)");
-  if (std::isnan(mu_max_abs)) detail::throw_invalid("mu_max_abs", mu_max_abs, "must be a number (<= 0 for the default)");
+  if (std::isnan(mu_min_abs))
+    detail::throw_invalid("mu_min_abs", mu_min_abs, "must be a number (<= 0 for the default)");
+  if (std::isnan(mu_max_abs))
+    detail::throw_invalid("mu_max_abs", mu_max_abs, "must be a number (<= 0 for the default)");
   const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
   const double mu_c = std::abs(circular_mu_I(trigger.at_A, request.gamma * request.r_s_m));
   const double lo = mu_min_abs > 0.0 ? mu_min_abs : mu_c * (1.0 + 1e-9);

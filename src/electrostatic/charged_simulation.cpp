@@ -27,7 +27,9 @@ double debye_factor_minus_one(double r, double debye) {
 struct ReferenceConic {
   Conic conic;
   double t0_from_periapsis;
-  KeplerState at(double t) const { return state_at_true_anomaly(conic, true_anomaly_at_time(conic, t0_from_periapsis + t)); }
+  KeplerState at(double t) const {
+    return state_at_true_anomaly(conic, true_anomaly_at_time(conic, t0_from_periapsis + t));
+  }
 };
 
 /// Encke perturbation: a(r_ref + delta) - a_kepler(r_ref), with both the shielding term and
@@ -41,7 +43,8 @@ Vector3d encke_acceleration(double mu, double debye, const Vector3d& r_ref, cons
 
 }  // namespace
 
-SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_length_m, const SimulationOptions& options) {
+SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_length_m,
+                                   const SimulationOptions& options) {
   if (std::isnan(debye_length_m) || !(debye_length_m > 0.0))
     detail::throw_invalid("debye_length_m", debye_length_m, "must be > 0 (inf for no shielding)");
   const struct {
@@ -62,7 +65,7 @@ SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_
   }
 
   double mu = phases[0].mu;
-  double t_phase = 0.0;                // phase start (from A)
+  double t_phase = 0.0;  // phase start (from A)
   ReferenceConic reference{conic_from_state(schedule.at_A, mu), 0.0};
   // Full relative state from the integrated one (Encke: deviation; Cowell: the state).
   auto full_state = [&](double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
@@ -117,7 +120,8 @@ SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_
       steps += integrator.steps();
       integrator.reinitialise(t_phase, y0);
     } else if (encke) {
-      reference.t0_from_periapsis = time_from_periapsis_s(reference.conic, true_anomaly(reference.conic, schedule.at_A.r_m));
+      reference.t0_from_periapsis =
+          time_from_periapsis_s(reference.conic, true_anomaly(reference.conic, schedule.at_A.r_m));
     }
     note(k + 1);
     const double t_end = t_phase + phases[k].duration;
@@ -127,9 +131,9 @@ SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_
     const Conic phase_conic = conic_from_state(full_state(integrator.time(), integrator.state()), mu);
     const bool circular = phase_conic.type == ConicType::ellipse && phase_conic.e < 1e-6;
     const double dense = circular ? phases[k].duration / circular_phase_samples : 0.0;
-    const double interval = options.sample_interval_s > 0.0 ? (dense > 0.0 ? std::min(dense, options.sample_interval_s)
-                                                                           : options.sample_interval_s)
-                                                            : dense;
+    const double interval = options.sample_interval_s > 0.0
+                                ? (dense > 0.0 ? std::min(dense, options.sample_interval_s) : options.sample_interval_s)
+                                : dense;
     double next_sample = interval > 0.0 ? t_phase + interval : t_end;
     while (integrator.time() < t_end) {
       const double target = std::min(next_sample, t_end);

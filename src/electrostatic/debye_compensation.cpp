@@ -1,7 +1,6 @@
 #include "cavoid/electrostatic/debye_compensation.hpp"
 
 #include <Eigen/Dense>
-
 #include <cmath>
 
 namespace cavoid {
@@ -40,7 +39,8 @@ struct Shooting {
 
   Vec3 residual(const Vec5& x, SimulationResult* keep = nullptr) const {
     const ChargeSchedule s = schedule_for(x);
-    if (!(s.t_B_s > 0 && s.t_II_s > 0 && s.t_III_s > 0)) detail::throw_invalid("compensated duration [s]", std::min({s.t_B_s, s.t_II_s, s.t_III_s}), "must stay > 0");
+    if (!(s.t_B_s > 0 && s.t_II_s > 0 && s.t_III_s > 0))
+      detail::throw_invalid("compensated duration [s]", std::min({s.t_B_s, s.t_II_s, s.t_III_s}), "must stay > 0");
     SimulationResult r = simulate_schedule(s, debye, options.simulation);
     const Vector3d h = ideal.at_A.r_m.cross(ideal.at_A.v_mps).normalized();
     const Vector3d v0 = ideal.at_A.v_mps, v1 = r.at_E.v_mps;

@@ -2,24 +2,26 @@
 #include "cavoid/impulsive/nlopt_planner.hpp"
 
 #include <Eigen/Geometry>
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <nlopt.hpp>
 #include <random>
 #include <sstream>
 #include <vector>
 
-#include "cavoid/relative/cw.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/relative/cw.hpp"
 
 namespace cavoid {
 
 const char* status_name(SolveStatus status) {
   switch (status) {
-    case SolveStatus::ok: return "ok";
-    case SolveStatus::uncertified: return "uncertified";
-    case SolveStatus::failed: return "failed";
+    case SolveStatus::ok:
+      return "ok";
+    case SolveStatus::uncertified:
+      return "uncertified";
+    case SolveStatus::failed:
+      return "failed";
   }
   return "unknown";
 }
@@ -51,7 +53,9 @@ struct Scaling {
   bool free_time;
 
   /// Clamped so that rounding at the far end never reports a time outside the window.
-  double burn_time_s(const double* x) const { return free_time ? std::min(t_min_s + x[3] / n_radps, t_max_s) : t_min_s; }
+  double burn_time_s(const double* x) const {
+    return free_time ? std::min(t_min_s + x[3] / n_radps, t_max_s) : t_min_s;
+  }
   Vector3d dv_mps(const double* x) const { return dv_scale_mps * Vector3d(x[0], x[1], x[2]); }
 };
 
@@ -153,7 +157,8 @@ Certificate certify(const BranchContext& ctx, const std::vector<double>& x, doub
 
 NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& options) {
   problem.validate();
-  if (options.starts_per_branch < 1) detail::throw_invalid("starts_per_branch", options.starts_per_branch, "must be >= 1");
+  if (options.starts_per_branch < 1)
+    detail::throw_invalid("starts_per_branch", options.starts_per_branch, "must be >= 1");
   if (options.starts_per_burn_time < 1)
     detail::throw_invalid("starts_per_burn_time", options.starts_per_burn_time, "must be >= 1");
   if (options.restarts < 0) detail::throw_invalid("restarts", options.restarts, "must be >= 0");
@@ -165,7 +170,8 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
   detail::require_non_negative("ftol_rel", options.ftol_rel);
   if (options.burn_time_starts_per_period < 1)
     detail::throw_invalid("burn_time_starts_per_period", options.burn_time_starts_per_period, "must be >= 1");
-  if (options.max_burn_time_starts < 2) detail::throw_invalid("max_burn_time_starts", options.max_burn_time_starts, "must be >= 2");
+  if (options.max_burn_time_starts < 2)
+    detail::throw_invalid("max_burn_time_starts", options.max_burn_time_starts, "must be >= 2");
 
   const double n = problem.orbit.mean_motion_radps();
   const bool free_time = problem.t_max_before_tca_s > problem.t_min_before_tca_s;
@@ -195,7 +201,9 @@ NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& opt
   std::vector<std::string> unsolved_branches;
   for (std::size_t branch = 0; branch < problem.criterion->branch_count(); ++branch) {
     if (problem.criterion->mirror_of(branch)) continue;  // solved through its mirror image
-    BranchContext ctx{problem.criterion, branch, {1.0, n, problem.t_min_before_tca_s, problem.t_max_before_tca_s, free_time},
+    BranchContext ctx{problem.criterion,
+                      branch,
+                      {1.0, n, problem.t_min_before_tca_s, problem.t_max_before_tca_s, free_time},
                       &result.evaluations};
     if (!free_time && problem.criterion->branch_is_affine(branch)) {
       // g(dv) = g(0) + grad . dv exactly; its minimum over |dv_i| <= dv_max is g(0) - dv_max |grad|_1.

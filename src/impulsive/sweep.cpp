@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "cavoid/conjunction/box_exit_criterion.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
-#include "cavoid/conjunction/box_exit_criterion.hpp"
 
 namespace cavoid {
 
@@ -28,7 +28,8 @@ std::vector<double> sweep_burn_times_s(const SweepSettings& settings) {
   // Tolerate round-off so that a step dividing the span exactly reaches to_before_tca_s.
   const auto steps = static_cast<long long>(std::floor(span / settings.step_s * (1.0 + 1e-12)));
   times.reserve(static_cast<std::size_t>(steps + 1));
-  for (long long k = 0; k <= steps; ++k) times.push_back(settings.from_before_tca_s - static_cast<double>(k) * settings.step_s);
+  for (long long k = 0; k <= steps; ++k)
+    times.push_back(settings.from_before_tca_s - static_cast<double>(k) * settings.step_s);
   return times;
 }
 
@@ -43,15 +44,19 @@ std::vector<SweepRow> run_sweep(const SweepCase& sweep_case, const SweepSettings
   rows.reserve(times.size());
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
-    SweepRow row{sweep_case.regime, t, box_exit_min_dv_unchecked(n, t, sweep_case.box),
-                 intrack_theory_dv_mps(n, t, sweep_case.box.half_size(Axis::intrack)), std::nullopt, std::nullopt};
+    SweepRow row{sweep_case.regime,
+                 t,
+                 box_exit_min_dv_unchecked(n, t, sweep_case.box),
+                 intrack_theory_dv_mps(n, t, sweep_case.box.half_size(Axis::intrack)),
+                 std::nullopt,
+                 std::nullopt};
     if (settings.uses_nlopt()) {
       ImpulsiveProblem problem{sweep_case.orbit, &criterion, t, t, settings.dv_max_mps};
       row.nlopt = solve_nlopt(problem, settings.nlopt);
     }
     if (settings.thruster)
-      row.propellant_kg = propellant_from_initial_mass_kg(row.exact.dv_norm_mps, settings.thruster->exhaust_velocity_max_mps(),
-                                                          settings.mass_kg);
+      row.propellant_kg = propellant_from_initial_mass_kg(
+          row.exact.dv_norm_mps, settings.thruster->exhaust_velocity_max_mps(), settings.mass_kg);
     rows.push_back(std::move(row));
     if (progress) progress(i + 1, times.size());
   }

@@ -1,12 +1,13 @@
 #include "cavoid/io/csv_writer.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace cavoid {
 

@@ -1,9 +1,10 @@
 #include "cavoid/io/output_file.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace cavoid {
 

@@ -5,9 +5,9 @@
 namespace cavoid {
 
 std::vector<std::string> sweep_csv_columns(const SweepSettings& settings) {
-  std::vector<std::string> columns{"regime",          "t_before_tca_s",     "dv_min_mps",
-                                   "dv_radial_mps",   "dv_intrack_mps",     "dv_crosstrack_mps",
-                                   "exit_axis",       "dv_intrack_theory_mps", "ddv_dt_mps_per_h"};
+  std::vector<std::string> columns{"regime",        "t_before_tca_s",        "dv_min_mps",
+                                   "dv_radial_mps", "dv_intrack_mps",        "dv_crosstrack_mps",
+                                   "exit_axis",     "dv_intrack_theory_mps", "ddv_dt_mps_per_h"};
   if (settings.uses_nlopt()) columns.insert(columns.end(), {"dv_nlopt_mps", "nlopt_rel_gap", "nlopt_status"});
   if (settings.thruster) columns.emplace_back("propellant_kg");
   return columns;

@@ -23,7 +23,8 @@ std::string flag_name(int flag) {
 
 void check_flag(int flag, const char* call, const std::string& detail = {}) {
   if (flag < 0)
-    throw integration_error(std::string(call) + " failed: " + flag_name(flag) + (detail.empty() ? "" : " (" + detail + ")"));
+    throw integration_error(std::string(call) + " failed: " + flag_name(flag) +
+                            (detail.empty() ? "" : " (" + detail + ")"));
 }
 }  // namespace
 

@@ -1,8 +1,8 @@
-#include <catch2/catch.hpp>
+#include "cavoid/astro/conic.hpp"
 
+#include <catch2/catch.hpp>
 #include <random>
 
-#include "cavoid/astro/conic.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
 #include "tolerances.hpp"
 
@@ -21,7 +21,10 @@ std::vector<Case> cases() {
       {"ellipse", 5e-4, {Vector3d(7, 1, 0.5), Vector3d(-0.002, 0.007, 0.001)}, ConicType::ellipse},
       {"attractive hyperbola", 2e-4, {Vector3d(-14, 3, 0), Vector3d(0.02, 0, 0.001)}, ConicType::attractive_hyperbola},
       {"repulsive hyperbola", -0.01, {Vector3d(-14.7, 3, 0), Vector3d(0.02, 0, 0)}, ConicType::repulsive_hyperbola},
-      {"near-circular ellipse", 5e-4, {Vector3d(7, 0, 0), Vector3d(0, std::sqrt(5e-4 / 7) * 1.0000001, 0)}, ConicType::ellipse},
+      {"near-circular ellipse",
+       5e-4,
+       {Vector3d(7, 0, 0), Vector3d(0, std::sqrt(5e-4 / 7) * 1.0000001, 0)},
+       ConicType::ellipse},
   };
 }
 /// CVODE integrating r'' = -mu r / r^3 from `state` (the independent check of the conics).
@@ -57,7 +60,7 @@ TEST_CASE("Kepler's equation round trips: anomaly to time and back", "[conic][pr
     // Range of f: the whole ellipse; inside the asymptotes cos f = -1/e (attractive) or 1/e (repulsive).
     const double f_limit = k.type == ConicType::ellipse                ? 3.1
                            : k.type == ConicType::attractive_hyperbola ? 0.95 * std::acos(-1.0 / k.e)
-                                                                        : 0.95 * std::acos(1.0 / k.e);
+                                                                       : 0.95 * std::acos(1.0 / k.e);
     for (double f = -f_limit; f <= f_limit; f += f_limit / 25) {
       const double t = time_from_periapsis_s(k, f);
       INFO(c.name << " f = " << f);

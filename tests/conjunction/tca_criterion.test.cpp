@@ -1,10 +1,9 @@
+#include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
-#include <Eigen/SVD>
-
-#include "cavoid/relative/cw.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/relative/cw.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;

@@ -1,6 +1,5 @@
 // Links the installed cavoid and checks one closed-form point against NLopt.
 #include <cavoid/cavoid.hpp>
-
 #include <cmath>
 #include <cstdio>
 
@@ -13,5 +12,6 @@ int main() {
   const auto solved = cavoid::solve_nlopt({orbit, &criterion, t, t});
   std::printf("cavoid %s: dv_min = %.9g m/s (%s face), nlopt %s %.9g m/s\n", CAVOID_VERSION_STRING, exact.dv_norm_mps,
               cavoid::axis_name(exact.exit_axis), cavoid::status_name(solved.status), solved.dv_norm_mps);
-  return solved.status == cavoid::SolveStatus::ok && std::abs(solved.dv_norm_mps / exact.dv_norm_mps - 1.0) < 1e-6 ? 0 : 1;
+  return solved.status == cavoid::SolveStatus::ok && std::abs(solved.dv_norm_mps / exact.dv_norm_mps - 1.0) < 1e-6 ? 0
+                                                                                                                   : 1;
 }

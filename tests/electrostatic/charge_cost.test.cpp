@@ -1,6 +1,7 @@
+#include "cavoid/electrostatic/charge_cost.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/electrostatic/charge_cost.hpp"
 #include "cavoid/electrostatic/charge_sweeps.hpp"
 #include "tolerances.hpp"
 #include "wang_schaub_cases.hpp"
@@ -35,12 +36,14 @@ TEST_CASE("d < d*: the J1 optimum is the circular transition (the paper states t
   const MuIOptimum o = optimize_mu_I(eq65, pair50, ScheduleRequest{}, ChargeCost::j1);
   CHECK(o.on_lower_edge);
   CHECK(o.schedule.Q_I_c2 > std::abs(o.schedule.Q_II_c2));
-  CHECK_THROWS_AS(optimize_mu_I(eq65, pair50, [] {
-                    ScheduleRequest q;
-                    q.branch = ScheduleBranch::circular;
-                    return q;
-                  }(),
-                                ChargeCost::j1),
+  CHECK_THROWS_AS(optimize_mu_I(
+                      eq65, pair50,
+                      [] {
+                        ScheduleRequest q;
+                        q.branch = ScheduleBranch::circular;
+                        return q;
+                      }(),
+                      ChargeCost::j1),
                   cavoid::invalid_argument);
 }
 

@@ -1,6 +1,7 @@
+#include "cavoid/electrostatic/charge_schedule.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/electrostatic/charge_schedule.hpp"
 #include "cavoid/electrostatic/charged_simulation.hpp"
 #include "tolerances.hpp"
 #include "wang_schaub_cases.hpp"

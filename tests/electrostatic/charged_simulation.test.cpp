@@ -1,6 +1,7 @@
+#include "cavoid/electrostatic/charged_simulation.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/electrostatic/charged_simulation.hpp"
 #include "cavoid/electrostatic/debye_compensation.hpp"
 #include "tolerances.hpp"
 #include "wang_schaub_cases.hpp"
@@ -92,10 +93,12 @@ TEST_CASE("the inertial two-craft equations give the same relative motion", "[ch
   CHECK((relative - rel.state().head<3>()).norm() <= 1e-9);
 }
 
-TEST_CASE("Debye compensation restores r_min and the exit direction at a charge cost", "[charge][cvode][compensation]") {
+TEST_CASE("Debye compensation restores r_min and the exit direction at a charge cost",
+          "[charge][cvode][compensation]") {
   const ChargeSchedule ideal = plan(-0.01);
   const CompensatedSchedule c = compensate_debye(ideal, pair50, 15.0, 7.0, 50.0);
-  INFO("iterations " << c.iterations << ", residual " << c.residual << ", extra J2 " << c.extra_J2_c2 * 1e12 << " uC^2");
+  INFO("iterations " << c.iterations << ", residual " << c.residual << ", extra J2 " << c.extra_J2_c2 * 1e12
+                     << " uC^2");
   REQUIRE(c.converged);
   CHECK(std::abs(c.check.r_min_m - 7.0) <= 1e-8);
   CHECK(c.check.exit_angle_deg <= 1e-6);

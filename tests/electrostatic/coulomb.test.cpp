@@ -1,6 +1,7 @@
+#include "cavoid/electrostatic/coulomb.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/electrostatic/coulomb.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
@@ -33,7 +34,8 @@ TEST_CASE("relative acceleration equals the difference of the inertial accelerat
     // Like charges repel: craft 2 is pushed along r.
     CHECK(relative.dot(r) > 0.0);
     // Momentum: m1 a1 + m2 a2 = 0.
-    CHECK((pair.m1_kg * d.segment<3>(6) + pair.m2_kg * d.segment<3>(9)).norm() <= 1e-12 * pair.m1_kg * d.segment<3>(6).norm());
+    CHECK((pair.m1_kg * d.segment<3>(6) + pair.m2_kg * d.segment<3>(9)).norm() <=
+          1e-12 * pair.m1_kg * d.segment<3>(6).norm());
   }
 }
 

@@ -1,8 +1,8 @@
-#include <catch2/catch.hpp>
+#include "cavoid/impulsive/box_exit.hpp"
 
+#include <catch2/catch.hpp>
 #include <random>
 
-#include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
 #include "tolerances.hpp"
 
@@ -16,7 +16,8 @@ struct Case {
 };
 std::vector<Case> memo_cases() {
   std::vector<Case> cases;
-  for (const auto& p : regime_presets()) cases.push_back({p.name.c_str(), CircularOrbit::from_altitude(p.altitude_m), p.box});
+  for (const auto& p : regime_presets())
+    cases.push_back({p.name.c_str(), CircularOrbit::from_altitude(p.altitude_m), p.box});
   return cases;
 }
 Vector3d random_unit(std::mt19937_64& rng) {
@@ -70,8 +71,9 @@ TEST_CASE("ddv_dt is the derivative of dv_min with respect to the burn time", "[
     for (double t : {1000.0, 7200.0, 30 * 3600.0, 70 * 3600.0}) {
       const double h = 1e-2;  // s; truncation ~ h^2 |dv'''| negligible, rounding ~ 1e-16 dv / h
       const auto m = box_exit_min_dv(c.orbit, t, c.box);
-      const double fd = (box_exit_min_dv(c.orbit, t + h, c.box).dv_norm_mps -
-                         box_exit_min_dv(c.orbit, t - h, c.box).dv_norm_mps) / (2 * h);
+      const double fd =
+          (box_exit_min_dv(c.orbit, t + h, c.box).dv_norm_mps - box_exit_min_dv(c.orbit, t - h, c.box).dv_norm_mps) /
+          (2 * h);
       INFO(c.name << " t = " << t << ": analytic " << m.ddv_dt_mps_per_s << ", finite difference " << fd);
       CHECK(test::close(m.ddv_dt_mps_per_s, fd, 1e-6, 1e-12 * m.dv_norm_mps));
     }
@@ -141,9 +143,11 @@ TEST_CASE("box_exit rejects bad input - naming the value", "[box_exit][errors]")
   CHECK_THROWS_WITH(box_exit_min_dv(leo, -5.0, box), Contains("t_before_tca_s = -5"));
   CHECK_THROWS_WITH(box_exit_min_dv(leo, 0.0, box), Contains("t_before_tca_s = 0"));
   CHECK_THROWS_WITH(box_exit_min_dv(leo, std::nan(""), box), Contains("t_before_tca_s = nan"));
-  CHECK_THROWS_WITH(box_exit_min_dv(leo, 60.0, ProximityBox{Vector3d(200, -1, 1000)}), Contains("in-track") && Contains("-1"));
+  CHECK_THROWS_WITH(box_exit_min_dv(leo, 60.0, ProximityBox{Vector3d(200, -1, 1000)}),
+                    Contains("in-track") && Contains("-1"));
   CHECK_THROWS_WITH(box_exit_min_dv(CircularOrbit{-7e6}, 60.0, box), Contains("semi_major_axis_m = -7000000"));
-  CHECK_THROWS_WITH(box_exit_window_optimum(leo, 7200, 3600, box), Contains("t_min_s = 7200") && Contains("t_max_s = 3600"));
+  CHECK_THROWS_WITH(box_exit_window_optimum(leo, 7200, 3600, box),
+                    Contains("t_min_s = 7200") && Contains("t_max_s = 3600"));
   CHECK_THROWS_AS(CircularOrbit::from_altitude(0.0), cavoid::invalid_argument);
   CHECK_THROWS_AS(CircularOrbit::from_altitude(std::numeric_limits<double>::infinity()), std::invalid_argument);
 }

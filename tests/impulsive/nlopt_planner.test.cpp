@@ -1,17 +1,17 @@
+#include "cavoid/impulsive/nlopt_planner.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/impulsive/box_exit.hpp"
-#include "cavoid/relative/cw.hpp"
-#include "cavoid/impulsive/sweep.hpp"
 #include "cavoid/conjunction/box_exit_criterion.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
+#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/relative/cw.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
 
-TEST_CASE("NLopt matches the closed form at every point of the default sweeps - with zero failures",
-          "[nlopt][sweep]") {
+TEST_CASE("NLopt matches the closed form at every point of the default sweeps - with zero failures", "[nlopt][sweep]") {
   const SweepSettings defaults;  // 72 h to 3 min before TCA in 60 s steps: cavoid-sweep's defaults
   for (const auto& preset : regime_presets()) {
     const auto orbit = CircularOrbit::from_altitude(preset.altitude_m);
@@ -55,9 +55,9 @@ TEST_CASE("NLopt with a free burn time finds the exact window optimum", "[nlopt]
     for (Window w : {Window{1, 72}, Window{0.05, 6}, Window{0.25, 2}, Window{10, 11}}) {
       const auto exact = box_exit_window_optimum(orbit, w.lo_h * 3600, w.hi_h * 3600, preset.box);
       const auto solved = solve_nlopt({orbit, &criterion, w.lo_h * 3600, w.hi_h * 3600});
-      INFO(preset.name << " window [" << w.lo_h << ", " << w.hi_h << "] h: exact " << exact.manoeuvre.dv_norm_mps << " at "
-                       << exact.t_before_tca_s << " s; nlopt " << solved.dv_norm_mps << " at " << solved.t_before_tca_s
-                       << " s: " << solved.message);
+      INFO(preset.name << " window [" << w.lo_h << ", " << w.hi_h << "] h: exact " << exact.manoeuvre.dv_norm_mps
+                       << " at " << exact.t_before_tca_s << " s; nlopt " << solved.dv_norm_mps << " at "
+                       << solved.t_before_tca_s << " s: " << solved.message);
       REQUIRE(solved.status == SolveStatus::ok);
       CHECK(test::close(solved.dv_norm_mps, exact.manoeuvre.dv_norm_mps, test::nlopt_vs_exact_rel));
       CHECK(solved.t_before_tca_s >= w.lo_h * 3600);

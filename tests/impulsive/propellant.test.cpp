@@ -1,6 +1,7 @@
+#include "cavoid/impulsive/propellant.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/impulsive/propellant.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;

@@ -1,10 +1,10 @@
-#include <catch2/catch.hpp>
+#include "cavoid/impulsive/sweep.hpp"
 
+#include <catch2/catch.hpp>
 #include <sstream>
 
-#include "cavoid/impulsive/sweep.hpp"
-#include "cavoid/io/sweep_csv.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
+#include "cavoid/io/sweep_csv.hpp"
 
 using namespace cavoid;
 

@@ -1,6 +1,7 @@
+#include "cavoid/impulsive/thrusters.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/impulsive/thrusters.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
@@ -13,8 +14,8 @@ struct Table3Row {
   double half_last_digit_g;  // the printed precision
 };
 const Table3Row table3[] = {
-    {"electric", 0.002, 0.0005},  {"bipropellant", 0.0022, 0.00005}, {"solid", 0.0034, 0.00005},
-    {"monopropellant", 0.0043, 0.00005}, {"cold-gas", 0.014, 0.0005}, {"mems", 0.091, 0.0005},
+    {"electric", 0.002, 0.0005},         {"bipropellant", 0.0022, 0.00005}, {"solid", 0.0034, 0.00005},
+    {"monopropellant", 0.0043, 0.00005}, {"cold-gas", 0.014, 0.0005},       {"mems", 0.091, 0.0005},
 };
 double table3_propellant_g(double exhaust_velocity_mps) {
   return 1e3 * propellant_from_final_mass_kg(0.01, exhaust_velocity_mps, 1.0);
@@ -44,6 +45,7 @@ TEST_CASE("Table 3 is reproduced at each thruster's maximum I_sp - except Electr
 }
 
 TEST_CASE("unknown thrusters are rejected with the list of known ones", "[thrusters][errors]") {
-  CHECK_THROWS_WITH(find_thruster("warp"), Catch::Matchers::Contains("'warp'") && Catch::Matchers::Contains("cold-gas"));
+  CHECK_THROWS_WITH(find_thruster("warp"),
+                    Catch::Matchers::Contains("'warp'") && Catch::Matchers::Contains("cold-gas"));
   CHECK(thruster_catalogue().size() == 6);
 }

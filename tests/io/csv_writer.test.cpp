@@ -1,18 +1,19 @@
-#include <catch2/catch.hpp>
+#include "cavoid/io/csv_writer.hpp"
 
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "cavoid/io/csv_writer.hpp"
 #include "cavoid/io/output_file.hpp"
 
 using namespace cavoid;
 namespace fs = std::filesystem;
 
 TEST_CASE("numbers are printed shortest-round-trip", "[csv]") {
-  for (double v : {0.1, 1.0 / 3.0, 6.02214076e23, -2.2250738585072014e-308, 259200.0}) CHECK(std::stod(format_shortest(v)) == v);
+  for (double v : {0.1, 1.0 / 3.0, 6.02214076e23, -2.2250738585072014e-308, 259200.0})
+    CHECK(std::stod(format_shortest(v)) == v);
   CHECK(format_shortest(0.1) == "0.1");
   CHECK(format_shortest(std::numeric_limits<double>::infinity()) == "inf");
 }

@@ -1,6 +1,7 @@
+#include "cavoid/numerics/cvode_integrator.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "cavoid/numerics/cvode_integrator.hpp"
 #include "cavoid/core/errors.hpp"
 
 using namespace cavoid;

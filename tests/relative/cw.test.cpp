@@ -1,10 +1,10 @@
-#include <catch2/catch.hpp>
+#include "cavoid/relative/cw.hpp"
 
+#include <catch2/catch.hpp>
 #include <random>
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
-#include "cavoid/relative/cw.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
@@ -14,7 +14,6 @@ const double n_leo = CircularOrbit::from_altitude(800e3).mean_motion_radps();
 const double n_geo = CircularOrbit::from_altitude(35786e3).mean_motion_radps();
 
 double rel_matrix_error(const Matrix6d& a, const Matrix6d& b) { return (a - b).norm() / std::max(a.norm(), b.norm()); }
-
 
 /// Memo Eq. (1) as printed, with t the elapsed time and omega the mean motion.
 Vector6d memo_eq1(const Vector6d& s0, double w, double t) {
@@ -31,9 +30,7 @@ Vector6d memo_eq1(const Vector6d& s0, double w, double t) {
 }
 }  // namespace
 
-TEST_CASE("Phi(0) is the identity", "[cw]") {
-  CHECK(cw_stm(n_leo, 0.0) == Matrix6d::Identity());
-}
+TEST_CASE("Phi(0) is the identity", "[cw]") { CHECK(cw_stm(n_leo, 0.0) == Matrix6d::Identity()); }
 
 TEST_CASE("Phi(a + b) = Phi(a) Phi(b) and Phi(-t) = Phi(t)^-1", "[cw][property]") {
   std::mt19937_64 rng(1);
@@ -97,11 +94,9 @@ TEST_CASE("CVODE integration of the CW equations agrees with the STM to 1e-9", "
       CvodeOptions options;
       options.relative_tolerance = 1e-13;
       options.absolute_tolerance = 1e-13;
-      CvodeIntegrator integrator(
-          [n](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) {
-            ydot = cw_derivative<double>(y, n);
-          },
-          s0, 0.0, options);
+      CvodeIntegrator integrator([n](double, const Eigen::Ref<const Eigen::VectorXd>& y,
+                                     Eigen::Ref<Eigen::VectorXd> ydot) { ydot = cw_derivative<double>(y, n); },
+                                 s0, 0.0, options);
       for (double orbits : {0.25, 1.0, 3.0}) {
         const double t = orbits * period;
         integrator.advance_to(t);

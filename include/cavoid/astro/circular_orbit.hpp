@@ -15,7 +15,9 @@ struct CircularOrbit {
   double mu_m3ps2 = constants::earth_mu_m3ps2;
 
   /// Mean motion n = sqrt(mu / a^3) [rad/s], the memo's omega in Eq. (1).
-  double mean_motion_radps() const { return std::sqrt(mu_m3ps2 / (semi_major_axis_m * semi_major_axis_m * semi_major_axis_m)); }
+  double mean_motion_radps() const {
+    return std::sqrt(mu_m3ps2 / (semi_major_axis_m * semi_major_axis_m * semi_major_axis_m));
+  }
 
   /// Orbital period 2 pi / n [s].
   double period_s() const { return 2.0 * constants::pi / mean_motion_radps(); }
@@ -27,8 +29,7 @@ struct CircularOrbit {
   }
 
   /// Circular orbit at an altitude [m] above a spherical body of the given radius [m].
-  static CircularOrbit from_altitude(double altitude_m,
-                                     double body_radius_m = constants::earth_equatorial_radius_m,
+  static CircularOrbit from_altitude(double altitude_m, double body_radius_m = constants::earth_equatorial_radius_m,
                                      double mu_m3ps2 = constants::earth_mu_m3ps2) {
     detail::require_positive("altitude_m", altitude_m);
     detail::require_positive("body_radius_m", body_radius_m);

@@ -17,10 +17,9 @@
 ///    imaginary for mu < 0, and its Eq. 19 sqrt(mu/a), a speed).
 ///  * parabola (e = 1 within parabolic_eccentricity_tolerance): Barker's equation.
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Geometry>
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/eigen_types.hpp"
@@ -32,10 +31,14 @@ enum class ConicType { ellipse, parabola, attractive_hyperbola, repulsive_hyperb
 
 inline const char* conic_type_name(ConicType type) {
   switch (type) {
-    case ConicType::ellipse: return "ellipse";
-    case ConicType::parabola: return "parabola";
-    case ConicType::attractive_hyperbola: return "attractive hyperbola";
-    case ConicType::repulsive_hyperbola: return "repulsive hyperbola";
+    case ConicType::ellipse:
+      return "ellipse";
+    case ConicType::parabola:
+      return "parabola";
+    case ConicType::attractive_hyperbola:
+      return "attractive hyperbola";
+    case ConicType::repulsive_hyperbola:
+      return "repulsive hyperbola";
   }
   return "unknown";
 }
@@ -54,13 +57,13 @@ struct KeplerState {
 /// Invariants of the conic through a state.
 struct Conic {
   double mu_m3ps2;
-  Vector3d h_vec;     ///< r x v [m^2/s]
-  double h;           ///< |h| [m^2/s]
-  Vector3d c_vec;     ///< v x h - mu r_hat [m^3/s^2]
-  double e;           ///< |c| / |mu|
-  double p_m;         ///< semi-latus rectum h^2 / |mu|
-  double energy;      ///< v^2/2 - mu/r [m^2/s^2]
-  double a_m;         ///< -mu / (2 energy): > 0 ellipse and repulsive, < 0 attractive hyperbola, inf parabola
+  Vector3d h_vec;  ///< r x v [m^2/s]
+  double h;        ///< |h| [m^2/s]
+  Vector3d c_vec;  ///< v x h - mu r_hat [m^3/s^2]
+  double e;        ///< |c| / |mu|
+  double p_m;      ///< semi-latus rectum h^2 / |mu|
+  double energy;   ///< v^2/2 - mu/r [m^2/s^2]
+  double a_m;      ///< -mu / (2 energy): > 0 ellipse and repulsive, < 0 attractive hyperbola, inf parabola
   ConicType type;
   Vector3d p_hat, q_hat;  ///< perifocal axes: towards periapsis, and h_hat x p_hat
 
@@ -131,14 +134,17 @@ inline Conic conic_from_state(const KeplerState& s, double mu_m3ps2) {
     k.type = k.e < 1.0 ? ConicType::ellipse : ConicType::attractive_hyperbola;
   }
   const Vector3d h_hat = k.h_vec / k.h;
-  k.p_hat = (k.type == ConicType::ellipse && k.e < circular_eccentricity_tolerance) ? Vector3d(s.r_m / r)
-                                                                                    : Vector3d(k.c_vec / k.c_vec.norm());
+  k.p_hat = (k.type == ConicType::ellipse && k.e < circular_eccentricity_tolerance)
+                ? Vector3d(s.r_m / r)
+                : Vector3d(k.c_vec / k.c_vec.norm());
   k.q_hat = h_hat.cross(k.p_hat);
   return k;
 }
 
 /// True anomaly [rad] of a position on the conic, in (-pi, pi].
-inline double true_anomaly(const Conic& k, const Vector3d& r_m) { return std::atan2(k.q_hat.dot(r_m), k.p_hat.dot(r_m)); }
+inline double true_anomaly(const Conic& k, const Vector3d& r_m) {
+  return std::atan2(k.q_hat.dot(r_m), k.p_hat.dot(r_m));
+}
 
 /// State at true anomaly f on the conic. Throws if f lies outside the conic's range.
 inline KeplerState state_at_true_anomaly(const Conic& k, double f) {
@@ -208,8 +214,8 @@ inline double true_anomaly_at_time(const Conic& k, double t_from_periapsis_s) {
     case ConicType::attractive_hyperbola: {
       // e sinh H - H = M brackets H: (e-1) sinh H <= M and e sinh H >= M.
       const double H = detail::solve_increasing([e](double x) { return e * std::sinh(x) - x; },
-                                                [e](double x) { return e * std::cosh(x) - 1.0; }, m,
-                                                std::asinh(m / e), std::asinh(m / (e - 1.0)));
+                                                [e](double x) { return e * std::cosh(x) - 1.0; }, m, std::asinh(m / e),
+                                                std::asinh(m / (e - 1.0)));
       return sign * 2.0 * std::atan(std::sqrt((e + 1.0) / (e - 1.0)) * std::tanh(0.5 * H));
     }
     case ConicType::repulsive_hyperbola: {
@@ -219,7 +225,8 @@ inline double true_anomaly_at_time(const Conic& k, double t_from_periapsis_s) {
                                                 std::asinh(m / (e + 1.0)), std::asinh(m / e));
       return sign * 2.0 * std::atan(std::sqrt((e - 1.0) / (e + 1.0)) * std::tanh(0.5 * H));
     }
-    case ConicType::parabola: break;
+    case ConicType::parabola:
+      break;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }

@@ -17,9 +17,12 @@ enum class Axis { radial = 0, intrack = 1, crosstrack = 2 };
 /// "radial", "intrack" or "crosstrack": the spelling used in CSV output.
 inline const char* axis_name(Axis axis) {
   switch (axis) {
-    case Axis::radial: return "radial";
-    case Axis::intrack: return "intrack";
-    case Axis::crosstrack: return "crosstrack";
+    case Axis::radial:
+      return "radial";
+    case Axis::intrack:
+      return "intrack";
+    case Axis::crosstrack:
+      return "crosstrack";
   }
   return "unknown";
 }

@@ -26,7 +26,7 @@ struct MuIOptimum {
 /// search refines it to a relative width of 1e-10. J1 has a kink at Q_I = |Q_II|, which
 /// golden section handles (it needs unimodality, not smoothness). mu_I_max_abs <= 0 means
 /// 100 |mu_I,c|. Throws cavoid::invalid_argument if no mu_I in the range gives a schedule.
-MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request, ChargeCost cost,
-                         double mu_I_max_abs = 0.0);
+MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
+                         ChargeCost cost, double mu_I_max_abs = 0.0);
 
 }  // namespace cavoid

@@ -98,7 +98,8 @@ double circular_mu_I(const KeplerState& at_A, double rho_m);
 double critical_impact_parameter_m(double r_o_m, double r_s_m);
 
 /// Eq. (61): lower bound of Q_I [C^2] (circular transition, gamma = 1).
-double minimum_phase_I_charge_product_c2(const ChargedPair& pair, double r_o_m, double r_s_m, double d_m, double v0_mps);
+double minimum_phase_I_charge_product_c2(const ChargedPair& pair, double r_o_m, double r_s_m, double d_m,
+                                         double v0_mps);
 
 /// Eq. (63) corrected: the largest approach speed [m/s] that Q_I,max [C^2] can turn,
 /// v0 = sqrt(2 Q k_c (m1 + m2) r_s (r_o - r_s) / (m1 m2 r_o (r_s^2 - d^2))).

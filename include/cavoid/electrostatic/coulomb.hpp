@@ -38,9 +38,13 @@ struct ChargedPair {
     detail::require_positive("coulomb_constant", coulomb_constant);
   }
   /// Eq. (6): mu [m^3/s^2] for the charge product Q [C^2].
-  double mu_from_charge_product(double q_c2) const { return -coulomb_constant * q_c2 * (m1_kg + m2_kg) / (m1_kg * m2_kg); }
+  double mu_from_charge_product(double q_c2) const {
+    return -coulomb_constant * q_c2 * (m1_kg + m2_kg) / (m1_kg * m2_kg);
+  }
   /// Inverse of Eq. (6): Q [C^2] for mu [m^3/s^2].
-  double charge_product_from_mu(double mu_m3ps2) const { return -mu_m3ps2 * m1_kg * m2_kg / (coulomb_constant * (m1_kg + m2_kg)); }
+  double charge_product_from_mu(double mu_m3ps2) const {
+    return -mu_m3ps2 * m1_kg * m2_kg / (coulomb_constant * (m1_kg + m2_kg));
+  }
 };
 
 /// Debye shielding factor of Eqs. (2)-(5): (1 + r/lambda) exp(-r/lambda); 1 for lambda = inf.
@@ -55,7 +59,8 @@ Scalar debye_factor(const Scalar& r_m, double debye_length_m) {
 /// Relative acceleration rddot [m/s^2] of Eq. (5) written with mu (Eq. 6):
 /// rddot = -mu r / |r|^3 (1 + r/lambda) exp(-r/lambda).
 template <class Scalar>
-Vector3<Scalar> charged_relative_acceleration(const Vector3<Scalar>& r_m, const Scalar& mu_m3ps2, double debye_length_m) {
+Vector3<Scalar> charged_relative_acceleration(const Vector3<Scalar>& r_m, const Scalar& mu_m3ps2,
+                                              double debye_length_m) {
   using std::sqrt;
   const Scalar r2 = r_m.squaredNorm();
   const Scalar r = sqrt(r2);

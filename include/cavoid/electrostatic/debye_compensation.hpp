@@ -37,8 +37,8 @@ struct CompensatedSchedule {
 };
 
 /// Throws cavoid::invalid_argument for a non-positive Debye length or gamma r_s.
-CompensatedSchedule compensate_debye(const ChargeSchedule& ideal, const ChargedPair& pair, double r_o_m,
-                                     double rho_m, double debye_length_m, const CompensationOptions& options = {});
+CompensatedSchedule compensate_debye(const ChargeSchedule& ideal, const ChargedPair& pair, double r_o_m, double rho_m,
+                                     double debye_length_m, const CompensationOptions& options = {});
 
 /// max(Q_I, |Q_II|, |Q_III|) and the time average of |Q| over the three phases [C^2]
 /// (for the ideal schedule these are Eq. (66)'s J1 and J2).

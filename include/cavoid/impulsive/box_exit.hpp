@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/relative/cw.hpp"
-#include "cavoid/core/errors.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/core/errors.hpp"
+#include "cavoid/relative/cw.hpp"
 
 namespace cavoid {
 
@@ -44,8 +44,7 @@ Vector3<Scalar> face_costs_mps(const Matrix3<Scalar>& phi_rv, const ProximityBox
   Vector3<Scalar> cost;
   for (int i = 0; i < 3; ++i) {
     const Scalar row_norm = phi_rv.row(i).norm();
-    cost(i) = row_norm > Scalar(0) ? Scalar(box.half_size_m(i)) / row_norm
-                                   : std::numeric_limits<Scalar>::infinity();
+    cost(i) = row_norm > Scalar(0) ? Scalar(box.half_size_m(i)) / row_norm : std::numeric_limits<Scalar>::infinity();
   }
   return cost;
 }
@@ -124,17 +123,17 @@ inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, 
   if (t_min_s > t_max_s)
     throw invalid_argument("burn window is empty: t_min_s = " + detail::format_value(t_min_s) +
                            " > t_max_s = " + detail::format_value(t_max_s));
-  if (grid_points_per_period < 16) detail::throw_invalid("grid_points_per_period", grid_points_per_period, "must be >= 16");
+  if (grid_points_per_period < 16)
+    detail::throw_invalid("grid_points_per_period", grid_points_per_period, "must be >= 16");
 
   // df_i/dt = 2 a_i . a_i' / p_i^2; the sign is all the bisection needs.
-  auto slope = [&](int axis, double t) {
-    return cw_phi_rv(n, t).row(axis).dot(cw_phi_vv(n, t).row(axis));
-  };
+  auto slope = [&](int axis, double t) { return cw_phi_rv(n, t).row(axis).dot(cw_phi_vv(n, t).row(axis)); };
   std::vector<double> candidates{t_min_s, t_max_s};
   const double period = orbit.period_s();
   const double wanted = std::ceil((t_max_s - t_min_s) / period * grid_points_per_period);
   if (wanted > 1e8)
-    throw invalid_argument("burn window of " + detail::format_value(t_max_s - t_min_s) + " s spans more than 1e8 grid points");
+    throw invalid_argument("burn window of " + detail::format_value(t_max_s - t_min_s) +
+                           " s spans more than 1e8 grid points");
   const int intervals = std::max(1, static_cast<int>(wanted));
   const double h = (t_max_s - t_min_s) / intervals;
   for (int axis = 0; axis < 3; ++axis) {

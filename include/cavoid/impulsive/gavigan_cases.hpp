@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/core/eigen_types.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/core/eigen_types.hpp"
 
 namespace cavoid {
 

@@ -16,8 +16,8 @@
 #include <string>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/core/eigen_types.hpp"
 #include "cavoid/conjunction/tca_criterion.hpp"
+#include "cavoid/core/eigen_types.hpp"
 
 namespace cavoid {
 

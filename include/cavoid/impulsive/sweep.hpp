@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/impulsive/box_exit.hpp"
+#include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 
 namespace cavoid {

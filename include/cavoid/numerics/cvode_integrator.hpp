@@ -4,11 +4,10 @@
 /// fixed-point iteration, state held in an Eigen vector that CVODE uses in place (no copies).
 /// SUNDIALS headers stay private to the library.
 
+#include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <stdexcept>
-
-#include <Eigen/Core>
 
 namespace cavoid {
 
@@ -31,7 +30,8 @@ struct CvodeOptions {
 class CvodeIntegrator {
  public:
   /// dy/dt = rhs(t, y) written into ydot.
-  using Rhs = std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot)>;
+  using Rhs =
+      std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot)>;
 
   /// Starts at (t0, y0). Throws cavoid::invalid_argument for empty/non-finite input or bad tolerances.
   CvodeIntegrator(Rhs rhs, const Eigen::VectorXd& y0, double t0, const CvodeOptions& options = {});
