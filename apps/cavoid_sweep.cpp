@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   std::optional<double> altitude_km;
   std::vector<double> box_km;
   double earth_radius_km = cavoid::constants::earth_equatorial_radius_m / 1e3;
-  double mu_km3ps2 = cavoid::constants::earth_mu_m3ps2 / 1e9;
+  double mu_km3ps2 = cavoid::constants::gavigan_memo_earth_mu_m3ps2 / 1e9;
   cavoid::SweepSettings settings;
   double from_h = settings.from_before_tca_s / 3600.0;
   double to_h = settings.to_before_tca_s / 3600.0;

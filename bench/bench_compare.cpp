@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   if (argc < 4) return 2;
   const RegimePreset& preset = find_regime(argv[2]);
   const int reps = std::atoi(argv[3]);
-  const auto orbit = CircularOrbit::from_altitude(preset.altitude_m);
+  const auto orbit = preset.orbit();
   const double n = orbit.mean_motion_radps();
   const BoxExitCriterion criterion(preset.box);
   if (mode == "fixed") {

@@ -20,7 +20,7 @@ int main() {
   int failures = 0;
 
   for (const auto& preset : regime_presets()) {
-    const auto orbit = CircularOrbit::from_altitude(preset.altitude_m);
+    const auto orbit = preset.orbit();
     const double n = orbit.mean_motion_radps();
     const double closed = median_seconds(7, [&] {
       double acc = 0.0;
@@ -45,7 +45,7 @@ int main() {
     std::ostringstream csv;
     write_sweep_csv_header(csv, both);
     for (const auto& preset : regime_presets()) {
-      const SweepCase c{preset.name, CircularOrbit::from_altitude(preset.altitude_m), preset.box};
+      const SweepCase c{preset.name, preset.orbit(), preset.box};
       write_sweep_csv_rows(csv, both, run_sweep(c, both));
     }
     sink = static_cast<double>(csv.str().size());

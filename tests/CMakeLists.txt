@@ -19,6 +19,7 @@ add_executable(cavoid_tests
   impulsive/thrusters.test.cpp
   io/csv_writer.test.cpp
   numerics/cvode_integrator.test.cpp
+  numerics/roots.test.cpp
   relative/cw.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2)

@@ -4,3 +4,5 @@
 /// integrator.
 
 #include "cavoid/numerics/cvode_integrator.hpp"
+#include "cavoid/numerics/minimise_1d.hpp"
+#include "cavoid/numerics/roots.hpp"

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/relative/cw.hpp"
 #include "tolerances.hpp"
@@ -43,7 +44,7 @@ TEST_CASE("the box criterion's branches are the six faces of memo Eq. (4)", "[cr
 }
 
 TEST_CASE("a user-defined criterion plugs into the optimiser", "[criterion][nlopt]") {
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const double n = leo.mean_motion_radps();
   const SphereExit sphere(500.0);
   for (double t : {600.0, 3600.0, 6 * 3600.0, 48 * 3600.0}) {

@@ -16,8 +16,7 @@ struct Case {
 };
 std::vector<Case> memo_cases() {
   std::vector<Case> cases;
-  for (const auto& p : regime_presets())
-    cases.push_back({p.name.c_str(), CircularOrbit::from_altitude(p.altitude_m), p.box});
+  for (const auto& p : regime_presets()) cases.push_back({p.name.c_str(), p.orbit(), p.box});
   return cases;
 }
 Vector3d random_unit(std::mt19937_64& rng) {
@@ -92,7 +91,7 @@ TEST_CASE("Eq. (6) is the in-track-only impulse - never cheaper than the optimum
     }
   }
   // Where 4 sin(nt) = 3 nt (n t = 1.2757...), in-track thrust cannot move y at TCA.
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const double n = leo.mean_motion_radps();
   double lo = 1.0, hi = 1.5;  // bisection on 4 sin(u) - 3u
   for (int i = 0; i < 100; ++i) ((4 * std::sin(0.5 * (lo + hi)) - 1.5 * (lo + hi) > 0) ? lo : hi) = 0.5 * (lo + hi);
@@ -103,7 +102,7 @@ TEST_CASE("Eq. (6) is the in-track-only impulse - never cheaper than the optimum
 TEST_CASE("in-track thrust is nearly but not exactly optimal", "[box_exit]") {
   // Memo Section 4.1 claims in-track thrust is optimal. The optimum has a radial part
   // 2 (cos nt - 1) / n per unit in-track lever; at 72 h in LEO it adds ~1e-6 relative.
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const ProximityBox box{Vector3d(200, 1000, 1000)};
   const auto m = box_exit_min_dv(leo, 72 * 3600.0, box);
   CHECK(m.exit_axis == Axis::intrack);
@@ -137,7 +136,7 @@ TEST_CASE("window optimum agrees with a dense scan and is never beaten by it", "
 }
 
 TEST_CASE("box_exit rejects bad input - naming the value", "[box_exit][errors]") {
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const ProximityBox box{Vector3d(200, 1000, 1000)};
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(box_exit_min_dv(leo, -5.0, box), Contains("t_before_tca_s = -5"));

@@ -14,7 +14,7 @@ using namespace cavoid;
 TEST_CASE("NLopt matches the closed form at every point of the default sweeps - with zero failures", "[nlopt][sweep]") {
   const SweepSettings defaults;  // 72 h to 3 min before TCA in 60 s steps: cavoid-sweep's defaults
   for (const auto& preset : regime_presets()) {
-    const auto orbit = CircularOrbit::from_altitude(preset.altitude_m);
+    const auto orbit = preset.orbit();
     const double n = orbit.mean_motion_radps();
     const BoxExitCriterion criterion(preset.box);
     int not_ok = 0, wrong = 0, infeasible = 0;
@@ -50,7 +50,7 @@ TEST_CASE("NLopt with a free burn time finds the exact window optimum", "[nlopt]
     double lo_h, hi_h;
   };
   for (const auto& preset : regime_presets()) {
-    const auto orbit = CircularOrbit::from_altitude(preset.altitude_m);
+    const auto orbit = preset.orbit();
     const BoxExitCriterion criterion(preset.box);
     for (Window w : {Window{1, 72}, Window{0.05, 6}, Window{0.25, 2}, Window{10, 11}}) {
       const auto exact = box_exit_window_optimum(orbit, w.lo_h * 3600, w.hi_h * 3600, preset.box);
@@ -67,7 +67,7 @@ TEST_CASE("NLopt with a free burn time finds the exact window optimum", "[nlopt]
 }
 
 TEST_CASE("an unreachable box is reported as a failure - not as an answer", "[nlopt][errors]") {
-  const auto geo = CircularOrbit::from_altitude(35786e3);
+  const auto geo = memo_orbit_from_altitude(35786e3);
   const ProximityBox box{Vector3d(10e3, 10e3, 10e3)};
   const BoxExitCriterion criterion(box);
   const double t = 180.0;  // exact answer ~55 m/s
@@ -78,7 +78,7 @@ TEST_CASE("an unreachable box is reported as a failure - not as an answer", "[nl
 }
 
 TEST_CASE("the multistart is deterministic for a given seed", "[nlopt]") {
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const BoxExitCriterion criterion(ProximityBox{Vector3d(200, 1000, 1000)});
   const ImpulsiveProblem problem{leo, &criterion, 3600.0, 7200.0};
   const auto a = solve_nlopt(problem), b = solve_nlopt(problem);
@@ -89,7 +89,7 @@ TEST_CASE("the multistart is deterministic for a given seed", "[nlopt]") {
 
 TEST_CASE("solve_nlopt rejects bad problems - naming the value", "[nlopt][errors]") {
   using Catch::Matchers::Contains;
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const BoxExitCriterion criterion(ProximityBox{Vector3d(200, 1000, 1000)});
   CHECK_THROWS_WITH(solve_nlopt({leo, nullptr, 60, 60}), Contains("criterion is null"));
   CHECK_THROWS_WITH(solve_nlopt({leo, &criterion, 7200, 3600}), Contains("t_min_before_tca_s = 7200"));
@@ -102,7 +102,7 @@ TEST_CASE("solve_nlopt rejects bad problems - naming the value", "[nlopt][errors
 
 TEST_CASE("a local solve stopped early is rejected by the certificate", "[nlopt][certificate]") {
   // One evaluation per start: SLSQP returns MAXEVAL_REACHED (a "success" code) at its start.
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const BoxExitCriterion criterion(ProximityBox{Vector3d(200, 1000, 1000)});
   NloptOptions one_evaluation;
   one_evaluation.max_evaluations_per_start = 1;
@@ -132,7 +132,7 @@ class BrokenRadialFace final : public TcaCriterion {
 }  // namespace
 
 TEST_CASE("an uncertifiable branch makes the whole answer uncertified", "[nlopt][certificate]") {
-  const auto leo = CircularOrbit::from_altitude(800e3);
+  const auto leo = memo_orbit_from_altitude(800e3);
   const BrokenRadialFace criterion(ProximityBox{Vector3d(200, 1000, 1000)});
   const auto solved = solve_nlopt({leo, &criterion, 7200, 7200});
   CHECK(solved.status == SolveStatus::uncertified);

@@ -45,7 +45,7 @@ TEST_CASE("sweep rows carry the closed form - NLopt and propellant", "[sweep]") 
   settings.thruster = find_thruster("cold-gas");
   settings.mass_kg = 100;
   const auto& leo = find_regime("leo");
-  const SweepCase c{"leo", CircularOrbit::from_altitude(leo.altitude_m), leo.box};
+  const SweepCase c{"leo", leo.orbit(), leo.box};
   std::size_t progress_calls = 0;
   const auto rows = run_sweep(c, settings, [&](std::size_t, std::size_t) { ++progress_calls; });
   REQUIRE(rows.size() == 7);

@@ -4,14 +4,15 @@
 #include <random>
 
 #include "cavoid/astro/circular_orbit.hpp"
+#include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
 
 namespace {
-const double n_leo = CircularOrbit::from_altitude(800e3).mean_motion_radps();
-const double n_geo = CircularOrbit::from_altitude(35786e3).mean_motion_radps();
+const double n_leo = memo_orbit_from_altitude(800e3).mean_motion_radps();
+const double n_geo = memo_orbit_from_altitude(35786e3).mean_motion_radps();
 
 double rel_matrix_error(const Matrix6d& a, const Matrix6d& b) { return (a - b).norm() / std::max(a.norm(), b.norm()); }
 

@@ -9,10 +9,11 @@
 
 namespace cavoid {
 
-/// A circular reference orbit: semi-major axis [m] and central-body gravitational parameter [m^3/s^2].
+/// A circular reference orbit: semi-major axis [m] and central-body gravitational parameter
+/// [m^3/s^2] (default WGS-84 Earth; the memo's cases use gavigan_cases.hpp's value).
 struct CircularOrbit {
   double semi_major_axis_m;
-  double mu_m3ps2 = constants::earth_mu_m3ps2;
+  double mu_m3ps2 = constants::wgs84_earth_mu_m3ps2;
 
   /// Mean motion n = sqrt(mu / a^3) [rad/s], the memo's omega in Eq. (1).
   double mean_motion_radps() const {
@@ -30,7 +31,7 @@ struct CircularOrbit {
 
   /// Circular orbit at an altitude [m] above a spherical body of the given radius [m].
   static CircularOrbit from_altitude(double altitude_m, double body_radius_m = constants::earth_equatorial_radius_m,
-                                     double mu_m3ps2 = constants::earth_mu_m3ps2) {
+                                     double mu_m3ps2 = constants::wgs84_earth_mu_m3ps2) {
     detail::require_positive("altitude_m", altitude_m);
     detail::require_positive("body_radius_m", body_radius_m);
     CircularOrbit orbit{body_radius_m + altitude_m, mu_m3ps2};

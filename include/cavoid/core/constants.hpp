@@ -7,9 +7,13 @@ namespace cavoid::constants {
 /// pi to double precision (M_PI is not standard C++).
 inline constexpr double pi = 3.14159265358979323846;
 
-/// Earth's gravitational parameter [m^3/s^2]: the memo's value, 3.986004356e5 km^3/s^2
-/// (Annex A). Note that it differs from EGM96/WGS-84 (3.986004418e14) in the 8th digit.
-inline constexpr double earth_mu_m3ps2 = 3.986004356e14;
+/// Earth's gravitational parameter [m^3/s^2], WGS-84 / EGM-96 (NIMA TR8350.2, 3rd ed.):
+/// the value for real orbits and conjunction data. cavoid's default.
+inline constexpr double wgs84_earth_mu_m3ps2 = 3.986004418e14;
+
+/// The Gavigan (2013) memo's value, 3.986004356e5 km^3/s^2 (Annex A): 8th digit off
+/// WGS-84. Used only to reproduce the memo (gavigan_cases.hpp, cavoid-sweep's default).
+inline constexpr double gavigan_memo_earth_mu_m3ps2 = 3.986004356e14;
 
 /// Earth equatorial radius [m] (WGS-84), used to turn altitudes into semi-major axes.
 inline constexpr double earth_equatorial_radius_m = 6378137.0;

@@ -1,6 +1,19 @@
 #pragma once
 /// @file errors.hpp
-/// Exceptions thrown at cavoid's API edge, and the precondition checks that throw them.
+/// cavoid's one failure convention: the exceptions thrown at the API edge, and the
+/// precondition checks that throw them.
+///
+/// | what failed                                   | how it is reported                       | CLI exit |
+/// |-----------------------------------------------|------------------------------------------|----------|
+/// | the caller's input is outside the domain      | cavoid::invalid_argument                 | 2        |
+/// | valid input, but no solution exists           | cavoid::no_solution (says which condition fails) | 4 |
+/// | an optimiser's answer is not certified        | a result status (e.g. SolveStatus::uncertified) | 3  |
+/// | a root finder or shooting did not converge    | a result status, or cavoid::convergence_error    | 1  |
+/// | the ODE integrator failed                     | cavoid::integration_error (a convergence_error)  | 1  |
+/// | reading or writing a file failed              | cavoid::io_error                         | 1        |
+///
+/// A function documented to return a status (converged = false, SolveStatus::failed)
+/// never throws for that failure.
 
 #include <cmath>
 #include <sstream>
@@ -17,11 +30,29 @@ class invalid_argument : public std::invalid_argument {
 };
 
 /// Valid input for which the requested kind of solution does not exist (e.g. no
-/// periapsis-branch charge schedule for this mu_I). Sweeps and optimisers skip such
-/// values; every other invalid_argument is a caller error and propagates.
-class no_solution : public invalid_argument {
+/// periapsis-branch charge schedule for this mu_I). Not an invalid_argument: the input
+/// was fine. Sweeps record such points with a status and go on.
+class no_solution : public std::runtime_error {
  public:
-  using invalid_argument::invalid_argument;
+  using std::runtime_error::runtime_error;
+};
+
+/// An iterative method (root finder, shooting, integrator) did not reach its tolerance.
+class convergence_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The ODE integrator (CVODE) failed; the message carries its flag name.
+class integration_error : public convergence_error {
+ public:
+  using convergence_error::convergence_error;
+};
+
+/// Reading or writing a file or stream failed; the message names the path and the reason.
+class io_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 namespace detail {

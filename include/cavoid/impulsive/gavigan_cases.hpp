@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/core/constants.hpp"
 #include "cavoid/core/eigen_types.hpp"
 
 namespace cavoid {
@@ -17,7 +19,15 @@ struct RegimePreset {
   double altitude_m;
   /// Proximity box half sizes [m], Table 1.
   ProximityBox box;
+
+  /// The circular orbit at this altitude with the memo's mu and the WGS-84 radius.
+  CircularOrbit orbit() const;
 };
+
+/// A circular Earth orbit at `altitude_m` [m] with the memo's mu (Annex A,
+/// constants::gavigan_memo_earth_mu_m3ps2) and the WGS-84 equatorial radius: the orbits
+/// the memo's numbers were computed on.
+CircularOrbit memo_orbit_from_altitude(double altitude_m);
 
 /// LEO: 800 km altitude, box 0.2 / 1 / 1 km. GEO: 35 786 km altitude, box 10 / 10 / 10 km.
 const std::vector<RegimePreset>& regime_presets();

@@ -9,13 +9,9 @@
 #include <memory>
 #include <stdexcept>
 
-namespace cavoid {
+#include "cavoid/core/errors.hpp"
 
-/// Thrown when CVODE reports a failure (the message carries CVODE's flag name).
-class integration_error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace cavoid {
 
 struct CvodeOptions {
   /// Local error control: |e_i| <= relative_tolerance |y_i| + absolute_tolerance.
