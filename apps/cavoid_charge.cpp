@@ -44,17 +44,13 @@ struct Inputs {
   }
 };
 
-void add_vector(CLI::App& app, const std::string& name, std::vector<double>& target, const std::string& help) {
-  app.add_option(name, target, help)->expected(3)->delimiter(',')->check(finite_number)->capture_default_str();
-}
-
 void add_common(CLI::App& app, Inputs& in, bool planning) {
   app.add_option("--m1-kg", in.m1_kg, "Mass of craft 1 [kg]")->check(finite_positive)->capture_default_str();
   app.add_option("--m2-kg", in.m2_kg, "Mass of craft 2 [kg]")->check(finite_positive)->capture_default_str();
-  add_vector(app, "--r1-m", in.r1, "Initial inertial position of craft 1 x,y,z [m]");
-  add_vector(app, "--v1-mps", in.v1, "Initial inertial velocity of craft 1 x,y,z [m/s]");
-  add_vector(app, "--r2-m", in.r2, "Initial inertial position of craft 2 x,y,z [m]");
-  add_vector(app, "--v2-mps", in.v2, "Initial inertial velocity of craft 2 x,y,z [m/s]");
+  cavoid::cli::add_vector3_option(app, "--r1-m", in.r1, "Initial inertial position of craft 1 x,y,z [m]");
+  cavoid::cli::add_vector3_option(app, "--v1-mps", in.v1, "Initial inertial velocity of craft 1 x,y,z [m/s]");
+  cavoid::cli::add_vector3_option(app, "--r2-m", in.r2, "Initial inertial position of craft 2 x,y,z [m]");
+  cavoid::cli::add_vector3_option(app, "--v2-mps", in.v2, "Initial inertial velocity of craft 2 x,y,z [m/s]");
   app.add_option("--r-o-m", in.r_o_m, "Trigger separation r_o [m]: charging starts when the drift reaches it")
       ->check(finite_positive)
       ->capture_default_str();
@@ -298,7 +294,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--to", hi, "Sweep end: |mu_I| (default 20 |mu_I,c|) or d [m] (default 0.999 gamma r_s)")
       ->check(finite_positive);
   sweep_cmd->add_option("--points", points, "Number of sweep values")
-      ->check(CLI::Range(2, 1000000))
+      ->check(cavoid::cli::whole_number_in_range(2, 1000000))
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
 

@@ -5,8 +5,10 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,11 +87,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"leo", "geo", "both"}));
   app.add_option("--altitude-km", altitude_km, "Circular-orbit altitude [km]; overrides the regime's")
       ->check(finite_positive);
-  app.add_option("--box-km", box_km,
-                 "Proximity box half sizes R,I,C [km] (radial,in-track,cross-track); overrides the regime's")
-      ->expected(3)
-      ->delimiter(',')
-      ->check(finite_positive);
+  cavoid::cli::add_vector3_option(
+      app, "--box-km", box_km,
+      "Proximity box half sizes R,I,C [km] (radial,in-track,cross-track); overrides the regime's", true);
   app.add_option("--earth-radius-km", earth_radius_km,
                  "Earth equatorial radius [km] for altitude -> semi-major axis (default 6378.137, WGS-84)")
       ->check(finite_positive);
@@ -111,11 +111,13 @@ int main(int argc, char** argv) {
   app.add_option("--dv-max-mps", settings.dv_max_mps, "Bound on each impulse component for NLopt [m/s]")
       ->capture_default_str()
       ->check(finite_positive);
-  app.add_option("--seed", settings.nlopt.seed, "Seed of NLopt's start points")->capture_default_str();
+  app.add_option("--seed", settings.nlopt.seed, "Seed of NLopt's start points")
+      ->capture_default_str()
+      ->check(cavoid::cli::whole_number_in_range(0, std::numeric_limits<std::uint64_t>::max()));
   app.add_option("--starts", settings.nlopt.starts_per_branch,
                  "NLopt random starts per pair of opposite box faces (a - face mirrors its + face)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
+      ->check(cavoid::cli::whole_number_in_range(1, 1000));
   app.add_option("--thruster", thruster,
                  "Add propellant_kg for this thruster of memo Table 2 at its maximum I_sp (g0 = 9.81): " +
                      cavoid::thruster_names());

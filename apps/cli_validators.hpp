@@ -1,36 +1,127 @@
 #pragma once
-// CLI11 validators shared by the cavoid command-line tools.
+// Strict parsing of numbers, whole numbers and 3-vectors for the cavoid command-line tools.
+// CLI11's own conversions accept "nan", "inf", hexadecimal ("0x10"), drop empty list
+// fields ("-16,,3,0" read as three numbers) and wrap negative unsigned values; these do not.
+// Every message quotes the value exactly as the user typed it.
 #include <CLI/CLI.hpp>
+#include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace cavoid::cli {
 
-/// A finite number (CLI11's checks let "nan" and "inf" through).
-inline bool parse_finite(const std::string& text, double& value) {
-  try {
-    std::size_t used = 0;
-    value = std::stod(text, &used);
-    return used == text.size() && std::isfinite(value);
-  } catch (const std::exception&) {
-    return false;
-  }
+/// Why `text` is not a finite decimal number, or nothing if it is one (stored in value).
+/// Accepts what std::strtod accepts in decimal form, including numbers too small to be
+/// normal doubles (1e-308); rejects hexadecimal, nan, inf, overflow, empty text and junk.
+inline std::optional<std::string> parse_decimal(const std::string& text, double& value) {
+  const std::string quoted = "'" + text + "'";
+  if (text.empty()) return "an empty value is not a number";
+  if (text.find_first_of("xXpP") != std::string::npos) return quoted + " is not a decimal number";
+  const char* begin = text.c_str();
+  if (std::isspace(static_cast<unsigned char>(*begin))) return quoted + " is not a number (leading blank)";
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  if (end == begin || *end != '\0') return quoted + " is not a number";
+  if (!std::isfinite(value)) return quoted + (errno == ERANGE ? " is too large for a double" : " is not finite");
+  return std::nullopt;  // ERANGE with a finite result is an underflow: the value is tiny, not wrong
 }
 
-/// Finite and > 0 (CLI::PositiveNumber accepts "nan": NaN <= 0 is false).
-inline const CLI::Validator finite_positive(
-    [](std::string& text) -> std::string {
-      double value = 0.0;
-      return parse_finite(text, value) && value > 0.0 ? std::string() : "value " + text + " is not a finite number > 0";
-    },
-    "POSITIVE");
+/// A CLI11 check from a predicate on the parsed number.
+template <class Predicate>
+CLI::Validator number_validator(Predicate accept, const std::string& requirement, const std::string& type_name) {
+  return CLI::Validator(
+      [accept, requirement](std::string& text) -> std::string {
+        double value = 0.0;
+        if (auto why = parse_decimal(text, value)) return *why;
+        return accept(value) ? std::string() : "'" + text + "' is not " + requirement;
+      },
+      type_name);
+}
 
-/// Any finite number.
-inline const CLI::Validator finite_number(
-    [](std::string& text) -> std::string {
-      double value = 0.0;
-      return parse_finite(text, value) ? std::string() : "value " + text + " is not a finite number";
-    },
-    "NUMBER");
+/// Any finite decimal number.
+inline const CLI::Validator finite_number = number_validator([](double) { return true; }, "a finite number", "NUMBER");
+/// Finite and > 0.
+inline const CLI::Validator finite_positive = number_validator([](double v) { return v > 0.0; }, "> 0", "POSITIVE");
+/// Finite and >= 0.
+inline const CLI::Validator finite_non_negative =
+    number_validator([](double v) { return v >= 0.0; }, ">= 0", "NON-NEGATIVE");
+/// Finite and in [lo, hi].
+inline CLI::Validator number_in_range(double lo, double hi) {
+  return number_validator([lo, hi](double v) { return v >= lo && v <= hi; },
+                          "in the range [" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]",
+                          "NUMBER");
+}
+
+/// A whole number in [lo, hi], written in decimal digits with an optional sign ("1.5",
+/// "1e3", "0x10" and "-1" for an unsigned option are rejected, naming the text).
+inline CLI::Validator whole_number_in_range(long long lo, unsigned long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        const std::string quoted = "'" + text + "'";
+        std::size_t i = text.size() > 0 && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+        if (i == text.size()) return quoted + " is not a whole number";
+        for (std::size_t k = i; k < text.size(); ++k)
+          if (text[k] < '0' || text[k] > '9') return quoted + " is not a whole number";
+        const bool negative = text[0] == '-';
+        errno = 0;
+        const unsigned long long magnitude = std::strtoull(text.c_str() + i, nullptr, 10);
+        const std::string range = "in the range " + std::to_string(lo) + " to " + std::to_string(hi);
+        if (errno == ERANGE) return quoted + " is not " + range;
+        if (negative ? (lo >= 0 || magnitude > static_cast<unsigned long long>(-(lo + 1)) + 1ULL)
+                     : (magnitude > hi || (lo > 0 && magnitude < static_cast<unsigned long long>(lo))))
+          return quoted + " is not " + range;
+        return std::string();
+      },
+      "INTEGER");
+}
+
+/// Why `text` is not exactly three comma-separated finite numbers, or nothing (stored in out).
+inline std::optional<std::string> parse_vector3(const std::string& text, std::array<double, 3>& out) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    fields.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  const std::string quoted = "'" + text + "'";
+  if (fields.size() != 3)
+    return quoted + " has " + std::to_string(fields.size()) + " fields; expected 3 numbers x,y,z separated by commas";
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (fields[k].empty()) return quoted + ": field " + std::to_string(k + 1) + " is empty";
+    if (auto why = parse_decimal(fields[k], out[k])) return quoted + ": field " + std::to_string(k + 1) + ": " + *why;
+  }
+  return std::nullopt;
+}
+
+/// Registers `name` as one argument "x,y,z" parsed strictly into target (3 elements).
+/// `positive` additionally requires every component > 0.
+inline CLI::Option* add_vector3_option(CLI::App& app, const std::string& name, std::vector<double>& target,
+                                       const std::string& help, bool positive = false) {
+  auto* option = app.add_option_function<std::string>(
+      name,
+      [&target, name, positive](const std::string& text) {
+        std::array<double, 3> v{};
+        if (auto why = parse_vector3(text, v)) throw CLI::ValidationError(name, *why);
+        for (std::size_t k = 0; positive && k < 3; ++k)
+          if (!(v[k] > 0.0))
+            throw CLI::ValidationError(name, "'" + text + "': field " + std::to_string(k + 1) + " is not > 0");
+        target.assign(v.begin(), v.end());
+      },
+      help);
+  option->type_name("X,Y,Z");
+  if (target.size() == 3)
+    option->default_str(CLI::detail::to_string(target[0]) + "," + CLI::detail::to_string(target[1]) + "," +
+                        CLI::detail::to_string(target[2]));
+  return option;
+}
 
 }  // namespace cavoid::cli
