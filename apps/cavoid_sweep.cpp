@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
   double earth_radius_km = cavoid::constants::earth_equatorial_radius_m / 1e3;
   double mu_km3ps2 = cavoid::constants::gavigan_memo_earth_mu_m3ps2 / 1e9;
   cavoid::SweepSettings settings;
-  double from_h = settings.from_before_tca_s / 3600.0;
-  double to_h = settings.to_before_tca_s / 3600.0;
+  double from_h = settings.window.t_max_before_tca_s / 3600.0;
+  double to_h = settings.window.t_min_before_tca_s / 3600.0;
   std::string method = "both";
   std::string thruster;
   std::string out = "cavoid-sweep.csv";
@@ -135,8 +135,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    settings.from_before_tca_s = from_h * 3600.0;
-    settings.to_before_tca_s = to_h * 3600.0;
+    if (to_h > from_h)
+      throw cavoid::invalid_argument("--to-h " + cavoid::detail::format_value(to_h) + " is earlier than --from-h " +
+                                     cavoid::detail::format_value(from_h) +
+                                     ": burns run from --from-h down to --to-h hours before TCA");
+    settings.window = {to_h * 3600.0, from_h * 3600.0};
     settings.method = method == "closed"  ? cavoid::SweepMethod::closed
                       : method == "nlopt" ? cavoid::SweepMethod::nlopt
                                           : cavoid::SweepMethod::both;

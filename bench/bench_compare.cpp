@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   const auto orbit = preset.orbit();
   const double n = orbit.mean_motion_radps();
   const BoxExitCriterion criterion(preset.box);
+  const CwTransitionModel model(orbit);
   if (mode == "fixed") {
     std::vector<double> times;
     for (int i = 0; i < 200; ++i) times.push_back((0.25 + (72.0 - 0.25) * i / 199.0) * 3600.0);
@@ -72,7 +73,7 @@ int main(int argc, char** argv) {
       exact[i] = box_exit_min_dv_unchecked(n, times[i], preset.box).dv_norm_mps;
     const double t_nlopt = median_seconds(reps, [&] {
       for (std::size_t i = 0; i < times.size(); ++i) {
-        const auto r = solve_nlopt({orbit, &criterion, times[i], times[i]});
+        const auto r = solve_nlopt(model, criterion, {BurnWindow::at(times[i])});
         solved[i] = r.dv_norm_mps;
         ok[i] = r.status == SolveStatus::ok ? 1.0 : 0.0;
       }
@@ -91,10 +92,11 @@ int main(int argc, char** argv) {
   if (mode == "window") {
     BoxExitWindowOptimum exact{};
     NloptResult solved;
-    const double t_closed =
-        median_seconds(reps, [&] { exact = box_exit_window_optimum(orbit, 3600.0, 72 * 3600.0, preset.box); });
+    const double t_closed = median_seconds(reps, [&] {
+      exact = box_exit_window_optimum(orbit, {3600.0, 72 * 3600.0}, preset.box);
+    });
     const double t_nlopt = median_seconds(reps, [&] {
-      solved = solve_nlopt({orbit, &criterion, 3600.0, 72 * 3600.0});
+      solved = solve_nlopt(model, criterion, {{3600.0, 72 * 3600.0}});
     });
     std::printf("{\"tool\": \"cavoid-closed\", \"s_per_item\": %s, \"dv\": [%s], \"t\": [%s]}\n",
                 format_shortest(t_closed).c_str(), format_shortest(exact.manoeuvre.dv_norm_mps).c_str(),

@@ -28,9 +28,10 @@ int main() {
       sink = acc;
     });
     const BoxExitCriterion criterion(preset.box);
+    const CwTransitionModel model(orbit);
     const double nlopt = median_seconds(3, [&] {
       for (double t : times) {
-        const auto r = solve_nlopt({orbit, &criterion, t, t, defaults.dv_max_mps});
+        const auto r = solve_nlopt(model, criterion, {BurnWindow::at(t), defaults.dv_max_mps});
         const double exact = box_exit_min_dv_unchecked(n, t, preset.box).dv_norm_mps;
         if (r.status != SolveStatus::ok || std::abs(r.dv_norm_mps / exact - 1) > 1e-6) ++failures;
       }

@@ -5,31 +5,27 @@
 #include "cavoid/conjunction/box_exit_criterion.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
+#include "cavoid/relative/linear_transition_model.hpp"
 
 namespace cavoid {
 
 void SweepSettings::validate() const {
-  detail::require_positive("from_before_tca_s", from_before_tca_s);
-  detail::require_positive("to_before_tca_s", to_before_tca_s);
+  window.validate("sweep window");
   detail::require_positive("step_s", step_s);
-  if (to_before_tca_s > from_before_tca_s)
-    throw invalid_argument("sweep window is empty: to_before_tca_s = " + detail::format_value(to_before_tca_s) +
-                           " > from_before_tca_s = " + detail::format_value(from_before_tca_s));
   detail::require_positive("dv_max_mps", dv_max_mps);
   detail::require_positive("mass_kg", mass_kg);
-  if ((from_before_tca_s - to_before_tca_s) / step_s > 1e8)
-    detail::throw_invalid("step_s", step_s, "gives more than 1e8 sweep points");
+  if (window.length_s() / step_s > 1e8) detail::throw_invalid("step_s", step_s, "gives more than 1e8 sweep points");
 }
 
 std::vector<double> sweep_burn_times_s(const SweepSettings& settings) {
   settings.validate();
   std::vector<double> times;
-  const double span = settings.from_before_tca_s - settings.to_before_tca_s;
-  // Tolerate round-off so that a step dividing the span exactly reaches to_before_tca_s.
+  const double span = settings.window.length_s();
+  // Tolerate round-off so that a step dividing the span exactly reaches t_min_before_tca_s.
   const auto steps = static_cast<long long>(std::floor(span / settings.step_s * (1.0 + 1e-12)));
   times.reserve(static_cast<std::size_t>(steps + 1));
   for (long long k = 0; k <= steps; ++k)
-    times.push_back(settings.from_before_tca_s - static_cast<double>(k) * settings.step_s);
+    times.push_back(settings.window.t_max_before_tca_s - static_cast<double>(k) * settings.step_s);
   return times;
 }
 
@@ -40,6 +36,7 @@ std::vector<SweepRow> run_sweep(const SweepCase& sweep_case, const SweepSettings
   const std::vector<double> times = sweep_burn_times_s(settings);
   const double n = sweep_case.orbit.mean_motion_radps();
   const BoxExitCriterion criterion(sweep_case.box);
+  const CwTransitionModel model(sweep_case.orbit);
   std::vector<SweepRow> rows;
   rows.reserve(times.size());
   for (std::size_t i = 0; i < times.size(); ++i) {
@@ -51,8 +48,8 @@ std::vector<SweepRow> run_sweep(const SweepCase& sweep_case, const SweepSettings
                  std::nullopt,
                  std::nullopt};
     if (settings.uses_nlopt()) {
-      ImpulsiveProblem problem{sweep_case.orbit, &criterion, t, t, settings.dv_max_mps};
-      row.nlopt = solve_nlopt(problem, settings.nlopt);
+      const ImpulsiveProblem problem{BurnWindow::at(t), settings.dv_max_mps};
+      row.nlopt = solve_nlopt(model, criterion, problem, settings.nlopt);
     }
     if (settings.thruster)
       row.propellant_kg = propellant_from_initial_mass_kg(

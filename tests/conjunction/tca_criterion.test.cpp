@@ -49,9 +49,9 @@ TEST_CASE("a user-defined criterion plugs into the optimiser", "[criterion][nlop
   const SphereExit sphere(500.0);
   for (double t : {600.0, 3600.0, 6 * 3600.0, 48 * 3600.0}) {
     const double exact = 500.0 / Eigen::JacobiSVD<Matrix3d>(cw_phi_rv(n, t)).singularValues()(0);
-    const auto solved = solve_nlopt({leo, &sphere, t, t});
+    const auto solved = solve_nlopt(CwTransitionModel(leo), sphere, {BurnWindow::at(t)});
     INFO("t = " << t << ": exact " << exact << ", nlopt " << solved.dv_norm_mps << " (" << solved.message << ")");
     REQUIRE(solved.status == SolveStatus::ok);
-    CHECK(test::close(solved.dv_norm_mps, exact, test::nlopt_vs_exact_rel));
+    CHECK_THAT(solved.dv_norm_mps, Catch::Matchers::WithinRel(exact, test::nlopt_vs_exact_rel));
   }
 }

@@ -7,8 +7,31 @@
 #include "tolerances.hpp"
 
 using namespace cavoid;
+using Catch::Matchers::WithinAbs;
 
 namespace {
+/// 2000 random directions per point sample the unit sphere to ~2 degrees; the cheapest
+/// sampled direction then costs at most 1/cos(2 deg) - 1 ~ 6e-4 more than the optimum
+/// (far below this bound, which only asserts that the sampling does get close).
+constexpr double sampling_gets_close_rel = 0.05;
+/// Central difference with h = 1e-2 s: truncation h^2 |d3v/dt3| / 6 is negligible; the
+/// rounding of dv (1e-16 relative) divided by h gives ~1e-14 dv per s, under this floor.
+constexpr double finite_difference_step_s = 1e-2;
+constexpr double finite_difference_rel = 1e-6;
+constexpr double finite_difference_abs_per_dv = 1e-12;
+/// The memo prints n t = 1.2757 (4 digits after the point): half a unit of the last digit.
+constexpr double memo_printed_1_2757_abs = 5e-5;
+/// At the root of the in-track lever Eq. (6) diverges: a 1 km box needs more than this
+/// [m/s] within a few ulps of the root (1 km / (few ulps x 4/n) ~ 1e10 m/s).
+constexpr double diverged_dv_mps = 1e6;
+/// Section 4.1 check: in-track-only thrust costs more than the optimum, by less than this
+/// (the radial part 2 (cos nt - 1) / n adds ~1e-6 relative at 72 h in LEO).
+constexpr double intrack_excess_bound_rel = 1e-5;
+/// A dense scan of 200001 points resolves the window optimum's value to this: the scan
+/// misses the minimum by at most (dt / 2)^2 |f''| / 2 relative, dt = window / 2e5.
+constexpr int dense_scan_points = 200000;
+constexpr double dense_scan_rel = 1e-6;
+
 struct Case {
   const char* name;
   CircularOrbit orbit;
@@ -60,7 +83,7 @@ TEST_CASE("no impulse direction leaves the box more cheaply than the closed form
       INFO(c.name << " t = " << t << " s: dv_min " << dv_min << ", best sampled " << best_sampled);
       CHECK(best_sampled >= dv_min * (1.0 - test::closed_form_rel));
       // ... and the sampling does get close (the minimum is not a fluke of the formula).
-      CHECK(best_sampled <= dv_min * 1.05);
+      CHECK(best_sampled <= dv_min * (1.0 + sampling_gets_close_rel));
     }
   }
 }
@@ -68,13 +91,13 @@ TEST_CASE("no impulse direction leaves the box more cheaply than the closed form
 TEST_CASE("ddv_dt is the derivative of dv_min with respect to the burn time", "[box_exit]") {
   for (const auto& c : memo_cases()) {
     for (double t : {1000.0, 7200.0, 30 * 3600.0, 70 * 3600.0}) {
-      const double h = 1e-2;  // s; truncation ~ h^2 |dv'''| negligible, rounding ~ 1e-16 dv / h
+      const double h = finite_difference_step_s;
       const auto m = box_exit_min_dv(c.orbit, t, c.box);
       const double fd =
           (box_exit_min_dv(c.orbit, t + h, c.box).dv_norm_mps - box_exit_min_dv(c.orbit, t - h, c.box).dv_norm_mps) /
           (2 * h);
       INFO(c.name << " t = " << t << ": analytic " << m.ddv_dt_mps_per_s << ", finite difference " << fd);
-      CHECK(test::close(m.ddv_dt_mps_per_s, fd, 1e-6, 1e-12 * m.dv_norm_mps));
+      CHECK(test::close(m.ddv_dt_mps_per_s, fd, finite_difference_rel, finite_difference_abs_per_dv * m.dv_norm_mps));
     }
   }
 }
@@ -90,13 +113,23 @@ TEST_CASE("Eq. (6) is the in-track-only impulse - never cheaper than the optimum
       CHECK(theory >= box_exit_min_dv(c.orbit, t, c.box).dv_norm_mps * (1.0 - test::closed_form_rel));
     }
   }
-  // Where 4 sin(nt) = 3 nt (n t = 1.2757...), in-track thrust cannot move y at TCA.
+}
+
+TEST_CASE("Eq. (6) diverges where cavoid's in-track lever vanishes - at the memo's n t = 1.2757", "[box_exit]") {
+  // The in-track lever Phi_rv(1,1)(t) = 4 sin(nt)/n - 3t of cavoid's CW matrix changes
+  // sign once for n t in (1, 1.5); cavoid's bisection finds where. There in-track thrust
+  // cannot move y at TCA: intrack_theory_dv_mps must blow up, while the exact optimum
+  // (free direction) stays finite.
   const auto leo = memo_orbit_from_altitude(800e3);
   const double n = leo.mean_motion_radps();
-  double lo = 1.0, hi = 1.5;  // bisection on 4 sin(u) - 3u
-  for (int i = 0; i < 100; ++i) ((4 * std::sin(0.5 * (lo + hi)) - 1.5 * (lo + hi) > 0) ? lo : hi) = 0.5 * (lo + hi);
-  CHECK(lo == Approx(1.2757).margin(5e-5));
-  CHECK(intrack_theory_dv_mps(n, lo / n, 1000.0) > 1e6);
+  const auto lever = [n](double t) { return cw_phi_rv(n, t)(1, 1); };
+  const RootResult root = bisect(lever, 1.0 / n, 1.5 / n);
+  REQUIRE(root.converged());
+  INFO("root n t = " << n * root.x << "; lever " << lever(root.lo) << " .. " << lever(root.hi) << " m per m/s");
+  CHECK_THAT(n * root.x, WithinAbs(1.2757, memo_printed_1_2757_abs));
+  CHECK(intrack_theory_dv_mps(n, root.x, 1000.0) > diverged_dv_mps);
+  const ProximityBox box{Vector3d(200, 1000, 1000)};
+  CHECK(std::isfinite(box_exit_min_dv(leo, root.x, box).dv_norm_mps));
 }
 
 TEST_CASE("in-track thrust is nearly but not exactly optimal", "[box_exit]") {
@@ -109,7 +142,7 @@ TEST_CASE("in-track thrust is nearly but not exactly optimal", "[box_exit]") {
   CHECK(m.dv_mps(0) != 0.0);
   const double theory = intrack_theory_dv_mps(leo.mean_motion_radps(), 72 * 3600.0, 1000.0);
   CHECK(theory / m.dv_norm_mps - 1.0 > 0.0);
-  CHECK(theory / m.dv_norm_mps - 1.0 < 1e-5);
+  CHECK(theory / m.dv_norm_mps - 1.0 < intrack_excess_bound_rel);
 }
 
 TEST_CASE("window optimum agrees with a dense scan and is never beaten by it", "[box_exit][window]") {
@@ -118,9 +151,9 @@ TEST_CASE("window optimum agrees with a dense scan and is never beaten by it", "
   };
   for (const auto& c : memo_cases()) {
     for (Window w : {Window{1, 72}, Window{0.05, 6}, Window{0.25, 2}, Window{10, 11}, Window{3, 3}}) {
-      const auto best = box_exit_window_optimum(c.orbit, w.lo_h * 3600, w.hi_h * 3600, c.box);
+      const auto best = box_exit_window_optimum(c.orbit, {w.lo_h * 3600, w.hi_h * 3600}, c.box);
       double scanned = std::numeric_limits<double>::infinity();
-      const int points = 200000;
+      const int points = dense_scan_points;
       for (int k = 0; k <= points; ++k) {
         const double t = (w.lo_h + (w.hi_h - w.lo_h) * k / points) * 3600;
         scanned = std::min(scanned, box_exit_min_dv(c.orbit, t, c.box).dv_norm_mps);
@@ -128,7 +161,7 @@ TEST_CASE("window optimum agrees with a dense scan and is never beaten by it", "
       INFO(c.name << " window [" << w.lo_h << ", " << w.hi_h << "] h: optimum " << best.manoeuvre.dv_norm_mps << " at "
                   << best.t_before_tca_s << " s; scan " << scanned);
       CHECK(best.manoeuvre.dv_norm_mps <= scanned * (1 + test::closed_form_rel));
-      CHECK(best.manoeuvre.dv_norm_mps >= scanned * (1 - 1e-6));  // the scan's grid resolution
+      CHECK(best.manoeuvre.dv_norm_mps >= scanned * (1 - dense_scan_rel));
       CHECK(best.t_before_tca_s >= w.lo_h * 3600);
       CHECK(best.t_before_tca_s <= w.hi_h * 3600);
     }
@@ -145,8 +178,8 @@ TEST_CASE("box_exit rejects bad input - naming the value", "[box_exit][errors]")
   CHECK_THROWS_WITH(box_exit_min_dv(leo, 60.0, ProximityBox{Vector3d(200, -1, 1000)}),
                     Contains("in-track") && Contains("-1"));
   CHECK_THROWS_WITH(box_exit_min_dv(CircularOrbit{-7e6}, 60.0, box), Contains("semi_major_axis_m = -7000000"));
-  CHECK_THROWS_WITH(box_exit_window_optimum(leo, 7200, 3600, box),
-                    Contains("t_min_s = 7200") && Contains("t_max_s = 3600"));
+  CHECK_THROWS_WITH(box_exit_window_optimum(leo, {7200, 3600}, box),
+                    Contains("t_min_before_tca_s = 7200") && Contains("t_max_before_tca_s = 3600"));
   CHECK_THROWS_AS(CircularOrbit::from_altitude(0.0), cavoid::invalid_argument);
   CHECK_THROWS_AS(CircularOrbit::from_altitude(std::numeric_limits<double>::infinity()), std::invalid_argument);
 }

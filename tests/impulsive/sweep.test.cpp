@@ -31,15 +31,13 @@ TEST_CASE("sweep burn times run from the far end down to the near end", "[sweep]
   CHECK(times.front() == 72 * 3600.0);
   CHECK(times.back() == 180.0);
   CHECK(times.size() == 4318);
-  settings.from_before_tca_s = 100.0;
-  settings.to_before_tca_s = 100.0;
+  settings.window = BurnWindow::at(100.0);
   CHECK(sweep_burn_times_s(settings).size() == 1);
 }
 
 TEST_CASE("sweep rows carry the closed form - NLopt and propellant", "[sweep]") {
   SweepSettings settings;
-  settings.from_before_tca_s = 7200;
-  settings.to_before_tca_s = 3600;
+  settings.window = {3600, 7200};
   settings.step_s = 600;
   settings.method = SweepMethod::both;
   settings.thruster = find_thruster("cold-gas");
@@ -69,8 +67,8 @@ TEST_CASE("sweep settings are validated - naming the value", "[sweep][errors]") 
   s.step_s = 0;
   CHECK_THROWS_WITH(s.validate(), Contains("step_s = 0"));
   s = SweepSettings{};
-  s.to_before_tca_s = 1e6;
-  CHECK_THROWS_WITH(s.validate(), Contains("to_before_tca_s = 1000000"));
+  s.window.t_min_before_tca_s = 1e6;
+  CHECK_THROWS_WITH(s.validate(), Contains("t_min_before_tca_s = 1000000"));
   s = SweepSettings{};
   s.mass_kg = -2;
   CHECK_THROWS_WITH(s.validate(), Contains("mass_kg = -2"));

@@ -1,7 +1,7 @@
 #pragma once
 /// @file tca_criterion.hpp
 /// What a manoeuvre must achieve at the time of closest approach (TCA), as a pluggable
-/// constraint on the CW relative position r_tca [m] (radial / in-track / cross-track).
+/// constraint on the relative position r_tca [m] (CW frame: radial / in-track / cross-track).
 ///
 /// The feasible set is a union of "branches", each a smooth inequality g_k(r) <= 0. The
 /// memo's box exit (Eq. 4) is a disjunction of six half-spaces; a future criterion (say a
@@ -38,7 +38,8 @@ class TcaCriterion {
   virtual bool branch_is_affine(std::size_t /*branch*/) const { return false; }
 
   /// If branch k is branch j seen through r -> -r (g_k(r) = g_j(-r)), returns j < k.
-  /// Because the CW position at TCA is odd in the impulse (r = Phi_rv dv), the optimiser
+  /// Because the position at TCA of any linear model is odd in the impulse (r = B(t) dv;
+  /// CW: B = Phi_rv), the optimiser
   /// then solves only j: the minimum on k is the negated impulse at the same cost.
   virtual std::optional<std::size_t> mirror_of(std::size_t /*branch*/) const { return std::nullopt; }
 

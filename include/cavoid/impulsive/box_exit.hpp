@@ -14,11 +14,14 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/roots.hpp"
 #include "cavoid/relative/cw.hpp"
 
 namespace cavoid {
@@ -107,48 +110,50 @@ struct BoxExitWindowOptimum {
   BoxExitManoeuvre<double> manoeuvre;
 };
 
-/// Exact optimum over burn times t in [t_min_s, t_max_s] before TCA (0 < t_min <= t_max).
+/// Exact optimum over the burn times of `window` (seconds before TCA).
 ///
 /// Minimising p_i/|a_i(t)| is maximising f_i(t) = |a_i(t)|^2 / p_i^2, a trigonometric
 /// polynomial in n t plus secular terms. Its critical points are bracketed on a grid of
 /// grid_points_per_period points per orbit (at least 16; critical points of f_i are at
-/// least about a quarter period apart) and refined by bisection on df_i/dt to machine
-/// precision; the end points are candidates too.
-inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, double t_min_s, double t_max_s,
+/// least about a quarter period apart) and refined by bisection (numerics/roots.hpp) on
+/// df_i/dt to four ulps of t; the window's ends are candidates too.
+/// Throws cavoid::invalid_argument for a bad orbit, window or box, and
+/// cavoid::convergence_error if a bracketed critical point cannot be refined (a slope
+/// that is not finite).
+inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, const BurnWindow& window,
                                                     const ProximityBox& box, int grid_points_per_period = 64) {
   orbit.validate();
   const double n = orbit.mean_motion_radps();
-  detail::check_box_exit_inputs(n, t_min_s, box);
-  detail::require_positive("t_max_s", t_max_s);
-  if (t_min_s > t_max_s)
-    throw invalid_argument("burn window is empty: t_min_s = " + detail::format_value(t_min_s) +
-                           " > t_max_s = " + detail::format_value(t_max_s));
+  window.validate();
+  detail::check_box_exit_inputs(n, window.t_min_before_tca_s, box);
   if (grid_points_per_period < 16)
     detail::throw_invalid("grid_points_per_period", grid_points_per_period, "must be >= 16");
+  const double t_min = window.t_min_before_tca_s, t_max = window.t_max_before_tca_s;
 
-  // df_i/dt = 2 a_i . a_i' / p_i^2; the sign is all the bisection needs.
-  auto slope = [&](int axis, double t) { return cw_phi_rv(n, t).row(axis).dot(cw_phi_vv(n, t).row(axis)); };
-  std::vector<double> candidates{t_min_s, t_max_s};
+  // df_i/dt = 2 a_i . a_i' / p_i^2; its sign is all the bisection needs.
+  auto slope = [n](int axis, double t) { return cw_phi_rv(n, t).row(axis).dot(cw_phi_vv(n, t).row(axis)); };
+  std::vector<double> candidates{t_min, t_max};
   const double period = orbit.period_s();
-  const double wanted = std::ceil((t_max_s - t_min_s) / period * grid_points_per_period);
+  const double wanted = std::ceil(window.length_s() / period * grid_points_per_period);
   if (wanted > 1e8)
-    throw invalid_argument("burn window of " + detail::format_value(t_max_s - t_min_s) +
+    throw invalid_argument("burn window of " + detail::format_value(window.length_s()) +
                            " s spans more than 1e8 grid points");
   const int intervals = std::max(1, static_cast<int>(wanted));
-  const double h = (t_max_s - t_min_s) / intervals;
+  const double h = window.length_s() / intervals;
   for (int axis = 0; axis < 3; ++axis) {
-    double t_left = t_min_s;
-    double s_left = slope(axis, t_left);
+    const auto axis_slope = [&slope, axis](double t) { return slope(axis, t); };
+    double t_left = t_min;
+    double s_left = axis_slope(t_left);
     for (int k = 1; k <= intervals; ++k) {
-      const double t_right = k == intervals ? t_max_s : t_min_s + k * h;
-      const double s_right = slope(axis, t_right);
+      const double t_right = k == intervals ? t_max : t_min + k * h;
+      const double s_right = axis_slope(t_right);
       if (s_left > 0.0 && s_right <= 0.0) {  // a local maximum of f_axis is bracketed
-        double lo = t_left, hi = t_right;
-        for (int it = 0; it < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * hi; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (slope(axis, mid) > 0.0 ? lo : hi) = mid;
-        }
-        candidates.push_back(0.5 * (lo + hi));
+        const RootResult root = bisect(axis_slope, t_left, s_left, t_right, s_right);
+        if (!root.converged())
+          throw convergence_error("box_exit_window_optimum: bisection on the " + std::string(axis_name(Axis(axis))) +
+                                  " slope in [" + detail::format_value(t_left) + ", " + detail::format_value(t_right) +
+                                  "] s ended with status " + root_status_name(root.status));
+        candidates.push_back(root.x);
       }
       t_left = t_right;
       s_left = s_right;

@@ -3,13 +3,19 @@
 /// Minimum impulsive delta-v by NLopt multistart constrained minimisation: the memo's
 /// method (Section 3, fmincon + GlobalSearch) made deterministic and self-checking.
 ///
-/// Decision variables: the impulse dv [m/s] (CW frame at the burn) and, when the burn
-/// window has t_min < t_max, the burn time t [s before TCA]. Objective |dv|^2 / 2 (same
-/// minimiser as the memo's Eq. 3, smooth at 0). Constraint: the criterion at TCA, solved
-/// branch by branch (for the box, each of its six faces; a face that mirrors another
-/// through dv -> -dv is not solved again) with SLSQP and analytic
-/// gradients, from several seeded starts. Every returned point is re-checked: it must
-/// satisfy the criterion and the first-order optimality (KKT) conditions of its branch.
+/// Decision variables: the impulse dv [m/s] (in the model's frame at the burn; CW: radial,
+/// in-track, cross-track) and, when the burn window is not a single time, the burn time t
+/// [s before TCA]. Objective |dv|^2 / 2 (same minimiser as the memo's Eq. 3, smooth at 0).
+/// Constraint: the criterion at TCA on r_tca = B(t) dv from a LinearTransitionModel,
+/// solved branch by branch (for the box, each of its six faces; a face that mirrors
+/// another through r -> -r is not solved again: r is linear, hence odd, in dv for any
+/// linear model) with SLSQP and analytic gradients, from several seeded starts. Every
+/// returned point is re-checked: it must satisfy the criterion and the first-order
+/// optimality (KKT) conditions of its branch.
+///
+/// The planner knows nothing of CW: it calls only model.position_from_impulse,
+/// position_from_impulse_rate and time_scale_s. The CircularOrbit overload is a
+/// convenience that builds a CwTransitionModel.
 
 #include <cstdint>
 #include <limits>
@@ -17,18 +23,18 @@
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/tca_criterion.hpp"
+#include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/eigen_types.hpp"
+#include "cavoid/relative/linear_transition_model.hpp"
 
 namespace cavoid {
 
-/// What to minimise: reach `criterion` at TCA with one impulse in [t_min, t_max] before TCA.
+/// What to minimise: one impulse, given in `window` (seconds before TCA), with each
+/// component bounded by dv_max_mps. The dynamics and the criterion are solve_nlopt's
+/// other arguments, so a problem holds no pointer and no orbit.
 struct ImpulsiveProblem {
-  CircularOrbit orbit;
-  /// Not owned; must outlive the solve.
-  const TcaCriterion* criterion = nullptr;
-  /// Burn window [s before TCA], 0 < t_min <= t_max; equal means a fixed burn time.
-  double t_min_before_tca_s = 0.0;
-  double t_max_before_tca_s = 0.0;
+  /// Burn times [s before TCA], 0 < t_min <= t_max; a fixed burn time when equal.
+  BurnWindow window;
   /// Bound on each impulse component [m/s] (the memo's dv_max).
   double dv_max_mps = 100.0;
 
@@ -61,6 +67,9 @@ struct NloptOptions {
   /// KKT check: largest allowed sine of the angle between dv and the constraint normal,
   /// and largest allowed relative burn-time gradient of the Lagrangian at an interior time.
   double kkt_tolerance = 1e-6;
+
+  /// Throws cavoid::invalid_argument naming the first bad setting.
+  void validate() const;
 };
 
 /// Outcome of a solve.
@@ -77,7 +86,7 @@ struct NloptResult {
   SolveStatus status = SolveStatus::failed;
   /// Why, when status is not ok; otherwise a summary of the starts.
   std::string message;
-  /// Best impulse [m/s] (CW frame at the burn) and its norm; NaN when failed.
+  /// Best impulse [m/s] (the model's frame at the burn) and its norm; NaN when failed.
   Vector3d dv_mps = Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double dv_norm_mps = std::numeric_limits<double>::quiet_NaN();
   /// Burn time of the best point [s before TCA].
@@ -93,8 +102,15 @@ struct NloptResult {
   long evaluations = 0;
 };
 
-/// Solves `problem` by NLopt multistart. Never throws for a numerical failure: the
-/// result's status says what happened. Throws cavoid::invalid_argument for bad input.
-NloptResult solve_nlopt(const ImpulsiveProblem& problem, const NloptOptions& options = {});
+/// Minimum |dv| reaching `criterion` at TCA under the linear dynamics `model`, by NLopt
+/// multistart. Both are used only during the call (nothing keeps a reference). Never
+/// throws for a numerical failure: the result's status says what happened. Throws
+/// cavoid::invalid_argument for a bad problem or options.
+NloptResult solve_nlopt(const LinearTransitionModel& model, const TcaCriterion& criterion,
+                        const ImpulsiveProblem& problem, const NloptOptions& options = {});
+
+/// Convenience: the same with Clohessy-Wiltshire dynamics about `orbit` (CwTransitionModel).
+NloptResult solve_nlopt(const CircularOrbit& orbit, const TcaCriterion& criterion, const ImpulsiveProblem& problem,
+                        const NloptOptions& options = {});
 
 }  // namespace cavoid

@@ -10,6 +10,7 @@
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/core/burn_window.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
@@ -29,9 +30,9 @@ struct SweepCase {
 };
 
 struct SweepSettings {
-  /// Burn times from from_before_tca_s down to to_before_tca_s in steps of step_s [s].
-  double from_before_tca_s = 72.0 * 3600.0;
-  double to_before_tca_s = 180.0;
+  /// Burn times [s before TCA] from window.t_max_before_tca_s (the earliest burn) down to
+  /// window.t_min_before_tca_s in steps of step_s [s]: 72 h to 3 min by default.
+  BurnWindow window{180.0, 72.0 * 3600.0};
   double step_s = 60.0;
   SweepMethod method = SweepMethod::closed;
   /// Impulse component bound for NLopt [m/s].
