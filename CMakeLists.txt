@@ -37,10 +37,12 @@ add_library(cavoid
   src/electrostatic/charge_sweeps.cpp
   src/electrostatic/charged_simulation.cpp
   src/electrostatic/debye_compensation.cpp
+  src/electrostatic/encounter_flight.cpp
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
   src/impulsive/sweep.cpp
   src/impulsive/thrusters.cpp
+  src/io/charge_csv.cpp
   src/io/csv_writer.cpp
   src/io/output_file.cpp
   src/io/sweep_csv.cpp

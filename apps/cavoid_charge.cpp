@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
+#include "cli_exit.hpp"
 #include "cli_validators.hpp"
 
 namespace {
@@ -15,12 +16,21 @@ namespace {
 using cavoid::cli::finite_number;
 using cavoid::cli::finite_positive;
 
-/// Options shared by the subcommands; defaults are the paper's Eqs. (64)-(65).
+std::vector<double> components(const cavoid::Vector3d& v) { return {v(0), v(1), v(2)}; }
+
+/// Options shared by the subcommands; defaults are the paper's Eqs. (64)-(65)
+/// (electrostatic/wang_schaub_cases.hpp).
 struct Inputs {
-  double m1_kg = 50, m2_kg = 50;
-  std::vector<double> r1{0, 0, 0}, v1{0, 0, 0}, r2{-16, 3, 0}, v2{0.02, 0, 0};
-  double r_o_m = 15, r_s_m = 7, gamma = 1;
-  double mu_I = -0.01;
+  Inputs() { set_state(cavoid::wang_schaub::eq65_state()); }
+  void set_state(const cavoid::TwoCraftState& s) {
+    r1 = components(s.r1_m), v1 = components(s.v1_mps), r2 = components(s.r2_m), v2 = components(s.v2_mps);
+  }
+
+  double m1_kg = cavoid::wang_schaub::eq64_pair().m1_kg, m2_kg = cavoid::wang_schaub::eq64_pair().m2_kg;
+  std::vector<double> r1, v1, r2, v2;
+  double r_o_m = cavoid::wang_schaub::eq64_request().r_o_m, r_s_m = cavoid::wang_schaub::eq64_request().r_s_m;
+  double gamma = cavoid::wang_schaub::eq64_request().gamma;
+  double mu_I = cavoid::wang_schaub::eq64_request().mu_I_m3ps2;
   std::string optimize;  // "", "j1", "j2"
   std::string branch = "periapsis";
   std::optional<double> debye_m;
@@ -89,154 +99,65 @@ cavoid::ChargeSchedule plan(const Inputs& in, std::optional<cavoid::MuIOptimum>*
   return cavoid::plan_three_phase(in.state(), in.pair(), in.request());
 }
 
+cavoid::CompensatedSchedule compensate(const Inputs& in, const cavoid::ChargeSchedule& ideal, double debye_m) {
+  auto c = cavoid::compensate_debye(ideal, in.pair(), in.r_o_m, in.gamma * in.r_s_m, debye_m);
+  if (!c.converged) throw cavoid::convergence_error("Debye compensation did not converge: " + c.message);
+  return c;
+}
+
 void write_plan(std::ostream& out, const Inputs& in) {
   std::optional<cavoid::MuIOptimum> optimum;
   const cavoid::ChargeSchedule ideal = plan(in, &optimum);
-  cavoid::CsvWriter csv(out);
-  for (const char* c : {"t_A_s",
-                        "t_B_s",
-                        "t_II_s",
-                        "t_III_s",
-                        "mu_I_m3ps2",
-                        "mu_II_m3ps2",
-                        "Q_I_uC2",
-                        "Q_II_uC2",
-                        "Q_III_uC2",
-                        "r_D_m",
-                        "r_min_ideal_m",
-                        "r_min_debye_m",
-                        "exit_angle_debye_deg",
-                        "J1_uC2",
-                        "J2_uC2",
-                        "schedule",
-                        "branch",
-                        "mu_III_m3ps2",
-                        "debye_m",
-                        "exit_speed_change_debye_mps",
-                        "optimum_on_edge",
-                        "V_I_V",
-                        "V_II_V",
-                        "V_III_V"})
-    csv.field(std::string(c));
-  csv.end_row();
-  auto row = [&](const cavoid::ChargeSchedule& s, const char* kind, const cavoid::SimulationResult* check, double j1,
-                 double j2) {
-    const double uc2 = 1e12;
-    csv.field(s.t_A_s).field(s.t_B_s).field(s.t_II_s).field(s.t_III_s).field(s.mu_I_m3ps2).field(s.mu_II_m3ps2);
-    csv.field(s.Q_I_c2 * uc2).field(s.Q_II_c2 * uc2).field(s.Q_III_c2 * uc2).field(s.r_D_m).field(s.r_min_ideal_m);
-    if (check) {
-      csv.field(check->r_min_m).field(check->exit_angle_deg);
-    } else {
-      csv.empty().empty();
-    }
-    csv.field(j1 * uc2).field(j2 * uc2).field(std::string(kind)).field(std::string(cavoid::branch_name(s.branch)));
-    csv.field(s.mu_III_m3ps2);
-    if (in.debye_m) {
-      csv.field(*in.debye_m);
-    } else {
-      csv.empty();
-    }
-    if (check) {
-      csv.field(check->exit_speed_change_mps);
-    } else {
-      csv.empty();
-    }
-    if (optimum) {
-      csv.field(std::string(optimum->on_lower_edge ? "lower" : optimum->on_upper_edge ? "upper" : "no"));
-    } else {
-      csv.empty();
-    }
-    for (double q : {s.Q_I_c2, s.Q_II_c2, s.Q_III_c2}) {
-      if (in.sphere_radius_m) {
-        csv.field(
-            cavoid::sphere_potential_v(cavoid::equal_split_charge_c(q), *in.sphere_radius_m, in.coulomb_constant));
-      } else {
-        csv.empty();
-      }
-    }
-    csv.end_row();
-  };
   std::optional<cavoid::SimulationResult> check;
   if (in.debye_m) check = cavoid::simulate_schedule(ideal, *in.debye_m);
-  row(ideal, "ideal", check ? &*check : nullptr, ideal.J1_c2(), ideal.J2_c2());
-  if (in.compensate) {
-    const auto c = cavoid::compensate_debye(ideal, in.pair(), in.r_o_m, in.gamma * in.r_s_m, *in.debye_m);
-    if (!c.converged)
-      throw std::runtime_error("Debye compensation did not converge: residual " + cavoid::format_shortest(c.residual) +
-                               " after " + std::to_string(c.iterations) + " iterations");
-    row(c.schedule, "debye_compensated", &c.check, cavoid::peak_charge_product_c2(c.schedule),
-        cavoid::mean_charge_product_c2(c.schedule));
+  std::optional<cavoid::CompensatedSchedule> compensated;
+  if (in.compensate) compensated = compensate(in, ideal, *in.debye_m);
+
+  cavoid::ChargePlanRow row;
+  row.debye_length_m = in.debye_m;
+  if (optimum) row.optimum_on_edge = optimum->on_lower_edge ? "lower" : optimum->on_upper_edge ? "upper" : "no";
+  row.sphere_radius_m = in.sphere_radius_m;
+  row.coulomb_constant = in.coulomb_constant;
+  cavoid::CsvWriter csv(out);
+  cavoid::write_charge_plan_header(csv);
+  row.schedule = &ideal, row.kind = "ideal", row.check = check ? &*check : nullptr;
+  cavoid::write_charge_plan_row(csv, row);
+  if (compensated) {
+    row.schedule = &compensated->schedule, row.kind = "debye_compensated", row.check = &compensated->check;
+    cavoid::write_charge_plan_row(csv, row);
   }
 }
 
 void write_simulation(std::ostream& out, const Inputs& in, double sample_s) {
   cavoid::ChargeSchedule s = plan(in);
   const double debye = in.debye_m ? *in.debye_m : cavoid::constants::no_shielding;
-  if (in.compensate) {
-    const auto c = cavoid::compensate_debye(s, in.pair(), in.r_o_m, in.gamma * in.r_s_m, debye);
-    if (!c.converged)
-      throw std::runtime_error("Debye compensation did not converge: residual " + cavoid::format_shortest(c.residual) +
-                               " after " + std::to_string(c.iterations) + " iterations");
-    s = c.schedule;
-  }
-  cavoid::SimulationOptions options;
-  options.sample_interval_s = sample_s;
-  const auto result = cavoid::simulate_schedule(s, debye, options);
-  const auto st = in.state();
-  const double m1 = in.m1_kg, m2 = in.m2_kg, m = m1 + m2;
-  const cavoid::Vector3d cm0 = (m1 * st.r1_m + m2 * st.r2_m) / m, vcm = (m1 * st.v1_mps + m2 * st.v2_mps) / m;
+  if (in.compensate) s = compensate(in, s, debye).schedule;
   cavoid::CsvWriter csv(out);
-  for (const char* c : {"t_s", "phase", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "r_m", "r1_x_m", "r1_y_m",
-                        "r1_z_m", "r2_x_m", "r2_y_m", "r2_z_m"})
-    csv.field(std::string(c));
-  csv.end_row();
-  auto emit = [&](double t, int phase, const cavoid::KeplerState& rel) {
-    const cavoid::Vector3d cm = cm0 + vcm * t;
-    const cavoid::Vector3d r1 = cm - (m2 / m) * rel.r_m, r2 = cm + (m1 / m) * rel.r_m;
-    csv.field(t).field(static_cast<long long>(phase));
-    for (int i = 0; i < 3; ++i) csv.field(rel.r_m(i));
-    for (int i = 0; i < 3; ++i) csv.field(rel.v_mps(i));
-    csv.field(rel.r_m.norm());
-    for (int i = 0; i < 3; ++i) csv.field(r1(i));
-    for (int i = 0; i < 3; ++i) csv.field(r2(i));
-    csv.end_row();
-  };
-  const auto rel0 = st.relative();
-  for (double t = 0.0; t < s.t_A_s; t += sample_s) emit(t, 0, {rel0.r_m + t * rel0.v_mps, rel0.v_mps});
-  for (const auto& sample : result.samples) emit(s.t_A_s + sample.t_from_A_s, sample.phase, sample.relative);
-  const double t_E = s.t_A_s + s.t_B_s + s.t_II_s + s.t_III_s;
-  for (double dt = sample_s; dt <= s.t_A_s; dt += sample_s)
-    emit(t_E + dt, 4, {result.at_E.r_m + dt * result.at_E.v_mps, result.at_E.v_mps});
+  cavoid::write_charge_trajectory_header(csv);
+  cavoid::fly_encounter(in.state(), in.pair(), s, debye, sample_s, [&](const cavoid::EncounterSample& sample) {
+    cavoid::write_charge_trajectory_row(csv, sample);
+  });
+}
+
+/// Q_I = 1.0, 1.1, ..., 5.0 x Q_I,c: the periapsis rows of the Fig. 8 sweep.
+std::vector<double> fig8_multiples() {
+  std::vector<double> multiples;
+  for (int k = 0; k <= 40; ++k) multiples.push_back(1.0 + 0.1 * k);
+  return multiples;
 }
 
 void write_sweep(std::ostream& out, const Inputs& in, const std::string& kind, double lo, double hi, int points) {
   cavoid::CsvWriter csv(out);
   if (kind == "d") {
-    std::vector<double> multiples;
-    for (int k = 0; k <= 40; ++k) multiples.push_back(1.0 + 0.1 * k);
-    const auto rows = cavoid::sweep_impact_parameter(in.state(), in.pair(), in.request(), lo, hi, points, multiples);
-    for (const char* c : {"d_m", "solution", "Q_I_uC2", "Q_II_uC2", "Q_II_abs_gt_Q_I"}) csv.field(std::string(c));
-    csv.end_row();
-    for (const auto& r : rows) {
-      csv.field(r.d_m)
-          .field(std::string(r.circular ? "circular" : "periapsis"))
-          .field(r.Q_I_c2 * 1e12)
-          .field(r.Q_II_c2 * 1e12);
-      csv.field(static_cast<long long>(std::abs(r.Q_II_c2) > r.Q_I_c2));
-      csv.end_row();
-    }
+    const auto rows =
+        cavoid::sweep_impact_parameter(in.state(), in.pair(), in.request(), lo, hi, points, fig8_multiples());
+    cavoid::write_impact_parameter_sweep_header(csv);
+    for (const auto& r : rows) cavoid::write_impact_parameter_sweep_row(csv, r);
     return;
   }
   const auto rows = cavoid::sweep_mu_I(in.state(), in.pair(), in.request(), lo, hi, points);
-  for (const char* c : {"mu_I_abs_m3ps2", "Q_I_uC2", "Q_II_uC2", "t_B_s", "t_II_s", "J1_uC2", "J2_uC2"})
-    csv.field(std::string(c));
-  csv.end_row();
-  for (const auto& r : rows) {
-    const auto& s = r.schedule;
-    csv.field(r.mu_I_abs_m3ps2).field(s.Q_I_c2 * 1e12).field(s.Q_II_c2 * 1e12).field(s.t_B_s).field(s.t_II_s);
-    csv.field(s.J1_c2() * 1e12).field(s.J2_c2() * 1e12);
-    csv.end_row();
-  }
+  cavoid::write_mu_I_sweep_header(csv);
+  for (const auto& r : rows) cavoid::write_mu_I_sweep_row(csv, r);
 }
 
 }  // namespace
@@ -249,8 +170,8 @@ int main(int argc, char** argv) {
       "relative state is craft 2 minus craft 1. Defaults are the paper's Eqs. (64)-(65) case.\n\n"
       "Times: t_A_s is the free drift from the given state to the trigger point A (separation r_o);\n"
       "t_B_s, t_II_s, t_III_s are the DURATIONS of Phases I, II, III, Phase I starting at A. A schedule\n"
-      "can be re-integrated from these numbers alone.\n\n"
-      "Exit status: 0 success; 2 bad input (nothing written); 1 other errors (nothing written).",
+      "can be re-integrated from these numbers alone.\n\n" +
+          std::string(cavoid::cli::exit_status_help()),
       "cavoid-charge"};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
   app.require_subcommand(1);
@@ -304,7 +225,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  try {
+  return cavoid::cli::run_reporting_errors("cavoid-charge", [&] {
     if (*plan_cmd) {
       if (plan_in.compensate && !plan_in.debye_m) throw cavoid::invalid_argument("--compensate-debye needs --debye-m");
       cavoid::AtomicOutputFile file(plan_in.out);
@@ -318,26 +239,23 @@ int main(int argc, char** argv) {
     } else {
       // Paper defaults for each figure unless the user gave the option.
       auto given = [&](const char* name) { return sweep_cmd->count(name) > 0; };
+      const Inputs defaults_of_figure = [&] {
+        Inputs figure;
+        figure.set_state(kind == "d" ? cavoid::wang_schaub::eq62_state(cavoid::wang_schaub::eq62_default_d_m)
+                                     : cavoid::wang_schaub::eq67_state());
+        return figure;
+      }();
+      if (!given("--r2-m")) sweep_in.r2 = defaults_of_figure.r2;
+      if (!given("--v2-mps")) sweep_in.v2 = defaults_of_figure.v2;
       if (kind == "d") {
-        if (!given("--r2-m")) sweep_in.r2 = {20, 1, 0};
-        if (!given("--v2-mps")) sweep_in.v2 = {-0.03, 0, 0};
-        if (!given("--r-s-m")) sweep_in.r_s_m = 5;
+        if (!given("--r-s-m")) sweep_in.r_s_m = cavoid::wang_schaub::eq62_r_s_m;
         if (!given("--from")) lo = 0.1;
         if (!given("--to")) hi = 0.999 * sweep_in.gamma * sweep_in.r_s_m;
-      } else {
-        if (!given("--r2-m")) sweep_in.r2 = {-16, 6, 0};
-        if (!given("--v2-mps")) sweep_in.v2 = {0.03, 0, 0};
       }
       cavoid::AtomicOutputFile file(sweep_in.out);
       write_sweep(file.stream(), sweep_in, kind, lo, hi, points);
       file.commit();
     }
-  } catch (const cavoid::invalid_argument& e) {
-    std::cerr << "cavoid-charge: error: " << e.what() << "\nRun with --help for usage.\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cavoid-charge: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return int(cavoid::cli::exit_ok);
+  });
 }

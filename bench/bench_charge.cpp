@@ -14,10 +14,10 @@ using cavoid::bench::sink;
 
 int main() {
   using namespace cavoid;
-  const TwoCraftState eq65{Vector3d::Zero(), Vector3d::Zero(), Vector3d(-16, 3, 0), Vector3d(0.02, 0, 0)};
-  const TwoCraftState eq67{Vector3d::Zero(), Vector3d::Zero(), Vector3d(-16, 6, 0), Vector3d(0.03, 0, 0)};
-  const ChargedPair pair{50, 50};
-  ScheduleRequest request;  // mu_I = -0.01, periapsis, tolerance 1e-10 m
+  const TwoCraftState eq65 = wang_schaub::eq65_state();
+  const TwoCraftState eq67 = wang_schaub::eq67_state();
+  const ChargedPair pair = wang_schaub::eq64_pair();
+  const ScheduleRequest request = wang_schaub::eq64_request();  // mu_I = -0.01, periapsis, tolerance 1e-10 m
   int failures = 0;
 
   const int plans = 2000;
@@ -56,8 +56,7 @@ int main() {
               (ideal.at_E.r_m - schedule.at_E.r_m).norm());
 
   std::size_t points = 0;
-  const double sweep_s =
-      median_seconds(7, [&] { points = sweep_mu_I(eq67, pair, ScheduleRequest{}, 0, 0, 1000).size(); });
+  const double sweep_s = median_seconds(7, [&] { points = sweep_mu_I(eq67, pair, request, 0, 0, 1000).size(); });
   if (points < 990) ++failures;
   std::printf("J1/J2 sweep over |mu_I| (Fig. 10 case), 1000 values (%zu feasible): %.2f ms\n", points, sweep_s * 1e3);
   if (failures) {

@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   const std::string mode = argv[1];
   if (mode == "charged") {
     const int reps = std::atoi(argv[2]);
-    const TwoCraftState eq65{Vector3d::Zero(), Vector3d::Zero(), Vector3d(-16, 3, 0), Vector3d(0.02, 0, 0)};
-    const ChargeSchedule s = plan_three_phase(eq65, ChargedPair{50, 50}, ScheduleRequest{});
+    const TwoCraftState eq65 = wang_schaub::eq65_state();
+    const ChargeSchedule s = plan_three_phase(eq65, wang_schaub::eq64_pair(), wang_schaub::eq64_request());
     SimulationResult r = simulate_schedule(s, 50.0);
     const int inner = 20;
     const double t = median_seconds(reps, [&] {

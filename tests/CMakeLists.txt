@@ -12,11 +12,13 @@ add_executable(cavoid_tests
   electrostatic/charge_schedule.test.cpp
   electrostatic/charged_simulation.test.cpp
   electrostatic/coulomb.test.cpp
+  electrostatic/encounter_flight.test.cpp
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
   impulsive/propellant.test.cpp
   impulsive/sweep.test.cpp
   impulsive/thrusters.test.cpp
+  io/charge_csv.test.cpp
   io/csv_writer.test.cpp
   numerics/cvode_integrator.test.cpp
   numerics/roots.test.cpp
@@ -79,9 +81,10 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(sweep_d 0 "d_m,solution" sweep --kind d --points 5)
   charge_cli_test(simulate 0 "r2_x_m" simulate --debye-m 50 --sample-s 60)
   charge_cli_test(rs_not_below_ro 2 "must be < r_o" plan --r-s-m 15 --out plan.csv)
-  charge_cli_test(mu_too_small 2 "below the minimum" plan --mu-I-m3ps2 -0.001 --out plan.csv)
-  charge_cli_test(receding 2 "never reaches r_o" plan --v2-mps -0.02,0,0 --out plan.csv)
-  charge_cli_test(no_threat 2 "no collision to avoid" plan --r2-m -16,7.5,0 --out plan.csv)
+  # Valid input without a schedule: exit 4 (issue 8, item 4; these were exit 2 before).
+  charge_cli_test(mu_too_small 4 "below the minimum |mu_I,c| = 0.00214285" plan --mu-I-m3ps2 -0.001 --out plan.csv)
+  charge_cli_test(receding 4 "never reaches r_o" plan --v2-mps -0.02,0,0 --out plan.csv)
+  charge_cli_test(no_threat 4 "no collision to avoid" plan --r2-m -16,7.5,0 --out plan.csv)
   charge_cli_test(negative_mass 2 "--m1-kg" plan --m1-kg -5 --out plan.csv)
   charge_cli_test(negative_debye 2 "--debye-m" plan --debye-m -50 --out plan.csv)
   charge_cli_test(nan_state 2 "--r2-m" plan --r2-m nan,3,0 --out plan.csv)

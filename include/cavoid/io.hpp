@@ -2,6 +2,7 @@
 /// @file io.hpp
 /// Umbrella header of the io area. Output: CSV formatting, complete-or-nothing output files, the CLIs' CSV schemas.
 
+#include "cavoid/io/charge_csv.hpp"
 #include "cavoid/io/csv_writer.hpp"
 #include "cavoid/io/output_file.hpp"
 #include "cavoid/io/sweep_csv.hpp"

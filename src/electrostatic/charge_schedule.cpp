@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
-#include <stdexcept>
-#include <vector>
+#include <string>
+
+#include "cavoid/numerics/roots.hpp"
 
 namespace cavoid {
 
@@ -36,10 +38,13 @@ void ScheduleRequest::validate() const {
   }
 }
 
-double ChargeSchedule::J1_c2() const { return std::max(Q_I_c2, std::abs(Q_II_c2)); }
+double ChargeSchedule::J1_c2() const { return std::max({std::abs(Q_I_c2), std::abs(Q_II_c2), std::abs(Q_III_c2)}); }
 
 double ChargeSchedule::J2_c2() const {
-  return (2.0 * t_B_s * Q_I_c2 + t_II_s * std::abs(Q_II_c2)) / (2.0 * t_B_s + t_II_s);
+  // Summed as (Phase I + Phase III) + Phase II: with t_III = t_B and Q_III = Q_I (every
+  // planned schedule) this is (2 t_B Q_I + t_II |Q_II|) / (2 t_B + t_II) to the last bit.
+  return ((t_B_s * std::abs(Q_I_c2) + t_III_s * std::abs(Q_III_c2)) + t_II_s * std::abs(Q_II_c2)) /
+         ((t_B_s + t_III_s) + t_II_s);
 }
 
 TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
@@ -50,15 +55,16 @@ TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
   }
   const double v2 = rel.v_mps.squaredNorm();
   const double r0 = rel.r_m.norm();
-  if (!(v2 > 0.0)) throw invalid_argument("relative velocity is zero: the drift never reaches r_o");
+  if (!(v2 > 0.0))
+    throw no_solution("the relative velocity is zero: the drift never reaches r_o, no collision to avoid");
   const double rv = rel.r_m.dot(rel.v_mps);
   const double d = rel.r_m.cross(rel.v_mps).norm() / std::sqrt(v2);
   if (!(r0 > r_o_m))
     throw invalid_argument("initial separation " + detail::format_value(r0) +
                            " m is not outside r_o = " + detail::format_value(r_o_m) + " m");
   if (rv >= 0.0 || d >= r_o_m)
-    throw invalid_argument("the free drift never reaches r_o = " + detail::format_value(r_o_m) +
-                           " m (closest approach " + detail::format_value(rv >= 0.0 ? r0 : d) + " m)");
+    throw no_solution("the free drift never reaches r_o = " + detail::format_value(r_o_m) + " m (closest approach " +
+                      detail::format_value(rv >= 0.0 ? r0 : d) + " m): no collision to avoid");
   // |r + v t| = r_o, first root: v^2 t^2 + 2 (r.v) t + r^2 - r_o^2 = 0.
   const double disc = rv * rv - v2 * (r0 * r0 - r_o_m * r_o_m);
   const double t = (r0 * r0 - r_o_m * r_o_m) / (-rv + std::sqrt(disc));  // stable form of (-rv - sqrt)/v^2
@@ -152,126 +158,152 @@ std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_
   return p;
 }
 
-}  // namespace
+/// Step 1: the trigger point A, the symmetry axis OD and the angle AOD.
+struct Encounter {
+  TriggerPoint trigger;
+  double rho;         // gamma r_s [m]
+  Vector3d axis_hat;  // unit vector along OD
+  double angle_AOD;   // [rad]
+};
 
-ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request) {
-  pair.validate();
-  request.validate();
-  const double rho = request.gamma * request.r_s_m;
-  const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
-  if (!(trigger.impact_parameter_m < rho))
-    throw invalid_argument("impact parameter d = " + detail::format_value(trigger.impact_parameter_m) +
-                           " m is not below gamma r_s = " + detail::format_value(rho) + " m: no collision to avoid");
-  const KeplerState& A = trigger.at_A;
-  const double mu_c = circular_mu_I(A, rho);
+Encounter encounter_geometry(const TwoCraftState& initial, const ScheduleRequest& request) {
+  Encounter g;
+  g.rho = request.gamma * request.r_s_m;
+  g.trigger = find_trigger_point(initial.relative(), request.r_o_m);
+  if (!(g.trigger.impact_parameter_m < g.rho))
+    throw no_solution("impact parameter d = " + detail::format_value(g.trigger.impact_parameter_m) +
+                      " m is not below gamma r_s = " + detail::format_value(g.rho) + " m: no collision to avoid");
+  const KeplerState& A = g.trigger.at_A;
+  const Vector3d v_hat = A.v_mps.normalized();
+  const double v_hat_dot_r = A.r_m.dot(v_hat);
+  // The part of r_A normal to the drift velocity.
+  g.axis_hat = (A.r_m - v_hat_dot_r * v_hat).normalized();
+  g.angle_AOD = std::atan2(std::abs(v_hat_dot_r), g.trigger.impact_parameter_m);  // Eq. (18) corrected: acos(d / r_A)
+  return g;
+}
 
-  ChargeSchedule s{};
-  s.branch = request.branch;
-  s.t_A_s = trigger.t_A_s;
-  s.at_A = A;
-  const double v_hat_dot_r = A.r_m.dot(A.v_mps.normalized());
-  // Unit vector of the symmetry axis OD: the part of r_A normal to the drift velocity.
-  const Vector3d axis_hat = (A.r_m - v_hat_dot_r * A.v_mps.normalized()).normalized();
-  s.angle_AOD_rad = std::atan2(std::abs(v_hat_dot_r), trigger.impact_parameter_m);  // Eq. (18) corrected: acos(d / r_A)
+/// Step 2: the Phase I conic through A for the branch's mu_I (mu_I,c for the circular branch).
+struct PhaseOne {
+  double mu;
+  Conic conic;
+  double f_A;                 // true anomaly of A on it [rad]
+  double t_A_from_periapsis;  // [s], negative: A precedes the periapsis
+};
 
-  const double mu_I = request.branch == ScheduleBranch::circular ? mu_c : request.mu_I_m3ps2;
-  // (A relative 1e-12 of slack lets Q_I = Q_I,c, converted through Eq. 6 and back, pass.)
-  if (request.branch != ScheduleBranch::circular && !(std::abs(mu_I) >= std::abs(mu_c) * (1.0 - 1e-12)))
-    throw invalid_argument("|mu_I| = " + detail::format_value(std::abs(mu_I)) +
-                           " m^3/s^2 is below the minimum |mu_I,c| = " + detail::format_value(std::abs(mu_c)) +
-                           " m^3/s^2 that keeps the Phase I periapsis at gamma r_s (Eq. 24)");
-  const Conic phase1 = conic_from_state(A, mu_I);
-  const double f_A = true_anomaly(phase1, A.r_m);
-  const double t_A_from_periapsis = time_from_periapsis_s(phase1, f_A);  // negative: A precedes periapsis
-  s.t_periapsis_I_s = -t_A_from_periapsis;
+/// Relative slack on |mu_I| >= |mu_I,c|: lets Q_I = Q_I,c, converted through Eq. (6) and
+/// back (a few roundings), pass.
+constexpr double mu_I_minimum_slack = 1e-12;
 
-  std::optional<PhaseTwo> two;
-  if (request.branch == ScheduleBranch::circular) {
-    // B at the Phase I periapsis (Eq. 10), circular Phase II of radius rho (Eqs. 11, 25).
-    s.t_B_s = s.t_periapsis_I_s;
-    PhaseTwo p;
-    p.at_B = state_at_true_anomaly(phase1, 0.0);
-    p.angle_BOD = s.angle_AOD_rad + f_A;  // Eq. (27): AOD - |f_A,I|
-    if (!(p.angle_BOD > 0.0))
-      throw no_solution("circular branch: the Phase I periapsis lies beyond the symmetry axis (angle BOD = " +
-                        detail::format_value(p.angle_BOD) + " rad)");
-    p.mu_II = phase1.h * phase1.h / p.at_B.r_m.norm();  // Eq. (25)
-    p.conic = conic_from_state(p.at_B, p.mu_II);
-    p.g = 0.0;
-    two = p;
-    s.iterations = 0;
-  } else {
-    // Bracket g = r_p,II - gamma r_s by scanning the Phase I true anomaly of B on the side
-    // of the Phase I periapsis the branch requires (before it for periapsis D, after it
-    // for apoapsis D, up to the symmetry axis or the asymptote), then iterate on t_B with a
-    // secant step kept inside the bracket (Illinois). Bare Newton from alpha t_p,I (the
-    // paper's Step 1) can cross t_p,I or stop on the wrong root of Eq. (44).
-    const bool before = request.branch == ScheduleBranch::periapsis;
-    const double f_asymptote = std::acos(1.0 / phase1.e);
-    const double f_lo = before ? f_A : 0.0;
-    const double f_hi = before ? 0.0 : std::min(f_A + s.angle_AOD_rad, f_asymptote);
-    auto eval_f = [&](double f) { return phase_two(phase1, f, s.angle_AOD_rad, f_A, axis_hat, request.branch, rho); };
-    auto eval = [&](double tau) { return eval_f(true_anomaly_at_time(phase1, tau)); };
-    const int scan = 32;
-    double a = 0, b = 0, ga = 0, gb = 0;
-    bool bracketed = false;
-    std::optional<PhaseTwo> at_b;
-    std::optional<PhaseTwo> previous;
-    double previous_f = 0.0;
-    for (int k = 1; k <= scan && !bracketed; ++k) {
-      // The last point sits just short of the interval's end, where the root lies when
-      // |mu_I| is close to |mu_I,c| (the schedule then tends to the circular transition).
-      const double f = k == scan ? f_hi - 1e-9 * (f_hi - f_lo) : f_lo + (f_hi - f_lo) * k / scan;
-      const auto p = eval_f(f);
-      if (p && previous && (p->g == 0.0 || (p->g > 0.0) != (previous->g > 0.0))) {
-        a = time_from_periapsis_s(phase1, previous_f), ga = previous->g;
-        b = time_from_periapsis_s(phase1, f), gb = p->g;
-        at_b = p;
-        bracketed = true;
-      }
-      if (p) previous = p, previous_f = f;
+PhaseOne phase_one(const Encounter& g, const ScheduleRequest& request) {
+  const double mu_c = circular_mu_I(g.trigger.at_A, g.rho);
+  PhaseOne one;
+  one.mu = request.branch == ScheduleBranch::circular ? mu_c : request.mu_I_m3ps2;
+  if (request.branch != ScheduleBranch::circular && !(std::abs(one.mu) >= std::abs(mu_c) * (1.0 - mu_I_minimum_slack)))
+    throw no_solution("|mu_I| = " + detail::format_value(std::abs(one.mu)) +
+                      " m^3/s^2 is below the minimum |mu_I,c| = " + detail::format_value(std::abs(mu_c)) +
+                      " m^3/s^2 that keeps the Phase I periapsis at gamma r_s (Eq. 24)");
+  one.conic = conic_from_state(g.trigger.at_A, one.mu);
+  one.f_A = true_anomaly(one.conic, g.trigger.at_A.r_m);
+  one.t_A_from_periapsis = time_from_periapsis_s(one.conic, one.f_A);
+  return one;
+}
+
+/// Step 3 (circular branch): B at the Phase I periapsis (Eq. 10), circular Phase II of
+/// radius rho (Eqs. 11, 25).
+PhaseTwo circular_phase_two(const PhaseOne& one, const Encounter& g) {
+  PhaseTwo p;
+  p.at_B = state_at_true_anomaly(one.conic, 0.0);
+  p.angle_BOD = g.angle_AOD + one.f_A;  // Eq. (27): AOD - |f_A,I|
+  if (!(p.angle_BOD > 0.0))
+    throw no_solution("circular branch: the Phase I periapsis lies beyond the symmetry axis (angle BOD = " +
+                      detail::format_value(p.angle_BOD) + " rad)");
+  p.mu_II = one.conic.h * one.conic.h / p.at_B.r_m.norm();  // Eq. (25)
+  p.conic = conic_from_state(p.at_B, p.mu_II);
+  p.g = 0.0;
+  return p;
+}
+
+/// Step 3 (periapsis and apoapsis branches): t_B, found as the root of g = r_p,II - gamma r_s.
+struct TBSearch {
+  PhaseTwo two;
+  double t_B_from_periapsis;  // [s]
+  int iterations;
+};
+
+/// Scan points over the admissible true-anomaly range of B: enough to separate the
+/// branch's sign change from the interval's ends for every case in the tests.
+constexpr int t_B_scan_points = 32;
+/// The last scan point sits this fraction of the interval short of its end, where the root
+/// lies when |mu_I| is close to |mu_I,c| (the schedule then tends to the circular transition).
+constexpr double t_B_scan_end_offset = 1e-9;
+/// Budget of the Illinois iteration (it needs about 10).
+constexpr int t_B_max_iterations = 100;
+
+/// Brackets g by scanning the Phase I true anomaly of B on the side of the Phase I
+/// periapsis the branch requires (before it for periapsis D, after it for apoapsis D, up
+/// to the symmetry axis or the asymptote), then solves on t_B with Illinois
+/// (numerics/roots.hpp). Bare Newton from alpha t_p,I (the paper's Step 1) can cross t_p,I
+/// or stop on the wrong root of Eq. (44).
+TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleRequest& request) {
+  const Conic& phase1 = one.conic;
+  const bool before = request.branch == ScheduleBranch::periapsis;
+  const double f_asymptote = std::acos(1.0 / phase1.e);
+  const double f_lo = before ? one.f_A : 0.0;
+  const double f_hi = before ? 0.0 : std::min(one.f_A + g.angle_AOD, f_asymptote);
+  auto eval_f = [&](double f) { return phase_two(phase1, f, g.angle_AOD, one.f_A, g.axis_hat, request.branch, g.rho); };
+  auto eval = [&](double tau) { return eval_f(true_anomaly_at_time(phase1, tau)); };
+
+  // Bracket.
+  double a = 0, b = 0, ga = 0, gb = 0;
+  bool bracketed = false;
+  std::optional<PhaseTwo> previous;
+  double previous_f = 0.0;
+  for (int k = 1; k <= t_B_scan_points && !bracketed; ++k) {
+    const double f =
+        k == t_B_scan_points ? f_hi - t_B_scan_end_offset * (f_hi - f_lo) : f_lo + (f_hi - f_lo) * k / t_B_scan_points;
+    const auto p = eval_f(f);
+    if (p && previous && (p->g == 0.0 || (p->g > 0.0) != (previous->g > 0.0))) {
+      a = time_from_periapsis_s(phase1, previous_f), ga = previous->g;
+      b = time_from_periapsis_s(phase1, f), gb = p->g;
+      bracketed = true;
     }
-    if (!bracketed)
-      throw no_solution(std::string("no ") + branch_name(request.branch) +
-                        "-branch schedule exists for mu_I = " + detail::format_value(mu_I) +
-                        " m^3/s^2 (r_p,II never reaches gamma r_s = " + detail::format_value(rho) +
-                        " m on the admissible t_B range)");
-    int it = 0;
-    double x = b, gx = gb;
-    two = at_b;
-    for (; it < 100; ++it) {
-      if (std::abs(gx) <= request.tolerance_m) break;
-      double next = b - gb * (b - a) / (gb - ga);  // secant on the bracket ends (regula falsi)
-      if (!(next > std::min(a, b) && next < std::max(a, b))) next = 0.5 * (a + b);
-      auto p = eval(next);
-      if (!p) {
-        next = 0.5 * (a + b);
-        p = eval(next);
-        if (!p) throw std::runtime_error("t_B search left the admissible set (internal error)");
-      }
-      x = next, gx = p->g;
-      // Illinois modification: keep the bracket, halve the stale end's weight.
-      if ((gx > 0.0) == (gb > 0.0)) {
-        ga *= 0.5;
-      } else {
-        a = b, ga = gb;
-      }
-      b = x, gb = gx;
-      two = p;
-    }
-    if (!two || std::abs(two->g) > request.tolerance_m)
-      throw std::runtime_error("t_B search did not converge: |g| = " + detail::format_value(two ? two->g : NAN) + " m");
-    s.t_B_s = x - t_A_from_periapsis;
-    s.iterations = it;
+    if (p) previous = p, previous_f = f;
   }
+  if (!bracketed)
+    throw no_solution(std::string("no ") + branch_name(request.branch) +
+                      "-branch schedule exists for mu_I = " + detail::format_value(one.mu) +
+                      " m^3/s^2 (r_p,II never reaches gamma r_s = " + detail::format_value(g.rho) +
+                      " m on the admissible t_B range)");
 
-  const PhaseTwo& p = *two;
+  // Solve. Outside the admissible set g is undefined: NaN makes the root finder stop.
+  RootTolerance tol;
+  tol.absolute_f = request.tolerance_m;
+  tol.max_iterations = t_B_max_iterations;
+  const RootResult r = illinois(
+      [&](double tau) {
+        const auto p = eval(tau);
+        return p ? p->g : std::numeric_limits<double>::quiet_NaN();
+      },
+      a, ga, b, gb, tol);
+  const auto two = eval(r.x);
+  if (!two || !(std::abs(two->g) <= request.tolerance_m))
+    throw convergence_error("t_B search did not converge (" + std::string(root_status_name(r.status)) + " after " +
+                            std::to_string(r.iterations) + " iterations): |r_p,II - gamma r_s| = " +
+                            detail::format_value(two ? std::abs(two->g) : r.f) + " m > tolerance " +
+                            detail::format_value(request.tolerance_m) + " m");
+  return {*two, r.x, r.iterations};
+}
+
+/// Step 4: Phase II's duration and D, Phase III = Phase I mirrored, and the conic check of
+/// the symmetry at E.
+void complete_schedule(ChargeSchedule& s, const PhaseTwo& p, const PhaseOne& one, const Encounter& g,
+                       const ChargedPair& pair, const ScheduleRequest& request) {
   s.residual_m = std::abs(p.g);
   s.at_B = p.at_B;
   s.angle_BOD_rad = p.angle_BOD;
-  s.mu_I_m3ps2 = s.mu_III_m3ps2 = mu_I;
+  s.mu_I_m3ps2 = s.mu_III_m3ps2 = one.mu;
   s.mu_II_m3ps2 = p.mu_II;
-  s.Q_I_c2 = s.Q_III_c2 = pair.charge_product_from_mu(mu_I);
+  s.Q_I_c2 = s.Q_III_c2 = pair.charge_product_from_mu(one.mu);
   s.Q_II_c2 = pair.charge_product_from_mu(p.mu_II);
   s.t_III_s = s.t_B_s;
 
@@ -288,7 +320,7 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
     const double period = 2.0 * constants::pi / k2.mean_motion_radps();
     s.t_II_s = period - 2.0 * time_from_periapsis_s(k2, f_B2);
     s.r_D_m = k2.apoapsis_radius_m();
-    s.r_min_ideal_m = phase1.periapsis_radius_m();  // Theorem 1, Eq. (47)
+    s.r_min_ideal_m = one.conic.periapsis_radius_m();  // Theorem 1, Eq. (47)
     s.at_C = state_at_true_anomaly(k2, 2.0 * constants::pi - f_B2);
   } else {
     s.t_II_s = -2.0 * time_from_periapsis_s(k2, f_B2);
@@ -296,11 +328,37 @@ ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair&
     s.r_min_ideal_m = s.r_D_m;  // Theorem 1, Eq. (46)
     s.at_C = state_at_true_anomaly(k2, -f_B2);
   }
-  s.at_E = propagate_conic(s.at_C, mu_I, s.t_III_s);
+  s.at_E = propagate_conic(s.at_C, one.mu, s.t_III_s);
   s.exit_radius_error_m = std::abs(s.at_E.r_m.norm() - request.r_o_m);
-  const double cos_exit = s.at_E.v_mps.normalized().dot(A.v_mps.normalized());
-  const double sin_exit = s.at_E.v_mps.normalized().cross(A.v_mps.normalized()).norm();
-  s.exit_direction_error_rad = std::atan2(sin_exit, cos_exit);
+  const Vector3d v_A_hat = g.trigger.at_A.v_mps.normalized(), v_E_hat = s.at_E.v_mps.normalized();
+  s.exit_direction_error_rad = std::atan2(v_E_hat.cross(v_A_hat).norm(), v_E_hat.dot(v_A_hat));
+}
+
+}  // namespace
+
+ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request) {
+  pair.validate();
+  request.validate();
+  const Encounter g = encounter_geometry(initial, request);
+  const PhaseOne one = phase_one(g, request);
+
+  ChargeSchedule s{};
+  s.branch = request.branch;
+  s.t_A_s = g.trigger.t_A_s;
+  s.at_A = g.trigger.at_A;
+  s.angle_AOD_rad = g.angle_AOD;
+  s.t_periapsis_I_s = -one.t_A_from_periapsis;
+  if (request.branch == ScheduleBranch::circular) {
+    const PhaseTwo two = circular_phase_two(one, g);
+    s.t_B_s = s.t_periapsis_I_s;
+    s.iterations = 0;
+    complete_schedule(s, two, one, g, pair, request);
+  } else {
+    const TBSearch found = search_t_B(one, g, request);
+    s.t_B_s = found.t_B_from_periapsis - one.t_A_from_periapsis;
+    s.iterations = found.iterations;
+    complete_schedule(s, found.two, one, g, pair, request);
+  }
   return s;
 }
 

@@ -65,6 +65,12 @@ std::vector<MuIPoint> sweep_mu_I(const TwoCraftState& initial, const ChargedPair
     detail::throw_invalid("mu_max_abs", mu_max_abs, "must be a number (<= 0 for the default)");
   const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
   const double mu_c = std::abs(circular_mu_I(trigger.at_A, request.gamma * request.r_s_m));
+  // The range must lie where schedules can exist: |mu_I| >= |mu_I,c| (Eq. 24), known
+  // before the sweep, so a range below it is a mistake in the request, not a sweep result.
+  if (mu_min_abs > 0.0 && !(mu_min_abs >= mu_c))
+    detail::throw_invalid("mu_min_abs", mu_min_abs,
+                          "is below the minimum |mu_I,c| = " + detail::format_value(mu_c) +
+                              " m^3/s^2 for this geometry (Eq. 24): no schedule exists there");
   const double lo = mu_min_abs > 0.0 ? mu_min_abs : mu_c * (1.0 + 1e-9);
   const double hi = mu_max_abs > 0.0 ? mu_max_abs : 20.0 * mu_c;
   if (!(hi > lo)) detail::throw_invalid("mu_max_abs", hi, "must exceed the lower end " + detail::format_value(lo));

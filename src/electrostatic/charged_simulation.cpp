@@ -100,7 +100,7 @@ SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_
     const KeplerState k = full_state(integrator.time(), integrator.state());
     const double r = k.r_m.norm();
     if (r < result.r_min_m) result.r_min_m = r, result.t_r_min_from_A_s = integrator.time();
-    if (options.sample_interval_s > 0.0) result.samples.push_back({integrator.time(), phase, k});
+    if (options.sample_interval_s > 0.0 && options.on_sample) options.on_sample({integrator.time(), phase, k});
   };
   long steps = 0;
   for (int k = 0; k < 3; ++k) {

@@ -2,19 +2,17 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <exception>
+#include <limits>
+#include <new>
+#include <string>
 
 namespace cavoid {
 
-double peak_charge_product_c2(const ChargeSchedule& s) {
-  return std::max({std::abs(s.Q_I_c2), std::abs(s.Q_II_c2), std::abs(s.Q_III_c2)});
-}
-
-double mean_charge_product_c2(const ChargeSchedule& s) {
-  return (s.t_B_s * std::abs(s.Q_I_c2) + s.t_II_s * std::abs(s.Q_II_c2) + s.t_III_s * std::abs(s.Q_III_c2)) /
-         (s.t_B_s + s.t_II_s + s.t_III_s);
-}
-
 namespace {
+/// Step halvings of the backtracking line search (a step of 2^-20 of Gauss-Newton's).
+constexpr int max_backtracking_halvings = 20;
+
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Vec3 = Eigen::Vector3d;
 
@@ -23,7 +21,8 @@ struct Shooting {
   const ChargedPair& pair;
   double r_o, rho, debye;
   const CompensationOptions& options;
-  Vec5 scale;  // t_B, mu_II, t_II, mu_III, t_III of the ideal plan
+  Vec5 scale;                // t_B, mu_II, t_II, mu_III, t_III of the ideal plan
+  SimulationOptions flight;  // options.simulation without sampling: the shooting needs no trajectory
 
   ChargeSchedule schedule_for(const Vec5& x) const {
     ChargeSchedule s = ideal;
@@ -41,7 +40,7 @@ struct Shooting {
     const ChargeSchedule s = schedule_for(x);
     if (!(s.t_B_s > 0 && s.t_II_s > 0 && s.t_III_s > 0))
       detail::throw_invalid("compensated duration [s]", std::min({s.t_B_s, s.t_II_s, s.t_III_s}), "must stay > 0");
-    SimulationResult r = simulate_schedule(s, debye, options.simulation);
+    SimulationResult r = simulate_schedule(s, debye, flight);
     const Vector3d h = ideal.at_A.r_m.cross(ideal.at_A.v_mps).normalized();
     const Vector3d v0 = ideal.at_A.v_mps, v1 = r.at_E.v_mps;
     const double signed_angle = std::atan2(v0.cross(v1).dot(h), v0.dot(v1));
@@ -59,25 +58,53 @@ CompensatedSchedule compensate_debye(const ChargeSchedule& ideal, const ChargedP
   detail::require_positive("gamma r_s [m]", rho_m);
   if (std::isnan(debye_length_m) || !(debye_length_m > 0.0))
     detail::throw_invalid("debye_length_m", debye_length_m, "must be > 0 (inf for no shielding)");
-  Shooting shoot{ideal, pair, r_o_m, rho_m, debye_length_m, options, Vec5::Zero()};
+  SimulationOptions flight = options.simulation;
+  flight.sample_interval_s = 0.0;
+  flight.on_sample = nullptr;
+  Shooting shoot{ideal, pair, r_o_m, rho_m, debye_length_m, options, Vec5::Zero(), flight};
   shoot.scale << ideal.t_B_s, ideal.mu_II_m3ps2, ideal.t_II_s, ideal.mu_III_m3ps2, ideal.t_III_s;
   Vec5 x = Vec5::Ones();
   CompensatedSchedule out{};
-  Vec3 f = shoot.residual(x);
+  out.schedule = ideal;
+  // Every failure inside the shooting (a CVODE failure, a trial schedule the conics or the
+  // flight reject) ends it with converged = false and the reason: this function reports
+  // non-convergence by its result, never by an exception.
+  auto fail = [&](const std::string& why) {
+    out.converged = false;
+    out.residual = std::numeric_limits<double>::infinity();
+    out.message = why;
+    return out;
+  };
+  Vec3 f;
+  try {
+    f = shoot.residual(x);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    return fail(std::string("the flight of the ideal schedule failed: ") + e.what());
+  }
   int it = 0;
+  std::string stop_reason;
   for (; it < options.max_iterations && f.cwiseAbs().maxCoeff() > options.tolerance; ++it) {
     Eigen::Matrix<double, 3, 5> jacobian;
-    for (int j = 0; j < 5; ++j) {
-      Vec5 xp = x;
-      xp(j) += options.jacobian_step;
-      jacobian.col(j) = (shoot.residual(xp) - f) / options.jacobian_step;
+    try {
+      for (int j = 0; j < 5; ++j) {
+        Vec5 xp = x;
+        xp(j) += options.jacobian_step;
+        jacobian.col(j) = (shoot.residual(xp) - f) / options.jacobian_step;
+      }
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& e) {
+      stop_reason = std::string("the Jacobian's flights failed: ") + e.what();
+      break;
     }
     // Minimum-norm Gauss-Newton step: dx = -J^T (J J^T)^-1 f.
     const Vec5 step = -jacobian.transpose() * (jacobian * jacobian.transpose()).ldlt().solve(f);
     // Backtrack if the full step does not reduce the residual (keeps durations positive too).
     double lambda = 1.0;
     bool improved = false;
-    for (int k = 0; k < 20 && !improved; ++k, lambda *= 0.5) {
+    for (int k = 0; k < max_backtracking_halvings && !improved; ++k, lambda *= 0.5) {
       try {
         const Vec3 trial = shoot.residual(x + lambda * step);
         if (trial.norm() < f.norm()) {
@@ -85,18 +112,34 @@ CompensatedSchedule compensate_debye(const ChargeSchedule& ideal, const ChargedP
           f = trial;
           improved = true;
         }
-      } catch (const invalid_argument&) {
+      } catch (const std::bad_alloc&) {
+        throw;
+      } catch (const std::exception&) {
+        // A trial the flight rejects (a duration <= 0, a CVODE failure): a shorter step.
       }
     }
-    if (!improved) break;  // no step along the Gauss-Newton direction helps: report non-convergence
+    if (!improved) {
+      stop_reason = "no step along the Gauss-Newton direction reduces the residual";
+      break;
+    }
   }
   out.iterations = it;
   out.residual = f.cwiseAbs().maxCoeff();
   out.converged = out.residual <= options.tolerance;
   out.schedule = shoot.schedule_for(x);
-  shoot.residual(x, &out.check);
-  out.extra_J1_c2 = peak_charge_product_c2(out.schedule) - peak_charge_product_c2(ideal);
-  out.extra_J2_c2 = mean_charge_product_c2(out.schedule) - mean_charge_product_c2(ideal);
+  try {
+    shoot.residual(x, &out.check);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    return fail(std::string("the flight of the final schedule failed: ") + e.what());
+  }
+  if (!out.converged)
+    out.message = "residual " + detail::format_value(out.residual) + " > tolerance " +
+                  detail::format_value(options.tolerance) + " after " + std::to_string(it) + " iterations" +
+                  (stop_reason.empty() ? std::string() : ": " + stop_reason);
+  out.extra_J1_c2 = out.schedule.J1_c2() - ideal.J1_c2();
+  out.extra_J2_c2 = out.schedule.J2_c2() - ideal.J2_c2();
   return out;
 }
 

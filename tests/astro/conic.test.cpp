@@ -7,6 +7,8 @@
 #include "tolerances.hpp"
 
 using namespace cavoid;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 namespace {
 struct Case {
@@ -15,6 +17,20 @@ struct Case {
   KeplerState state;
   ConicType type;
 };
+/// Anomaly round trips [rad]: the Kepler solve stops at four ulps of the anomaly; the
+/// anomaly-time maps amplify that by at most ~1e4 near the asymptotes (f = 0.95 f_limit).
+constexpr double round_trip_rad = 1e-11;
+/// Barker's equation is solved in closed form: rounding of a cube root and an atan.
+constexpr double barker_round_trip_rad = 1e-12;
+/// Conic against CVODE at rtol 1e-13 over several revolutions, relative to |r|.
+constexpr double cvode_multi_rev_rel = 1e-8;
+/// Conic against CVODE at rtol 1e-13 over < 1 revolution, relative to max(1 m, |r|).
+constexpr double cvode_rel = 1e-9;
+/// Forwards-then-backwards (and one full period): two Kepler solves' rounding, relative.
+constexpr double propagation_round_trip_rel = 1e-10;
+/// Far-field periapsis formula at r_far = 1e9 m: 1/r_far corrections ~5e-8, margin to 1e-6.
+constexpr double far_field_rel = 1e-6;
+
 /// One state of each kind, at scales of the charged problem (metres, cm/s).
 std::vector<Case> cases() {
   return {
@@ -64,7 +80,7 @@ TEST_CASE("Kepler's equation round trips: anomaly to time and back", "[conic][pr
     for (double f = -f_limit; f <= f_limit; f += f_limit / 25) {
       const double t = time_from_periapsis_s(k, f);
       INFO(c.name << " f = " << f);
-      CHECK(std::abs(true_anomaly_at_time(k, t) - f) <= 1e-11);
+      CHECK_THAT(true_anomaly_at_time(k, t), WithinAbs(f, round_trip_rad));
     }
   }
 }
@@ -75,7 +91,7 @@ TEST_CASE("parabolic timing (Barker) round trips far from periapsis on both side
   REQUIRE(k.type == ConicType::parabola);
   for (double f : {-3.1, -2.5, -1.0, -0.1, 0.0, 0.1, 1.0, 2.5, 3.1}) {
     INFO("f = " << f);
-    CHECK(std::abs(true_anomaly_at_time(k, time_from_periapsis_s(k, f)) - f) <= 1e-12);
+    CHECK_THAT(true_anomaly_at_time(k, time_from_periapsis_s(k, f)), WithinAbs(f, barker_round_trip_rad));
   }
 }
 
@@ -87,9 +103,10 @@ TEST_CASE("ellipses propagate over several revolutions like CVODE", "[conic][cvo
   CvodeIntegrator integrator = kepler_integrator(c.state, c.mu);
   integrator.advance_to(3.3 * period);
   const KeplerState conic = propagate_conic(c.state, c.mu, 3.3 * period);
-  CHECK((integrator.state().head<3>() - conic.r_m).norm() <= 1e-8 * conic.r_m.norm());
+  CHECK((integrator.state().head<3>() - conic.r_m).norm() <= cvode_multi_rev_rel * conic.r_m.norm());
   // And exactly one period returns to the start.
-  CHECK((propagate_conic(c.state, c.mu, period).r_m - c.state.r_m).norm() <= 1e-10 * c.state.r_m.norm());
+  CHECK((propagate_conic(c.state, c.mu, period).r_m - c.state.r_m).norm() <=
+        propagation_round_trip_rel * c.state.r_m.norm());
 }
 
 TEST_CASE("propagating forwards then backwards returns the state", "[conic][property]") {
@@ -101,8 +118,8 @@ TEST_CASE("propagating forwards then backwards returns the state", "[conic][prop
       const KeplerState there = propagate_conic(c.state, c.mu, t);
       const KeplerState back = propagate_conic(there, c.mu, -t);
       INFO(c.name << " dt = " << t);
-      CHECK((back.r_m - c.state.r_m).norm() <= 1e-10 * c.state.r_m.norm());
-      CHECK((back.v_mps - c.state.v_mps).norm() <= 1e-10 * c.state.v_mps.norm());
+      CHECK((back.r_m - c.state.r_m).norm() <= propagation_round_trip_rel * c.state.r_m.norm());
+      CHECK((back.v_mps - c.state.v_mps).norm() <= propagation_round_trip_rel * c.state.v_mps.norm());
     }
   }
 }
@@ -115,7 +132,7 @@ TEST_CASE("conic propagation agrees with a CVODE integration of r'' = -mu r / r^
       const KeplerState conic = propagate_conic(c.state, c.mu, t);
       const Vector3d r = integrator.state().head<3>();
       INFO(c.name << " t = " << t << ": |dr| = " << (r - conic.r_m).norm() << " m");
-      CHECK((r - conic.r_m).norm() <= 1e-9 * std::max(1.0, conic.r_m.norm()));
+      CHECK((r - conic.r_m).norm() <= cvode_rel * std::max(1.0, conic.r_m.norm()));
     }
   }
 }
@@ -125,9 +142,9 @@ TEST_CASE("periapsis radius: h^2 / (mu + |c|) for both signs of mu", "[conic]") 
   const double mu = -0.01, v = 0.02, d = 3.0;
   const KeplerState far{Vector3d(-1e9, d, 0), Vector3d(v, 0, 0)};
   const double expected = (std::abs(mu) + std::sqrt(mu * mu + v * v * v * v * d * d)) / (v * v);
-  CHECK(test::close(conic_from_state(far, mu).periapsis_radius_m(), expected, 1e-6));  // 1/r_far corrections ~5e-8
+  CHECK_THAT(conic_from_state(far, mu).periapsis_radius_m(), WithinRel(expected, far_field_rel));
   const Conic e = conic_from_state(cases()[0].state, cases()[0].mu);
-  CHECK(test::close(e.periapsis_radius_m() + e.apoapsis_radius_m(), 2 * e.a_m, test::closed_form_rel));
+  CHECK_THAT(e.periapsis_radius_m() + e.apoapsis_radius_m(), WithinRel(2 * e.a_m, test::closed_form_rel));
 }
 
 TEST_CASE("conics reject degenerate input", "[conic][errors]") {

@@ -3,18 +3,50 @@
 #include <catch2/catch.hpp>
 
 #include "cavoid/electrostatic/debye_compensation.hpp"
+#include "cavoid/electrostatic/wang_schaub_cases.hpp"
+#include "electrostatic/matchers.hpp"
 #include "tolerances.hpp"
-#include "wang_schaub_cases.hpp"
 
 using namespace cavoid;
-using test::pair50;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+const TwoCraftState eq65 = wang_schaub::eq65_state();
+const ChargedPair pair50 = wang_schaub::eq64_pair();
+ScheduleRequest request(double mu_I, ScheduleBranch branch = ScheduleBranch::periapsis) {
+  return wang_schaub::eq64_request(mu_I, branch);
+}
+}  // namespace
 
 namespace {
 ChargeSchedule plan(double mu_I, ScheduleBranch branch = ScheduleBranch::periapsis) {
-  return plan_three_phase(test::eq65, pair50, test::request(mu_I, branch));
+  return plan_three_phase(eq65, pair50, request(mu_I, branch));
 }
-/// The issue's requirement for CVODE against conics with no shielding [m].
+/// The issue's requirement for CVODE against conics with no shielding [m]; also the
+/// default Encke tolerances' target against a tighter Cowell reference (SimulationOptions).
 constexpr double cvode_vs_conic_m = 1e-9;
+/// Exit direction without shielding [deg]: CVODE's 1e-9 m over the 15 m exit radius is
+/// ~4e-9 deg; 1e-7 deg is the margin.
+constexpr double exit_angle_unshielded_deg = 1e-7;
+/// The Debye-compensated flight: the shooting stops at scaled residuals <= 1e-9
+/// (CompensationOptions), i.e. 7e-9 m on r_min, 1.5e-8 m on |r_E| at most (met with room:
+/// checked to 1e-8 m) and 6e-8 deg on the exit angle (checked to 1e-6 deg).
+constexpr double compensated_distance_m = 1e-8;
+constexpr double compensated_angle_deg = 1e-6;
+/// Fig. 11's printed numbers: shortfall 0.254 m (half a unit of the last digit 0.0005 m),
+/// 3.6 % (0.05 %), and the exit angle 3.98 deg, which differs from cavoid and from an
+/// independent scipy DOP853 run by 0.03 deg (see the test): 0.035 deg.
+constexpr double fig11_shortfall_abs_m = 0.0005;
+constexpr double fig11_percent_abs = 0.05;
+constexpr double fig11_angle_abs_deg = 0.035;
+/// High-accuracy Cowell settings of the independent integrations.
+SimulationOptions cowell_reference() {
+  SimulationOptions cowell;
+  cowell.formulation = Formulation::cowell;
+  cowell.cvode.relative_tolerance = 1e-14;
+  cowell.cvode.absolute_tolerance = 1e-15;
+  return cowell;
+}
 }  // namespace
 
 TEST_CASE("without shielding CVODE flies every branch onto the conic solution to 1e-9 m", "[charge][cvode]") {
@@ -23,37 +55,31 @@ TEST_CASE("without shielding CVODE flies every branch onto the conic solution to
     const SimulationResult r = simulate_schedule(s, constants::no_shielding);
     INFO(branch_name(branch) << ": |r_E - conic| = " << (r.at_E.r_m - s.at_E.r_m).norm() << " m, r_min " << r.r_min_m);
     CHECK((r.at_E.r_m - s.at_E.r_m).norm() <= cvode_vs_conic_m);
-    CHECK(std::abs(r.r_min_m - s.r_min_ideal_m) <= cvode_vs_conic_m);
-    CHECK(r.exit_angle_deg <= 1e-7);
+    CHECK_THAT(r.r_min_m, WithinAbs(s.r_min_ideal_m, cvode_vs_conic_m));
+    CHECK(r.exit_angle_deg <= exit_angle_unshielded_deg);
   }
 }
 
 TEST_CASE("the direct (Cowell) CVODE integration agrees with the conics without shielding", "[charge][cvode]") {
   // Encke integrates the deviation from the conic, which is identically zero here, so the
   // check above cannot see a dynamics error; this one integrates r'' = a(r) itself.
-  SimulationOptions cowell;
-  cowell.formulation = Formulation::cowell;
-  cowell.cvode.relative_tolerance = 1e-14;
-  cowell.cvode.absolute_tolerance = 1e-15;
+  const SimulationOptions cowell = cowell_reference();
   for (auto branch : {ScheduleBranch::periapsis, ScheduleBranch::apoapsis}) {
     const ChargeSchedule s = plan(-0.01, branch);
     const SimulationResult r = simulate_schedule(s, constants::no_shielding, cowell);
     INFO(branch_name(branch) << ": |r_E - conic| = " << (r.at_E.r_m - s.at_E.r_m).norm() << " m");
     CHECK((r.at_E.r_m - s.at_E.r_m).norm() <= cvode_vs_conic_m);
-    CHECK(std::abs(r.r_min_m - s.r_min_ideal_m) <= cvode_vs_conic_m);
+    CHECK_THAT(r.r_min_m, WithinAbs(s.r_min_ideal_m, cvode_vs_conic_m));
   }
 }
 
 TEST_CASE("Encke and Cowell agree under Debye shielding", "[charge][cvode]") {
-  SimulationOptions cowell;
-  cowell.formulation = Formulation::cowell;
-  cowell.cvode.relative_tolerance = 1e-14;
-  cowell.cvode.absolute_tolerance = 1e-15;
+  const SimulationOptions cowell = cowell_reference();
   const ChargeSchedule s = plan(-0.01);
   const SimulationResult e = simulate_schedule(s, 50.0), c = simulate_schedule(s, 50.0, cowell);
   INFO("|r_E(Encke) - r_E(Cowell)| = " << (e.at_E.r_m - c.at_E.r_m).norm() << " m");
-  CHECK((e.at_E.r_m - c.at_E.r_m).norm() <= 1e-9);  // the default Encke tolerances' target
-  CHECK(std::abs(e.r_min_m - c.r_min_m) <= 1e-9);
+  CHECK((e.at_E.r_m - c.at_E.r_m).norm() <= cvode_vs_conic_m);
+  CHECK_THAT(e.r_min_m, WithinAbs(c.r_min_m, cvode_vs_conic_m));
 }
 
 TEST_CASE("Debye shielding lambda_d = 50 m: the paper's Fig. 11 undershoot", "[charge][cvode][paper]") {
@@ -65,9 +91,9 @@ TEST_CASE("Debye shielding lambda_d = 50 m: the paper's Fig. 11 undershoot", "[c
   const SimulationResult r = simulate_schedule(plan(-0.01), 50.0);
   const double shortfall = 7.0 - r.r_min_m;
   INFO("shortfall " << shortfall << " m, exit angle " << r.exit_angle_deg << " deg");
-  CHECK(std::abs(shortfall - 0.254) <= 0.0005);
-  CHECK(std::abs(shortfall / 7.0 * 100 - 3.6) <= 0.05);
-  CHECK(std::abs(r.exit_angle_deg - 3.98) <= 0.035);
+  CHECK_THAT(shortfall, WithinAbs(0.254, fig11_shortfall_abs_m));
+  CHECK_THAT(shortfall / 7.0 * 100, WithinAbs(3.6, fig11_percent_abs));
+  CHECK_THAT(r.exit_angle_deg, WithinAbs(3.98, fig11_angle_abs_deg));
   CHECK(r.exit_speed_change_mps < 0.0);  // shielding leaves the craft slower
 }
 
@@ -90,7 +116,8 @@ TEST_CASE("the inertial two-craft equations give the same relative motion", "[ch
                           Eigen::Ref<Eigen::VectorXd> d) { charged_relative_derivative(s.mu_I_m3ps2, 50.0, y, d); },
                       r0, 0.0, SimulationOptions{}.cvode);
   rel.advance_to(s.t_B_s);
-  CHECK((relative - rel.state().head<3>()).norm() <= 1e-9);
+  INFO("|inertial - relative| = " << (relative - rel.state().head<3>()).norm() << " m");
+  CHECK((relative - rel.state().head<3>()).norm() <= cvode_vs_conic_m);
 }
 
 TEST_CASE("Debye compensation restores r_min and the exit direction at a charge cost",
@@ -100,13 +127,14 @@ TEST_CASE("Debye compensation restores r_min and the exit direction at a charge 
   INFO("iterations " << c.iterations << ", residual " << c.residual << ", extra J2 " << c.extra_J2_c2 * 1e12
                      << " uC^2");
   REQUIRE(c.converged);
-  CHECK(std::abs(c.check.r_min_m - 7.0) <= 1e-8);
-  CHECK(c.check.exit_angle_deg <= 1e-6);
-  CHECK(std::abs(c.check.at_E.r_m.norm() - 15.0) <= 1e-8);
+  CHECK_THAT(c.check.r_min_m, WithinAbs(7.0, compensated_distance_m));
+  CHECK(c.check.exit_angle_deg <= compensated_angle_deg);
+  CHECK_THAT(c.check.at_E.r_m.norm(), WithinAbs(15.0, compensated_distance_m));
   CHECK(c.extra_J2_c2 > 0.0);
   CHECK(c.schedule.mu_I_m3ps2 == ideal.mu_I_m3ps2);
   // Without shielding there is nothing to compensate.
   const CompensatedSchedule none = compensate_debye(ideal, pair50, 15.0, 7.0, constants::no_shielding);
   CHECK(none.iterations == 0);
-  CHECK_THROWS_WITH(compensate_debye(ideal, pair50, 15.0, 7.0, -3.0), Catch::Matchers::Contains("debye_length_m = -3"));
+  CHECK_THROWS_MATCHES(compensate_debye(ideal, pair50, 15.0, 7.0, -3.0), cavoid::invalid_argument,
+                       test::MessageContains("debye_length_m = -3"));
 }

@@ -2,21 +2,25 @@
 
 #include <catch2/catch.hpp>
 
+#include "electrostatic/matchers.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 TEST_CASE("Eq. (6): mu_I = -0.01 m^3/s^2 is Q_I = 27.81 uC^2 for two 50 kg craft", "[coulomb][paper]") {
   const ChargedPair pair{50, 50};
   const double q_uc2 = pair.charge_product_from_mu(-0.01) * 1e12;
-  CHECK(std::abs(q_uc2 - 27.81) <= 0.005);  // the paper prints 4 digits
-  CHECK(test::close(pair.mu_from_charge_product(pair.charge_product_from_mu(-0.01)), -0.01, test::closed_form_rel));
+  constexpr double printed_abs_uc2 = 0.005;  // the paper prints 27.81: half a unit of the last digit
+  CHECK_THAT(q_uc2, WithinAbs(27.81, printed_abs_uc2));
+  CHECK_THAT(pair.mu_from_charge_product(pair.charge_product_from_mu(-0.01)), WithinRel(-0.01, test::closed_form_rel));
 }
 
 TEST_CASE("the Debye factor is 1 without plasma and decays with distance", "[coulomb]") {
   CHECK(debye_factor(7.0, constants::no_shielding) == 1.0);
   CHECK(debye_factor(0.0, 50.0) == 1.0);
-  CHECK(test::close(debye_factor(50.0, 50.0), 2.0 * std::exp(-1.0), test::closed_form_rel));
+  CHECK_THAT(debye_factor(50.0, 50.0), WithinRel(2.0 * std::exp(-1.0), test::closed_form_rel));
   CHECK(debye_factor(7.0, 50.0) < 1.0);
 }
 
@@ -30,19 +34,20 @@ TEST_CASE("relative acceleration equals the difference of the inertial accelerat
     const Vector3d relative = d.segment<3>(9) - d.segment<3>(6);
     const Vector3d r = state.segment<3>(3) - state.segment<3>(0);
     const Vector3d expected = charged_relative_acceleration<double>(r, pair.mu_from_charge_product(q), debye);
+    INFO("lambda_d = " << debye << ": |a_rel - a| = " << (relative - expected).norm());
     CHECK((relative - expected).norm() <= test::closed_form_rel * expected.norm());
     // Like charges repel: craft 2 is pushed along r.
     CHECK(relative.dot(r) > 0.0);
     // Momentum: m1 a1 + m2 a2 = 0.
     CHECK((pair.m1_kg * d.segment<3>(6) + pair.m2_kg * d.segment<3>(9)).norm() <=
-          1e-12 * pair.m1_kg * d.segment<3>(6).norm());
+          test::closed_form_rel * pair.m1_kg * d.segment<3>(6).norm());
   }
 }
 
 TEST_CASE("sphere potential and equal charge split", "[coulomb]") {
   const double q = equal_split_charge_c(27.81e-12);
-  CHECK(test::close(q * q, 27.81e-12, test::closed_form_rel));
-  CHECK(test::close(sphere_potential_v(q, 1.0), 8.99e9 * q, test::closed_form_rel));
-  CHECK_THROWS_WITH(sphere_potential_v(q, 0.0), Catch::Matchers::Contains("radius_m = 0"));
+  CHECK_THAT(q * q, WithinRel(27.81e-12, test::closed_form_rel));
+  CHECK_THAT(sphere_potential_v(q, 1.0), WithinRel(8.99e9 * q, test::closed_form_rel));
+  CHECK_THROWS_MATCHES(sphere_potential_v(q, 0.0), cavoid::invalid_argument, test::MessageContains("radius_m = 0"));
   CHECK_THROWS_AS(ChargedPair({-1, 50}).validate(), cavoid::invalid_argument);
 }

@@ -20,10 +20,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/eigen_types.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/roots.hpp"
 
 namespace cavoid {
 
@@ -83,23 +86,32 @@ struct Conic {
 };
 
 namespace detail {
-/// Solves F(x) = target for an increasing F by Newton steps kept inside a bracket that
-/// bisection maintains (never diverges, converges quadratically near the root).
+
+/// Tolerance of the anomaly solves: four ulps of the anomaly [rad], with an absolute floor
+/// of four ulps of 1 rad (the anomalies are O(1) and a root at 0 must still terminate).
+inline RootTolerance anomaly_tolerance() {
+  RootTolerance tol;
+  tol.relative_x = RootTolerance::four_ulps;
+  tol.absolute_x = RootTolerance::four_ulps;
+  return tol;
+}
+
+/// Solves F(x) = target on [lo, hi] for an increasing F (a Kepler equation) by safeguarded
+/// Newton (numerics/roots.hpp), starting at the upper end: for the convex anomaly equations
+/// used here (x >= 0) Newton from the right then approaches the root monotonically.
+/// The brackets below are exact in real arithmetic; when rounding makes an end miss the
+/// sign change, that end is the root to rounding and is returned.
 template <class F, class DF>
 double solve_increasing(F&& f, DF&& df, double target, double lo, double hi) {
-  // Start at the upper end: for the convex anomaly equations used here (x >= 0) Newton
-  // from the right then approaches the root monotonically.
-  double x = hi;
-  for (int it = 0; it < 200; ++it) {
-    const double fx = f(x) - target;
-    if (fx == 0.0) return x;
-    (fx > 0.0 ? hi : lo) = x;
-    double next = x - fx / df(x);
-    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - x) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x))) return next;
-    x = next;
-  }
-  return x;
+  const RootResult r = safeguarded_newton(
+      [&](double x) {
+        return std::pair<double, double>{f(x) - target, df(x)};
+      },
+      lo, hi, hi, anomaly_tolerance());
+  if (r.converged() || r.status == RootStatus::not_bracketed) return r.x;
+  throw convergence_error(std::string("Kepler's equation: safeguarded Newton ended with status ") +
+                          root_status_name(r.status) + " at x = " + format_value(r.x) + " (target " +
+                          format_value(target) + ")");
 }
 
 }  // namespace detail

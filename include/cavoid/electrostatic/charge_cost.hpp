@@ -25,7 +25,8 @@ struct MuIOptimum {
 /// (periapsis or apoapsis): a log-spaced scan brackets the minimum, then golden-section
 /// search refines it to a relative width of 1e-10. J1 has a kink at Q_I = |Q_II|, which
 /// golden section handles (it needs unimodality, not smoothness). mu_I_max_abs <= 0 means
-/// 100 |mu_I,c|. Throws cavoid::invalid_argument if no mu_I in the range gives a schedule.
+/// 100 |mu_I,c|. Throws cavoid::invalid_argument for the circular branch or a bad range,
+/// cavoid::no_solution (as plan_three_phase) if no mu_I in the range gives a schedule.
 MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
                          ChargeCost cost, double mu_I_max_abs = 0.0);
 

@@ -69,15 +69,27 @@ struct ChargeSchedule {
   int iterations;
   double residual_m;
 
-  /// Eq. (66) costs [C^2]: J1 = max(Q_I, |Q_II|); J2 = time-averaged |Q| with t_B from A.
+  /// The charge costs of Eq. (66) [C^2], the one definition in cavoid (the CSV's J1_uC2,
+  /// J2_uC2), written for three independent phases so that they also cover a re-targeted
+  /// schedule whose Phase III differs from Phase I (debye_compensation.hpp):
+  ///  * J1, the peak charge product: max(|Q_I|, |Q_II|, |Q_III|);
+  ///  * J2, the time average of |Q| over the charged flight from A to E:
+  ///    (t_B |Q_I| + t_II |Q_II| + t_III |Q_III|) / (t_B + t_II + t_III).
+  /// For a planned schedule (Q_III = Q_I > 0, t_III = t_B) they are the paper's
+  /// J1 = max(Q_I, |Q_II|) and J2 = (2 t_B Q_I + t_II |Q_II|) / (2 t_B + t_II).
   double J1_c2() const;
   double J2_c2() const;
 };
 
-/// Plans the schedule. Throws cavoid::invalid_argument, naming the value, for: masses or
-/// distances not positive, r_s >= r_o, gamma < 1, a drift that never reaches r_o, an
-/// impact parameter d >= gamma r_s (no collision to avoid), |mu_I| below the minimum
-/// |mu_I,c| that keeps r_p,I >= gamma r_s, and a branch with no solution for this mu_I.
+/// Plans the schedule.
+/// Throws cavoid::invalid_argument, naming the value, for bad input: masses or distances
+/// not positive or not finite, gamma r_s >= r_o, gamma < 1, mu_I >= 0, an initial
+/// separation not outside r_o.
+/// Throws cavoid::no_solution, saying which condition fails with its numbers, for valid
+/// input without a schedule: a drift that never reaches r_o or passes at d >= gamma r_s
+/// (no collision to avoid), |mu_I| below the minimum |mu_I,c| that keeps r_p,I >= gamma r_s
+/// (Eq. 24), no root of r_p,II = gamma r_s on the branch's admissible t_B range.
+/// Throws cavoid::convergence_error if the t_B search does not reach its tolerance.
 ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request);
 
 /// Geometry of the free drift: time to A [s], state at A, impact parameter d [m].
@@ -86,6 +98,8 @@ struct TriggerPoint {
   KeplerState at_A;
   double impact_parameter_m;
 };
+/// Throws cavoid::no_solution if the drift never reaches r_o, cavoid::invalid_argument if
+/// the state is not finite or already inside r_o.
 TriggerPoint find_trigger_point(const KeplerState& relative, double r_o_m);
 
 /// Eq. (24) re-derived (r_p,I = rho with rho = gamma r_s): the circular-transition mu_I,c

@@ -30,7 +30,8 @@ struct MuIPoint {
 };
 
 /// |mu_I| log-spaced over [mu_min_abs, mu_max_abs] (points values); mu_min_abs <= 0 means
-/// just above |mu_I,c|, mu_max_abs <= 0 means 20 |mu_I,c|. Infeasible values are skipped.
+/// just above |mu_I,c|, mu_max_abs <= 0 means 20 |mu_I,c|; a mu_min_abs below |mu_I,c| is
+/// an invalid_argument. Infeasible values are skipped.
 std::vector<MuIPoint> sweep_mu_I(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request,
                                  double mu_min_abs, double mu_max_abs, int points);
 

@@ -4,7 +4,7 @@
 /// dynamics (Wang & Schaub Eq. 5, Debye shielding) with CVODE: the open-loop schedule is
 /// flown as planned (same charge products, same switch times) from the trigger point A.
 
-#include <vector>
+#include <functional>
 
 #include "cavoid/electrostatic/charge_schedule.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
@@ -19,20 +19,23 @@ namespace cavoid {
 ///  * cowell: integrate r'' = a(r) directly (the independent check of encke).
 enum class Formulation { encke, cowell };
 
+struct TrajectorySample {
+  double t_from_A_s;
+  int phase;  ///< 1, 2 or 3
+  KeplerState relative;
+};
+
 struct SimulationOptions {
   Formulation formulation = Formulation::encke;
   /// Tolerances of the CVODE (Adams) integration: relative, and absolute [m, m/s]. The
   /// defaults keep the final position within 1e-9 m of a tighter-tolerance reference at
   /// lambda_d = 50 m (tests/charged_simulation.test.cpp).
   CvodeOptions cvode{1e-10, 1e-13, 1000000, 0};
-  /// If > 0, record the state every sample_interval_s [s] (and at every switch).
+  /// If > 0, on_sample receives the state every sample_interval_s [s] of each phase, at
+  /// each phase start and at every closest or farthest approach (r . v = 0), in time order.
   double sample_interval_s = 0.0;
-};
-
-struct TrajectorySample {
-  double t_from_A_s;
-  int phase;  ///< 1, 2 or 3
-  KeplerState relative;
+  /// Receives the samples as they are computed (nothing is kept in memory).
+  std::function<void(const TrajectorySample&)> on_sample;
 };
 
 struct SimulationResult {
@@ -46,7 +49,6 @@ struct SimulationResult {
   /// |v_E| - |v_A| [m/s].
   double exit_speed_change_mps;
   long steps;
-  std::vector<TrajectorySample> samples;
 };
 
 /// Relative acceleration right-hand side for the state [r (m), v (m/s)].

@@ -12,6 +12,8 @@
 /// Gauss-Newton step is the minimum-norm correction (in variables scaled by the ideal
 /// plan), so the answer is the compensated schedule nearest the ideal one.
 
+#include <string>
+
 #include "cavoid/electrostatic/charged_simulation.hpp"
 
 namespace cavoid {
@@ -31,18 +33,17 @@ struct CompensatedSchedule {
   bool converged;
   int iterations;
   double residual;  ///< largest scaled residual at the end
-  /// J1, J2 of the compensated schedule minus those of the ideal one [C^2]; J1 here is
-  /// max(Q_I, |Q_II|, Q_III) since Q_III may now differ from Q_I.
+  /// J1, J2 (ChargeSchedule::J1_c2, J2_c2) of the compensated schedule minus those of the
+  /// ideal one [C^2].
   double extra_J1_c2, extra_J2_c2;
+  /// Why it did not converge (empty when converged).
+  std::string message;
 };
 
-/// Throws cavoid::invalid_argument for a non-positive Debye length or gamma r_s.
+/// Throws cavoid::invalid_argument for a non-positive Debye length or gamma r_s. Any
+/// failure of the shooting itself (CVODE, a rejected trial schedule, no descent) is
+/// returned as converged = false with a message, never thrown.
 CompensatedSchedule compensate_debye(const ChargeSchedule& ideal, const ChargedPair& pair, double r_o_m, double rho_m,
                                      double debye_length_m, const CompensationOptions& options = {});
-
-/// max(Q_I, |Q_II|, |Q_III|) and the time average of |Q| over the three phases [C^2]
-/// (for the ideal schedule these are Eq. (66)'s J1 and J2).
-double peak_charge_product_c2(const ChargeSchedule& s);
-double mean_charge_product_c2(const ChargeSchedule& s);
 
 }  // namespace cavoid

@@ -1,0 +1,57 @@
+#pragma once
+/// @file charge_csv.hpp
+/// The CSV schemas of cavoid-charge (plan, simulate, sweep): columns and rows, in one place.
+/// Charge products are written in uC^2 (1e-12 C^2), everything else in SI units.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cavoid/electrostatic/charge_cost.hpp"
+#include "cavoid/electrostatic/charge_sweeps.hpp"
+#include "cavoid/electrostatic/encounter_flight.hpp"
+#include "cavoid/io/csv_writer.hpp"
+
+namespace cavoid {
+
+/// C^2 to the CSV's uC^2.
+inline constexpr double uc2_per_c2 = 1e12;
+
+/// What one row of `cavoid-charge plan` shows.
+struct ChargePlanRow {
+  const ChargeSchedule* schedule = nullptr;
+  /// "ideal" or "debye_compensated" (the `schedule` column).
+  std::string kind;
+  /// The CVODE flight at the Debye length, if one was asked for.
+  const SimulationResult* check = nullptr;
+  std::optional<double> debye_length_m;
+  /// "lower", "upper" or "no" with --optimize, empty otherwise.
+  std::optional<std::string> optimum_on_edge;
+  /// Craft radius [m] for the sphere potentials of an equal charge split, and k_c.
+  std::optional<double> sphere_radius_m;
+  double coulomb_constant = constants::wang_schaub_coulomb_constant;
+};
+
+/// t_A_s,t_B_s,t_II_s,t_III_s,mu_I_m3ps2,mu_II_m3ps2,Q_I_uC2,Q_II_uC2,Q_III_uC2,r_D_m,
+/// r_min_ideal_m,r_min_debye_m,exit_angle_debye_deg,J1_uC2,J2_uC2,schedule,branch,
+/// mu_III_m3ps2,debye_m,exit_speed_change_debye_mps,optimum_on_edge,V_I_V,V_II_V,V_III_V.
+const std::vector<std::string>& charge_plan_columns();
+void write_charge_plan_header(CsvWriter& csv);
+void write_charge_plan_row(CsvWriter& csv, const ChargePlanRow& row);
+
+/// t_s,phase,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,r_m,r1_x_m,r1_y_m,r1_z_m,r2_x_m,r2_y_m,r2_z_m.
+const std::vector<std::string>& charge_trajectory_columns();
+void write_charge_trajectory_header(CsvWriter& csv);
+void write_charge_trajectory_row(CsvWriter& csv, const EncounterSample& sample);
+
+/// --kind d: d_m,solution,Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I.
+const std::vector<std::string>& impact_parameter_sweep_columns();
+void write_impact_parameter_sweep_header(CsvWriter& csv);
+void write_impact_parameter_sweep_row(CsvWriter& csv, const ImpactParameterPoint& point);
+
+/// --kind mu-I: mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2.
+const std::vector<std::string>& mu_I_sweep_columns();
+void write_mu_I_sweep_header(CsvWriter& csv);
+void write_mu_I_sweep_row(CsvWriter& csv, const MuIPoint& point);
+
+}  // namespace cavoid
