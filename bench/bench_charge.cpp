@@ -17,7 +17,7 @@ int main() {
   const TwoCraftState eq65 = wang_schaub::eq65_state();
   const TwoCraftState eq67 = wang_schaub::eq67_state();
   const ChargedPair pair = wang_schaub::eq64_pair();
-  const ScheduleRequest request = wang_schaub::eq64_request();  // mu_I = -0.01, periapsis, tolerance 1e-10 m
+  const ScheduleRequest request = wang_schaub::eq64_request();  // mu_I = -0.01, periapsis, relative tolerance 1e-11
   int failures = 0;
 
   const int plans = 2000;
@@ -27,8 +27,9 @@ int main() {
     sink = acc;
   });
   const ChargeSchedule schedule = plan_three_phase(eq65, pair, request);
-  if (schedule.residual_m > 1e-10) ++failures;
-  std::printf("plan (periapsis, |g| <= 1e-10 m, %d iterations): %.2f us\n", schedule.iterations, plan_s / plans * 1e6);
+  if (schedule.residual_m > 1e-11 * 7.0) ++failures;
+  std::printf("plan (periapsis, |g| <= 1e-11 gamma r_s, %d iterations): %.2f us\n", schedule.iterations,
+              plan_s / plans * 1e6);
 
   SimulationOptions reference;
   reference.formulation = Formulation::cowell;

@@ -10,6 +10,7 @@ add_executable(cavoid_tests
   conjunction/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
+  electrostatic/charge_schedule_property.test.cpp
   electrostatic/charged_simulation.test.cpp
   electrostatic/coulomb.test.cpp
   electrostatic/encounter_flight.test.cpp

@@ -31,7 +31,8 @@ void ScheduleRequest::validate() const {
   if (!(r_s_m * gamma < r_o_m))
     throw invalid_argument("gamma r_s = " + detail::format_value(gamma * r_s_m) +
                            " m must be < r_o = " + detail::format_value(r_o_m) + " m");
-  detail::require_positive("tolerance_m", tolerance_m);
+  detail::require_positive("relative_tolerance", relative_tolerance);
+  if (!(relative_tolerance < 1e-3)) detail::throw_invalid("relative_tolerance", relative_tolerance, "must be < 1e-3");
   if (branch != ScheduleBranch::circular) {
     detail::require_finite("mu_I_m3ps2", mu_I_m3ps2);
     if (!(mu_I_m3ps2 < 0.0)) detail::throw_invalid("mu_I_m3ps2", mu_I_m3ps2, "must be < 0 (Phase I repels)");
@@ -236,8 +237,13 @@ constexpr int t_B_scan_points = 32;
 /// The last scan point sits this fraction of the interval short of its end, where the root
 /// lies when |mu_I| is close to |mu_I,c| (the schedule then tends to the circular transition).
 constexpr double t_B_scan_end_offset = 1e-9;
-/// Budget of the Illinois iteration (it needs about 10).
+/// Budget of the Illinois iteration (it needs 10 to 30).
 constexpr int t_B_max_iterations = 100;
+/// When the t_B bracket has closed to rounding, the residual |r_p,II - gamma r_s| is what
+/// double precision resolves (|dg/dt_B| times an ulp of t_B, plus the rounding of g): it
+/// is accepted up to this fraction of gamma r_s. A larger one means g jumps across the
+/// bracket (no root there): an error, not a schedule.
+constexpr double t_B_rounding_residual_limit = 1e-8;
 
 /// Brackets g by scanning the Phase I true anomaly of B on the side of the Phase I
 /// periapsis the branch requires (before it for periapsis D, after it for apoapsis D, up
@@ -253,21 +259,47 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
   auto eval_f = [&](double f) { return phase_two(phase1, f, g.angle_AOD, one.f_A, g.axis_hat, request.branch, g.rho); };
   auto eval = [&](double tau) { return eval_f(true_anomaly_at_time(phase1, tau)); };
 
-  // Bracket.
+  // Bracket: scan f_B; a sign change of g between neighbours in the admissible set is a
+  // bracket. Where the admissible set begins or ends between two scan points (B crossing
+  // the symmetry axis, Phase II turning hyperbolic, the wrong root of Eq. 44 taking over),
+  // its edge is located by bisection and g there is compared with the admissible
+  // neighbour: a root between the last scan point and the edge is not missed.
   double a = 0, b = 0, ga = 0, gb = 0;
   bool bracketed = false;
+  auto try_bracket = [&](double f1, const PhaseTwo& p1, double f2, const PhaseTwo& p2) {
+    if (bracketed || !(p1.g == 0.0 || p2.g == 0.0 || (p1.g > 0.0) != (p2.g > 0.0))) return;
+    a = time_from_periapsis_s(phase1, f1), ga = p1.g;
+    b = time_from_periapsis_s(phase1, f2), gb = p2.g;
+    bracketed = true;
+  };
+  auto admissible_edge = [&](double f_out, double f_in) {
+    RootTolerance edge_tol;
+    edge_tol.absolute_x = RootTolerance::four_ulps;  // f is O(1) rad
+    const RootResult edge = bisect([&](double f) { return eval_f(f) ? 1.0 : -1.0; }, f_out, -1.0, f_in, 1.0, edge_tol);
+    return edge.hi;  // bisect keeps the sign of each end: hi is admissible
+  };
   std::optional<PhaseTwo> previous;
-  double previous_f = 0.0;
-  for (int k = 1; k <= t_B_scan_points && !bracketed; ++k) {
-    const double f =
-        k == t_B_scan_points ? f_hi - t_B_scan_end_offset * (f_hi - f_lo) : f_lo + (f_hi - f_lo) * k / t_B_scan_points;
+  double previous_f = f_lo;
+  for (int k = 0; k <= t_B_scan_points && !bracketed; ++k) {
+    const double f = k == 0                 ? f_lo + t_B_scan_end_offset * (f_hi - f_lo)
+                     : k == t_B_scan_points ? f_hi - t_B_scan_end_offset * (f_hi - f_lo)
+                                            : f_lo + (f_hi - f_lo) * k / t_B_scan_points;
     const auto p = eval_f(f);
-    if (p && previous && (p->g == 0.0 || (p->g > 0.0) != (previous->g > 0.0))) {
-      a = time_from_periapsis_s(phase1, previous_f), ga = previous->g;
-      b = time_from_periapsis_s(phase1, f), gb = p->g;
-      bracketed = true;
+    if (p && previous) {
+      try_bracket(previous_f, *previous, f, *p);
+    } else if (k > 0 && (p || previous)) {
+      // The admissible set starts (p) or ends (previous) between previous_f and f.
+      const double f_in = p ? f : previous_f, f_out = p ? previous_f : f;
+      const double f_edge = admissible_edge(f_out, f_in);
+      if (const auto at_edge = eval_f(f_edge)) {
+        if (p) {
+          try_bracket(f_edge, *at_edge, f, *p);
+        } else {
+          try_bracket(previous_f, *previous, f_edge, *at_edge);
+        }
+      }
     }
-    if (p) previous = p, previous_f = f;
+    previous = p, previous_f = f;
   }
   if (!bracketed)
     throw no_solution(std::string("no ") + branch_name(request.branch) +
@@ -277,7 +309,7 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
 
   // Solve. Outside the admissible set g is undefined: NaN makes the root finder stop.
   RootTolerance tol;
-  tol.absolute_f = request.tolerance_m;
+  tol.absolute_f = request.relative_tolerance * g.rho;
   tol.max_iterations = t_B_max_iterations;
   const RootResult r = illinois(
       [&](double tau) {
@@ -285,12 +317,13 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
         return p ? p->g : std::numeric_limits<double>::quiet_NaN();
       },
       a, ga, b, gb, tol);
-  const auto two = eval(r.x);
-  if (!two || !(std::abs(two->g) <= request.tolerance_m))
-    throw convergence_error("t_B search did not converge (" + std::string(root_status_name(r.status)) + " after " +
-                            std::to_string(r.iterations) + " iterations): |r_p,II - gamma r_s| = " +
-                            detail::format_value(two ? std::abs(two->g) : r.f) + " m > tolerance " +
-                            detail::format_value(request.tolerance_m) + " m");
+  const auto two = r.converged() ? eval(r.x) : std::nullopt;
+  if (!two || !(std::abs(two->g) <= t_B_rounding_residual_limit * g.rho))
+    throw convergence_error(
+        "t_B search did not converge for mu_I = " + detail::format_value(one.mu) + " m^3/s^2 (" +
+        std::string(root_status_name(r.status)) + " after " + std::to_string(r.iterations) +
+        " iterations): |r_p,II - gamma r_s| = " + detail::format_value(two ? std::abs(two->g) : std::abs(r.f)) +
+        " m for gamma r_s = " + detail::format_value(g.rho) + " m");
   return {*two, r.x, r.iterations};
 }
 

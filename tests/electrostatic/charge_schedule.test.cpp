@@ -1,7 +1,10 @@
 #include "cavoid/electrostatic/charge_schedule.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <vector>
 
+#include "cavoid/electrostatic/charge_sweeps.hpp"
 #include "cavoid/electrostatic/charged_simulation.hpp"
 #include "cavoid/electrostatic/wang_schaub_cases.hpp"
 #include "electrostatic/matchers.hpp"
@@ -23,8 +26,9 @@ namespace {
 /// Symmetry of a returned schedule, checked by conic propagation (exit radius r_o, exit
 /// velocity parallel to the entry velocity): rounding of a few conic evaluations.
 constexpr double symmetry_tolerance = 1e-9;
-/// r_min = gamma r_s: the t_B search stops at |r_p,II - gamma r_s| <= 1e-10 m (the
-/// request's tolerance_m), i.e. 1.5e-11 of r_s = 7 m; checked to 1e-10 relative.
+/// r_min = gamma r_s: the t_B search stops at |r_p,II - gamma r_s| <= 1e-11 gamma r_s (the
+/// request's relative_tolerance), or at the rounding limit (< 1e-8 gamma r_s, in practice
+/// ~1e-11); checked to 1e-10 relative.
 constexpr double r_min_rel = 1e-10;
 /// Six printed significant digits: half a unit of the sixth digit is at most 5e-6 relative.
 constexpr double six_digits_rel = 5e-6;
@@ -219,4 +223,21 @@ TEST_CASE("J1 and J2 are Eq. (66) for a planned schedule, and the three-phase fo
                         (1.5 * s.t_B_s + s.t_II_s);
     CHECK_THAT(r.J2_c2(), WithinRel(mean, test::closed_form_rel));
   }
+}
+
+TEST_CASE("issue 8 class 3: the t_B search converges where a fixed 1e-10 m tolerance failed", "[charge][schedule]") {
+  // mu_I = -100 (Eq. 65 otherwise): the bracket on t_B closes to adjacent doubles with
+  // |r_p,II - gamma r_s| = 1.15e-10 m, above the former absolute 1e-10 m.
+  const ChargeSchedule s = plan_three_phase(eq65, pair50, request(-100));
+  INFO("residual " << s.residual_m << " m after " << s.iterations << " iterations");
+  CHECK_THAT(s.r_min_ideal_m, WithinRel(7.0, r_min_rel));
+  CHECK(s.exit_radius_error_m <= symmetry_tolerance);
+  // cavoid-charge sweep --kind d --r-s-m 15 --r-o-m 20 --r2-m 50,1,0 --points 10: every
+  // point of the Fig. 8 sweep plans (it aborted at one point before).
+  ScheduleRequest q = request(-0.01);
+  q.r_s_m = 15, q.r_o_m = 20;
+  const TwoCraftState base{Vector3d::Zero(), Vector3d::Zero(), Vector3d(50, 1, 0), Vector3d(-0.03, 0, 0)};
+  std::vector<ImpactParameterPoint> rows;
+  REQUIRE_NOTHROW(rows = sweep_impact_parameter(base, pair50, q, 0.1, 0.999 * 15, 10, {1.0, 1.5, 2.0, 3.0, 5.0}));
+  CHECK(std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.circular; }) == 10);
 }

@@ -40,8 +40,12 @@ struct ScheduleRequest {
   /// Phase I parameter mu_I < 0 [m^3/s^2]; ignored by the circular branch.
   double mu_I_m3ps2 = -0.01;
   ScheduleBranch branch = ScheduleBranch::periapsis;
-  /// Newton/secant stops when |r_p,II - gamma r_s| <= this [m].
-  double tolerance_m = 1e-10;
+  /// The t_B search stops when |r_p,II - gamma r_s| <= relative_tolerance gamma r_s, or when
+  /// its bracket on t_B has shrunk to a few ulps (double precision can do no better; the
+  /// residual is then reported in ChargeSchedule::residual_m). Relative to the geometry, so
+  /// that metres and kilometres, |mu_I| of 1e-4 or 1e4, converge alike. The default,
+  /// 1e-11, is 7e-11 m for the paper's r_s = 7 m.
+  double relative_tolerance = 1e-11;
 
   void validate() const;
 };
@@ -65,7 +69,7 @@ struct ChargeSchedule {
   KeplerState at_A, at_B, at_C, at_E;
   /// Conic-propagated check of symmetry: | |r_E| - r_o | [m] and angle of v_E from v_A [rad].
   double exit_radius_error_m, exit_direction_error_rad;
-  /// Root-finder iterations and final |g| [m] (0 for the circular branch).
+  /// Root-finder iterations and final |r_p,II - gamma r_s| [m] (0 for the circular branch).
   int iterations;
   double residual_m;
 
