@@ -1,5 +1,5 @@
 // cavoid-sweep: minimum impulsive delta-v to leave the proximity box at TCA, swept over
-// burn times before TCA (Gavigan 2013). Parses, calls the library, writes CSV.
+// burn times before TCA (Gavigan 2013). Parses, checks, calls the library, writes CSV.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -14,38 +14,258 @@
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
+#include "cli_exit.hpp"
 #include "cli_validators.hpp"
 
 namespace {
 
+using cavoid::format_shortest;
 using cavoid::cli::finite_positive;
 
+// ---- Physical ranges of the inputs (documented in --help) ---------------------------
+
+/// Mean Earth-Moon distance [km]: beyond it the Moon, not the Earth, dominates the motion,
+/// and a circular Earth orbit is not a model of anything.
+constexpr double max_altitude_km = 384400.0;
+/// IAU 2015 nominal solar radius [km]: no central body one flies proximity operations
+/// about is larger. Also keeps a, a^3 and n far inside double range.
+constexpr double max_body_radius_km = 695700.0;
+/// IAU 2015 nominal solar GM [km^3/s^2], for the same reason.
+constexpr double max_mu_km3ps2 = 1.3271244e11;
+
+/// What the user typed for an option (the last occurrence), or the default marked as such.
+std::string typed(const CLI::Option* option, double value) {
+  if (option->count() > 0 && !option->results().empty()) return option->results().back();
+  return cavoid::format_shortest(value) + " (the default)";
+}
+
+/// Running summary of one regime's rows: memory independent of the number of rows.
 struct Summary {
   std::size_t points = 0;
   double dv_at_from = 0.0, dv_at_to = 0.0, dv_max_seen = 0.0;
-  double worst_gap = 0.0;
-  std::size_t nlopt_not_ok = 0;
+  double t_first_s = 0.0, t_last_s = 0.0;  ///< the burn times actually swept (the step may not reach --to-h)
+  double dv_min_seen = std::numeric_limits<double>::infinity(), t_of_dv_min_seen = 0.0;
   std::size_t exit_counts[3] = {0, 0, 0};
-};
+  std::size_t nlopt_certified = 0;    ///< status ok
+  std::size_t nlopt_unreachable = 0;  ///< proven: no manoeuvre within --dv-max-mps
+  std::size_t nlopt_not_ok = 0;       ///< uncertified, or failed without a proof
+  double worst_gap = 0.0;             ///< over certified points only
 
-Summary summarise(const std::vector<cavoid::SweepRow>& rows) {
-  Summary s;
-  s.points = rows.size();
-  if (rows.empty()) return s;
-  s.dv_at_from = rows.front().exact.dv_norm_mps;
-  s.dv_at_to = rows.back().exact.dv_norm_mps;
-  for (const auto& row : rows) {
-    s.dv_max_seen = std::max(s.dv_max_seen, row.exact.dv_norm_mps);
-    ++s.exit_counts[static_cast<int>(row.exact.exit_axis)];
-    if (row.nlopt) {
-      if (row.nlopt->status != cavoid::SolveStatus::ok) {
-        ++s.nlopt_not_ok;
-      } else {
-        s.worst_gap = std::max(s.worst_gap, std::abs(row.nlopt->dv_norm_mps / row.exact.dv_norm_mps - 1.0));
-      }
+  void add(const cavoid::SweepRow& row) {
+    const double dv = row.exact.dv_norm_mps;
+    if (points == 0) dv_at_from = dv, t_first_s = row.t_before_tca_s;
+    dv_at_to = dv, t_last_s = row.t_before_tca_s;
+    ++points;
+    dv_max_seen = std::max(dv_max_seen, dv);
+    if (dv < dv_min_seen) dv_min_seen = dv, t_of_dv_min_seen = row.t_before_tca_s;
+    ++exit_counts[static_cast<int>(row.exact.exit_axis)];
+    if (!row.nlopt) return;
+    if (row.nlopt->status == cavoid::SolveStatus::ok) {
+      ++nlopt_certified;
+      worst_gap = std::max(worst_gap, std::abs(row.nlopt->dv_norm_mps / dv - 1.0));
+    } else if (row.nlopt->proven_unreachable()) {
+      ++nlopt_unreachable;
+    } else {
+      ++nlopt_not_ok;
     }
   }
-  return s;
+};
+
+struct Inputs {
+  std::string regime = "both";
+  std::optional<double> altitude_km;
+  std::vector<double> box_km;
+  double earth_radius_km = cavoid::constants::earth_equatorial_radius_m / 1e3;
+  double mu_km3ps2 = cavoid::constants::gavigan_memo_earth_mu_m3ps2 / 1e9;
+  cavoid::SweepSettings settings;
+  double from_h = settings.window.t_max_before_tca_s / 3600.0;
+  double to_h = settings.window.t_min_before_tca_s / 3600.0;
+  std::string method = "both";
+  std::string thruster;
+  std::string out = "cavoid-sweep.csv";
+  bool quiet = false;
+};
+
+/// The options as registered, to quote what the user typed.
+struct Options {
+  CLI::Option *regime, *altitude, *box, *earth_radius, *mu, *from, *to, *step, *dv_max, *seed, *starts;
+};
+
+[[noreturn]] void bad(const std::string& message) { throw cavoid::invalid_argument(message); }
+
+/// Option combinations that would silently ignore an option (class 9 of issue 8).
+void check_combinations(const Inputs& in, const Options& o) {
+  if (in.regime == "both" && (o.altitude->count() > 0 || o.box->count() > 0))
+    bad(std::string(o.altitude->count() > 0 ? "--altitude-km " + o.altitude->results().back()
+                                            : "--box-km " + o.box->results().back()) +
+        " sets one orbit or box, but --regime is both (the default), whose LEO and GEO cases would both get it; "
+        "choose one regime with --regime leo or --regime geo");
+  if (in.method == "closed")
+    for (const CLI::Option* nlopt_only : {o.dv_max, o.seed, o.starts})
+      if (nlopt_only->count() > 0)
+        bad(nlopt_only->get_name() + " " + nlopt_only->results().back() +
+            " applies only to NLopt, but --method is closed; use --method nlopt or both, or drop it");
+  if (in.to_h > in.from_h)
+    bad("--to-h " + typed(o.to, in.to_h) + " is earlier than --from-h " + typed(o.from, in.from_h) +
+        ": burns run from --from-h down to --to-h hours before TCA, so --to-h must not exceed --from-h");
+}
+
+/// Physical ranges of the scalar inputs, checked before anything is derived from them.
+void check_ranges(const Inputs& in, const Options& o) {
+  if (in.altitude_km && *in.altitude_km > max_altitude_km)
+    bad("--altitude-km " + typed(o.altitude, *in.altitude_km) + " is beyond the Moon's mean distance (" +
+        format_shortest(max_altitude_km) + " km), where an Earth orbit is not a model of anything");
+  if (in.earth_radius_km > max_body_radius_km)
+    bad("--earth-radius-km " + typed(o.earth_radius, in.earth_radius_km) + " is larger than the Sun (" +
+        format_shortest(max_body_radius_km) + " km)");
+  if (in.mu_km3ps2 > max_mu_km3ps2)
+    bad("--mu-km3ps2 " + typed(o.mu, in.mu_km3ps2) + " is larger than the Sun's (" + format_shortest(max_mu_km3ps2) +
+        " km^3/s^2)");
+}
+
+/// The orbit and box of each regime asked for, checked against each other and the window.
+std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
+  std::vector<cavoid::SweepCase> cases;
+  for (const auto& preset : cavoid::regime_presets()) {
+    if (in.regime != "both" && in.regime != preset.name) continue;
+    cavoid::SweepCase c{preset.name, {}, preset.box};
+    const double altitude_m = in.altitude_km ? *in.altitude_km * 1e3 : preset.altitude_m;
+    c.orbit = cavoid::CircularOrbit::from_altitude(altitude_m, in.earth_radius_km * 1e3, in.mu_km3ps2 * 1e9);
+    if (!in.box_km.empty()) c.box.half_size_m = cavoid::Vector3d(in.box_km[0], in.box_km[1], in.box_km[2]) * 1e3;
+    const double a_km = c.orbit.semi_major_axis_m / 1e3;
+    const double n = c.orbit.mean_motion_radps();
+    if (!(std::isfinite(n) && n > 0.0))
+      bad(c.regime + ": the orbit radius a = " + format_shortest(a_km) + " km (--earth-radius-km " +
+          typed(o.earth_radius, in.earth_radius_km) + " plus the altitude) with --mu-km3ps2 " +
+          typed(o.mu, in.mu_km3ps2) + " gives a mean motion n = sqrt(mu/a^3) = " + format_shortest(n) +
+          " rad/s, outside double precision");
+    for (int i = 0; i < 3; ++i)
+      if (!(c.box.half_size_m(i) < c.orbit.semi_major_axis_m))
+        bad(c.regime + ": box half size " + format_shortest(c.box.half_size_m(i) / 1e3) + " km (" +
+            (in.box_km.empty() ? std::string("the regime's") : "--box-km " + o.box->results().back()) +
+            ") is not smaller than the orbit radius a = " + format_shortest(a_km) +
+            " km: linearised (CW) relative motion does not hold at that scale");
+    const double phase = n * in.from_h * 3600.0;
+    if (!(phase <= cavoid::max_burn_phase_rad))
+      bad("--from-h " + typed(o.from, in.from_h) + ": " + c.regime + " orbit phase n t = " + format_shortest(phase) +
+          " rad at the earliest burn exceeds " + format_shortest(cavoid::max_burn_phase_rad) +
+          " rad, beyond which n t loses its precision (about 1.6e8 orbits)");
+    try {  // the latest burn needs the largest impulse: below the speed of light, finite
+      cavoid::box_exit_min_dv(c.orbit, in.to_h * 3600.0, c.box);
+    } catch (const cavoid::invalid_argument& e) {
+      bad("--to-h " + typed(o.to, in.to_h) + ": " + c.regime + ": " + e.what());
+    }
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+/// Refuses up front a request beyond cavoid::max_sweep_points rows in all (issue 8, class 2).
+void check_row_limit(const Inputs& in, const Options& o, std::size_t regimes) {
+  const double span_s = (in.from_h - in.to_h) * 3600.0;
+  const double per_regime = std::floor(span_s / in.settings.step_s * (1.0 + 1e-12)) + 1.0;
+  const double rows = per_regime * static_cast<double>(regimes);
+  if (in.from_h > in.to_h && in.settings.step_s < 8.0 * std::numeric_limits<double>::epsilon() * in.from_h * 3600.0)
+    bad("--step-s " + typed(o.step, in.settings.step_s) + " is too small to separate burn times near --from-h " +
+        typed(o.from, in.from_h) + " in double precision (consecutive times would be equal)");
+  if (!(rows <= static_cast<double>(cavoid::max_sweep_points)))
+    bad("--step-s " + typed(o.step, in.settings.step_s) + " from --from-h " + typed(o.from, in.from_h) + " to --to-h " +
+        typed(o.to, in.to_h) + " implies " + format_shortest(per_regime) + " burn times x " + std::to_string(regimes) +
+        " regime(s) = " + format_shortest(rows) + " rows, more than the limit of " +
+        std::to_string(cavoid::max_sweep_points) + " rows; use a larger --step-s or a shorter window");
+}
+
+int run(Inputs& in, const Options& o) {
+  if (in.out.empty()) bad("--out '' is empty: give a file name, or '-' for standard output");
+  check_combinations(in, o);
+  check_ranges(in, o);
+  cavoid::SweepSettings& settings = in.settings;
+  settings.method = in.method == "closed"  ? cavoid::SweepMethod::closed
+                    : in.method == "nlopt" ? cavoid::SweepMethod::nlopt
+                                           : cavoid::SweepMethod::both;
+  if (!in.thruster.empty()) settings.thruster = cavoid::find_thruster(in.thruster);
+  const std::vector<cavoid::SweepCase> cases = build_cases(in, o);
+  check_row_limit(in, o, cases.size());
+  settings.window = {in.to_h * 3600.0, in.from_h * 3600.0};
+  settings.validate();
+
+  std::ostream& log = in.out == "-" ? std::cerr : std::cout;
+  const bool show_progress = !in.quiet && ::isatty(STDERR_FILENO);
+  cavoid::AtomicOutputFile output(in.out);  // fails now, before any work, if it cannot be written
+  cavoid::write_sweep_csv_header(output.stream(), settings);
+  std::vector<Summary> summaries(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& c = cases[i];
+    Summary& summary = summaries[i];
+    cavoid::run_sweep(
+        c, settings,
+        [&](const cavoid::SweepRow& row) {
+          cavoid::write_sweep_csv_row(output.stream(), settings, row);
+          summary.add(row);
+        },
+        [&](std::size_t done, std::size_t total) {
+          if (show_progress && (done % 200 == 0 || done == total))
+            std::fprintf(stderr, "\r%s: %zu/%zu burn times", c.regime.c_str(), done, total);
+        });
+    if (show_progress) std::fprintf(stderr, "\n");
+  }
+
+  // Valid input, no solution: with NLopt, no burn time of any regime can leave the box
+  // within the impulse bound. Nothing is written (the output is not committed).
+  if (settings.uses_nlopt()) {
+    bool any_reachable = false;
+    for (const auto& s : summaries) any_reachable = any_reachable || s.nlopt_unreachable < s.points;
+    if (!any_reachable) {
+      std::string why = "no burn time from --from-h " + typed(o.from, in.from_h) + " to --to-h " +
+                        typed(o.to, in.to_h) + " can leave the box with every impulse component within --dv-max-mps " +
+                        typed(o.dv_max, settings.dv_max_mps) + " m/s";
+      for (std::size_t i = 0; i < cases.size(); ++i)
+        why += "; " + cases[i].regime +
+               ": the cheapest exit needs dv_min = " + format_shortest(summaries[i].dv_min_seen) + " m/s (at " +
+               format_shortest(summaries[i].t_of_dv_min_seen / 3600.0) + " h before TCA)";
+      throw cavoid::no_solution(why);
+    }
+  }
+  output.commit();
+
+  if (!in.quiet) {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const Summary& s = summaries[i];
+      const auto& c = cases[i];
+      log << c.regime << ": a = " << c.orbit.semi_major_axis_m / 1e3 << " km, box " << c.box.half_size_m(0) / 1e3 << "/"
+          << c.box.half_size_m(1) / 1e3 << "/" << c.box.half_size_m(2) / 1e3 << " km, " << s.points
+          << " burn times from " << in.from_h << " h to " << in.to_h << " h before TCA\n"
+          << "  dv_min = " << s.dv_at_from << " m/s at " << s.t_first_s / 3600.0 << " h, " << s.dv_at_to << " m/s at "
+          << s.t_last_s / 3600.0 << " h (max " << s.dv_max_seen << " m/s)\n"
+          << "  exit face: radial " << s.exit_counts[0] << ", intrack " << s.exit_counts[1] << ", crosstrack "
+          << s.exit_counts[2] << " points\n";
+      if (settings.uses_nlopt()) {
+        log << "  nlopt: " << s.nlopt_certified << "/" << s.points << " certified";
+        if (s.nlopt_certified > 0)
+          log << ", worst |dv_nlopt/dv_min - 1| = " << s.worst_gap;
+        else
+          log << " (no certified point, so no gap to report)";
+        if (s.nlopt_unreachable > 0)
+          log << "; " << s.nlopt_unreachable << " points have no manoeuvre within --dv-max-mps";
+        log << "\n";
+      }
+    }
+    if (in.out != "-") log << "wrote " << in.out << "\n";
+  }
+  // Every regime's warning, then the status.
+  bool uncertified = false;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Summary& s = summaries[i];
+    if (s.nlopt_not_ok + s.nlopt_unreachable == 0) continue;
+    uncertified = true;
+    std::cerr << "cavoid-sweep: warning: " << cases[i].regime << ": NLopt was not certified at "
+              << s.nlopt_not_ok + s.nlopt_unreachable << " of " << s.points << " points (see nlopt_status)";
+    if (s.nlopt_unreachable > 0)
+      std::cerr << "; " << s.nlopt_unreachable << " of them have no manoeuvre within --dv-max-mps "
+                << typed(o.dv_max, settings.dv_max_mps) << " m/s (dv_min is above the bound)";
+    std::cerr << "\n";
+  }
+  return uncertified ? cavoid::cli::exit_uncertified : cavoid::cli::exit_ok;
 }
 
 }  // namespace
@@ -61,147 +281,83 @@ int main(int argc, char** argv) {
       "Defaults reproduce the memo: LEO 800 km altitude, box 0.2,1,1 km; GEO 35786 km, box 10,10,10 km;\n"
       "Earth equatorial radius 6378.137 km; mu = 3.986004356e5 km^3/s^2 (the memo's value).\n\n"
       "CSV columns: regime,t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,\n"
-      "exit_axis,dv_intrack_theory_mps (memo Eq. 6, in-track only),ddv_dt_mps_per_h (d dv_min /\n"
-      "d t_before_tca; negative: waiting costs delta-v), then with NLopt dv_nlopt_mps,nlopt_rel_gap\n"
-      "(dv_nlopt/dv_min - 1),nlopt_status (ok|uncertified|failed), then with --thruster propellant_kg.\n"
-      "The impulse shown exits through the + face of exit_axis; its negative costs the same.\n\n"
-      "Exit status: 0 success; 2 bad input (nothing written); 1 other error such as I/O (nothing\n"
-      "written); 3 NLopt not certified at some points (the CSV is written; see nlopt_status).",
+      "exit_axis,dv_intrack_theory_mps (memo Eq. 6, in-track only; empty where in-track thrust cannot\n"
+      "reach the face),ddv_dt_mps_per_h (d dv_min / d t_before_tca; negative: waiting costs delta-v),\n"
+      "then with NLopt dv_nlopt_mps,nlopt_rel_gap (dv_nlopt/dv_min - 1; both empty when NLopt failed),\n"
+      "nlopt_status (ok|uncertified|failed), then with --thruster propellant_kg.\n"
+      "The impulse shown exits through the + face of exit_axis; its negative costs the same.\n"
+      "Every number written is finite; rows are written as they are computed.\n\n"
+      "Limits (input errors, exit 2, checked before any work): at most 10000000 rows in all (burn\n"
+      "times x regimes); --altitude-km <= 384400 (the Moon's mean distance); --earth-radius-km <=\n"
+      "695700 and --mu-km3ps2 <= 1.3271244e11 (the Sun's radius and GM); box half sizes below the orbit\n"
+      "radius (CW is linear); orbit phase n t <= 1e9 rad at --from-h (n t keeps 2e-7 rad precision);\n"
+      "dv_min below the speed of light at --to-h. --altitude-km and --box-km need one --regime (leo or\n"
+      "geo); --mass-kg needs --thruster; --dv-max-mps, --seed and --starts need --method nlopt|both.\n\n" +
+          std::string(cavoid::cli::exit_status_help()) +
+          "\nFor cavoid-sweep: 4 when, with NLopt, no burn time can leave the box within --dv-max-mps;\n"
+          "3 when NLopt is not ok at some point, including points with no manoeuvre within --dv-max-mps\n"
+          "(nlopt_status failed: the warning counts them separately).",
       "cavoid-sweep"};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
 
-  std::string regime = "both";
-  std::optional<double> altitude_km;
-  std::vector<double> box_km;
-  double earth_radius_km = cavoid::constants::earth_equatorial_radius_m / 1e3;
-  double mu_km3ps2 = cavoid::constants::gavigan_memo_earth_mu_m3ps2 / 1e9;
-  cavoid::SweepSettings settings;
-  double from_h = settings.window.t_max_before_tca_s / 3600.0;
-  double to_h = settings.window.t_min_before_tca_s / 3600.0;
-  std::string method = "both";
-  std::string thruster;
-  std::string out = "cavoid-sweep.csv";
-  bool quiet = false;
-
-  app.add_option("--regime", regime, "Orbit case: leo, geo or both (default both); sets altitude and box")
-      ->check(CLI::IsMember({"leo", "geo", "both"}));
-  app.add_option("--altitude-km", altitude_km, "Circular-orbit altitude [km]; overrides the regime's")
-      ->check(finite_positive);
-  cavoid::cli::add_vector3_option(
-      app, "--box-km", box_km,
-      "Proximity box half sizes R,I,C [km] (radial,in-track,cross-track); overrides the regime's", true);
-  app.add_option("--earth-radius-km", earth_radius_km,
-                 "Earth equatorial radius [km] for altitude -> semi-major axis (default 6378.137, WGS-84)")
-      ->check(finite_positive);
-  app.add_option("--mu-km3ps2", mu_km3ps2,
-                 "Earth gravitational parameter [km^3/s^2] (default 3.986004356e5, the memo's value)")
-      ->check(finite_positive);
-  app.add_option("--from-h", from_h, "First (earliest) burn time before TCA [h]")
-      ->capture_default_str()
-      ->check(finite_positive);
-  app.add_option("--to-h", to_h, "Last burn time before TCA [h] (0.05 h = 3 min)")
-      ->capture_default_str()
-      ->check(finite_positive);
-  app.add_option("--step-s", settings.step_s, "Step between burn times [s]")
-      ->capture_default_str()
-      ->check(finite_positive);
-  app.add_option("--method", method, "closed (exact only), nlopt or both (exact + NLopt checked against it)")
+  Inputs in;
+  Options o{};
+  o.regime = app.add_option("--regime", in.regime, "Orbit case: leo, geo or both (default both); sets altitude and box")
+                 ->check(CLI::IsMember({"leo", "geo", "both"}));
+  o.altitude = app.add_option("--altitude-km", in.altitude_km,
+                              "Circular-orbit altitude [km] (<= 384400); overrides the regime's (one --regime only)")
+                   ->check(finite_positive);
+  o.box = cavoid::cli::add_vector3_option(app, "--box-km", in.box_km,
+                                          "Proximity box half sizes R,I,C [km] (radial,in-track,cross-track); "
+                                          "overrides the regime's (one --regime only)",
+                                          true);
+  o.earth_radius = app.add_option("--earth-radius-km", in.earth_radius_km,
+                                  "Earth equatorial radius [km] for altitude -> semi-major axis (default 6378.137, "
+                                  "WGS-84; <= 695700)")
+                       ->check(finite_positive);
+  o.mu = app.add_option("--mu-km3ps2", in.mu_km3ps2,
+                        "Earth gravitational parameter [km^3/s^2] (default 3.986004356e5, the memo's value; "
+                        "<= 1.3271244e11)")
+             ->check(finite_positive);
+  o.from = app.add_option("--from-h", in.from_h, "First (earliest) burn time before TCA [h]")
+               ->capture_default_str()
+               ->check(finite_positive);
+  o.to = app.add_option("--to-h", in.to_h, "Last burn time before TCA [h] (0.05 h = 3 min)")
+             ->capture_default_str()
+             ->check(finite_positive);
+  o.step = app.add_option("--step-s", in.settings.step_s, "Step between burn times [s]")
+               ->capture_default_str()
+               ->check(finite_positive);
+  app.add_option("--method", in.method, "closed (exact only), nlopt or both (exact + NLopt checked against it)")
       ->capture_default_str()
       ->check(CLI::IsMember({"closed", "nlopt", "both"}));
-  app.add_option("--dv-max-mps", settings.dv_max_mps, "Bound on each impulse component for NLopt [m/s]")
+  o.dv_max = app.add_option("--dv-max-mps", in.settings.dv_max_mps, "Bound on each impulse component for NLopt [m/s]")
+                 ->capture_default_str()
+                 ->check(finite_positive);
+  o.seed = app.add_option("--seed", in.settings.nlopt.seed, "Seed of NLopt's start points")
+               ->capture_default_str()
+               ->check(cavoid::cli::whole_number_in_range(0, std::numeric_limits<std::uint64_t>::max()));
+  o.starts = app.add_option("--starts", in.settings.nlopt.starts_per_branch,
+                            "NLopt random starts per pair of opposite box faces (a - face mirrors its + face)")
+                 ->capture_default_str()
+                 ->check(cavoid::cli::whole_number_in_range(1, 1000));
+  auto* thruster = app.add_option("--thruster", in.thruster,
+                                  "Add propellant_kg for this thruster of memo Table 2 at its maximum I_sp (g0 = "
+                                  "9.81): " +
+                                      cavoid::thruster_names());
+  app.add_option("--mass-kg", in.settings.mass_kg,
+                 "Spacecraft mass before the burn [kg], for propellant_kg (needs --thruster)")
       ->capture_default_str()
-      ->check(finite_positive);
-  app.add_option("--seed", settings.nlopt.seed, "Seed of NLopt's start points")
-      ->capture_default_str()
-      ->check(cavoid::cli::whole_number_in_range(0, std::numeric_limits<std::uint64_t>::max()));
-  app.add_option("--starts", settings.nlopt.starts_per_branch,
-                 "NLopt random starts per pair of opposite box faces (a - face mirrors its + face)")
-      ->capture_default_str()
-      ->check(cavoid::cli::whole_number_in_range(1, 1000));
-  app.add_option("--thruster", thruster,
-                 "Add propellant_kg for this thruster of memo Table 2 at its maximum I_sp (g0 = 9.81): " +
-                     cavoid::thruster_names());
-  app.add_option("--mass-kg", settings.mass_kg, "Spacecraft mass before the burn [kg], for propellant_kg")
-      ->capture_default_str()
-      ->check(finite_positive);
-  app.add_option("--out", out, "Output CSV file ('-' for standard output); written only when complete")
+      ->check(finite_positive)
+      ->needs(thruster);
+  app.add_option("--out", in.out, "Output CSV file ('-' for standard output); it appears only when complete")
       ->capture_default_str();
-  app.add_flag("--quiet", quiet, "No progress or summary");
+  app.add_flag("--quiet", in.quiet, "No progress or summary");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // CLI11 has printed the message and a pointer to --help
+    return app.exit(e) == 0 ? cavoid::cli::exit_ok : cavoid::cli::exit_bad_input;  // CLI11 printed the message
   }
-
-  try {
-    if (to_h > from_h)
-      throw cavoid::invalid_argument("--to-h " + cavoid::detail::format_value(to_h) + " is earlier than --from-h " +
-                                     cavoid::detail::format_value(from_h) +
-                                     ": burns run from --from-h down to --to-h hours before TCA");
-    settings.window = {to_h * 3600.0, from_h * 3600.0};
-    settings.method = method == "closed"  ? cavoid::SweepMethod::closed
-                      : method == "nlopt" ? cavoid::SweepMethod::nlopt
-                                          : cavoid::SweepMethod::both;
-    if (!thruster.empty()) settings.thruster = cavoid::find_thruster(thruster);
-    settings.validate();
-
-    std::vector<cavoid::SweepCase> cases;
-    for (const auto& preset : cavoid::regime_presets()) {
-      if (regime != "both" && regime != preset.name) continue;
-      cavoid::SweepCase c{preset.name, {}, preset.box};
-      c.orbit = cavoid::CircularOrbit::from_altitude(altitude_km ? *altitude_km * 1e3 : preset.altitude_m,
-                                                     earth_radius_km * 1e3, mu_km3ps2 * 1e9);
-      if (!box_km.empty()) c.box.half_size_m = cavoid::Vector3d(box_km[0], box_km[1], box_km[2]) * 1e3;
-      c.box.validate();
-      cases.push_back(c);
-    }
-
-    std::ostream& log = out == "-" ? std::cerr : std::cout;
-    const bool show_progress = !quiet && ::isatty(STDERR_FILENO);
-    cavoid::AtomicOutputFile output(out);
-    cavoid::write_sweep_csv_header(output.stream(), settings);
-    std::vector<std::pair<std::string, Summary>> summaries;
-    for (const auto& c : cases) {
-      const auto rows = cavoid::run_sweep(c, settings, [&](std::size_t done, std::size_t total) {
-        if (show_progress && (done % 200 == 0 || done == total))
-          std::fprintf(stderr, "\r%s: %zu/%zu burn times", c.regime.c_str(), done, total);
-      });
-      if (show_progress) std::fprintf(stderr, "\n");
-      cavoid::write_sweep_csv_rows(output.stream(), settings, rows);
-      summaries.emplace_back(c.regime, summarise(rows));
-    }
-    output.commit();
-
-    if (!quiet) {
-      for (std::size_t i = 0; i < cases.size(); ++i) {
-        const auto& [name, s] = summaries[i];
-        const auto& c = cases[i];
-        log << name << ": a = " << c.orbit.semi_major_axis_m / 1e3 << " km, box " << c.box.half_size_m(0) / 1e3 << "/"
-            << c.box.half_size_m(1) / 1e3 << "/" << c.box.half_size_m(2) / 1e3 << " km, " << s.points
-            << " burn times from " << from_h << " h to " << to_h << " h before TCA\n"
-            << "  dv_min = " << s.dv_at_from << " m/s at " << from_h << " h, " << s.dv_at_to << " m/s at " << to_h
-            << " h (max " << s.dv_max_seen << " m/s)\n"
-            << "  exit face: radial " << s.exit_counts[0] << ", intrack " << s.exit_counts[1] << ", crosstrack "
-            << s.exit_counts[2] << " points\n";
-        if (settings.uses_nlopt())
-          log << "  nlopt: " << s.points - s.nlopt_not_ok << "/" << s.points
-              << " certified, worst |dv_nlopt/dv_min - 1| = " << s.worst_gap << "\n";
-      }
-      if (out != "-") log << "wrote " << out << "\n";
-    }
-    for (const auto& [name, s] : summaries)
-      if (s.nlopt_not_ok > 0) {
-        std::cerr << "cavoid-sweep: warning: " << name << ": NLopt was not certified at " << s.nlopt_not_ok
-                  << " points (see nlopt_status)\n";
-        return 3;
-      }
-  } catch (const cavoid::invalid_argument& e) {
-    std::cerr << "cavoid-sweep: error: " << e.what() << "\nRun with --help for usage.\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cavoid-sweep: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return cavoid::cli::run_reporting_errors("cavoid-sweep", [&] { return run(in, o); });
 }

@@ -47,7 +47,7 @@ int main() {
     write_sweep_csv_header(csv, both);
     for (const auto& preset : regime_presets()) {
       const SweepCase c{preset.name, preset.orbit(), preset.box};
-      write_sweep_csv_rows(csv, both, run_sweep(c, both));
+      run_sweep(c, both, [&](const SweepRow& row) { write_sweep_csv_row(csv, both, row); });
     }
     sink = static_cast<double>(csv.str().size());
   });

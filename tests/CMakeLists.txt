@@ -70,6 +70,50 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(from_h_overflow 2 "'1e999' is too large for a double" --from-h 1e999)
   cavoid_cli_test(step_trailing_junk 2 "'60s' is not a number" --step-s 60s)
   cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
+  # Issue 8, class 2: a request beyond the documented row limit is refused before any work.
+  cavoid_cli_test(row_limit 2 "implies 99623077 burn times x 1 regime(s) = 99623077 rows, more than the limit of 10000000"
+    --step-s 0.0026 --method closed --regime leo)
+  cavoid_cli_test(row_limit_counts_regimes 2 "implies 5180401 burn times x 2 regime(s) = 10360802 rows" --step-s 0.05
+    --method closed)
+  # Class 4: valid input, no solution (no burn time reachable within --dv-max-mps): exit 4, nothing written.
+  cavoid_cli_test(no_manoeuvre_within_dv_max 4 "can leave the box with every impulse component within --dv-max-mps 1e-6"
+    --dv-max-mps 1e-6 --regime geo --from-h 2 --to-h 1 --step-s 600)
+  # Class 5: inputs that used to overflow inside, or leave the physical domain, are input errors.
+  cavoid_cli_test(earth_radius_huge 2 "--earth-radius-km 1e100 is larger than the Sun" --earth-radius-km 1e100 --method closed)
+  cavoid_cli_test(mu_huge 2 "--mu-km3ps2 1e300 is larger than the Sun's" --mu-km3ps2 1e300 --method closed)
+  cavoid_cli_test(orbit_too_small 2 "gives a mean motion n = sqrt(mu/a^3) = inf"
+    --earth-radius-km 1e-200 --altitude-km 1e-200 --regime leo --method closed)
+  cavoid_cli_test(burn_too_late 2 "--to-h 1e-300: leo: t_before_tca_s = 3.6e-297 s is invalid: leaving the box needs dv"
+    --from-h 1e-300 --to-h 1e-300 --regime leo --method closed)
+  cavoid_cli_test(burn_too_early 2 "--from-h 1e151: leo orbit phase n t" --from-h 1e151 --regime leo --method closed)
+  cavoid_cli_test(box_larger_than_orbit 2 "(--box-km 1e4,1,1) is not smaller than the orbit radius a = 7178.137 km"
+    --regime leo --box-km 1e4,1,1 --method closed)
+  cavoid_cli_test(step_below_rounding 2 "--step-s 1e-9 is too small to separate burn times"
+    --from-h 1e8 --to-h 99999999.9999 --step-s 1e-9 --regime leo --method closed)
+  # Class 8: messages quote the option as typed; every regime's warning; no "worst gap" without a certified point.
+  cavoid_cli_test(altitude_beyond_moon 2 "--altitude-km 1e308 is beyond the Moon's mean distance" --altitude-km 1e308 --regime leo)
+  cavoid_cli_test(window_reversed 2 "--to-h 20 is earlier than --from-h 1" --from-h 1 --to-h 20)
+  # Exit 3 promises a complete CSV: these check that it is there, with every row.
+  function(cavoid_cli_complete_test name expect_exit expect_text expect_rows)
+    add_test(NAME cli.cavoid-sweep.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-sweep> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-sweep/${name}
+              -DEXPECT_EXIT=${expect_exit} "-DEXPECT_TEXT=${expect_text}" -DOUT_FILE=sweep.csv -DEXPECT_ROWS=${expect_rows}
+              "-DARGS=${ARGN};--out;sweep.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_complete.cmake)
+  endfunction()
+  # LEO is partly reachable within 0.1 m/s, GEO not at all: both regimes warn (once only the first did).
+  cavoid_cli_complete_test(warning_for_every_regime_leo 3 "leo: NLopt was not certified at" 24
+    --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
+  cavoid_cli_complete_test(warning_for_every_regime_geo 3 "geo: NLopt was not certified at 12 of 12 points" 24
+    --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
+  cavoid_cli_complete_test(no_gap_without_certified_point 3 "0/12 certified (no certified point, so no gap to report)" 24
+    --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
+  # Class 9: options that would be silently ignored are errors.
+  cavoid_cli_test(mass_without_thruster 2 "--mass-kg requires --thruster" --mass-kg 5)
+  cavoid_cli_test(altitude_with_both_regimes 2 "choose one regime with --regime leo or --regime geo" --altitude-km 500)
+  cavoid_cli_test(box_with_both_regimes 2 "--box-km 1,1,1 sets one orbit or box, but --regime is both" --box-km 1,1,1)
+  cavoid_cli_test(seed_with_closed 2 "--seed 3 applies only to NLopt, but --method is closed" --method closed --seed 3)
+  cavoid_cli_test(help_limits 0 "at most 10000000 rows in all" --help)
+  cavoid_cli_test(help_exit_4 0 "4 when, with NLopt, no burn time can leave the box" --help)
 
   charge_cli_test(help 0 "DURATIONS" --help)
   charge_cli_test(no_subcommand 2 "subcommand")

@@ -1,6 +1,7 @@
 #include "cavoid/impulsive/sweep.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "cavoid/conjunction/box_exit_criterion.hpp"
 #include "cavoid/core/errors.hpp"
@@ -9,55 +10,114 @@
 
 namespace cavoid {
 
+void SweepCase::validate() const {
+  orbit.validate();
+  box.validate();
+  detail::check_box_within_orbit(orbit, box);
+}
+
+namespace {
+
+/// Consecutive burn times must differ by several ulps of the earliest one, or the sweep
+/// writes the same time (and row) over and over.
+constexpr double min_step_ulps = 8.0;
+
+/// Number of steps after the first burn time; validate() has bounded it.
+double step_count(const SweepSettings& settings) {
+  // Tolerate round-off so that a step dividing the span exactly reaches t_min_before_tca_s.
+  return std::floor(settings.window.length_s() / settings.step_s * (1.0 + 1e-12));
+}
+
+[[noreturn]] void throw_step(double step_s, const std::string& why) {
+  throw invalid_argument("step_s = " + detail::shortest(step_s) + " is invalid: " + why);
+}
+
+}  // namespace
+
 void SweepSettings::validate() const {
   window.validate("sweep window");
   detail::require_positive("step_s", step_s);
   detail::require_positive("dv_max_mps", dv_max_mps);
   detail::require_positive("mass_kg", mass_kg);
-  if (window.length_s() / step_s > 1e8) detail::throw_invalid("step_s", step_s, "gives more than 1e8 sweep points");
+  if (!window.is_fixed() && step_s < min_step_ulps * std::numeric_limits<double>::epsilon() * window.t_max_before_tca_s)
+    throw_step(step_s, "is too small to separate burn times near t_max_before_tca_s = " +
+                           detail::shortest(window.t_max_before_tca_s) + " s in double precision");
+  const double points = step_count(*this) + 1.0;
+  if (!(points <= static_cast<double>(max_sweep_points)))
+    throw_step(step_s, "over a window of " + detail::shortest(window.length_s()) + " s gives " +
+                           detail::shortest(points) + " sweep points, more than the limit of " +
+                           std::to_string(max_sweep_points) + " (max_sweep_points)");
+}
+
+std::size_t SweepSettings::point_count() const {
+  validate();
+  return static_cast<std::size_t>(step_count(*this)) + 1;
 }
 
 std::vector<double> sweep_burn_times_s(const SweepSettings& settings) {
-  settings.validate();
+  const std::size_t count = settings.point_count();
   std::vector<double> times;
-  const double span = settings.window.length_s();
-  // Tolerate round-off so that a step dividing the span exactly reaches t_min_before_tca_s.
-  const auto steps = static_cast<long long>(std::floor(span / settings.step_s * (1.0 + 1e-12)));
-  times.reserve(static_cast<std::size_t>(steps + 1));
-  for (long long k = 0; k <= steps; ++k)
-    times.push_back(settings.window.t_max_before_tca_s - static_cast<double>(k) * settings.step_s);
+  times.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) times.push_back(settings.burn_time_s(k));
   return times;
 }
 
-std::vector<SweepRow> run_sweep(const SweepCase& sweep_case, const SweepSettings& settings,
-                                const SweepProgress& progress) {
-  sweep_case.orbit.validate();
-  sweep_case.box.validate();
-  const std::vector<double> times = sweep_burn_times_s(settings);
-  const double n = sweep_case.orbit.mean_motion_radps();
+namespace {
+
+SweepRow compute_row(const SweepCase& c, const SweepSettings& settings, const LinearTransitionModel& model,
+                     const TcaCriterion& criterion, double t) {
+  SweepRow row{c.regime,
+               t,
+               box_exit_min_dv(c.orbit, t, c.box),
+               intrack_theory_dv_mps(c.orbit.mean_motion_radps(), t, c.box.half_size(Axis::intrack)),
+               std::nullopt,
+               std::nullopt};
+  if (settings.uses_nlopt()) {
+    row.nlopt = solve_nlopt(model, criterion, {BurnWindow::at(t), settings.dv_max_mps}, settings.nlopt);
+    // A status other than failed carries a number; it must be one.
+    if (row.nlopt->status != SolveStatus::failed && !std::isfinite(row.nlopt->dv_norm_mps)) {
+      row.nlopt->status = SolveStatus::failed;
+      row.nlopt->message = "non-finite NLopt result discarded (" + row.nlopt->message + ")";
+    }
+  }
+  if (settings.thruster)  // finite: m0 (1 - exp(-dv / v_e)) with m0 finite and dv >= 0
+    row.propellant_kg = propellant_from_initial_mass_kg(
+        row.exact.dv_norm_mps, settings.thruster->exhaust_velocity_max_mps(), settings.mass_kg);
+  return row;
+}
+
+}  // namespace
+
+std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings, const SweepRowSink& sink,
+                      const SweepProgress& progress) {
+  sweep_case.validate();
+  const std::size_t count = settings.point_count();
+  const auto where = [&sweep_case](double t) {
+    return "sweep " + sweep_case.regime + ", burn " + detail::shortest(t) + " s before TCA: ";
+  };
+  // Up front, before any row: the earliest burn's phase and the latest burn's impulse
+  // (for t << 1/n, dv ~ p / t is largest at the latest burn).
+  for (double t : {settings.window.t_max_before_tca_s, settings.window.t_min_before_tca_s}) {
+    try {
+      box_exit_min_dv(sweep_case.orbit, t, sweep_case.box);
+    } catch (const invalid_argument& e) {
+      throw invalid_argument(where(t) + e.what());
+    }
+  }
   const BoxExitCriterion criterion(sweep_case.box);
   const CwTransitionModel model(sweep_case.orbit);
-  std::vector<SweepRow> rows;
-  rows.reserve(times.size());
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    const double t = times[i];
-    SweepRow row{sweep_case.regime,
-                 t,
-                 box_exit_min_dv_unchecked(n, t, sweep_case.box),
-                 intrack_theory_dv_mps(n, t, sweep_case.box.half_size(Axis::intrack)),
-                 std::nullopt,
-                 std::nullopt};
-    if (settings.uses_nlopt()) {
-      const ImpulsiveProblem problem{BurnWindow::at(t), settings.dv_max_mps};
-      row.nlopt = solve_nlopt(model, criterion, problem, settings.nlopt);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = settings.burn_time_s(k);
+    SweepRow row;
+    try {
+      row = compute_row(sweep_case, settings, model, criterion, t);
+    } catch (const invalid_argument& e) {
+      throw invalid_argument(where(t) + e.what());
     }
-    if (settings.thruster)
-      row.propellant_kg = propellant_from_initial_mass_kg(
-          row.exact.dv_norm_mps, settings.thruster->exhaust_velocity_max_mps(), settings.mass_kg);
-    rows.push_back(std::move(row));
-    if (progress) progress(i + 1, times.size());
+    sink(row);
+    if (progress) progress(k + 1, count);
   }
-  return rows;
+  return count;
 }
 
 }  // namespace cavoid

@@ -1,5 +1,8 @@
 #include "cavoid/io/sweep_csv.hpp"
 
+#include <cmath>
+
+#include "cavoid/core/errors.hpp"
 #include "cavoid/io/csv_writer.hpp"
 
 namespace cavoid {
@@ -19,25 +22,68 @@ void write_sweep_csv_header(std::ostream& out, const SweepSettings& settings) {
   csv.end_row();
 }
 
-void write_sweep_csv_rows(std::ostream& out, const SweepSettings& settings, const std::vector<SweepRow>& rows) {
-  CsvWriter csv(out);
-  for (const SweepRow& row : rows) {
-    csv.field(row.regime).field(row.t_before_tca_s).field(row.exact.dv_norm_mps);
-    for (int i = 0; i < 3; ++i) csv.field(row.exact.dv_mps(i));
-    csv.field(std::string(axis_name(row.exact.exit_axis)))
-        .field(row.dv_intrack_theory_mps)
-        .field(row.exact.ddv_dt_mps_per_s * 3600.0);
-    if (settings.uses_nlopt()) {
-      if (row.nlopt && row.nlopt->status != SolveStatus::failed) {
-        csv.field(row.nlopt->dv_norm_mps).field(row.nlopt->dv_norm_mps / row.exact.dv_norm_mps - 1.0);
-      } else {
-        csv.empty().empty();
-      }
-      csv.field(std::string(row.nlopt ? status_name(row.nlopt->status) : "failed"));
-    }
-    if (settings.thruster) csv.field(*row.propellant_kg);
-    csv.end_row();
+namespace {
+
+/// A CsvWriter that refuses non-finite numbers, naming the column and the row.
+class FiniteRow {
+ public:
+  FiniteRow(std::ostream& out, const SweepRow& row) : csv_(out), row_(row) {}
+  FiniteRow& number(const char* column, double value) {
+    if (!std::isfinite(value))
+      throw io_error(std::string("refusing to write ") + column + " = " + detail::format_value(value) + " (regime " +
+                     row_.regime + ", t_before_tca_s = " + detail::format_value(row_.t_before_tca_s) +
+                     "): every number in the CSV must be finite");
+    csv_.field(value);
+    return *this;
   }
+  FiniteRow& text(const std::string& value) {
+    csv_.field(value);
+    return *this;
+  }
+  FiniteRow& empty() {
+    csv_.empty();
+    return *this;
+  }
+  void end() { csv_.end_row(); }
+
+ private:
+  CsvWriter csv_;
+  const SweepRow& row_;
+};
+
+}  // namespace
+
+void write_sweep_csv_row(std::ostream& out, const SweepSettings& settings, const SweepRow& row) {
+  FiniteRow csv(out, row);
+  csv.text(row.regime).number("t_before_tca_s", row.t_before_tca_s).number("dv_min_mps", row.exact.dv_norm_mps);
+  csv.number("dv_radial_mps", row.exact.dv_mps(0))
+      .number("dv_intrack_mps", row.exact.dv_mps(1))
+      .number("dv_crosstrack_mps", row.exact.dv_mps(2))
+      .text(axis_name(row.exact.exit_axis));
+  // +inf exactly where 4 sin(nt) = 3 nt: in-track thrust cannot reach the face at all.
+  if (std::isinf(row.dv_intrack_theory_mps) && row.dv_intrack_theory_mps > 0)
+    csv.empty();
+  else
+    csv.number("dv_intrack_theory_mps", row.dv_intrack_theory_mps);
+  csv.number("ddv_dt_mps_per_h", row.exact.ddv_dt_mps_per_s * 3600.0);
+  if (settings.uses_nlopt()) {
+    if (row.nlopt && row.nlopt->status != SolveStatus::failed) {
+      csv.number("dv_nlopt_mps", row.nlopt->dv_norm_mps)
+          .number("nlopt_rel_gap", row.nlopt->dv_norm_mps / row.exact.dv_norm_mps - 1.0);
+    } else {
+      csv.empty().empty();
+    }
+    csv.text(row.nlopt ? status_name(row.nlopt->status) : "failed");
+  }
+  if (settings.thruster) {
+    if (!row.propellant_kg) throw io_error("sweep row without propellant_kg although a thruster is set");
+    csv.number("propellant_kg", *row.propellant_kg);
+  }
+  csv.end();
+}
+
+void write_sweep_csv_rows(std::ostream& out, const SweepSettings& settings, const std::vector<SweepRow>& rows) {
+  for (const SweepRow& row : rows) write_sweep_csv_row(out, settings, row);
 }
 
 }  // namespace cavoid

@@ -180,6 +180,9 @@ TEST_CASE("box_exit rejects bad input - naming the value", "[box_exit][errors]")
   CHECK_THROWS_WITH(box_exit_min_dv(CircularOrbit{-7e6}, 60.0, box), Contains("semi_major_axis_m = -7000000"));
   CHECK_THROWS_WITH(box_exit_window_optimum(leo, {7200, 3600}, box),
                     Contains("t_min_before_tca_s = 7200") && Contains("t_max_before_tca_s = 3600"));
+  // The window's grid is bounded: 1e7 h of LEO at 64 points per orbit is 3.8e8 intervals.
+  CHECK_THROWS_WITH(box_exit_window_optimum(leo, {3600, 1e7 * 3600}, box),
+                    Contains("grid intervals") && Contains("more than the limit of 10000000"));
   CHECK_THROWS_AS(CircularOrbit::from_altitude(0.0), cavoid::invalid_argument);
   CHECK_THROWS_AS(CircularOrbit::from_altitude(std::numeric_limits<double>::infinity()), std::invalid_argument);
 }

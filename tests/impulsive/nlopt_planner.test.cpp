@@ -82,6 +82,7 @@ TEST_CASE("an unreachable box is reported as a failure - not as an answer", "[nl
   const double t = 180.0;  // exact answer ~55 m/s
   const auto solved = solve_nlopt(geo, criterion, {BurnWindow::at(t), 1.0});
   CHECK(solved.status == SolveStatus::failed);
+  CHECK(solved.proven_unreachable());  // decided exactly: a valid problem without a solution
   CHECK(std::isnan(solved.dv_norm_mps));
   CHECK_THAT(solved.message, Catch::Matchers::Contains("dv_max"));
 }
@@ -118,6 +119,7 @@ TEST_CASE("a local solve stopped early is rejected by the certificate", "[nlopt]
   one_evaluation.max_evaluations_per_start = 1;
   const auto solved = solve_nlopt(leo, criterion, {BurnWindow::at(7200)}, one_evaluation);
   CHECK(solved.status != SolveStatus::ok);
+  CHECK_FALSE(solved.proven_unreachable());  // an optimiser failure, not a proof
   CHECK(solved.failed_starts == solved.starts);
 }
 

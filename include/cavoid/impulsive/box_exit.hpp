@@ -13,7 +13,9 @@
 /// (memo Eq. 5-6) is close to optimal but never exactly optimal (see docs).
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,34 @@ struct BoxExitManoeuvre {
   Scalar ddv_dt_mps_per_s;
 };
 
+/// Largest orbit phase n t [rad] the checked functions accept. n t carries a rounding error
+/// of about eps n t rad (eps = 2.2e-16), so at this limit the phase, hence sin(nt) and
+/// cos(nt), is still known to 2.2e-7 rad; near 4.5e15 rad it has no correct digit at all
+/// (cavoid-sweep --from-h 1e151 once printed dv_min = 0). 1e9 rad is 1.6e8 orbits:
+/// 3e4 years in LEO, far beyond any CW propagation anyone means.
+inline constexpr double max_burn_phase_rad = 1e9;
+
+/// Speed of light in vacuum [m/s] (SI, exact). A box exit needing an impulse at or above
+/// it is refused: the burn is too close to TCA for Newtonian (let alone CW) dynamics.
+inline constexpr double speed_of_light_mps = 299792458.0;
+
+/// Largest number of grid intervals box_exit_window_optimum scans per axis (each costs
+/// two CW matrix evaluations, about 0.1 us): 1e7 keeps one call below a few seconds.
+inline constexpr double max_window_grid_intervals = 1e7;
+
 namespace detail {
+/// The shortest decimal text (up to 17 digits) that reads back as exactly `value`: what a
+/// user typed (0.0026, not 0.0025999999999999999) appears in messages as typed.
+inline std::string shortest(double value) {
+  for (int digits = 1; digits < 17; ++digits) {
+    std::ostringstream out;
+    out.precision(digits);
+    out << value;
+    if (std::strtod(out.str().c_str(), nullptr) == value) return out.str();
+  }
+  return format_value(value);
+}
+
 /// p_i / |a_i(t)| for each axis; +inf where the face cannot be reached (a_i = 0).
 template <class Scalar>
 Vector3<Scalar> face_costs_mps(const Matrix3<Scalar>& phi_rv, const ProximityBox& box) {
@@ -55,7 +84,37 @@ Vector3<Scalar> face_costs_mps(const Matrix3<Scalar>& phi_rv, const ProximityBox
 inline void check_box_exit_inputs(double n_radps, double t_before_tca_s, const ProximityBox& box) {
   require_positive("mean motion n [rad/s]", n_radps);
   require_positive("t_before_tca_s", t_before_tca_s);
+  if (!(n_radps * t_before_tca_s <= max_burn_phase_rad))
+    throw invalid_argument("t_before_tca_s = " + shortest(t_before_tca_s) + " s is invalid: the orbit phase n t = " +
+                           shortest(n_radps * t_before_tca_s) + " rad exceeds " + shortest(max_burn_phase_rad) +
+                           " rad, beyond which n t loses its precision (see max_burn_phase_rad)");
   box.validate();
+}
+
+/// The box must be smaller than the orbit: CW linearises about the reference orbit, and a
+/// relative position of the orbit's size is far outside its domain.
+inline void check_box_within_orbit(const CircularOrbit& orbit, const ProximityBox& box) {
+  const double largest = box.half_size_m.maxCoeff();
+  if (!(largest < orbit.semi_major_axis_m))
+    throw invalid_argument("box half size " + shortest(largest) +
+                           " m is not smaller than the orbit radius a = " + shortest(orbit.semi_major_axis_m) +
+                           " m: linearised (CW) relative motion does not hold at that scale");
+}
+
+/// Results are checked, not only inputs: an impulse at or above the speed of light is an
+/// input outside the physical domain (a burn too close to TCA for this box), and any other
+/// non-finite number is an input beyond what double precision can represent here.
+inline void check_box_exit_result(const BoxExitManoeuvre<double>& m, double t_before_tca_s) {
+  if (!(m.dv_norm_mps < speed_of_light_mps))
+    throw invalid_argument("t_before_tca_s = " + shortest(t_before_tca_s) +
+                           " s is invalid: leaving the box needs dv = " + shortest(m.dv_norm_mps) +
+                           " m/s, at or above the speed of light (" + shortest(speed_of_light_mps) +
+                           " m/s); burn earlier");
+  if (!m.dv_mps.allFinite() || !std::isfinite(m.ddv_dt_mps_per_s))
+    throw invalid_argument("t_before_tca_s = " + shortest(t_before_tca_s) +
+                           " s: the box-exit impulse or its time derivative overflows double precision for this "
+                           "box and orbit (dv = " +
+                           shortest(m.dv_norm_mps) + " m/s, d dv/dt = " + shortest(m.ddv_dt_mps_per_s) + " m/s per s)");
 }
 }  // namespace detail
 
@@ -82,14 +141,20 @@ BoxExitManoeuvre<Scalar> box_exit_min_dv_unchecked(const Scalar& n_radps, const 
   return m;
 }
 
-/// Checked version of box_exit_min_dv_unchecked for double: throws cavoid::invalid_argument
-/// for a non-positive or non-finite mean motion, burn time or box size.
+/// Checked version of box_exit_min_dv_unchecked for double. Throws cavoid::invalid_argument
+/// for a non-positive or non-finite mean motion, burn time or box size, a box not smaller
+/// than the orbit radius, a phase n t beyond max_burn_phase_rad, and for a result that is
+/// not physical or not finite (dv at or above the speed of light, an overflow): every
+/// number it returns is finite.
 inline BoxExitManoeuvre<double> box_exit_min_dv(const CircularOrbit& orbit, double t_before_tca_s,
                                                 const ProximityBox& box) {
   orbit.validate();
   const double n = orbit.mean_motion_radps();
   detail::check_box_exit_inputs(n, t_before_tca_s, box);
-  return box_exit_min_dv_unchecked(n, t_before_tca_s, box);
+  detail::check_box_within_orbit(orbit, box);
+  const auto m = box_exit_min_dv_unchecked(n, t_before_tca_s, box);
+  detail::check_box_exit_result(m, t_before_tca_s);
+  return m;
 }
 
 /// The memo's "theoretical in-track manoeuvre", Eq. (6): the in-track-only impulse that
@@ -117,15 +182,18 @@ struct BoxExitWindowOptimum {
 /// grid_points_per_period points per orbit (at least 16; critical points of f_i are at
 /// least about a quarter period apart) and refined by bisection (numerics/roots.hpp) on
 /// df_i/dt to four ulps of t; the window's ends are candidates too.
-/// Throws cavoid::invalid_argument for a bad orbit, window or box, and
-/// cavoid::convergence_error if a bracketed critical point cannot be refined (a slope
-/// that is not finite).
+/// Throws cavoid::invalid_argument for what box_exit_min_dv refuses, for a bad window, and
+/// for a window needing more than max_window_grid_intervals grid intervals (the message
+/// gives the count); cavoid::convergence_error if a bracketed critical point cannot be
+/// refined (a slope that is not finite).
 inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, const BurnWindow& window,
                                                     const ProximityBox& box, int grid_points_per_period = 64) {
   orbit.validate();
   const double n = orbit.mean_motion_radps();
   window.validate();
   detail::check_box_exit_inputs(n, window.t_min_before_tca_s, box);
+  detail::check_box_exit_inputs(n, window.t_max_before_tca_s, box);
+  detail::check_box_within_orbit(orbit, box);
   if (grid_points_per_period < 16)
     detail::throw_invalid("grid_points_per_period", grid_points_per_period, "must be >= 16");
   const double t_min = window.t_min_before_tca_s, t_max = window.t_max_before_tca_s;
@@ -135,9 +203,11 @@ inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, 
   std::vector<double> candidates{t_min, t_max};
   const double period = orbit.period_s();
   const double wanted = std::ceil(window.length_s() / period * grid_points_per_period);
-  if (wanted > 1e8)
-    throw invalid_argument("burn window of " + detail::format_value(window.length_s()) +
-                           " s spans more than 1e8 grid points");
+  if (!(wanted <= max_window_grid_intervals))
+    throw invalid_argument(
+        "burn window of " + detail::shortest(window.length_s()) + " s needs " + detail::shortest(wanted) +
+        " grid intervals at " + std::to_string(grid_points_per_period) + " per orbit, more than the limit of " +
+        std::to_string(static_cast<long long>(max_window_grid_intervals)) + " (max_window_grid_intervals)");
   const int intervals = std::max(1, static_cast<int>(wanted));
   const double h = window.length_s() / intervals;
   for (int axis = 0; axis < 3; ++axis) {
@@ -151,7 +221,7 @@ inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, 
         const RootResult root = bisect(axis_slope, t_left, s_left, t_right, s_right);
         if (!root.converged())
           throw convergence_error("box_exit_window_optimum: bisection on the " + std::string(axis_name(Axis(axis))) +
-                                  " slope in [" + detail::format_value(t_left) + ", " + detail::format_value(t_right) +
+                                  " slope in [" + detail::shortest(t_left) + ", " + detail::shortest(t_right) +
                                   "] s ended with status " + root_status_name(root.status));
         candidates.push_back(root.x);
       }
@@ -164,6 +234,7 @@ inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, 
     const auto m = box_exit_min_dv_unchecked(n, t, box);
     if (m.dv_norm_mps < best.manoeuvre.dv_norm_mps) best = {t, m};
   }
+  detail::check_box_exit_result(best.manoeuvre, best.t_before_tca_s);
   return best;
 }
 

@@ -100,6 +100,11 @@ struct NloptResult {
   int unreachable_branches = 0;
   /// Objective evaluations over all starts.
   long evaluations = 0;
+
+  /// True when the answer is proven: no branch can be reached within the impulse bound
+  /// (decided exactly, before any local solve; fixed burn time and affine branches only).
+  /// A valid problem without a solution, not an optimiser failure.
+  bool proven_unreachable() const { return status == SolveStatus::failed && starts == 0 && unreachable_branches > 0; }
 };
 
 /// Minimum |dv| reaching `criterion` at TCA under the linear dynamics `model`, by NLopt

@@ -2,7 +2,12 @@
 /// @file sweep.hpp
 /// Sweeps of the minimum box-exit delta-v over burn times before TCA (what cavoid-sweep
 /// writes), kept in the library so that other programs get the same rows and columns.
+///
+/// A sweep streams: run_sweep computes one row, hands it to a callback and forgets it, so
+/// its memory does not depend on the number of rows. The number of burn times is bounded
+/// by max_sweep_points, refused up front.
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -17,6 +22,11 @@
 
 namespace cavoid {
 
+/// Largest number of burn times one sweep may have. At about 200 bytes a CSV row that is
+/// 2 GB of output, and with NLopt at every point about 3 minutes: beyond what anyone asks
+/// for by intent, and a typo (--step-s 0.0026) is refused before any work.
+inline constexpr std::size_t max_sweep_points = 10'000'000;
+
 /// closed: exact closed form only. nlopt / both: the closed form plus an NLopt multistart
 /// solve at every point, reported against it (nlopt_rel_gap); the two are the same output,
 /// because the gap is only meaningful against the exact answer.
@@ -27,6 +37,10 @@ struct SweepCase {
   std::string regime;
   CircularOrbit orbit;
   ProximityBox box;
+
+  /// Throws cavoid::invalid_argument for a bad orbit or box, or a box not smaller than the
+  /// orbit radius (box_exit.hpp).
+  void validate() const;
 };
 
 struct SweepSettings {
@@ -44,26 +58,44 @@ struct SweepSettings {
   double mass_kg = 1.0;
 
   bool uses_nlopt() const { return method != SweepMethod::closed; }
-  /// Throws cavoid::invalid_argument naming the first bad value.
+  /// Throws cavoid::invalid_argument naming the first bad value: a bad window, step,
+  /// dv_max or mass, a step too small to separate consecutive burn times in double
+  /// precision, or more than max_sweep_points burn times (the message gives the count).
   void validate() const;
+  /// Number of burn times (validates first).
+  std::size_t point_count() const;
+  /// Burn time k [s before TCA], k = 0 (the earliest) .. point_count() - 1.
+  double burn_time_s(std::size_t k) const { return window.t_max_before_tca_s - static_cast<double>(k) * step_s; }
 };
 
 struct SweepRow {
   std::string regime;
   double t_before_tca_s;
   BoxExitManoeuvre<double> exact;
+  /// Memo Eq. (6); +inf where in-track thrust cannot move y at TCA (written as an empty cell).
   double dv_intrack_theory_mps;
   std::optional<NloptResult> nlopt;
   std::optional<double> propellant_kg;
 };
 
-/// The burn times of a sweep, descending (furthest from TCA first).
+/// The burn times of a sweep, descending (furthest from TCA first). Holds them all: for
+/// tests and small sweeps; run_sweep does not use it.
 std::vector<double> sweep_burn_times_s(const SweepSettings& settings);
 
+/// Receives each row as soon as it is computed; the row is not kept afterwards.
+using SweepRowSink = std::function<void(const SweepRow&)>;
 /// Called after each point with (points done, points total).
 using SweepProgress = std::function<void(std::size_t, std::size_t)>;
 
-std::vector<SweepRow> run_sweep(const SweepCase& sweep_case, const SweepSettings& settings,
-                                const SweepProgress& progress = {});
+/// Computes the sweep row by row, calling `sink` with each; returns the number of rows.
+/// Memory does not depend on the number of rows. Everything is checked before the first
+/// row (case, settings, the phase n t at the earliest burn and the impulse at the latest,
+/// which must stay below the speed of light), and every row's closed form is computed by
+/// the checked box_exit_min_dv, so each number in a row is finite (an empty optional, or
+/// an NLopt result whose status is failed, carries no number). Throws
+/// cavoid::invalid_argument naming the regime and burn time of a point that fails.
+/// Per-point NLopt failures are not exceptions: they are in row.nlopt->status.
+std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings, const SweepRowSink& sink,
+                      const SweepProgress& progress = {});
 
 }  // namespace cavoid

@@ -16,6 +16,14 @@ namespace cavoid {
 std::vector<std::string> sweep_csv_columns(const SweepSettings& settings);
 
 void write_sweep_csv_header(std::ostream& out, const SweepSettings& settings);
+
+/// Writes one row. Every number written is finite: a quantity that does not exist is an
+/// empty cell (dv_nlopt_mps and nlopt_rel_gap when NLopt failed; dv_intrack_theory_mps
+/// where in-track thrust cannot reach the face). Throws cavoid::io_error, naming the
+/// column and the row, rather than write a non-finite number.
+void write_sweep_csv_row(std::ostream& out, const SweepSettings& settings, const SweepRow& row);
+
+/// write_sweep_csv_row for each row.
 void write_sweep_csv_rows(std::ostream& out, const SweepSettings& settings, const std::vector<SweepRow>& rows);
 
 }  // namespace cavoid
