@@ -18,6 +18,7 @@ add_executable(cavoid_tests
   impulsive/sweep.test.cpp
   impulsive/thrusters.test.cpp
   io/csv_writer.test.cpp
+  io/output_file.test.cpp
   numerics/cvode_integrator.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp)
@@ -61,6 +62,18 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(box_wrong_count 2 "--box-km" --box-km 1,1)
   cavoid_cli_test(unwritable_output 1 "cannot open" --out /nonexistent-dir/x.csv)
   cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
+
+  # Where --out writes (issue 8, class 1): devices, FIFOs, links, modes, long names, signals.
+  find_program(CAVOID_BASH bash)
+  if(CAVOID_BASH)
+    foreach(output_case IN ITEMS dev_null dev_full fifo stdout_link stdout_dash symlink mode_kept owner_kept hard_link
+                                 long_name empty_path directory interrupted_new interrupted_existing interrupted_sigint)
+      add_test(NAME cli.cavoid-sweep.output.${output_case}
+        COMMAND ${CAVOID_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_targets.sh $<TARGET_FILE:cavoid-sweep>
+                ${CMAKE_CURRENT_BINARY_DIR}/cli/output/${output_case} ${output_case})
+      set_tests_properties(cli.cavoid-sweep.output.${output_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+    endforeach()
+  endif()
 
   charge_cli_test(help 0 "DURATIONS" --help)
   charge_cli_test(no_subcommand 2 "subcommand")

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cavoid/core/errors.hpp"
 #include "cavoid/io/output_file.hpp"
 
 using namespace cavoid;
@@ -46,6 +47,6 @@ TEST_CASE("an output file appears only when committed", "[csv]") {
   std::string line;
   std::getline(in, line);
   CHECK(line == "complete");
-  CHECK_THROWS_AS(AtomicOutputFile((dir / "no-such-dir" / "x.csv").string()), std::runtime_error);
+  CHECK_THROWS_AS(AtomicOutputFile((dir / "no-such-dir" / "x.csv").string()), cavoid::io_error);
   fs::remove_all(dir);
 }
