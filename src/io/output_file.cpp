@@ -312,7 +312,7 @@ struct AtomicOutputFile::State {
     if (fd < 0) throw_io(cannot_open() + " (no temporary file could be created in " + quoted(directory) + ")", errno);
   }
 
-  void open_replacement(const std::string& path, bool exists) {
+  void open_replacement(const std::string& path) {
     target = path;
     const std::string directory = directory_of(path);
     std::string name = directory + temporary_name_template;
@@ -330,12 +330,6 @@ struct AtomicOutputFile::State {
       slot = register_temporary(temporary);
     }
     if (slot < 0) throw io_error("too many outputs open at once (" + std::to_string(temporary_slot_count) + ")");
-    if (!exists) {
-      // rename() would fail only at commit, after all the work: check the name length now.
-      const long name_max = ::pathconf(directory.c_str(), _PC_NAME_MAX);
-      if (name_max > 0 && name_of(path).size() > static_cast<std::size_t>(name_max))
-        throw_io(cannot_open(), ENAMETOOLONG);
-    }
   }
 
   std::string cannot_write() const {
@@ -417,6 +411,8 @@ AtomicOutputFile::AtomicOutputFile(std::string path) : state_(std::make_unique<S
     }
     if (hop == max_symlink_hops) throw_io(s.cannot_open(), ELOOP);
     if (::lstat(current.c_str(), &st) != 0) {
+      // A missing file is created; anything else fails now, before any work: a name longer
+      // than the file system allows (ENAMETOOLONG), a file used as a directory (ENOTDIR)...
       if (errno != ENOENT) throw_io(s.cannot_open(), errno);
       break;
     }
@@ -449,7 +445,7 @@ AtomicOutputFile::AtomicOutputFile(std::string path) : state_(std::make_unique<S
   } else {
     if (exists && ::faccessat(AT_FDCWD, current.c_str(), W_OK, AT_EACCESS) != 0) throw_io(s.cannot_open(), errno);
     s.mode = Mode::replace;
-    s.open_replacement(current, exists);
+    s.open_replacement(current);
   }
   s.buffer.attach(s.fd);
 }
