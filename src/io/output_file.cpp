@@ -88,11 +88,15 @@ class FdBuffer : public std::streambuf {
   int error_ = 0;
 };
 
-// ---- Temporary files removed by SIGINT/SIGTERM/SIGHUP --------------------------------
+// ---- Temporary files removed by terminating signals -----------------------------------
 // The handler may only make async-signal-safe calls: it reads fixed slots (lock-free
 // atomics and plain char arrays), unlink()s, resets the disposition and re-raises.
-
-constexpr int handled_signals[] = {SIGINT, SIGTERM, SIGHUP};
+// Every signal whose default action ends the process and that a running program plausibly
+// gets: interrupts, kill, a closed pipe or terminal, limits (SIGXFSZ when the temporary
+// outgrows RLIMIT_FSIZE), timers, and SIGABRT (std::terminate on an uncaught exception,
+// which does not unwind, so no destructor runs). Fault signals (SIGSEGV...) are left alone.
+constexpr int handled_signals[] = {SIGHUP,  SIGINT,  SIGQUIT, SIGTERM, SIGPIPE, SIGALRM,
+                                   SIGUSR1, SIGUSR2, SIGXCPU, SIGXFSZ, SIGABRT};
 constexpr int handled_signal_count = sizeof handled_signals / sizeof handled_signals[0];
 
 /// How many named temporary files may exist at once in one process.
@@ -306,10 +310,12 @@ struct AtomicOutputFile::State {
 
   std::string cannot_open() const { return "cannot open output " + quoted(given) + " for writing"; }
 
-  void open_spool(const std::string& directory) {
+  /// `hint`: what the user can change when the spool cannot be created there.
+  void open_spool(const std::string& directory, const char* hint) {
     spool_in = directory;
     fd = open_anonymous(directory);
-    if (fd < 0) throw_io(cannot_open() + " (no temporary file could be created in " + quoted(directory) + ")", errno);
+    if (fd < 0)
+      throw_io(cannot_open() + " (no temporary file could be created in " + quoted(directory) + hint + ")", errno);
   }
 
   void open_replacement(const std::string& path) {
@@ -405,7 +411,7 @@ AtomicOutputFile::AtomicOutputFile(std::string path) : state_(std::make_unique<S
       if ((flags & O_ACCMODE) == O_RDONLY) throw_io(s.cannot_open(), EBADF);
       s.mode = Mode::spool_to_fd;
       s.target_fd = *fd;
-      s.open_spool(spool_directory());
+      s.open_spool(spool_directory(), "; set TMPDIR to a writable directory");
       s.buffer.attach(s.fd);
       return;
     }
@@ -429,19 +435,20 @@ AtomicOutputFile::AtomicOutputFile(std::string path) : state_(std::make_unique<S
   }
 
   if (name_of(current).empty() || (exists && S_ISDIR(st.st_mode))) throw_io(s.cannot_open(), EISDIR);
+  if (exists && S_ISSOCK(st.st_mode)) throw_io(s.cannot_open(), ENXIO);  // open(2) would say so at commit
   if (exists && !S_ISREG(st.st_mode)) {
-    // A device, FIFO or socket is written into, never replaced.
+    // A device or FIFO is written into, never replaced.
     if (::access(current.c_str(), W_OK) != 0) throw_io(s.cannot_open(), errno);
     s.mode = Mode::spool_to_path;
     s.target = current;
-    s.open_spool(spool_directory());
+    s.open_spool(spool_directory(), "; set TMPDIR to a writable directory");
   } else if (exists && st.st_nlink > 1) {
     // Replacing one name would silently detach it from the other links: write in place.
     s.mode = Mode::copy_in_place;
     s.target = current;
     s.target_fd = ::open(current.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
     if (s.target_fd < 0) throw_io(s.cannot_open(), errno);
-    s.open_spool(directory_of(current));
+    s.open_spool(directory_of(current), "");
   } else {
     if (exists && ::faccessat(AT_FDCWD, current.c_str(), W_OK, AT_EACCESS) != 0) throw_io(s.cannot_open(), errno);
     s.mode = Mode::replace;

@@ -1,6 +1,7 @@
 #include "cavoid/io/output_file.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
@@ -501,9 +502,9 @@ TEST_CASE("/dev/fd/N writes to that descriptor; a closed pipe (EPIPE) is an io_e
   CHECK_THAT(message, Catch::Matchers::Contains(alias) && Catch::Matchers::Contains("Broken pipe"));
 }
 
-TEST_CASE("SIGTERM and SIGINT remove the temporary file and still end the process by the signal",
+TEST_CASE("a terminating signal removes the temporary file and still ends the process by that signal",
           "[io][output][signal]") {
-  for (int signal_number : {SIGTERM, SIGINT}) {
+  for (int signal_number : {SIGTERM, SIGINT, SIGHUP, SIGPIPE, SIGXFSZ, SIGABRT}) {
     INFO("signal " << signal_number);
     ScratchDir dir("signal");
     const fs::path target = dir / "out.csv";
@@ -512,12 +513,14 @@ TEST_CASE("SIGTERM and SIGINT remove the temporary file and still end the proces
     if (child == 0) {
       // The child must never return into Catch. Catch's own handlers are replaced by the
       // default disposition, as in a CLI (the class leaves a program's own handlers alone).
-      ::signal(SIGTERM, SIG_DFL);
-      ::signal(SIGINT, SIG_DFL);
+      ::signal(signal_number, SIG_DFL);
+      const struct rlimit no_core_dump {};  // SIGXFSZ and SIGABRT would dump core
+      ::setrlimit(RLIMIT_CORE, &no_core_dump);
       AtomicOutputFile file(target.string());
       file.stream() << "half\n";
       file.stream().flush();
       if (dir.temporaries().size() != 1) ::_exit(90);
+      if (signal_number == SIGABRT) std::abort();  // as std::terminate does, without unwinding
       ::raise(signal_number);
       ::_exit(91);  // not reached when the signal terminates us
     }

@@ -20,9 +20,15 @@
 /// is ignored, a short write) is a cavoid::io_error from commit().
 ///
 /// Nothing is left behind on any exit path: the destructor without commit() removes the
-/// temporary file, and while one exists SIGINT, SIGTERM and SIGHUP (when their disposition is
-/// the default) remove it and then terminate the process by the same signal, so the exit
-/// status stays the signal's. The handlers are restored when no temporary file is left.
+/// temporary file, and while one exists the terminating signals (SIGINT, SIGTERM, SIGHUP,
+/// SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1/2, SIGXCPU, SIGXFSZ, SIGABRT), where their disposition
+/// is the default, remove it and then end the process by the same signal, so the exit status
+/// stays the signal's. A signal the program ignores or handles itself is left alone; the
+/// handlers are restored when no temporary file is left. Only SIGKILL or a crash can leave a
+/// `.cavoid-XXXXXX` file. Spooled outputs have no name, so they never leave anything.
+/// SIGPIPE keeps its default: writing to a closed pipe ends the process (as for any Unix
+/// filter); a program that ignores SIGPIPE gets an io_error (EPIPE) instead.
+/// A FIFO is opened at commit(), which waits for a reader as any writer does.
 /// Memory use does not depend on how much is written: output goes through a fixed buffer.
 
 #include <memory>
