@@ -21,6 +21,7 @@ add_executable(cavoid_tests
   impulsive/thrusters.test.cpp
   io/charge_csv.test.cpp
   io/csv_writer.test.cpp
+  io/output_file.test.cpp
   numerics/cvode_integrator.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp)
@@ -117,6 +118,18 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(seed_with_closed 2 "--seed 3 applies only to NLopt, but --method is closed" --method closed --seed 3)
   cavoid_cli_test(help_limits 0 "at most 10000000 rows in all" --help)
   cavoid_cli_test(help_exit_4 0 "4 when, with NLopt, no burn time can leave the box" --help)
+
+  # Where --out writes (issue 8, class 1): devices, FIFOs, links, modes, long names, signals.
+  find_program(CAVOID_BASH bash)
+  if(CAVOID_BASH)
+    foreach(output_case IN ITEMS dev_null dev_full fifo stdout_link stdout_dash symlink mode_kept owner_kept hard_link
+                                 long_name empty_path directory interrupted_new interrupted_existing interrupted_sigint)
+      add_test(NAME cli.cavoid-sweep.output.${output_case}
+        COMMAND ${CAVOID_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_targets.sh $<TARGET_FILE:cavoid-sweep>
+                ${CMAKE_CURRENT_BINARY_DIR}/cli/output/${output_case} ${output_case})
+      set_tests_properties(cli.cavoid-sweep.output.${output_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+    endforeach()
+  endif()
 
   charge_cli_test(help 0 "DURATIONS" --help)
   charge_cli_test(no_subcommand 2 "subcommand")
