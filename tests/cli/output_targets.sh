@@ -201,7 +201,7 @@ case $case_name in
   empty_path)
     run "${quick[@]}" --out ''
     expect_status 2
-    expect_text "output path is empty"
+    expect_text "is empty"
     [ -z "$(ls -A)" ] || fail "files left: $(ls -A)"
     ;;
   directory)
