@@ -159,6 +159,12 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(compensation_fails_file 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out plan.csv)
 endif()
 
+# ---- README's library example is the one the install test compiles -----------------
+add_test(NAME docs.readme_example_in_sync
+  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+          -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/readme_example.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_example.cmake)
+
 # ---- The installed package works for a consumer project -------------------------
 # Skipped under sanitizers: the consumer is built without them and cannot link an
 # instrumented static libcavoid.
