@@ -38,7 +38,7 @@ TEST_CASE("the box criterion's branches are the six faces of memo Eq. (4)", "[cr
   CHECK(box.is_satisfied(Vector3d(-200, 0, 0), 0.0));
   CHECK_FALSE(box.is_satisfied(Vector3d(199, 999, -999), 0.0));
   Vector3d grad;
-  CHECK(box.branch_constraint(5, Vector3d(0, 0, -500), &grad) == Approx(0.5));
+  CHECK(box.branch_constraint(5, Vector3d(0, 0, -500), &grad) == 0.5);  // 1 - 500/1000, exact in binary
   CHECK(grad == Vector3d(0, 0, 1.0 / 1000));
   CHECK_THROWS_AS(BoxExitCriterion(ProximityBox{Vector3d(0, 1, 1)}), cavoid::invalid_argument);
 }
