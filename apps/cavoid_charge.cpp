@@ -2,6 +2,7 @@
 // Subcommands plan, simulate and sweep; parses, calls the library, writes CSV.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -55,8 +56,12 @@ struct Inputs {
 };
 
 void add_common(CLI::App& app, Inputs& in, bool planning) {
-  app.add_option("--m1-kg", in.m1_kg, "Mass of craft 1 [kg]")->check(finite_positive)->capture_default_str();
-  app.add_option("--m2-kg", in.m2_kg, "Mass of craft 2 [kg]")->check(finite_positive)->capture_default_str();
+  // Physically sensible ranges (input errors outside): a 1 g chip-sat to a 1e9 kg structure
+  // (2000 ISS masses); k_c within 1 % of 1/(4 pi eps0) (the option chooses the paper's or
+  // CODATA's value, not another universe's).
+  const auto mass_range = cavoid::cli::number_in_range(1e-3, 1e9);
+  app.add_option("--m1-kg", in.m1_kg, "Mass of craft 1 [kg], 1e-3 to 1e9")->check(mass_range)->capture_default_str();
+  app.add_option("--m2-kg", in.m2_kg, "Mass of craft 2 [kg], 1e-3 to 1e9")->check(mass_range)->capture_default_str();
   cavoid::cli::add_vector3_option(app, "--r1-m", in.r1, "Initial inertial position of craft 1 x,y,z [m]");
   cavoid::cli::add_vector3_option(app, "--v1-mps", in.v1, "Initial inertial velocity of craft 1 x,y,z [m/s]");
   cavoid::cli::add_vector3_option(app, "--r2-m", in.r2, "Initial inertial position of craft 2 x,y,z [m]");
@@ -68,8 +73,9 @@ void add_common(CLI::App& app, Inputs& in, bool planning) {
   app.add_option("--gamma", in.gamma, "Safety factor: closest approach gamma r_s (>= 1)")
       ->check(finite_positive)
       ->capture_default_str();
-  app.add_option("--coulomb-constant", in.coulomb_constant, "k_c [N m^2/C^2] (paper 8.99e9; CODATA 8.9875517923e9)")
-      ->check(finite_positive);
+  app.add_option("--coulomb-constant", in.coulomb_constant,
+                 "k_c [N m^2/C^2] (paper 8.99e9; CODATA 8.9875517923e9), 8.9e9 to 9.1e9")
+      ->check(cavoid::cli::number_in_range(8.9e9, 9.1e9));
   if (!planning) return;
   auto* mu = app.add_option("--mu-I-m3ps2", in.mu_I, "Phase I parameter mu_I < 0 [m^3/s^2] (Eq. 6)")
                  ->check(finite_number)
@@ -85,7 +91,8 @@ void add_common(CLI::App& app, Inputs& in, bool planning) {
   app.add_flag("--compensate-debye", in.compensate,
                "Re-target the schedule with CVODE in the loop for --debye-m (beyond the paper)");
   app.add_option("--sphere-radius-m", in.sphere_radius_m,
-                 "Craft radius [m]: also report sphere potentials [V] for an equal split of each charge product")
+                 "Craft radius R [m], 2 R < r_s: also report sphere potentials [V] for an equal split of each\n"
+                 "charge product")
       ->check(finite_positive);
 }
 
@@ -101,6 +108,7 @@ cavoid::ChargeSchedule plan(const Inputs& in, std::optional<cavoid::MuIOptimum>*
 
 cavoid::CompensatedSchedule compensate(const Inputs& in, const cavoid::ChargeSchedule& ideal, double debye_m) {
   auto c = cavoid::compensate_debye(ideal, in.pair(), in.r_o_m, in.gamma * in.r_s_m, debye_m);
+  if (c.force_vanishes) throw cavoid::no_solution("Debye compensation: " + c.message);
   if (!c.converged) throw cavoid::convergence_error("Debye compensation did not converge: " + c.message);
   return c;
 }
@@ -128,10 +136,24 @@ void write_plan(std::ostream& out, const Inputs& in) {
   }
 }
 
+/// The most rows a run may write (simulate's samples, a sweep's points): a documented
+/// limit a user would not reach by accident, refused before any work.
+constexpr double row_limit = 1e7;
+
+void check_row_limit(double rows, const std::string& option, const std::string& why) {
+  if (!(rows <= row_limit))
+    throw cavoid::invalid_argument(option + " implies " + cavoid::format_shortest(std::ceil(rows)) + " rows (" + why +
+                                   "), above the limit of " + cavoid::format_shortest(row_limit) + " rows");
+}
+
 void write_simulation(std::ostream& out, const Inputs& in, double sample_s) {
   cavoid::ChargeSchedule s = plan(in);
   const double debye = in.debye_m ? *in.debye_m : cavoid::constants::no_shielding;
   if (in.compensate) s = compensate(in, s, debye).schedule;
+  check_row_limit(cavoid::encounter_sample_count(s, sample_s), "--sample-s " + cavoid::format_shortest(sample_s),
+                  "drift " + cavoid::format_shortest(s.t_A_s) + " s, charged " +
+                      cavoid::format_shortest(s.t_B_s + s.t_II_s + s.t_III_s) + " s and coast " +
+                      cavoid::format_shortest(s.t_A_s) + " s");
   cavoid::CsvWriter csv(out);
   cavoid::write_charge_trajectory_header(csv);
   cavoid::fly_encounter(in.state(), in.pair(), s, debye, sample_s, [&](const cavoid::EncounterSample& sample) {
@@ -149,15 +171,44 @@ std::vector<double> fig8_multiples() {
 void write_sweep(std::ostream& out, const Inputs& in, const std::string& kind, double lo, double hi, int points) {
   cavoid::CsvWriter csv(out);
   if (kind == "d") {
-    const auto rows =
-        cavoid::sweep_impact_parameter(in.state(), in.pair(), in.request(), lo, hi, points, fig8_multiples());
+    const auto multiples = fig8_multiples();
+    const double rows_per_d = 1.0 + static_cast<double>(multiples.size());
+    check_row_limit(points * rows_per_d, "--points " + std::to_string(points),
+                    cavoid::format_shortest(rows_per_d) + " rows for each d");
     cavoid::write_impact_parameter_sweep_header(csv);
-    for (const auto& r : rows) cavoid::write_impact_parameter_sweep_row(csv, r);
+    long feasible = 0;
+    cavoid::sweep_impact_parameter(in.state(), in.pair(), in.request(), lo, hi, points, multiples,
+                                   [&](const cavoid::ImpactParameterPoint& p) {
+                                     feasible += p.status == cavoid::SweepPointStatus::ok;
+                                     cavoid::write_impact_parameter_sweep_row(csv, p);
+                                   });
+    if (feasible == 0)
+      throw cavoid::no_solution("no d in [" + cavoid::format_shortest(lo) + ", " + cavoid::format_shortest(hi) +
+                                "] m of the sweep has a schedule");
     return;
   }
-  const auto rows = cavoid::sweep_mu_I(in.state(), in.pair(), in.request(), lo, hi, points);
   cavoid::write_mu_I_sweep_header(csv);
-  for (const auto& r : rows) cavoid::write_mu_I_sweep_row(csv, r);
+  long feasible = 0;
+  cavoid::sweep_mu_I(in.state(), in.pair(), in.request(), lo, hi, points, [&](const cavoid::MuIPoint& p) {
+    feasible += p.status == cavoid::SweepPointStatus::ok;
+    cavoid::write_mu_I_sweep_row(csv, p);
+  });
+  if (feasible == 0)
+    throw cavoid::no_solution("no |mu_I| in [" + cavoid::format_shortest(lo) + ", " + cavoid::format_shortest(hi) +
+                              "] m^3/s^2 of the sweep has a schedule");
+}
+
+/// Options that conflict or do not apply: refused, never silently ignored.
+void check_planning_options(const CLI::App& command, const Inputs& in) {
+  if (in.compensate && !in.debye_m) throw cavoid::invalid_argument("--compensate-debye needs --debye-m");
+  if (in.branch == "circular" && command.count("--mu-I-m3ps2") > 0)
+    throw cavoid::invalid_argument("--mu-I-m3ps2 = " + cavoid::format_shortest(in.mu_I) +
+                                   " does not apply to --branch circular: its mu_I is mu_I,c, fixed by the geometry "
+                                   "(Eq. 24)");
+  if (in.sphere_radius_m && !(2.0 * *in.sphere_radius_m < in.r_s_m))
+    throw cavoid::invalid_argument("--sphere-radius-m = " + cavoid::format_shortest(*in.sphere_radius_m) +
+                                   " m: two craft of that radius would touch at the safety distance r_s = " +
+                                   cavoid::format_shortest(in.r_s_m) + " m (needs 2 R < r_s)");
 }
 
 }  // namespace
@@ -170,7 +221,12 @@ int main(int argc, char** argv) {
       "relative state is craft 2 minus craft 1. Defaults are the paper's Eqs. (64)-(65) case.\n\n"
       "Times: t_A_s is the free drift from the given state to the trigger point A (separation r_o);\n"
       "t_B_s, t_II_s, t_III_s are the DURATIONS of Phases I, II, III, Phase I starting at A. A schedule\n"
-      "can be re-integrated from these numbers alone.\n\n" +
+      "can be re-integrated from these numbers alone.\n\n"
+      "No schedule (exit 4, the message names the paper's condition): a drift that never comes within\n"
+      "r_o or passes at d >= gamma r_s (no collision to avoid), |mu_I| below |mu_I,c| (Eq. 24), no\n"
+      "root of r_p,II = gamma r_s on the branch, a head-on approach (d = 0: this scheme cannot deflect\n"
+      "it). Row limit: a run writes at most 1e7 rows (simulate's samples, a sweep's points); a request\n"
+      "beyond it is refused before any work (exit 2).\n\n" +
           std::string(cavoid::cli::exit_status_help()),
       "cavoid-charge"};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
@@ -192,7 +248,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("simulate",
                          "Fly the planned schedule with CVODE (at --debye-m, else unshielded) and write the\n"
                          "trajectory: t_s (from the given state), phase (0 drift, 1-3, 4 coast), relative\n"
-                         "x_m..vz_mps, r_m, and inertial r1_*_m, r2_*_m.");
+                         "x_m..vz_mps, r_m, and inertial r1_*_m, r2_*_m. The rows are streamed to the output;\n"
+                         "at most 1e7 (about (2 t_A + t_B + t_II + t_III) / --sample-s).");
   add_common(*sim_cmd, sim_in, true);
   sim_cmd->add_option("--sample-s", sample_s, "Sample interval [s]")->check(finite_positive)->capture_default_str();
   sim_cmd->add_option("--out", sim_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
@@ -203,18 +260,23 @@ int main(int argc, char** argv) {
   auto* sweep_cmd =
       app.add_subcommand("sweep",
                          "Design sweeps. --kind mu-I (paper Fig. 10; defaults Eq. 67: R2=(-16,6,0),\n"
-                         "V2=(0.03,0,0), r_s=7): mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2.\n"
-                         "--kind d (paper Fig. 8; defaults Eq. 62: R2=(20,d,0), V2=(-0.03,0,0), r_s=5):\n"
-                         "d_m,solution (circular|periapsis),Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I, the periapsis\n"
-                         "rows for Q_I = 1.0 ... 5.0 x Q_I,c.");
+                         "V2=(0.03,0,0), r_s=7): one row per |mu_I| value (--points rows):\n"
+                         "mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2,status.\n"
+                         "--kind d (paper Fig. 8; defaults Eq. 62: R2=(20,d,0), V2=(-0.03,0,0), r_s=5): for\n"
+                         "each of the --points values of d, the circular row and the periapsis rows for\n"
+                         "Q_I = 1.0, 1.1 ... 5.0 x Q_I,c (42 rows per d; 1.0 x is the circular transition):\n"
+                         "d_m,solution (circular|periapsis),Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I,status.\n"
+                         "status is ok, or no_solution for a point without a schedule (its numbers empty);\n"
+                         "a sweep in which no point has a schedule exits 4.");
   add_common(*sweep_cmd, sweep_in, false);
   sweep_cmd->add_option("--kind", kind, "mu-I or d")->check(CLI::IsMember({"mu-I", "d"}))->capture_default_str();
   sweep_cmd
-      ->add_option("--from", lo, "Sweep start: |mu_I| [m^3/s^2] (default just above |mu_I,c|) or d [m] (default 0.1)")
+      ->add_option("--from", lo,
+                   "Sweep start: |mu_I| [m^3/s^2] (default |mu_I,c|, the circular transition) or d [m] (default 0.1)")
       ->check(finite_positive);
   sweep_cmd->add_option("--to", hi, "Sweep end: |mu_I| (default 20 |mu_I,c|) or d [m] (default 0.999 gamma r_s)")
       ->check(finite_positive);
-  sweep_cmd->add_option("--points", points, "Number of sweep values")
+  sweep_cmd->add_option("--points", points, "Number of sweep values, both ends included")
       ->check(cavoid::cli::whole_number_in_range(2, 1000000))
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
@@ -227,12 +289,12 @@ int main(int argc, char** argv) {
 
   return cavoid::cli::run_reporting_errors("cavoid-charge", [&] {
     if (*plan_cmd) {
-      if (plan_in.compensate && !plan_in.debye_m) throw cavoid::invalid_argument("--compensate-debye needs --debye-m");
+      check_planning_options(*plan_cmd, plan_in);
       cavoid::AtomicOutputFile file(plan_in.out);
       write_plan(file.stream(), plan_in);
       file.commit();
     } else if (*sim_cmd) {
-      if (sim_in.compensate && !sim_in.debye_m) throw cavoid::invalid_argument("--compensate-debye needs --debye-m");
+      check_planning_options(*sim_cmd, sim_in);
       cavoid::AtomicOutputFile file(sim_in.out);
       write_simulation(file.stream(), sim_in, sample_s);
       file.commit();

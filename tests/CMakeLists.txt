@@ -97,6 +97,31 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(sweep_bad_gamma 2 "gamma = 0.5" sweep --gamma 0.5 --out sweep.csv)
   charge_cli_test(sweep_d_beyond_threat 2 "d_max_m = 6" sweep --kind d --to 6 --out sweep.csv)
   charge_cli_test(sweep_mu_below_minimum 2 "below the minimum" sweep --from 1e-6 --out sweep.csv)
+  # Issue 8 for cavoid-charge. Class 2: rows refused up front beyond the documented limit.
+  charge_cli_test(simulate_row_limit 2 "--sample-s 1e-09 implies 370487578037" simulate --sample-s 1e-9 --out sim.csv)
+  charge_cli_test(sweep_d_row_limit 2 "above the limit of 1e+07 rows" sweep --kind d --points 1000000 --out sweep.csv)
+  # Class 4: no schedule is exit 4 with the paper's condition; sweeps carry a status column.
+  charge_cli_test(sweep_status_column 0 "Q_II_abs_gt_Q_I,status" sweep --kind d --points 2)
+  charge_cli_test(sweep_mu_status_column 0 "J2_uC2,status" sweep --points 2)
+  charge_cli_test(sweep_beyond_range 2 "must be at most 100000 |mu_I,c|" sweep --from 1e300 --to 1e301 --out sweep.csv)
+  charge_cli_test(compensation_screened 4 "screens the Coulomb force" plan --debye-m 1e-17 --compensate-debye --out plan.csv)
+  charge_cli_test(help_statuses 0 "4 valid input with no solution" --help)
+  # Class 3: the t_B search converges where a fixed 1e-10 m tolerance did not.
+  charge_cli_test(plan_mu_minus_100 0 ",-100,0.00017143" plan --mu-I-m3ps2=-100)
+  charge_cli_test(sweep_d_issue_case 0 "14.985,periapsis" sweep --kind d --r-s-m 15 --r-o-m 20 --r2-m 50,1,0 --points 10)
+  # Class 5: physically sensible ranges instead of nan/inf with exit 0.
+  charge_cli_test(huge_masses 2 "'1e300' is not in the range" plan --m1-kg 1e300 --m2-kg 1e300 --out plan.csv)
+  charge_cli_test(tiny_coulomb_constant 2 "'1e-298' is not in the range" plan --coulomb-constant 1e-298 --out plan.csv)
+  # Class 7: N points, N rows: both ends, and the 1.0 x Q_I,c row of --kind d.
+  charge_cli_test(sweep_two_points_first 0 "\n0.01,27.80867" sweep --from 0.01 --to 0.02 --points 2)
+  charge_cli_test(sweep_two_points_last 0 "\n0.02,55.61735" sweep --from 0.01 --to 0.02 --points 2)
+  charge_cli_test(sweep_d_unit_multiple 0 "2,circular,7.8837597330367055,-2.0022246941045614,0,ok\n2,periapsis,7.8837597330367055,-2.0022246941045614,0,ok" sweep --kind d --points 2 --from 1 --to 2)
+  # Class 8: a head-on approach is named as such (exit 4), not "rectilinear motion" (exit 2).
+  charge_cli_test(head_on 4 "head-on approach" plan --r2-m -16,0,0 --out plan.csv)
+  charge_cli_test(numerical_breakdown_not_bad_input 1 "numerical breakdown" plan --r2-m -16,1e-9,0 --out plan.csv)
+  # Class 9: options that do not apply are refused, not ignored.
+  charge_cli_test(mu_with_circular 2 "does not apply to --branch circular" plan --branch circular --mu-I-m3ps2 5 --out plan.csv)
+  charge_cli_test(sphere_larger_than_rs 2 "would touch at the safety distance" plan --sphere-radius-m 100 --out plan.csv)
   # Fails after the ideal row is ready: nothing may reach standard output or a file.
   charge_cli_test(compensation_fails_stdout 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out -)
   charge_cli_test(compensation_fails_file 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out plan.csv)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cavoid/numerics/roots.hpp"
 
@@ -133,6 +134,9 @@ std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_
                                   const Vector3d& axis_hat, ScheduleBranch branch, double rho) {
   const double angle_BOD = angle_AOD - (f_B - f_A);  // Eqs. (33)-(34)
   if (!(angle_BOD > 0.0 && angle_BOD < 0.5 * constants::pi)) return std::nullopt;
+  // At the asymptote's edge (a strong Phase I has its asymptotes close to the axis) the
+  // rounded conic puts B at infinity: not an admissible B.
+  if (!std::isfinite(phase1.radius_at(f_B))) return std::nullopt;
   PhaseTwo p;
   p.at_B = state_at_true_anomaly(phase1, f_B);
   p.angle_BOD = angle_BOD;
@@ -154,7 +158,10 @@ std::optional<PhaseTwo> phase_two(const Conic& phase1, double f_B, double angle_
   // it (D apoapsis): c_II = +-|c_II| axis_hat. Compared as vectors relative to mu_II, the
   // test stays meaningful as Phase II tends to a circle, where the anomaly of B is undefined.
   const Vector3d expected_c = (branch == ScheduleBranch::apoapsis ? -1.0 : 1.0) * p.conic.c_vec.norm() * axis_hat;
-  if ((p.conic.c_vec - expected_c).norm() > 1e-7 * p.mu_II) return std::nullopt;  // the wrong root of Eq. (44)
+  // The tolerance scales with the terms of c = v x h - mu r_hat (v h and mu), whose rounding
+  // sets the error of its direction.
+  const double c_terms = p.mu_II + p.at_B.v_mps.norm() * p.conic.h;
+  if ((p.conic.c_vec - expected_c).norm() > 1e-7 * c_terms) return std::nullopt;  // the wrong root of Eq. (44)
   p.g = p.conic.periapsis_radius_m() - rho;
   return p;
 }
@@ -175,6 +182,11 @@ Encounter encounter_geometry(const TwoCraftState& initial, const ScheduleRequest
     throw no_solution("impact parameter d = " + detail::format_value(g.trigger.impact_parameter_m) +
                       " m is not below gamma r_s = " + detail::format_value(g.rho) + " m: no collision to avoid");
   const KeplerState& A = g.trigger.at_A;
+  // The conics' own test for rectilinear motion (conic_from_state).
+  if (!(A.r_m.cross(A.v_mps).norm() > 1e-14 * A.r_m.norm() * A.v_mps.norm()))
+    throw no_solution("a head-on approach (impact parameter d = " + detail::format_value(g.trigger.impact_parameter_m) +
+                      " m) cannot be deflected by this scheme: the Coulomb force acts along the line of approach "
+                      "(no orbit plane, h = 0), and the Phase II coast it needs grows without bound as d -> 0");
   const Vector3d v_hat = A.v_mps.normalized();
   const double v_hat_dot_r = A.r_m.dot(v_hat);
   // The part of r_A normal to the drift velocity.
@@ -231,23 +243,28 @@ struct TBSearch {
   int iterations;
 };
 
-/// Scan points over the admissible true-anomaly range of B: enough to separate the
-/// branch's sign change from the interval's ends for every case in the tests.
+/// Uniform scan points over the admissible true-anomaly range of B: enough to separate
+/// the branch's sign change from the interval's ends for every case in the tests.
 constexpr int t_B_scan_points = 32;
-/// The last scan point sits this fraction of the interval short of its end, where the root
-/// lies when |mu_I| is close to |mu_I,c| (the schedule then tends to the circular transition).
+/// The first and last scan points sit this fraction of the interval inside its ends (the
+/// root lies near the end when |mu_I| is close to |mu_I,c|, the circular transition, and
+/// near the start when |mu_I| >> |mu_I,c|).
 constexpr double t_B_scan_end_offset = 1e-9;
 /// Budget of the Illinois iteration (it needs 10 to 30).
 constexpr int t_B_max_iterations = 100;
+/// Rescans of a bracket whose Illinois iterate fell outside the admissible set, and the
+/// points of each.
+constexpr int t_B_pocket_refinements = 3;
+constexpr int t_B_pocket_scan_points = 64;
 /// When the t_B bracket has closed to rounding, the residual |r_p,II - gamma r_s| is what
 /// double precision resolves (|dg/dt_B| times an ulp of t_B, plus the rounding of g): it
 /// is accepted up to this fraction of gamma r_s. A larger one means g jumps across the
 /// bracket (no root there): an error, not a schedule.
-constexpr double t_B_rounding_residual_limit = 1e-8;
+constexpr double t_B_rounding_residual_limit = 1e-6;
 
 /// Brackets g by scanning the Phase I true anomaly of B on the side of the Phase I
 /// periapsis the branch requires (before it for periapsis D, after it for apoapsis D, up
-/// to the symmetry axis or the asymptote), then solves on t_B with Illinois
+/// to the symmetry axis or the asymptote), then solves for it with Illinois on B's true anomaly
 /// (numerics/roots.hpp). Bare Newton from alpha t_p,I (the paper's Step 1) can cross t_p,I
 /// or stop on the wrong root of Eq. (44).
 TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleRequest& request) {
@@ -257,7 +274,6 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
   const double f_lo = before ? one.f_A : 0.0;
   const double f_hi = before ? 0.0 : std::min(one.f_A + g.angle_AOD, f_asymptote);
   auto eval_f = [&](double f) { return phase_two(phase1, f, g.angle_AOD, one.f_A, g.axis_hat, request.branch, g.rho); };
-  auto eval = [&](double tau) { return eval_f(true_anomaly_at_time(phase1, tau)); };
 
   // Bracket: scan f_B; a sign change of g between neighbours in the admissible set is a
   // bracket. Where the admissible set begins or ends between two scan points (B crossing
@@ -268,8 +284,8 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
   bool bracketed = false;
   auto try_bracket = [&](double f1, const PhaseTwo& p1, double f2, const PhaseTwo& p2) {
     if (bracketed || !(p1.g == 0.0 || p2.g == 0.0 || (p1.g > 0.0) != (p2.g > 0.0))) return;
-    a = time_from_periapsis_s(phase1, f1), ga = p1.g;
-    b = time_from_periapsis_s(phase1, f2), gb = p2.g;
+    a = f1, ga = p1.g;
+    b = f2, gb = p2.g;
     bracketed = true;
   };
   auto admissible_edge = [&](double f_out, double f_in) {
@@ -278,12 +294,16 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
     const RootResult edge = bisect([&](double f) { return eval_f(f) ? 1.0 : -1.0; }, f_out, -1.0, f_in, 1.0, edge_tol);
     return edge.hi;  // bisect keeps the sign of each end: hi is admissible
   };
+  // Scan points: geometric near the start (a strong Phase I, |mu_I| >> |mu_I,c|, puts the
+  // root within 1e-8 of the range after A), then uniform, the last just short of the end.
+  std::vector<double> fractions{t_B_scan_end_offset};
+  for (double x = 10.0 * t_B_scan_end_offset; x < 1.0 / t_B_scan_points; x *= 10.0) fractions.push_back(x);
+  for (int k = 1; k < t_B_scan_points; ++k) fractions.push_back(static_cast<double>(k) / t_B_scan_points);
+  fractions.push_back(1.0 - t_B_scan_end_offset);
   std::optional<PhaseTwo> previous;
   double previous_f = f_lo;
-  for (int k = 0; k <= t_B_scan_points && !bracketed; ++k) {
-    const double f = k == 0                 ? f_lo + t_B_scan_end_offset * (f_hi - f_lo)
-                     : k == t_B_scan_points ? f_hi - t_B_scan_end_offset * (f_hi - f_lo)
-                                            : f_lo + (f_hi - f_lo) * k / t_B_scan_points;
+  for (std::size_t k = 0; k < fractions.size() && !bracketed; ++k) {
+    const double f = f_lo + (f_hi - f_lo) * fractions[k];
     const auto p = eval_f(f);
     if (p && previous) {
       try_bracket(previous_f, *previous, f, *p);
@@ -311,26 +331,46 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
   RootTolerance tol;
   tol.absolute_f = request.relative_tolerance * g.rho;
   tol.max_iterations = t_B_max_iterations;
-  const RootResult r = illinois(
-      [&](double tau) {
-        const auto p = eval(tau);
-        return p ? p->g : std::numeric_limits<double>::quiet_NaN();
-      },
-      a, ga, b, gb, tol);
-  const auto two = r.converged() ? eval(r.x) : std::nullopt;
+  // The unknown is B's true anomaly on Phase I rather than t_B itself: when |mu_I| >>
+  // |mu_I,c|, t_B is a tiny difference of two times from the Phase I periapsis, and
+  // iterating on it would re-solve Kepler's equation at the limit of its precision.
+  auto g_of_f = [&](double f) {
+    const auto p = eval_f(f);
+    return p ? p->g : std::numeric_limits<double>::quiet_NaN();
+  };
+  RootResult r = illinois(g_of_f, a, ga, b, gb, tol);
+  // An iterate in an inadmissible pocket inside the bracket (where Eq. 44's roots trade
+  // places): rescan the bracket finely for admissible neighbours with a sign change, and
+  // solve again there.
+  for (int refinement = 0; refinement < t_B_pocket_refinements && r.status == RootStatus::non_finite; ++refinement) {
+    double prev_f = a, prev_g = ga;
+    bool found = false;
+    for (int k = 1; k <= t_B_pocket_scan_points && !found; ++k) {
+      const double f = k == t_B_pocket_scan_points ? b : a + (b - a) * k / t_B_pocket_scan_points;
+      const double gf = k == t_B_pocket_scan_points ? gb : g_of_f(f);
+      if (std::isfinite(gf) && std::isfinite(prev_g) && (gf == 0.0 || (gf > 0.0) != (prev_g > 0.0))) {
+        a = prev_f, ga = prev_g, b = f, gb = gf;
+        found = true;
+      }
+      prev_f = f, prev_g = gf;
+    }
+    if (!found) break;
+    r = illinois(g_of_f, a, ga, b, gb, tol);
+  }
+  const auto two = r.converged() ? eval_f(r.x) : std::nullopt;
   if (!two || !(std::abs(two->g) <= t_B_rounding_residual_limit * g.rho))
     throw convergence_error(
         "t_B search did not converge for mu_I = " + detail::format_value(one.mu) + " m^3/s^2 (" +
         std::string(root_status_name(r.status)) + " after " + std::to_string(r.iterations) +
         " iterations): |r_p,II - gamma r_s| = " + detail::format_value(two ? std::abs(two->g) : std::abs(r.f)) +
         " m for gamma r_s = " + detail::format_value(g.rho) + " m");
-  return {*two, r.x, r.iterations};
+  return {*two, time_from_periapsis_s(phase1, r.x), r.iterations};
 }
 
 /// Step 4: Phase II's duration and D, Phase III = Phase I mirrored, and the conic check of
 /// the symmetry at E.
 void complete_schedule(ChargeSchedule& s, const PhaseTwo& p, const PhaseOne& one, const Encounter& g,
-                       const ChargedPair& pair, const ScheduleRequest& request) {
+                       const ChargedPair& pair, const ScheduleRequest& request, bool circular_phase_II) {
   s.residual_m = std::abs(p.g);
   s.at_B = p.at_B;
   s.angle_BOD_rad = p.angle_BOD;
@@ -342,7 +382,7 @@ void complete_schedule(ChargeSchedule& s, const PhaseTwo& p, const PhaseOne& one
 
   const Conic& k2 = p.conic;
   const double f_B2 = true_anomaly(k2, p.at_B.r_m);
-  if (request.branch == ScheduleBranch::circular) {
+  if (circular_phase_II) {
     // Eq. (26) corrected: t_II = angle BOC / n_II with n_II = sqrt(mu_II / r_B^3) (the paper
     // calls sqrt(mu/r^3) the period). The circle's reference axis is r_B, so C is at 2 BOD.
     s.t_II_s = 2.0 * p.angle_BOD / k2.mean_motion_radps();
@@ -369,29 +409,78 @@ void complete_schedule(ChargeSchedule& s, const PhaseTwo& p, const PhaseOne& one
 
 }  // namespace
 
-ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request) {
-  pair.validate();
-  request.validate();
-  const Encounter g = encounter_geometry(initial, request);
-  const PhaseOne one = phase_one(g, request);
+namespace {
 
+/// Steps 2-4. The input has been checked: an invalid_argument from the conic toolkit here
+/// (an anomaly "beyond the asymptotes", a rectilinear conic) is a numerical breakdown of
+/// this geometry, not bad input, and is reported as a convergence_error.
+ChargeSchedule plan_from_trigger(const Encounter& g, const ChargedPair& pair, const ScheduleRequest& request) {
+  const PhaseOne one = phase_one(g, request);
   ChargeSchedule s{};
   s.branch = request.branch;
   s.t_A_s = g.trigger.t_A_s;
   s.at_A = g.trigger.at_A;
   s.angle_AOD_rad = g.angle_AOD;
   s.t_periapsis_I_s = -one.t_A_from_periapsis;
-  if (request.branch == ScheduleBranch::circular) {
+  // At |mu_I| = |mu_I,c| (to the tolerance) the Phase I periapsis is at gamma r_s: the
+  // periapsis-branch root sits at B = that periapsis, and the schedule is the circular
+  // transition (the limit the periapsis branch tends to; Q_I = 1.0 Q_I,c of Fig. 8).
+  const bool at_circular_limit = request.branch == ScheduleBranch::periapsis &&
+                                 std::abs(one.conic.periapsis_radius_m() - g.rho) <= request.relative_tolerance * g.rho;
+  if (request.branch == ScheduleBranch::circular || at_circular_limit) {
     const PhaseTwo two = circular_phase_two(one, g);
     s.t_B_s = s.t_periapsis_I_s;
     s.iterations = 0;
-    complete_schedule(s, two, one, g, pair, request);
+    complete_schedule(s, two, one, g, pair, request, true);
   } else {
     const TBSearch found = search_t_B(one, g, request);
     s.t_B_s = found.t_B_from_periapsis - one.t_A_from_periapsis;
     s.iterations = found.iterations;
-    complete_schedule(s, found.two, one, g, pair, request);
+    complete_schedule(s, found.two, one, g, pair, request, false);
   }
+  return s;
+}
+
+/// Every number of the schedule is finite, or the planning fails saying which is not.
+void require_finite_schedule(const ChargeSchedule& s) {
+  const std::pair<const char*, double> values[] = {
+      {"t_B_s", s.t_B_s},     {"t_II_s", s.t_II_s}, {"mu_II_m3ps2", s.mu_II_m3ps2},    {"Q_I_c2", s.Q_I_c2},
+      {"Q_II_c2", s.Q_II_c2}, {"r_D_m", s.r_D_m},   {"r_min_ideal_m", s.r_min_ideal_m}};
+  for (const auto& [name, value] : values)
+    if (!std::isfinite(value))
+      throw convergence_error(std::string("the planned ") + name + " = " + detail::format_value(value) +
+                              " is not finite: this geometry is beyond double precision");
+  for (const KeplerState* k : {&s.at_B, &s.at_C, &s.at_E})
+    if (!k->r_m.allFinite() || !k->v_mps.allFinite())
+      throw convergence_error("a planned switch state is not finite: this geometry is beyond double precision");
+}
+
+}  // namespace
+
+ChargeSchedule plan_three_phase(const TwoCraftState& initial, const ChargedPair& pair, const ScheduleRequest& request) {
+  pair.validate();
+  request.validate();
+  const Encounter g = encounter_geometry(initial, request);
+  if (request.branch != ScheduleBranch::circular) {
+    const double mu_c = circular_mu_I(g.trigger.at_A, g.rho);
+    if (!(std::abs(request.mu_I_m3ps2) <= max_mu_I_over_mu_I_c * std::abs(mu_c)))
+      throw invalid_argument("|mu_I| = " + detail::format_value(std::abs(request.mu_I_m3ps2)) +
+                             " m^3/s^2 is more than " + detail::format_value(max_mu_I_over_mu_I_c) +
+                             " times |mu_I,c| = " + detail::format_value(std::abs(mu_c)) +
+                             " m^3/s^2 for this geometry, beyond the planner's range: Phase I would last a "
+                             "vanishing fraction of the approach (the schedule converges to its strong-Phase-I "
+                             "limit well before: use a smaller |mu_I|)");
+  }
+  ChargeSchedule s;
+  try {
+    s = plan_from_trigger(g, pair, request);
+  } catch (const invalid_argument& e) {
+    throw convergence_error("numerical breakdown planning this geometry (impact parameter d = " +
+                            detail::format_value(g.trigger.impact_parameter_m) +
+                            " m, r_o = " + detail::format_value(request.r_o_m) +
+                            " m, mu_I = " + detail::format_value(request.mu_I_m3ps2) + " m^3/s^2): " + e.what());
+  }
+  require_finite_schedule(s);
   return s;
 }
 

@@ -16,13 +16,6 @@ namespace {
 /// States sampled for the minimum separation in a circular phase (see simulate_schedule).
 constexpr int circular_phase_samples = 512;
 
-/// (1 + x) exp(-x) - 1 without cancellation at small x = r / lambda.
-double debye_factor_minus_one(double r, double debye) {
-  if (std::isinf(debye)) return 0.0;
-  const double x = r / debye;
-  return (1.0 + x) * std::expm1(-x) + x;
-}
-
 /// The analytic conic of one phase, queried at a time since the phase began.
 struct ReferenceConic {
   Conic conic;

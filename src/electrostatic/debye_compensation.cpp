@@ -10,6 +10,10 @@
 namespace cavoid {
 
 namespace {
+/// Below this Debye factor at gamma r_s the shielded force is screened by more than twelve
+/// orders of magnitude: compensating would need charges 1e12 times the ideal ones.
+constexpr double vanishing_debye_factor = 1e-12;
+
 /// Step halvings of the backtracking line search (a step of 2^-20 of Gauss-Newton's).
 constexpr int max_backtracking_halvings = 20;
 
@@ -75,6 +79,13 @@ CompensatedSchedule compensate_debye(const ChargeSchedule& ideal, const ChargedP
     out.message = why;
     return out;
   };
+  const double factor_at_rho = debye_factor(rho_m, debye_length_m);
+  if (factor_at_rho < vanishing_debye_factor) {
+    out.force_vanishes = true;
+    return fail("at lambda_d = " + detail::format_value(debye_length_m) + " m the Debye factor at gamma r_s = " +
+                detail::format_value(rho_m) + " m is " + detail::format_value(factor_at_rho) +
+                ": the plasma screens the Coulomb force, so no charge schedule can deflect the craft");
+  }
   Vec3 f;
   try {
     f = shoot.residual(x);

@@ -1,6 +1,9 @@
 #include "cavoid/io/charge_csv.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "cavoid/core/errors.hpp"
 
 namespace cavoid {
 
@@ -8,6 +11,18 @@ namespace {
 void write_header(CsvWriter& csv, const std::vector<std::string>& columns) {
   for (const auto& c : columns) csv.field(c);
   csv.end_row();
+}
+/// A number that must be finite (a computed result): never a silent nan/inf. The charge
+/// products in uC^2 can overflow where they are finite in C^2 (an extreme k_c or mass).
+CsvWriter& finite(CsvWriter& csv, double value, const char* column) {
+  if (!std::isfinite(value))
+    throw convergence_error(std::string("the result ") + column + " = " + format_shortest(value) +
+                            " is not finite (the input is beyond double precision); nothing is written");
+  return csv.field(value);
+}
+/// A number, or an empty cell when it does not apply (NaN).
+CsvWriter& finite_or_empty(CsvWriter& csv, double value, const char* column) {
+  return std::isnan(value) ? csv.empty() : finite(csv, value, column);
 }
 template <class T>
 void field_or_empty(CsvWriter& csv, const std::optional<T>& value) {
@@ -52,26 +67,40 @@ void write_charge_plan_header(CsvWriter& csv) { write_header(csv, charge_plan_co
 void write_charge_plan_row(CsvWriter& csv, const ChargePlanRow& row) {
   const ChargeSchedule& s = *row.schedule;
   const SimulationResult* check = row.check;
-  csv.field(s.t_A_s).field(s.t_B_s).field(s.t_II_s).field(s.t_III_s).field(s.mu_I_m3ps2).field(s.mu_II_m3ps2);
-  csv.field(s.Q_I_c2 * uc2_per_c2).field(s.Q_II_c2 * uc2_per_c2).field(s.Q_III_c2 * uc2_per_c2);
-  csv.field(s.r_D_m).field(s.r_min_ideal_m);
+  finite(csv, s.t_A_s, "t_A_s");
+  finite(csv, s.t_B_s, "t_B_s");
+  finite(csv, s.t_II_s, "t_II_s");
+  finite(csv, s.t_III_s, "t_III_s");
+  finite(csv, s.mu_I_m3ps2, "mu_I_m3ps2");
+  finite(csv, s.mu_II_m3ps2, "mu_II_m3ps2");
+  finite(csv, s.Q_I_c2 * uc2_per_c2, "Q_I_uC2");
+  finite(csv, s.Q_II_c2 * uc2_per_c2, "Q_II_uC2");
+  finite(csv, s.Q_III_c2 * uc2_per_c2, "Q_III_uC2");
+  finite(csv, s.r_D_m, "r_D_m");
+  finite(csv, s.r_min_ideal_m, "r_min_ideal_m");
   if (check) {
-    csv.field(check->r_min_m).field(check->exit_angle_deg);
+    finite(csv, check->r_min_m, "r_min_debye_m");
+    finite(csv, check->exit_angle_deg, "exit_angle_debye_deg");
   } else {
     csv.empty().empty();
   }
-  csv.field(s.J1_c2() * uc2_per_c2).field(s.J2_c2() * uc2_per_c2);
-  csv.field(row.kind).field(std::string(branch_name(s.branch))).field(s.mu_III_m3ps2);
+  finite(csv, s.J1_c2() * uc2_per_c2, "J1_uC2");
+  finite(csv, s.J2_c2() * uc2_per_c2, "J2_uC2");
+  csv.field(row.kind).field(std::string(branch_name(s.branch)));
+  finite(csv, s.mu_III_m3ps2, "mu_III_m3ps2");
   field_or_empty(csv, row.debye_length_m);
   if (check) {
-    csv.field(check->exit_speed_change_mps);
+    finite(csv, check->exit_speed_change_mps, "exit_speed_change_debye_mps");
   } else {
     csv.empty();
   }
   field_or_empty(csv, row.optimum_on_edge);
-  for (double q : {s.Q_I_c2, s.Q_II_c2, s.Q_III_c2}) {
+  const char* potential_columns[] = {"V_I_V", "V_II_V", "V_III_V"};
+  const double charges[] = {s.Q_I_c2, s.Q_II_c2, s.Q_III_c2};
+  for (int i = 0; i < 3; ++i) {
     if (row.sphere_radius_m) {
-      csv.field(sphere_potential_v(equal_split_charge_c(q), *row.sphere_radius_m, row.coulomb_constant));
+      finite(csv, sphere_potential_v(equal_split_charge_c(charges[i]), *row.sphere_radius_m, row.coulomb_constant),
+             potential_columns[i]);
     } else {
       csv.empty();
     }
@@ -89,34 +118,48 @@ const std::vector<std::string>& charge_trajectory_columns() {
 void write_charge_trajectory_header(CsvWriter& csv) { write_header(csv, charge_trajectory_columns()); }
 
 void write_charge_trajectory_row(CsvWriter& csv, const EncounterSample& sample) {
-  csv.field(sample.t_s).field(static_cast<long long>(sample.phase));
-  for (int i = 0; i < 3; ++i) csv.field(sample.relative.r_m(i));
-  for (int i = 0; i < 3; ++i) csv.field(sample.relative.v_mps(i));
-  csv.field(sample.relative.r_m.norm());
-  for (int i = 0; i < 3; ++i) csv.field(sample.r1_m(i));
-  for (int i = 0; i < 3; ++i) csv.field(sample.r2_m(i));
+  const double values[] = {sample.relative.r_m(0),
+                           sample.relative.r_m(1),
+                           sample.relative.r_m(2),
+                           sample.relative.v_mps(0),
+                           sample.relative.v_mps(1),
+                           sample.relative.v_mps(2),
+                           sample.relative.r_m.norm(),
+                           sample.r1_m(0),
+                           sample.r1_m(1),
+                           sample.r1_m(2),
+                           sample.r2_m(0),
+                           sample.r2_m(1),
+                           sample.r2_m(2)};
+  const auto& columns = charge_trajectory_columns();
+  finite(csv, sample.t_s, "t_s").field(static_cast<long long>(sample.phase));
+  for (std::size_t i = 0; i < 13; ++i) finite(csv, values[i], columns[i + 2].c_str());
   csv.end_row();
 }
 
 const std::vector<std::string>& impact_parameter_sweep_columns() {
-  static const std::vector<std::string> columns{"d_m", "solution", "Q_I_uC2", "Q_II_uC2", "Q_II_abs_gt_Q_I"};
+  static const std::vector<std::string> columns{"d_m", "solution", "Q_I_uC2", "Q_II_uC2", "Q_II_abs_gt_Q_I", "status"};
   return columns;
 }
 
 void write_impact_parameter_sweep_header(CsvWriter& csv) { write_header(csv, impact_parameter_sweep_columns()); }
 
 void write_impact_parameter_sweep_row(CsvWriter& csv, const ImpactParameterPoint& p) {
-  csv.field(p.d_m)
-      .field(std::string(p.circular ? "circular" : "periapsis"))
-      .field(p.Q_I_c2 * uc2_per_c2)
-      .field(p.Q_II_c2 * uc2_per_c2)
-      .field(static_cast<long long>(std::abs(p.Q_II_c2) > p.Q_I_c2));
+  finite(csv, p.d_m, "d_m").field(std::string(p.circular ? "circular" : "periapsis"));
+  if (p.status == SweepPointStatus::ok) {
+    finite(csv, p.Q_I_c2 * uc2_per_c2, "Q_I_uC2");
+    finite(csv, p.Q_II_c2 * uc2_per_c2, "Q_II_uC2");
+    csv.field(static_cast<long long>(std::abs(p.Q_II_c2) > p.Q_I_c2));
+  } else {
+    finite_or_empty(csv, p.Q_I_c2 * uc2_per_c2, "Q_I_uC2").empty().empty();
+  }
+  csv.field(std::string(sweep_point_status_name(p.status)));
   csv.end_row();
 }
 
 const std::vector<std::string>& mu_I_sweep_columns() {
   static const std::vector<std::string> columns{"mu_I_abs_m3ps2", "Q_I_uC2", "Q_II_uC2", "t_B_s",
-                                                "t_II_s",         "J1_uC2",  "J2_uC2"};
+                                                "t_II_s",         "J1_uC2",  "J2_uC2",   "status"};
   return columns;
 }
 
@@ -124,8 +167,18 @@ void write_mu_I_sweep_header(CsvWriter& csv) { write_header(csv, mu_I_sweep_colu
 
 void write_mu_I_sweep_row(CsvWriter& csv, const MuIPoint& p) {
   const ChargeSchedule& s = p.schedule;
-  csv.field(p.mu_I_abs_m3ps2).field(s.Q_I_c2 * uc2_per_c2).field(s.Q_II_c2 * uc2_per_c2).field(s.t_B_s);
-  csv.field(s.t_II_s).field(s.J1_c2() * uc2_per_c2).field(s.J2_c2() * uc2_per_c2);
+  finite(csv, p.mu_I_abs_m3ps2, "mu_I_abs_m3ps2");
+  if (p.status == SweepPointStatus::ok) {
+    finite(csv, s.Q_I_c2 * uc2_per_c2, "Q_I_uC2");
+    finite(csv, s.Q_II_c2 * uc2_per_c2, "Q_II_uC2");
+    finite(csv, s.t_B_s, "t_B_s");
+    finite(csv, s.t_II_s, "t_II_s");
+    finite(csv, s.J1_c2() * uc2_per_c2, "J1_uC2");
+    finite(csv, s.J2_c2() * uc2_per_c2, "J2_uC2");
+  } else {
+    csv.empty().empty().empty().empty().empty().empty();
+  }
+  csv.field(std::string(sweep_point_status_name(p.status)));
   csv.end_row();
 }
 

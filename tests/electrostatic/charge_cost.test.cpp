@@ -1,6 +1,7 @@
 #include "cavoid/electrostatic/charge_cost.hpp"
 
 #include <catch2/catch.hpp>
+#include <string>
 
 #include "cavoid/electrostatic/charge_sweeps.hpp"
 #include "cavoid/electrostatic/wang_schaub_cases.hpp"
@@ -73,4 +74,42 @@ TEST_CASE("Fig. 8 sweep: |Q_II| > Q_I occurs only for d > d*", "[charge][sweep]"
   }
   CHECK(general > 100);
   CHECK(above > 0);
+}
+
+TEST_CASE("sweeps give one point per value asked, infeasible ones with their status", "[charge][sweep]") {
+  // Issue 8 classes 4 and 7. The apoapsis branch of the Fig. 10 case has no schedule for a
+  // strong Phase I (no root of r_p,II = gamma r_s with an elliptic Phase II).
+  const ScheduleRequest apoapsis = wang_schaub::eq64_request(-0.01, ScheduleBranch::apoapsis);
+  const double mu_c = std::abs(circular_mu_I(find_trigger_point(eq67.relative(), 15.0).at_A, 7.0));
+  int ok = 0, none = 0, count = 0;
+  double first = 0, last = 0;
+  sweep_mu_I(eq67, pair50, apoapsis, 0, 1e4 * mu_c, 40, [&](const MuIPoint& p) {
+    if (count == 0) first = p.mu_I_abs_m3ps2;
+    last = p.mu_I_abs_m3ps2;
+    ++count;
+    if (p.status == SweepPointStatus::ok) {
+      ++ok;
+    } else {
+      ++none;
+      INFO(p.reason);
+      CHECK(p.reason.find("no apoapsis-branch schedule exists") != std::string::npos);
+    }
+  });
+  INFO("ok " << ok << ", no_solution " << none);
+  CHECK(count == 40);
+  CHECK(ok > 0);
+  CHECK(none > 0);
+  CHECK(first == mu_c);  // the default lower end is |mu_I,c| itself
+  CHECK(last == 1e4 * mu_c);
+  // Two points: both ends.
+  CHECK(sweep_mu_I(eq67, pair50, wang_schaub::eq64_request(), 0.01, 0.02, 2).size() == 2);
+  // The Fig. 8 sweep writes its 1.0 x Q_I,c periapsis row: the circular transition.
+  ScheduleRequest q = wang_schaub::eq64_request();
+  q.r_s_m = wang_schaub::eq62_r_s_m;
+  const auto rows = sweep_impact_parameter(wang_schaub::eq62_state(1.0), pair50, q, 1.0, 2.0, 2, {1.0, 2.0}, false);
+  REQUIRE(rows.size() == 2 * 3);
+  CHECK(rows[1].status == SweepPointStatus::ok);
+  CHECK_FALSE(rows[1].circular);
+  CHECK_THAT(rows[1].Q_I_c2, WithinRel(rows[0].Q_I_c2, test::closed_form_rel));
+  CHECK_THAT(rows[1].Q_II_c2, WithinRel(rows[0].Q_II_c2, test::closed_form_rel));
 }

@@ -27,7 +27,7 @@ namespace {
 /// velocity parallel to the entry velocity): rounding of a few conic evaluations.
 constexpr double symmetry_tolerance = 1e-9;
 /// r_min = gamma r_s: the t_B search stops at |r_p,II - gamma r_s| <= 1e-11 gamma r_s (the
-/// request's relative_tolerance), or at the rounding limit (< 1e-8 gamma r_s, in practice
+/// request's relative_tolerance), or at the rounding limit (< 1e-6 gamma r_s, in practice
 /// ~1e-11); checked to 1e-10 relative.
 constexpr double r_min_rel = 1e-10;
 /// Six printed significant digits: half a unit of the sixth digit is at most 5e-6 relative.

@@ -15,8 +15,9 @@ namespace {
 
 /// The planned closest approach r_p,II (recomputed here from the state at B and mu_II by
 /// conic_from_state) against gamma r_s, relative: the search's 1e-11, or its rounding
-/// limit (charge_schedule.cpp accepts up to 1e-8 only when the t_B bracket has closed).
-constexpr double reach_rel = 1e-8;
+/// limit (charge_schedule.cpp accepts up to 1e-6 only when the t_B bracket has closed to
+/// adjacent doubles, which near-head-on, strong-Phase-I cases need).
+constexpr double reach_rel = 1e-6;
 /// The exit back at r_o along v_A, relative to r_o (and in rad): a few conic propagations.
 constexpr double symmetry_rel = 1e-7;
 
@@ -28,8 +29,8 @@ struct Case {
 };
 
 /// A random geometry: length scale 1 m to 10 km, |mu_I| 1e-4 to 1e4 m^3/s^2, the speed set
-/// so that |mu_I| / |mu_I,c| is log-uniform on [0.3, 300] (both sides of the minimum),
-/// in a random orientation and with a random barycentre motion.
+/// so that |mu_I| / |mu_I,c| is log-uniform on [0.3, 1e4] (the planner accepts up to 1e5; see charge_schedule.cpp)
+/// (both sides of the minimum), in a random orientation and with a random barycentre motion.
 Case random_case(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, u(rng)); };
@@ -42,7 +43,7 @@ Case random_case(std::mt19937_64& rng) {
   q.mu_I_m3ps2 = -log_uniform(1e-4, 1e4);
   q.branch = u(rng) < 0.7 ? ScheduleBranch::periapsis : ScheduleBranch::apoapsis;
   const double d = 0.95 * rho * u(rng);
-  const double ratio = log_uniform(0.3, 300.0);
+  const double ratio = log_uniform(0.3, 1e4);
   const double r_o = q.r_o_m;
   const double v = std::sqrt(-q.mu_I_m3ps2 * 2.0 * rho * (r_o - rho) / (ratio * r_o * (rho * rho - d * d)));
   const double x0 = -std::sqrt(r_o * r_o - d * d) * (1.05 + u(rng));  // outside r_o, approaching

@@ -138,3 +138,18 @@ TEST_CASE("Debye compensation restores r_min and the exit direction at a charge 
   CHECK_THROWS_MATCHES(compensate_debye(ideal, pair50, 15.0, 7.0, -3.0), cavoid::invalid_argument,
                        test::MessageContains("debye_length_m = -3"));
 }
+
+TEST_CASE("a fully screened flight is a straight line, and cannot be compensated", "[charge][cvode][debye]") {
+  // Issue 8 class 6: at lambda_d = 1e-17 m the check reported r_min = 7 m and the
+  // compensation returned the ideal schedule as compensated.
+  const ChargeSchedule s = plan(-0.01);
+  const SimulationResult r = simulate_schedule(s, 1e-17);
+  // Eq. (65): straight-line miss distance d = 3 m; the exit velocity unchanged.
+  INFO("r_min " << r.r_min_m << " m, exit angle " << r.exit_angle_deg << " deg");
+  CHECK_THAT(r.r_min_m, WithinAbs(3.0, cvode_vs_conic_m));
+  CHECK(r.exit_angle_deg <= exit_angle_unshielded_deg);
+  const CompensatedSchedule c = compensate_debye(s, pair50, 15.0, 7.0, 1e-17);
+  CHECK_FALSE(c.converged);
+  CHECK(c.force_vanishes);
+  CHECK(c.message.find("screens the Coulomb force") != std::string::npos);
+}

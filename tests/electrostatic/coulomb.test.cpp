@@ -51,3 +51,32 @@ TEST_CASE("sphere potential and equal charge split", "[coulomb]") {
   CHECK_THROWS_MATCHES(sphere_potential_v(q, 0.0), cavoid::invalid_argument, test::MessageContains("radius_m = 0"));
   CHECK_THROWS_AS(ChargedPair({-1, 50}).validate(), cavoid::invalid_argument);
 }
+
+TEST_CASE("Eq. (6) neither overflows nor underflows for extreme masses", "[coulomb][errors]") {
+  // Issue 8 class 5: (m1 + m2) / (m1 m2) overflowed to nan for 1e300 kg craft.
+  const ChargedPair heavy{1e300, 1e300};
+  const double q = heavy.charge_product_from_mu(-0.01);
+  INFO("Q = " << q);
+  CHECK(std::isfinite(q));
+  CHECK_THAT(q, WithinRel(0.01 * 0.5e300 / 8.99e9, test::closed_form_rel));
+  CHECK_THAT(heavy.mu_from_charge_product(q), WithinRel(-0.01, test::closed_form_rel));
+  // A factor outside double range is refused, naming the inputs.
+  CHECK_THROWS_MATCHES((ChargedPair{1e-300, 50}.validate()), cavoid::invalid_argument,
+                       test::MessageContains("m1_kg = 1e-300"));
+}
+
+TEST_CASE("tiny Debye lengths screen the force completely, never read as no shielding", "[coulomb][debye]") {
+  // Issue 8 class 6: for lambda_d <= 1e-16 m the shielding term underflowed or cancelled.
+  for (double lambda : {1e-17, 1e-100, 1e-310}) {
+    INFO("lambda_d = " << lambda);
+    CHECK(debye_factor(7.0, lambda) == 0.0);  // not NaN ((1 + inf) * 0) nor 1
+    CHECK(debye_factor_minus_one(7.0, lambda) == -1.0);
+    CHECK(charged_relative_acceleration<double>(Vector3d(7, 0, 0), -0.01, lambda).norm() == 0.0);
+  }
+  // The two forms of factor - 1 agree where both are accurate (x = r / lambda around 1).
+  for (double x : {0.5, 0.999, 1.0, 1.001, 3.0}) {
+    INFO("x = " << x);
+    CHECK_THAT(debye_factor_minus_one(x, 1.0), WithinRel(debye_factor(x, 1.0) - 1.0, 1e-14));
+  }
+  CHECK(debye_factor_minus_one(7.0, constants::no_shielding) == 0.0);
+}

@@ -51,9 +51,9 @@ TEST_CASE("cavoid-charge CSV: every row has as many fields as its header", "[io]
   std::ostringstream d, mu;
   CsvWriter dc(d), mc(mu);
   write_impact_parameter_sweep_header(dc);
-  write_impact_parameter_sweep_row(dc, ImpactParameterPoint{1.0, true, 1e-12, -2e-12});
+  write_impact_parameter_sweep_row(dc, ImpactParameterPoint{1.0, true, 1e-12, -2e-12, SweepPointStatus::ok, "", 1.0});
   write_mu_I_sweep_header(mc);
-  write_mu_I_sweep_row(mc, MuIPoint{0.01, s});
+  write_mu_I_sweep_row(mc, MuIPoint{0.01, s, SweepPointStatus::ok, ""});
   CHECK(fields_in(lines_of(d.str())[1]) == impact_parameter_sweep_columns().size());
   CHECK(fields_in(lines_of(mu.str())[1]) == mu_I_sweep_columns().size());
 }

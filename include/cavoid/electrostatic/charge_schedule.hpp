@@ -31,6 +31,13 @@ enum class ScheduleBranch { periapsis, apoapsis, circular };
 
 const char* branch_name(ScheduleBranch branch);
 
+/// The largest |mu_I| / |mu_I,c| plan_three_phase accepts (an invalid_argument beyond).
+/// The property test covers ratios up to 1e4 over random geometries; the issue's
+/// mu_I = -100 case of Eq. (65) (4.7e4) is tested on its own; near 1e6, t_B falls to ~1e-7
+/// of t_p,I and the root of r_p,II = gamma r_s drowns in rounding. The schedule has long
+/// converged to its strong-Phase-I limit by then.
+inline constexpr double max_mu_I_over_mu_I_c = 1e5;
+
 struct ScheduleRequest {
   /// Trigger separation r_o [m]: the schedule starts when the free drift reaches it.
   double r_o_m = 15.0;
@@ -42,7 +49,8 @@ struct ScheduleRequest {
   ScheduleBranch branch = ScheduleBranch::periapsis;
   /// The t_B search stops when |r_p,II - gamma r_s| <= relative_tolerance gamma r_s, or when
   /// its bracket on t_B has shrunk to a few ulps (double precision can do no better; the
-  /// residual is then reported in ChargeSchedule::residual_m). Relative to the geometry, so
+  /// residual, at most 1e-6 gamma r_s and in practice ~1e-11, is then reported in
+  /// ChargeSchedule::residual_m). Relative to the geometry, so
   /// that metres and kilometres, |mu_I| of 1e-4 or 1e4, converge alike. The default,
   /// 1e-11, is 7e-11 m for the paper's r_s = 7 m.
   double relative_tolerance = 1e-11;
@@ -87,8 +95,8 @@ struct ChargeSchedule {
 
 /// Plans the schedule.
 /// Throws cavoid::invalid_argument, naming the value, for bad input: masses or distances
-/// not positive or not finite, gamma r_s >= r_o, gamma < 1, mu_I >= 0, an initial
-/// separation not outside r_o.
+/// not positive or not finite, gamma r_s >= r_o, gamma < 1, mu_I >= 0, |mu_I| above
+/// max_mu_I_over_mu_I_c |mu_I,c|, an initial separation not outside r_o.
 /// Throws cavoid::no_solution, saying which condition fails with its numbers, for valid
 /// input without a schedule: a drift that never reaches r_o or passes at d >= gamma r_s
 /// (no collision to avoid), |mu_I| below the minimum |mu_I,c| that keeps r_p,I >= gamma r_s

@@ -36,24 +36,47 @@ struct ChargedPair {
     detail::require_positive("m1_kg", m1_kg);
     detail::require_positive("m2_kg", m2_kg);
     detail::require_positive("coulomb_constant", coulomb_constant);
+    const double factor = mu_per_charge_product();
+    if (!std::isnormal(factor))
+      throw invalid_argument("k_c (1/m1 + 1/m2) = " + detail::format_value(factor) + " for m1_kg = " +
+                             detail::format_value(m1_kg) + ", m2_kg = " + detail::format_value(m2_kg) +
+                             ", coulomb_constant = " + detail::format_value(coulomb_constant) +
+                             " is outside double precision: Eq. (6) cannot be evaluated");
   }
+  /// k_c (m1 + m2) / (m1 m2) = k_c (1/m1 + 1/m2) [m^3/s^2 per C^2], written so that it
+  /// neither overflows nor underflows for masses anywhere in double range.
+  double mu_per_charge_product() const { return coulomb_constant * (1.0 / m1_kg + 1.0 / m2_kg); }
   /// Eq. (6): mu [m^3/s^2] for the charge product Q [C^2].
-  double mu_from_charge_product(double q_c2) const {
-    return -coulomb_constant * q_c2 * (m1_kg + m2_kg) / (m1_kg * m2_kg);
-  }
+  double mu_from_charge_product(double q_c2) const { return -q_c2 * mu_per_charge_product(); }
   /// Inverse of Eq. (6): Q [C^2] for mu [m^3/s^2].
-  double charge_product_from_mu(double mu_m3ps2) const {
-    return -mu_m3ps2 * m1_kg * m2_kg / (coulomb_constant * (m1_kg + m2_kg));
-  }
+  double charge_product_from_mu(double mu_m3ps2) const { return -mu_m3ps2 / mu_per_charge_product(); }
 };
 
+/// r / lambda beyond which (1 + x) exp(-x) is below the smallest double (exp(-746) = 0):
+/// the shielded force is exactly zero there.
+inline constexpr double debye_factor_zero_beyond = 746.0;
+
 /// Debye shielding factor of Eqs. (2)-(5): (1 + r/lambda) exp(-r/lambda); 1 for lambda = inf.
+/// Correct for every lambda > 0: it is 0 (the force vanishes: straight-line motion) once
+/// r/lambda exceeds debye_factor_zero_beyond, including r/lambda = inf for a tiny lambda
+/// (where the product (1 + inf) * 0 would be NaN).
 template <class Scalar>
 Scalar debye_factor(const Scalar& r_m, double debye_length_m) {
   using std::exp;
   if (std::isinf(debye_length_m)) return Scalar(1);
   const Scalar x = r_m / Scalar(debye_length_m);
+  if (x > Scalar(debye_factor_zero_beyond)) return Scalar(0);
   return (Scalar(1) + x) * exp(-x);
+}
+
+/// debye_factor - 1 without cancellation: (1 + x) expm1(-x) + x for x = r/lambda < 1 (where
+/// the factor is close to 1), the factor minus 1 otherwise (where the expm1 form would
+/// cancel 1 + x against x and lose everything: for x ~ 1e17 it returned 0, "no shielding").
+inline double debye_factor_minus_one(double r_m, double debye_length_m) {
+  if (std::isinf(debye_length_m)) return 0.0;
+  const double x = r_m / debye_length_m;
+  if (x < 1.0) return (1.0 + x) * std::expm1(-x) + x;
+  return debye_factor(r_m, debye_length_m) - 1.0;
 }
 
 /// Relative acceleration rddot [m/s^2] of Eq. (5) written with mu (Eq. 6):

@@ -38,6 +38,9 @@ struct CompensatedSchedule {
   double extra_J1_c2, extra_J2_c2;
   /// Why it did not converge (empty when converged).
   std::string message;
+  /// The shielding screens the force at gamma r_s (Debye factor < 1e-12): no schedule can
+  /// be compensated (a no-solution, not a convergence failure).
+  bool force_vanishes = false;
 };
 
 /// Throws cavoid::invalid_argument for a non-positive Debye length or gamma r_s. Any

@@ -44,12 +44,15 @@ const std::vector<std::string>& charge_trajectory_columns();
 void write_charge_trajectory_header(CsvWriter& csv);
 void write_charge_trajectory_row(CsvWriter& csv, const EncounterSample& sample);
 
-/// --kind d: d_m,solution,Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I.
+/// --kind d: d_m,solution,Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I,status (ok | no_solution; a
+/// no_solution row leaves the charges empty, except Q_I of a periapsis row, k Q_I,c).
 const std::vector<std::string>& impact_parameter_sweep_columns();
 void write_impact_parameter_sweep_header(CsvWriter& csv);
 void write_impact_parameter_sweep_row(CsvWriter& csv, const ImpactParameterPoint& point);
 
-/// --kind mu-I: mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2.
+/// --kind mu-I: mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2,status
+/// (ok | no_solution; a no_solution row leaves the numbers empty).
+/// Row writers throw cavoid::convergence_error rather than write a non-finite result.
 const std::vector<std::string>& mu_I_sweep_columns();
 void write_mu_I_sweep_header(CsvWriter& csv);
 void write_mu_I_sweep_row(CsvWriter& csv, const MuIPoint& point);
