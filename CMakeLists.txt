@@ -23,6 +23,7 @@ include(cmake/CavoidTargetOptions.cmake)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
 find_package(NLopt 2.7 CONFIG REQUIRED)
 find_package(SUNDIALS 6 CONFIG REQUIRED COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
+find_package(pugixml CONFIG REQUIRED)
 if(TARGET NLopt::nlopt)
   set(CAVOID_NLOPT_TARGET NLopt::nlopt)
 else()
@@ -32,6 +33,11 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/conjunction/cdm_conjunction.cpp
+  src/conjunction/cdm_keywords.cpp
+  src/conjunction/cdm_reader.cpp
+  src/conjunction/cdm_values.cpp
+  src/conjunction/cdm_writer.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp
   src/electrostatic/charge_sweeps.cpp
@@ -53,7 +59,8 @@ target_include_directories(cavoid PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cavoid
   PUBLIC Eigen3::Eigen
-  PRIVATE ${CAVOID_NLOPT_TARGET} SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint)
+  PRIVATE ${CAVOID_NLOPT_TARGET} SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint
+          pugixml::pugixml)
 set_target_properties(cavoid PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON EXPORT_NAME cavoid)

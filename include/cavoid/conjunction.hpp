@@ -4,6 +4,7 @@
 /// proximity box.
 
 #include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
 #include "cavoid/conjunction/tca_criterion.hpp"

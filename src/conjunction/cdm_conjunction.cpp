@@ -1,0 +1,102 @@
+// From the CDM as written to the inertial, SI conjunction record.
+
+#include <Eigen/Geometry>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "cavoid/conjunction/cdm.hpp"
+#include "cavoid/core/errors.hpp"
+#include "cdm_values.hpp"
+
+namespace cavoid {
+namespace {
+
+enum class FrameKind { inertial, earth_fixed };
+
+FrameKind frame_kind(const Cdm& cdm, const CdmObject& o, cdm_detail::Reporter& rep) {
+  std::string f;
+  for (char c : o.ref_frame) f += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (f == "EME2000" || f == "GCRF" || f == "ICRF") return FrameKind::inertial;
+  // ITRF in CDM 1.0; the 2.0 draft's SANA frames name realisations (ITRF-93, ITRF2000, ...).
+  if (f.rfind("ITRF", 0) == 0) return FrameKind::earth_fixed;
+  (void)cdm;
+  rep.fail(o.ref_frame_line, "REF_FRAME",
+           "'" + o.ref_frame.substr(0, 40) + "' (" + o.object +
+               ") is not supported: cavoid reads EME2000, GCRF, ICRF (inertial) and ITRF (Earth-fixed)");
+}
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s.precision(9);
+  s << x;
+  return s.str();
+}
+
+ConjunctionObject convert(const Cdm& cdm, const CdmObject& o, FrameKind kind, cdm_detail::Reporter& rep) {
+  constexpr double m_per_km = 1000.0;
+  ConjunctionObject out;
+  out.designator = o.object_designator;
+  out.name = o.object_name;
+  out.r_m = o.position_km * m_per_km;
+  out.v_mps = o.velocity_kmps * m_per_km;
+  if (kind == FrameKind::earth_fixed) {
+    // The state is in a frame spinning with the Earth: at the common instant it differs
+    // from an inertial frame by a rotation (harmless: Pc is invariant under it) and by the
+    // transport velocity omega x r (not harmless: it changes the relative velocity).
+    const Vector3d omega(0.0, 0.0, earth_rotation_rate_radps);
+    out.v_mps += omega.cross(out.r_m);
+  }
+  out.covariance_rtn = o.covariance_rtn_6x6();
+  out.hbr_m = o.hbr_m;
+  const double h = out.r_m.cross(out.v_mps).norm();
+  if (!(h > 0.0) || !(out.r_m.norm() > 0.0)) {
+    rep.fail(o.object_line, "X", o.object + " state has r x v = 0: its RTN frame (of the covariance) is undefined");
+  }
+  (void)cdm;
+  return out;
+}
+
+}  // namespace
+
+Conjunction conjunction_from_cdm(const Cdm& cdm) {
+  cdm_detail::Reporter rep(cdm.source);
+  const FrameKind k1 = frame_kind(cdm, cdm.object1, rep);
+  const FrameKind k2 = frame_kind(cdm, cdm.object2, rep);
+  if (cdm.object1.ref_frame != cdm.object2.ref_frame) {
+    rep.fail(cdm.object2.ref_frame_line, "REF_FRAME",
+             "OBJECT2 is in " + cdm.object2.ref_frame + ", OBJECT1 in " + cdm.object1.ref_frame +
+                 ": cavoid does not transform between frames");
+  }
+  Conjunction c;
+  c.source = cdm.source;
+  c.message_id = cdm.message_id;
+  c.tca_utc = cdm.tca;
+  c.ref_frame = cdm.object1.ref_frame;
+  c.object1 = convert(cdm, cdm.object1, k1, rep);
+  c.object2 = convert(cdm, cdm.object2, k2, rep);
+  c.hbr_comment_m = cdm.hbr_comment_m;
+  c.warnings = cdm.warnings;
+
+  // The message's own relative data against the states: a disagreement means a frame or
+  // unit problem somewhere. The message rounds MISS_DISTANCE (CARA: to the metre) and the
+  // states; 1 m + 1e-3 relative covers that, not a wrong unit or an uncorrected ITRF.
+  constexpr double miss_abs_m = 1.0, speed_abs_mps = 0.1, consistency_rel = 1e-3;
+  const double miss = (c.object2.r_m - c.object1.r_m).norm();
+  const double speed = (c.object2.v_mps - c.object1.v_mps).norm();
+  if (cdm.miss_distance_m && std::abs(miss - *cdm.miss_distance_m) > miss_abs_m + consistency_rel * miss) {
+    rep.warn(cdm.tca_line, "MISS_DISTANCE",
+             fmt(*cdm.miss_distance_m) + " m, but the states give " + fmt(miss) + " m: the states are used");
+  }
+  if (cdm.relative_speed_mps && std::abs(speed - *cdm.relative_speed_mps) > speed_abs_mps + consistency_rel * speed) {
+    rep.warn(cdm.tca_line, "RELATIVE_SPEED",
+             fmt(*cdm.relative_speed_mps) + " m/s, but the states give " + fmt(speed) + " m/s: the states are used");
+  }
+  for (auto& w : rep.take_warnings()) c.warnings.push_back(std::move(w));
+  return c;
+}
+
+Conjunction read_conjunction(const std::string& path) { return conjunction_from_cdm(read_cdm_file(path)); }
+
+}  // namespace cavoid

@@ -1,0 +1,738 @@
+// Reading CCSDS CDMs, KVN and XML. Both readers turn the message into the same stream of
+// tokens (keyword, value, unit, line; or a comment), which one builder checks and stores.
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <pugixml.hpp>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cavoid/conjunction/cdm.hpp"
+#include "cavoid/core/errors.hpp"
+#include "cdm_keywords.hpp"
+#include "cdm_values.hpp"
+
+namespace cavoid {
+
+bool operator==(const CdmEntry& a, const CdmEntry& b) {
+  return a.key == b.key && a.value == b.value && a.unit == b.unit;
+}
+
+bool operator==(const CdmBlock& a, const CdmBlock& b) { return a.comments == b.comments && a.entries == b.entries; }
+
+const CdmEntry* CdmBlock::find(std::string_view key) const {
+  for (const auto& e : entries) {
+    if (e.key == key) return &e;
+  }
+  return nullptr;
+}
+
+bool operator==(const CdmObject& a, const CdmObject& b) {
+  return a.object == b.object && a.object_designator == b.object_designator && a.catalog_name == b.catalog_name &&
+         a.object_name == b.object_name && a.international_designator == b.international_designator &&
+         a.ephemeris_name == b.ephemeris_name && a.covariance_method == b.covariance_method &&
+         a.maneuverable == b.maneuverable && a.ref_frame == b.ref_frame && a.metadata == b.metadata &&
+         a.od_parameters == b.od_parameters && a.additional_parameters == b.additional_parameters &&
+         a.hbr_m == b.hbr_m && a.position_km == b.position_km && a.velocity_kmps == b.velocity_kmps &&
+         a.state_vector == b.state_vector && a.covariance == b.covariance && a.has_drag_row == b.has_drag_row &&
+         a.has_srp_row == b.has_srp_row && a.has_thrust_row == b.has_thrust_row &&
+         a.covariance_block == b.covariance_block && a.covariance_extra == b.covariance_extra;
+}
+
+bool operator==(const Cdm& a, const Cdm& b) {
+  return a.version == b.version && a.creation_date == b.creation_date && a.originator == b.originator &&
+         a.message_for == b.message_for && a.message_id == b.message_id && a.header == b.header && a.tca == b.tca &&
+         a.miss_distance_m == b.miss_distance_m && a.relative_speed_mps == b.relative_speed_mps &&
+         a.relative_position_rtn_m == b.relative_position_rtn_m &&
+         a.relative_velocity_rtn_mps == b.relative_velocity_rtn_mps &&
+         a.collision_probability == b.collision_probability &&
+         a.collision_probability_method == b.collision_probability_method && a.relative == b.relative &&
+         a.hbr_comment_m == b.hbr_comment_m && a.object1 == b.object1 && a.object2 == b.object2;
+}
+
+namespace {
+
+using cdm_detail::Block;
+using cdm_detail::iequal;
+using cdm_detail::KeywordSpec;
+using cdm_detail::Kind;
+using cdm_detail::Reporter;
+using cdm_detail::trim;
+
+struct Token {
+  int line = 0;
+  bool comment = false;
+  std::string key;    // empty for a comment
+  std::string value;  // comment text for a comment
+  std::string unit;
+  bool has_unit = false;
+};
+
+std::string byte_hex(unsigned char c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02X", static_cast<unsigned>(c));
+  return buf;
+}
+
+// ---- KVN -----------------------------------------------------------------------------
+
+std::vector<Token> tokenize_kvn(std::string_view text, Reporter& rep) {
+  std::vector<Token> tokens;
+  // Split into lines on LF, CRLF or CR; note mixed endings.
+  int line_no = 0;
+  std::size_t pos = 0;
+  bool seen_lf = false, seen_crlf = false, seen_cr = false;
+  while (pos < text.size()) {
+    std::size_t end = pos;
+    while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+    std::string_view raw = text.substr(pos, end - pos);
+    ++line_no;
+    if (end < text.size()) {
+      if (text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') {
+        seen_crlf = true;
+        pos = end + 2;
+      } else {
+        (text[end] == '\r' ? seen_cr : seen_lf) = true;
+        pos = end + 1;
+      }
+    } else {
+      pos = end;
+    }
+    const std::string_view line = trim(raw);
+    if (line.empty()) continue;
+    const bool is_comment = line.size() >= 7 && line.substr(0, 7) == "COMMENT" &&
+                            (line.size() == 7 || line[7] == ' ' || line[7] == '\t' || line[7] == '=');
+    for (unsigned char c : line) {
+      if ((c < 0x20 && c != '\t') || c == 0x7F) {
+        rep.fail(line_no, "", "binary data (byte " + byte_hex(c) + "): not a KVN CDM");
+      }
+      if (c >= 0x80 && !is_comment) {
+        rep.fail(line_no, "", "non-ASCII byte " + byte_hex(c) + " outside a COMMENT: KVN CDMs are ASCII");
+      }
+    }
+    Token tok;
+    tok.line = line_no;
+    if (is_comment) {
+      tok.comment = true;
+      std::string_view rest = trim(line.substr(7));
+      if (!rest.empty() && rest[0] == '=') {
+        rep.warn(line_no, "COMMENT",
+                 "written as 'COMMENT = text' (the standard has 'COMMENT text'); the text is kept with its '='");
+      }
+      tok.value = std::string(rest);
+      tokens.push_back(std::move(tok));
+      continue;
+    }
+    const std::size_t eq = line.find('=');
+    if (eq == std::string_view::npos) {
+      const std::string_view word = line.substr(0, std::min(line.find_first_of(" \t"), line.size()));
+      rep.fail(line_no, word.substr(0, 64), "no '=' on this line (expected KEYWORD = value [unit])");
+    }
+    const std::string_view key = trim(line.substr(0, eq));
+    if (key.empty()) rep.fail(line_no, "", "a line starts with '=' (no keyword)");
+    for (char c : key) {
+      if (!(std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_')) {
+        rep.fail(line_no, key.substr(0, 64), "malformed keyword (KVN keywords are A-Z, 0-9 and _)");
+      }
+    }
+    tok.key = std::string(key);
+    std::string_view rest = trim(line.substr(eq + 1));
+    if (!rest.empty() && rest.back() == ']') {
+      const std::size_t open = rest.rfind('[');
+      if (open == std::string_view::npos) rep.fail(line_no, key, "']' without '[' around the unit");
+      tok.unit = std::string(trim(rest.substr(open + 1, rest.size() - open - 2)));
+      tok.has_unit = true;
+      const std::string_view before = rest.substr(0, open);
+      if (!before.empty() && before.back() != ' ' && before.back() != '\t') {
+        rep.warn(line_no, key, "no blank between the value and its [unit]");
+      }
+      rest = trim(before);
+    } else if (rest.find('[') != std::string_view::npos) {
+      rep.fail(line_no, key, "'[' without a closing ']' (truncated unit?)");
+    }
+    tok.value = std::string(rest);
+    tokens.push_back(std::move(tok));
+  }
+  const int endings = int(seen_lf) + int(seen_crlf) + int(seen_cr);
+  if (endings > 1) rep.warn(1, "", "mixed line endings (LF, CRLF, CR): each accepted");
+  return tokens;
+}
+
+// ---- XML -----------------------------------------------------------------------------
+
+class LineIndex {
+ public:
+  explicit LineIndex(std::string_view text) {
+    starts_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\n') starts_.push_back(static_cast<std::ptrdiff_t>(i + 1));
+    }
+  }
+  int line_of(std::ptrdiff_t offset) const {
+    if (offset < 0) return 0;
+    return static_cast<int>(std::upper_bound(starts_.begin(), starts_.end(), offset) - starts_.begin());
+  }
+
+ private:
+  std::vector<std::ptrdiff_t> starts_;
+};
+
+std::string_view local_name(const char* name) {
+  std::string_view n(name);
+  const std::size_t colon = n.find(':');
+  return colon == std::string_view::npos ? n : n.substr(colon + 1);
+}
+
+void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep, std::vector<Token>& tokens,
+              int depth) {
+  if (depth > 16) rep.fail(lines.line_of(node.offset_debug()), "", "XML nested too deep for a CDM");
+  for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+    if (child.type() != pugi::node_element) continue;
+    const int line = lines.line_of(child.offset_debug());
+    const std::string_view name = local_name(child.name());
+    bool has_elements = false;
+    for (pugi::xml_node g = child.first_child(); g; g = g.next_sibling()) {
+      if (g.type() == pugi::node_element) has_elements = true;
+    }
+    if (has_elements) {
+      walk_xml(child, lines, rep, tokens, depth + 1);
+      continue;
+    }
+    Token tok;
+    tok.line = line;
+    const std::string value(trim(child.text().get()));
+    for (unsigned char c : value) {
+      if ((c < 0x20 && c != '\t') || c == 0x7F) {
+        rep.fail(line, name, "control character " + byte_hex(c) + " in the value");
+      }
+    }
+    if (name == "COMMENT") {
+      tok.comment = true;
+      tok.value = value;
+    } else {
+      tok.key = std::string(name);
+      tok.value = value;
+      if (const pugi::xml_attribute units = child.attribute("units")) {
+        tok.unit = std::string(trim(units.value()));
+        tok.has_unit = true;
+      }
+    }
+    tokens.push_back(std::move(tok));
+  }
+}
+
+std::vector<Token> tokenize_xml(std::string_view text, Reporter& rep) {
+  const LineIndex lines(text);
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size(), pugi::parse_default);
+  if (!parsed) rep.fail(lines.line_of(parsed.offset), "", std::string("not well-formed XML: ") + parsed.description());
+  pugi::xml_node root = doc.document_element();
+  if (local_name(root.name()) == "ndm") {
+    pugi::xml_node cdm;
+    for (pugi::xml_node c = root.first_child(); c; c = c.next_sibling()) {
+      if (c.type() == pugi::node_element && local_name(c.name()) == "cdm") {
+        if (cdm)
+          rep.fail(lines.line_of(c.offset_debug()), "cdm", "more than one <cdm> in the <ndm>: read one at a time");
+        cdm = c;
+      }
+    }
+    root = cdm;
+  }
+  if (!root || local_name(root.name()) != "cdm") {
+    rep.fail(lines.line_of(root ? root.offset_debug() : 0), root ? local_name(root.name()) : "",
+             "the XML root is not <cdm> (CCSDS NDM/XML CDM)");
+  }
+  std::vector<Token> tokens;
+  Token version;
+  version.line = lines.line_of(root.offset_debug());
+  version.key = "CCSDS_CDM_VERS";
+  const pugi::xml_attribute v = root.attribute("version");
+  if (!v) rep.fail(version.line, "CCSDS_CDM_VERS", "<cdm> has no version attribute");
+  version.value = std::string(trim(v.value()));
+  tokens.push_back(std::move(version));
+  walk_xml(root, lines, rep, tokens, 0);
+  return tokens;
+}
+
+// ---- The builder ---------------------------------------------------------------------
+
+constexpr std::array<std::string_view, 6> state_keys = {"X", "Y", "Z", "X_DOT", "Y_DOT", "Z_DOT"};
+
+struct ObjectProgress {
+  bool started = false;
+  int line = 0;
+  std::map<std::string, int, std::less<>> seen;  // keyword -> line
+  std::array<int, 6> state_line{};               // 0 = missing
+  std::array<std::array<int, 9>, 9> cov_line{};  // [row][col], col <= row; 0 = missing
+};
+
+class Builder {
+ public:
+  Builder(Reporter& rep, int last_line) : rep_(rep), last_line_(last_line) {}
+
+  Cdm build(const std::vector<Token>& tokens) {
+    for (const Token& t : tokens) {
+      if (t.comment) {
+        pending_comments_.push_back(&t);
+      } else {
+        take(t);
+      }
+    }
+    if (!version_seen_) rep_.fail(last_line_, "CCSDS_CDM_VERS", "missing: not a CDM");
+    flush_comments(current_block_ ? current_block_ : &cdm_.header);
+    finish();
+    if (!nan_keys_.empty()) {
+      std::string list;
+      for (const auto& k : nan_keys_) list += (list.empty() ? "" : ", ") + k;
+      rep_.warn(0, "",
+                "NaN where the standard requires a number, in parameters cavoid does not use (kept as text): " + list);
+    }
+    cdm_.warnings = rep_.take_warnings();
+    return std::move(cdm_);
+  }
+
+ private:
+  Reporter& rep_;
+  int last_line_;
+  Cdm cdm_;
+  bool version_seen_ = false;
+  int major_version_ = 1;
+  std::map<std::string, int, std::less<>> message_seen_;
+  ObjectProgress progress_[2];
+  int current_object_ = -1;  // -1 before OBJECT1, 0 in OBJECT1, 1 in OBJECT2
+  CdmBlock* current_block_ = nullptr;
+  std::vector<const Token*> pending_comments_;
+  int hbr_comment_line_ = 0;
+  std::vector<std::string> nan_keys_;
+
+  CdmObject& object() { return current_object_ == 0 ? cdm_.object1 : cdm_.object2; }
+
+  CdmBlock* block_of(Block b) {
+    switch (b) {
+      case Block::header:
+        return &cdm_.header;
+      case Block::relative:
+        return &cdm_.relative;
+      case Block::metadata:
+        return &object().metadata;
+      case Block::od_parameters:
+        return &object().od_parameters;
+      case Block::additional_parameters:
+        return &object().additional_parameters;
+      case Block::state_vector:
+        return &object().state_vector;
+      case Block::covariance:
+        return &object().covariance_block;
+      case Block::covariance_extra:
+        return &object().covariance_extra;
+    }
+    return &cdm_.header;
+  }
+
+  void flush_comments(CdmBlock* block) {
+    for (const Token* c : pending_comments_) {
+      block->comments.push_back(c->value);
+      scan_hbr_comment(*c);
+    }
+    pending_comments_.clear();
+  }
+
+  // CARA's `COMMENT HBR = 10 [m]` (and unitless `COMMENT HBR = 15.0` in its Alfano files).
+  void scan_hbr_comment(const Token& c) {
+    std::string_view s = trim(c.value);
+    if (s.size() < 3 || !iequal(s.substr(0, 3), "HBR")) return;
+    s = trim(s.substr(3));
+    if (s.empty() || (s[0] != '=' && s[0] != ':')) return;
+    s = trim(s.substr(1));
+    std::string unit;
+    bool has_unit = false;
+    if (!s.empty() && s.back() == ']') {
+      const std::size_t open = s.rfind('[');
+      if (open != std::string_view::npos) {
+        unit = std::string(trim(s.substr(open + 1, s.size() - open - 2)));
+        has_unit = true;
+        s = trim(s.substr(0, open));
+      }
+    }
+    const double hbr = cdm_detail::parse_number(s, c.line, "COMMENT HBR", rep_, false).value_or(0.0);
+    if (!(hbr >= 0.0)) rep_.fail(c.line, "COMMENT HBR", "negative hard-body radius " + std::string(s));
+    if (has_unit && unit != "m") rep_.fail(c.line, "COMMENT HBR", "unit [" + unit + "], expected [m]");
+    if (!has_unit) rep_.warn(c.line, "COMMENT HBR", "no unit: taken as metres");
+    if (cdm_.hbr_comment_m) {
+      if (*cdm_.hbr_comment_m != hbr) {
+        rep_.warn(c.line, "COMMENT HBR",
+                  "a second HBR comment with another value; the first (line " + std::to_string(hbr_comment_line_) +
+                      ") is used");
+      }
+      return;
+    }
+    cdm_.hbr_comment_m = hbr;
+    hbr_comment_line_ = c.line;
+  }
+
+  void check_unit(const Token& t, const KeywordSpec& spec) {
+    if (!t.has_unit || spec.unit == "*") return;
+    if (spec.unit.empty()) {
+      rep_.warn(t.line, t.key, "unit [" + t.unit + "] on a unitless value: ignored");
+      return;
+    }
+    std::string given;
+    for (char c : t.unit) {
+      if (c != ' ' && c != '\t') given += c;
+    }
+    if (iequal(given, spec.unit)) return;
+    if (t.key.rfind("RELATIVE_VELOCITY_", 0) == 0 && given == "m") {
+      rep_.warn(t.line, t.key, "unit [m] for a velocity: taken as [m/s]");
+      return;
+    }
+    rep_.fail(t.line, t.key, "unit [" + t.unit + "], expected [" + std::string(spec.unit) + "]");
+  }
+
+  double number(const Token& t) { return *cdm_detail::parse_number(t.value, t.line, t.key, rep_, false); }
+
+  void take(const Token& t) {
+    if (!version_seen_) {
+      if (t.key != "CCSDS_CDM_VERS") rep_.fail(t.line, t.key, "the first keyword of a CDM must be CCSDS_CDM_VERS");
+    }
+    const KeywordSpec* spec = cdm_detail::find_keyword(t.key);
+    if (!spec) {
+      take_unknown(t);
+      return;
+    }
+    if (spec->version2 && major_version_ < 2) {
+      rep_.warn(t.line, t.key, "a CDM 2.0 keyword in a version " + cdm_.version + " message: read as 2.0 defines it");
+    }
+    // Where it may appear.
+    const bool message_level = spec->block == Block::header || spec->block == Block::relative;
+    if (message_level && current_object_ >= 0) {
+      rep_.fail(t.line, t.key,
+                std::string("a ") + (spec->block == Block::header ? "header" : "relative-data") +
+                    " keyword inside the OBJECT" + std::to_string(current_object_ + 1) + " block");
+    }
+    if (!message_level && t.key != "OBJECT" && current_object_ < 0) {
+      rep_.fail(t.line, t.key, "an object keyword before the first OBJECT = OBJECT1 line");
+    }
+    if (t.key == "OBJECT") start_object(t);
+    // Repeats.
+    auto& seen = message_level ? message_seen_ : progress_[current_object_].seen;
+    if (const auto it = seen.find(t.key); it != seen.end()) {
+      rep_.fail(t.line, t.key, "repeated (first at line " + std::to_string(it->second) + ")");
+    }
+    seen.emplace(t.key, t.line);
+    // The value.
+    check_unit(t, *spec);
+    if (t.value.empty()) {
+      if (spec->kind != Kind::text || t.key == "OBJECT" || t.key == "REF_FRAME" || t.key == "CCSDS_CDM_VERS") {
+        rep_.fail(t.line, t.key, "no value");
+      }
+      rep_.warn(t.line, t.key, "empty value");
+    }
+    bool nan_kept = false;
+    switch (spec->kind) {
+      case Kind::date:
+        cdm_detail::check_date(t.value, t.line, t.key, rep_);
+        break;
+      case Kind::number:
+        (void)number(t);
+        break;
+      case Kind::number_or_nan:
+        nan_kept = !cdm_detail::parse_number(t.value, t.line, t.key, rep_, true).has_value();
+        break;
+      case Kind::text:
+        break;
+    }
+    if (nan_kept) nan_keys_.push_back(t.key + " (line " + std::to_string(t.line) + ")");
+    CdmBlock* block = block_of(spec->block);
+    flush_comments(block);
+    current_block_ = block;
+    store(t, *spec, *block);
+  }
+
+  void take_unknown(const Token& t) {
+    CdmBlock* block = current_block_ ? current_block_ : &cdm_.header;
+    if (t.key.rfind("USER_DEFINED_", 0) != 0) {
+      if (major_version_ < 2) {
+        rep_.fail(t.line, t.key, "not a CDM " + cdm_.version + " keyword");
+      }
+      rep_.warn(t.line, t.key, "not a keyword cavoid knows in CDM 2.0: kept as text, not used");
+    }
+    auto& seen = current_object_ >= 0 ? progress_[current_object_].seen : message_seen_;
+    if (const auto it = seen.find(t.key); it != seen.end()) {
+      rep_.fail(t.line, t.key, "repeated (first at line " + std::to_string(it->second) + ")");
+    }
+    seen.emplace(t.key, t.line);
+    flush_comments(block);
+    current_block_ = block;
+    block->entries.push_back(CdmEntry{t.key, t.value, t.unit, t.line});
+  }
+
+  void start_object(const Token& t) {
+    int index = -1;
+    if (t.value == "OBJECT1") index = 0;
+    if (t.value == "OBJECT2") index = 1;
+    if (index < 0) rep_.fail(t.line, "OBJECT", "'" + t.value.substr(0, 64) + "': expected OBJECT1 or OBJECT2");
+    if (progress_[index].started) {
+      rep_.fail(
+          t.line, "OBJECT",
+          "a second " + t.value + " block (the first starts at line " + std::to_string(progress_[index].line) + ")");
+    }
+    if (index == 1 && !progress_[0].started) rep_.fail(t.line, "OBJECT", "OBJECT2 before OBJECT1");
+    if (index == 0 && progress_[1].started) rep_.fail(t.line, "OBJECT", "OBJECT1 after OBJECT2");
+    if (current_object_ >= 0) finish_object(current_object_, t.line);
+    current_object_ = index;
+    progress_[index].started = true;
+    progress_[index].line = t.line;
+    object().object = t.value;
+    object().object_line = t.line;
+  }
+
+  void store(const Token& t, const KeywordSpec& spec, CdmBlock& block) {
+    const std::string& k = t.key;
+    switch (spec.block) {
+      case Block::header:
+        if (k == "CCSDS_CDM_VERS") {
+          set_version(t);
+        } else if (k == "CREATION_DATE") {
+          cdm_.creation_date = t.value;
+        } else if (k == "ORIGINATOR") {
+          cdm_.originator = t.value;
+        } else if (k == "MESSAGE_FOR") {
+          cdm_.message_for = t.value;
+        } else if (k == "MESSAGE_ID") {
+          cdm_.message_id = t.value;
+        } else {
+          block.entries.push_back(entry(t));
+        }
+        return;
+      case Block::relative:
+        store_relative(t, block);
+        return;
+      case Block::metadata:
+        store_metadata(t, block);
+        return;
+      case Block::additional_parameters:
+        if (k == "HBR") {
+          const double hbr = number(t);
+          if (hbr < 0.0) rep_.fail(t.line, k, "negative hard-body radius " + t.value);
+          object().hbr_m = hbr;
+        } else {
+          block.entries.push_back(entry(t));
+        }
+        return;
+      case Block::state_vector: {
+        const auto it = std::find(state_keys.begin(), state_keys.end(), k);
+        const auto i = static_cast<int>(it - state_keys.begin());
+        const double x = number(t);
+        if (i < 3) {
+          object().position_km[i] = x;
+        } else {
+          object().velocity_kmps[i - 3] = x;
+        }
+        progress_[current_object_].state_line[i] = t.line;
+        return;
+      }
+      case Block::covariance: {
+        int row = 0, col = 0;
+        cdm_detail::parse_covariance_key(k, row, col);
+        const double c = number(t);
+        if (row == col && c < 0.0) rep_.fail(t.line, k, "negative variance " + t.value);
+        object().covariance(row, col) = c;
+        object().covariance(col, row) = c;
+        progress_[current_object_].cov_line[row][col] = t.line;
+        return;
+      }
+      case Block::od_parameters:
+      case Block::covariance_extra:
+        block.entries.push_back(entry(t));
+        return;
+    }
+  }
+
+  static CdmEntry entry(const Token& t) { return CdmEntry{t.key, t.value, t.unit, t.line}; }
+
+  void set_version(const Token& t) {
+    version_seen_ = true;
+    cdm_.version = t.value;
+    const std::string_view v = t.value;
+    if (v == "1.0" || v == "2.0") {
+      major_version_ = v[0] - '0';
+      return;
+    }
+    if (v.size() >= 3 && (v[0] == '1' || v[0] == '2') && v[1] == '.' &&
+        std::all_of(v.begin() + 2, v.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+      major_version_ = v[0] - '0';
+      rep_.warn(t.line, t.key, "version " + t.value + ": read as " + std::string(1, v[0]) + ".0");
+      return;
+    }
+    rep_.fail(t.line, t.key, "unsupported version '" + t.value.substr(0, 32) + "' (cavoid reads 1.0 and 2.0)");
+  }
+
+  void store_relative(const Token& t, CdmBlock& block) {
+    const std::string& k = t.key;
+    static constexpr std::array<std::string_view, 3> rtn = {"R", "T", "N"};
+    if (k == "TCA") {
+      cdm_.tca = t.value;
+      cdm_.tca_line = t.line;
+    } else if (k == "MISS_DISTANCE") {
+      cdm_.miss_distance_m = number(t);
+      if (*cdm_.miss_distance_m < 0.0) rep_.fail(t.line, k, "negative distance " + t.value);
+    } else if (k == "RELATIVE_SPEED") {
+      cdm_.relative_speed_mps = number(t);
+      if (*cdm_.relative_speed_mps < 0.0) rep_.fail(t.line, k, "negative speed " + t.value);
+    } else if (k.rfind("RELATIVE_POSITION_", 0) == 0 || k.rfind("RELATIVE_VELOCITY_", 0) == 0) {
+      const bool position = k[9] == 'P';
+      auto& vec = position ? cdm_.relative_position_rtn_m : cdm_.relative_velocity_rtn_mps;
+      if (!vec) vec = Vector3d::Zero();
+      const auto i = static_cast<int>(std::find(rtn.begin(), rtn.end(), k.substr(k.size() - 1)) - rtn.begin());
+      (*vec)[i] = number(t);
+    } else if (k == "COLLISION_PROBABILITY") {
+      const double pc = number(t);
+      if (pc < 0.0 || pc > 1.0) rep_.fail(t.line, k, "probability " + t.value + " outside [0, 1]");
+      cdm_.collision_probability = pc;
+    } else if (k == "COLLISION_PROBABILITY_METHOD") {
+      cdm_.collision_probability_method = t.value;
+    } else {
+      block.entries.push_back(entry(t));
+    }
+  }
+
+  void store_metadata(const Token& t, CdmBlock& block) {
+    const std::string& k = t.key;
+    CdmObject& o = object();
+    if (k == "OBJECT") {
+      // set in start_object
+    } else if (k == "OBJECT_DESIGNATOR") {
+      o.object_designator = t.value;
+    } else if (k == "CATALOG_NAME") {
+      o.catalog_name = t.value;
+    } else if (k == "OBJECT_NAME") {
+      o.object_name = t.value;
+    } else if (k == "INTERNATIONAL_DESIGNATOR") {
+      o.international_designator = t.value;
+    } else if (k == "EPHEMERIS_NAME") {
+      o.ephemeris_name = t.value;
+    } else if (k == "COVARIANCE_METHOD") {
+      o.covariance_method = t.value;
+    } else if (k == "MANEUVERABLE") {
+      o.maneuverable = t.value;
+    } else if (k == "REF_FRAME") {
+      o.ref_frame = t.value;
+      o.ref_frame_line = t.line;
+    } else {
+      block.entries.push_back(entry(t));
+    }
+  }
+
+  // An object block is complete: state vector and the 6x6 covariance, whole optional rows.
+  void finish_object(int index, int line) {
+    const ObjectProgress& p = progress_[index];
+    const std::string name = "OBJECT" + std::to_string(index + 1);
+    const CdmObject& o = index == 0 ? cdm_.object1 : cdm_.object2;
+    if (o.ref_frame.empty()) rep_.fail(line, "REF_FRAME", name + " has no REF_FRAME");
+    for (std::size_t i = 0; i < state_keys.size(); ++i) {
+      if (p.state_line[i] == 0) {
+        rep_.fail(line, state_keys[i], name + " has no " + std::string(state_keys[i]) + " (truncated state vector?)");
+      }
+    }
+    for (int row = 0; row < 6; ++row) {
+      for (int col = 0; col <= row; ++col) {
+        if (p.cov_line[row][col] == 0) {
+          const std::string key = cdm_detail::covariance_key(row, col);
+          rep_.fail(line, key, name + " has no " + key + " (the 6x6 RTN covariance is obligatory; truncated file?)");
+        }
+      }
+    }
+    CdmObject& w = index == 0 ? cdm_.object1 : cdm_.object2;
+    for (int row = 6; row < 9; ++row) {
+      int present = 0;
+      for (int col = 0; col <= row; ++col) present += p.cov_line[row][col] != 0;
+      // The DRG row has 7 elements, SRP 8, THR 9; the THR row's DRG/SRP columns only
+      // make sense with those rows, so count what is there against what must be.
+      if (present == 0) continue;
+      for (int col = 0; col <= row; ++col) {
+        if (p.cov_line[row][col] == 0) {
+          const std::string key = cdm_detail::covariance_key(row, col);
+          rep_.fail(line, key,
+                    name + " has part of covariance row C" + std::string(cdm_detail::covariance_axes[row]) +
+                        " but no " + key);
+        }
+      }
+      (row == 6 ? w.has_drag_row : row == 7 ? w.has_srp_row : w.has_thrust_row) = true;
+    }
+    static constexpr std::array<std::string_view, 7> obligatory = {
+        "OBJECT_DESIGNATOR", "CATALOG_NAME",      "OBJECT_NAME", "INTERNATIONAL_DESIGNATOR",
+        "EPHEMERIS_NAME",    "COVARIANCE_METHOD", "MANEUVERABLE"};
+    for (std::string_view k : obligatory) {
+      if (p.seen.find(k) == p.seen.end()) rep_.warn(p.line, k, name + " lacks this obligatory keyword");
+    }
+  }
+
+  void finish() {
+    if (cdm_.tca.empty()) rep_.fail(last_line_, "TCA", "missing: a CDM must give the time of closest approach");
+    static constexpr std::array<std::string_view, 4> obligatory = {"CREATION_DATE", "ORIGINATOR", "MESSAGE_ID",
+                                                                   "MISS_DISTANCE"};
+    for (std::string_view k : obligatory) {
+      if (message_seen_.find(k) == message_seen_.end()) rep_.warn(last_line_, k, "obligatory keyword missing");
+    }
+    if (!progress_[0].started) rep_.fail(last_line_, "OBJECT", "no OBJECT1 block");
+    if (!progress_[1].started) rep_.fail(last_line_, "OBJECT", "no OBJECT2 block (truncated file?)");
+    finish_object(current_object_, last_line_);
+    for (const auto* vec : {&cdm_.relative_position_rtn_m, &cdm_.relative_velocity_rtn_mps}) {
+      if (!*vec) continue;
+      const char* base = vec == &cdm_.relative_position_rtn_m ? "RELATIVE_POSITION_" : "RELATIVE_VELOCITY_";
+      for (const char* axis : {"R", "T", "N"}) {
+        const std::string key = std::string(base) + axis;
+        if (message_seen_.find(key) == message_seen_.end()) {
+          rep_.fail(last_line_, key, "missing while the other components are given");
+        }
+      }
+    }
+  }
+};
+
+int count_lines(std::string_view text) {
+  int n = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+Cdm parse_cdm(std::string_view text, const std::string& source_name) {
+  Reporter rep(source_name);
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") {
+    text.remove_prefix(3);
+    rep.warn(1, "", "UTF-8 byte-order mark at the start: skipped");
+  }
+  std::size_t first = 0;
+  while (first < text.size() && std::isspace(static_cast<unsigned char>(text[first]))) ++first;
+  if (first == text.size()) rep.fail(1, "", "empty file: not a CDM");
+  const int last_line = count_lines(text);
+  const std::vector<Token> tokens = text[first] == '<' ? tokenize_xml(text, rep) : tokenize_kvn(text, rep);
+  Builder builder(rep, last_line);
+  Cdm cdm = builder.build(tokens);
+  cdm.source = source_name;
+  return cdm;
+}
+
+Cdm read_cdm_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io_error("cannot open CDM file '" + path + "'");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw io_error("cannot read CDM file '" + path + "'");
+  return parse_cdm(buffer.str(), path);
+}
+
+}  // namespace cavoid
