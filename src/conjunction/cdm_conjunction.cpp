@@ -50,6 +50,19 @@ ConjunctionObject convert(const Cdm& cdm, const CdmObject& o, FrameKind kind, cd
   }
   out.covariance_rtn = o.covariance_rtn_6x6();
   out.hbr_m = o.hbr_m;
+  // Finite in the file is not enough: 1e308 km overflows in metres, and what Pc does with
+  // the states (cross products, squares) overflows far sooner. Bounds no geocentric
+  // conjunction comes near: 1e10 m is 26 lunar distances, 1e6 m/s 90 times escape speed.
+  constexpr double max_position_m = 1e10, max_speed_mps = 1e6, max_covariance_si = 1e30;
+  if (!(out.r_m.norm() <= max_position_m)) {
+    rep.fail(o.object_line, "X", o.object + " position |r| = " + fmt(out.r_m.norm()) + " m: beyond 1e10 m");
+  }
+  if (!(out.v_mps.norm() <= max_speed_mps)) {
+    rep.fail(o.object_line, "X_DOT", o.object + " velocity |v| = " + fmt(out.v_mps.norm()) + " m/s: beyond 1e6 m/s");
+  }
+  if (!(out.covariance_rtn.cwiseAbs().maxCoeff() <= max_covariance_si)) {
+    rep.fail(o.object_line, "CR_R", o.object + " covariance has an element beyond 1e30 (SI units)");
+  }
   const double h = out.r_m.cross(out.v_mps).norm();
   if (!(h > 0.0) || !(out.r_m.norm() > 0.0)) {
     rep.fail(o.object_line, "X", o.object + " state has r x v = 0: its RTN frame (of the covariance) is undefined");
@@ -81,8 +94,8 @@ Conjunction conjunction_from_cdm(const Cdm& cdm) {
 
   // The message's own relative data against the states: a disagreement means a frame or
   // unit problem somewhere. The message rounds MISS_DISTANCE (CARA: to the metre) and the
-  // states; 1 m + 1e-3 relative covers that, not a wrong unit or an uncorrected ITRF.
-  constexpr double miss_abs_m = 1.0, speed_abs_mps = 0.1, consistency_rel = 1e-3;
+  // states; 1 m (0.5 m/s) + 1e-3 relative covers that, not a wrong unit or sign.
+  constexpr double miss_abs_m = 1.0, speed_abs_mps = 0.5, consistency_rel = 1e-3;
   const double miss = (c.object2.r_m - c.object1.r_m).norm();
   const double speed = (c.object2.v_mps - c.object1.v_mps).norm();
   if (cdm.miss_distance_m && std::abs(miss - *cdm.miss_distance_m) > miss_abs_m + consistency_rel * miss) {
@@ -93,6 +106,29 @@ Conjunction conjunction_from_cdm(const Cdm& cdm) {
     rep.warn(cdm.tca_line, "RELATIVE_SPEED",
              fmt(*cdm.relative_speed_mps) + " m/s, but the states give " + fmt(speed) + " m/s: the states are used");
   }
+  // RELATIVE_POSITION/VELOCITY_R/T/N: object 2 relative to object 1, in object 1's RTN.
+  const Vector3d r_hat = c.object1.r_m.normalized();
+  const Vector3d n_hat = c.object1.r_m.cross(c.object1.v_mps).normalized();
+  Matrix3d to_rtn;
+  to_rtn.row(0) = r_hat.transpose();
+  to_rtn.row(1) = n_hat.cross(r_hat).transpose();
+  to_rtn.row(2) = n_hat.transpose();
+  const auto check_relative = [&](const std::optional<Vector3d>& given, const Vector3d& inertial, double abs,
+                                  const char* key, const char* unit) {
+    if (!given) return;
+    const Vector3d computed = to_rtn * inertial;
+    const double tol = abs + consistency_rel * computed.norm();
+    if ((*given - computed).norm() <= tol) return;
+    std::string what = "(" + fmt((*given)[0]) + ", " + fmt((*given)[1]) + ", " + fmt((*given)[2]) + ") " + unit +
+                       ", but the states give (" + fmt(computed[0]) + ", " + fmt(computed[1]) + ", " +
+                       fmt(computed[2]) + ")";
+    if ((*given + computed).norm() <= tol) what += ": the opposite sign (object 1 relative to object 2)";
+    rep.warn(cdm.tca_line, key, what + "; the states are used");
+  };
+  check_relative(cdm.relative_position_rtn_m, c.object2.r_m - c.object1.r_m, miss_abs_m, "RELATIVE_POSITION_R/T/N",
+                 "m");
+  check_relative(cdm.relative_velocity_rtn_mps, c.object2.v_mps - c.object1.v_mps, speed_abs_mps,
+                 "RELATIVE_VELOCITY_R/T/N", "m/s");
   for (auto& w : rep.take_warnings()) c.warnings.push_back(std::move(w));
   return c;
 }

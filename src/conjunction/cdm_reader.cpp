@@ -112,11 +112,19 @@ std::vector<Token> tokenize_kvn(std::string_view text, Reporter& rep) {
     const bool is_comment = line.size() >= 7 && line.substr(0, 7) == "COMMENT" &&
                             (line.size() == 7 || line[7] == ' ' || line[7] == '\t' || line[7] == '=');
     for (unsigned char c : line) {
-      if ((c < 0x20 && c != '\t') || c == 0x7F) {
-        rep.fail(line_no, "", "binary data (byte " + byte_hex(c) + "): not a KVN CDM");
-      }
-      if (c >= 0x80 && !is_comment) {
-        rep.fail(line_no, "", "non-ASCII byte " + byte_hex(c) + " outside a COMMENT: KVN CDMs are ASCII");
+      if (((c < 0x20 && c != '\t') || c == 0x7F) || (c >= 0x80 && !is_comment)) {
+        // Name the keyword if the line starts with one.
+        std::string_view key = is_comment ? std::string_view("COMMENT") : trim(line.substr(0, line.find('=')));
+        if (key.size() > 64 || !std::all_of(key.begin(), key.end(), [](char k) {
+              return std::isupper(static_cast<unsigned char>(k)) || std::isdigit(static_cast<unsigned char>(k)) ||
+                     k == '_';
+            })) {
+          key = "";
+        }
+        if (c >= 0x80) {
+          rep.fail(line_no, key, "non-ASCII byte " + byte_hex(c) + " outside a COMMENT: KVN CDMs are ASCII");
+        }
+        rep.fail(line_no, key, "binary data (byte " + byte_hex(c) + "): not a KVN CDM");
       }
     }
     Token tok;
@@ -139,11 +147,6 @@ std::vector<Token> tokenize_kvn(std::string_view text, Reporter& rep) {
     }
     const std::string_view key = trim(line.substr(0, eq));
     if (key.empty()) rep.fail(line_no, "", "a line starts with '=' (no keyword)");
-    for (char c : key) {
-      if (!(std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_')) {
-        rep.fail(line_no, key.substr(0, 64), "malformed keyword (KVN keywords are A-Z, 0-9 and _)");
-      }
-    }
     tok.key = std::string(key);
     std::string_view rest = trim(line.substr(eq + 1));
     if (!rest.empty() && rest.back() == ']') {
@@ -168,6 +171,13 @@ std::vector<Token> tokenize_kvn(std::string_view text, Reporter& rep) {
 }
 
 // ---- XML -----------------------------------------------------------------------------
+
+std::string_view trim_space(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return s.substr(b, e - b);
+}
 
 class LineIndex {
  public:
@@ -203,13 +213,28 @@ void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep,
     for (pugi::xml_node g = child.first_child(); g; g = g.next_sibling()) {
       if (g.type() == pugi::node_element) has_elements = true;
     }
-    if (has_elements) {
+    static constexpr std::array<std::string_view, 15> containers = {"header",
+                                                                    "body",
+                                                                    "relativeMetadataData",
+                                                                    "relativeStateVector",
+                                                                    "segment",
+                                                                    "metadata",
+                                                                    "data",
+                                                                    "odParameters",
+                                                                    "additionalParameters",
+                                                                    "stateVector",
+                                                                    "covarianceMatrix",
+                                                                    "xyzCovarianceMatrix",
+                                                                    "sig3EigVec3CovarianceMatrix",
+                                                                    "additionalCovarianceMetadata",
+                                                                    "userDefinedParameters"};
+    if (has_elements || std::find(containers.begin(), containers.end(), name) != containers.end()) {
       walk_xml(child, lines, rep, tokens, depth + 1);
       continue;
     }
     Token tok;
     tok.line = line;
-    const std::string value(trim(child.text().get()));
+    const std::string value(trim_space(child.text().get()));
     for (unsigned char c : value) {
       if ((c < 0x20 && c != '\t') || c == 0x7F) {
         rep.fail(line, name, "control character " + byte_hex(c) + " in the value");
@@ -222,7 +247,7 @@ void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep,
       tok.key = std::string(name);
       tok.value = value;
       if (const pugi::xml_attribute units = child.attribute("units")) {
-        tok.unit = std::string(trim(units.value()));
+        tok.unit = std::string(trim_space(units.value()));
         tok.has_unit = true;
       }
     }
@@ -282,7 +307,13 @@ class Builder {
   Cdm build(const std::vector<Token>& tokens) {
     for (const Token& t : tokens) {
       if (t.comment) {
-        pending_comments_.push_back(&t);
+        // The header's comments follow CCSDS_CDM_VERS directly (the standard's place).
+        if (current_block_ == &cdm_.header && message_seen_.size() == 1) {
+          cdm_.header.comments.push_back(t.value);
+          scan_hbr_comment(t);
+        } else {
+          pending_comments_.push_back(&t);
+        }
       } else {
         take(t);
       }
@@ -369,9 +400,8 @@ class Builder {
     if (!has_unit) rep_.warn(c.line, "COMMENT HBR", "no unit: taken as metres");
     if (cdm_.hbr_comment_m) {
       if (*cdm_.hbr_comment_m != hbr) {
-        rep_.warn(c.line, "COMMENT HBR",
-                  "a second HBR comment with another value; the first (line " + std::to_string(hbr_comment_line_) +
-                      ") is used");
+        rep_.fail(c.line, "COMMENT HBR",
+                  std::string(s) + " disagrees with the HBR comment at line " + std::to_string(hbr_comment_line_));
       }
       return;
     }
@@ -399,7 +429,28 @@ class Builder {
 
   double number(const Token& t) { return *cdm_detail::parse_number(t.value, t.line, t.key, rep_, false); }
 
+  // What every keyword line must satisfy, KVN or XML: a KVN keyword, a value and unit that
+  // a KVN line can hold (so that write_cdm_kvn reads back what was read).
+  void check_token(const Token& t) {
+    const std::string_view shown_key = std::string_view(t.key).substr(0, 64);
+    if (t.key.empty()) rep_.fail(t.line, "", "empty keyword");
+    for (char c : t.key) {
+      if (!(std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_')) {
+        rep_.fail(t.line, shown_key, "malformed keyword (CDM keywords are A-Z, 0-9 and _)");
+      }
+    }
+    for (const std::string* part : {&t.value, &t.unit}) {
+      for (unsigned char c : *part) {
+        if ((c < 0x20 && c != '\t') || c >= 0x7F) {
+          rep_.fail(t.line, shown_key, "control or non-ASCII byte " + byte_hex(c) + " in the value or unit");
+        }
+        if (c == '[' || c == ']') rep_.fail(t.line, shown_key, "bracket outside '[unit]'");
+      }
+    }
+  }
+
   void take(const Token& t) {
+    check_token(t);
     if (!version_seen_) {
       if (t.key != "CCSDS_CDM_VERS") rep_.fail(t.line, t.key, "the first keyword of a CDM must be CCSDS_CDM_VERS");
     }

@@ -61,7 +61,7 @@ class KvnWriter {
   }
   static void check_text(std::string_view key, const std::string& value, bool comment) {
     for (unsigned char c : value) {
-      if (c < 0x20 || c == 0x7F || (!comment && c >= 0x80)) {
+      if ((c < 0x20 && c != '\t') || c == 0x7F || (!comment && c >= 0x80)) {
         throw invalid_argument("write_cdm_kvn: " + std::string(key) +
                                " holds a character a KVN line cannot (line break, control or non-ASCII)");
       }
