@@ -127,7 +127,8 @@ Conjunction conjunction_from_cdm(const Cdm& cdm) {
   };
   check_relative(cdm.relative_position_rtn_m, c.object2.r_m - c.object1.r_m, miss_abs_m, "RELATIVE_POSITION_R/T/N",
                  "m");
-  check_relative(cdm.relative_velocity_rtn_mps, c.object2.v_mps - c.object1.v_mps, speed_abs_mps,
+  constexpr double rtn_velocity_abs_mps = 0.1;  // CARA prints the components to 0.1 m/s
+  check_relative(cdm.relative_velocity_rtn_mps, c.object2.v_mps - c.object1.v_mps, rtn_velocity_abs_mps,
                  "RELATIVE_VELOCITY_R/T/N", "m/s");
   for (auto& w : rep.take_warnings()) c.warnings.push_back(std::move(w));
   return c;

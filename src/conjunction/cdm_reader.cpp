@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <pugixml.hpp>
@@ -778,6 +779,8 @@ Cdm parse_cdm(std::string_view text, const std::string& source_name) {
 }
 
 Cdm read_cdm_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw io_error("cannot read CDM file '" + path + "': a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io_error("cannot open CDM file '" + path + "'");
   std::ostringstream buffer;

@@ -321,6 +321,14 @@ TEST_CASE("write_cdm_kvn round-trips: parse(write(x)) == x", "[cdm]") {
     CHECK(back.object1.position_km == x.object1.position_km);
     CHECK(back.miss_distance_m == x.miss_distance_m);
   }
+  SECTION("header comments stay in the header when the header has no other keyword") {
+    Cdm x = messages.front();
+    x.creation_date = x.originator = x.message_for = x.message_id = "";
+    x.header.comments = {"only a comment after CCSDS_CDM_VERS"};
+    const Cdm back = parse_cdm(write_cdm_kvn(x), "bare.cdm");
+    CHECK(back.header.comments == x.header.comments);
+    CHECK(back == x);
+  }
   SECTION("a non-finite number or a line break is refused, not written") {
     Cdm x = messages.front();
     x.object2.velocity_kmps[1] = std::nan("");
@@ -599,6 +607,7 @@ TEST_CASE("bad CDMs are rejected with the file, the line and the key", "[cdm]") 
   }
   SECTION("a missing file is an io_error") {
     CHECK_THROWS_AS(read_cdm_file("/nonexistent/dir/x.cdm"), cavoid::io_error);
+    CHECK_THROWS_AS(read_cdm_file(CAVOID_TEST_DATA_DIR), cavoid::io_error);
   }
 }
 
