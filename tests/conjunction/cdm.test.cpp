@@ -293,6 +293,51 @@ TEST_CASE("the XML twin of a CARA CDM reads exactly as the KVN", "[cdm]") {
   CHECK_FALSE(parse_cdm(text, "edited.xml") == from_kvn);
 }
 
+TEST_CASE("XML CDM 2.0 inside an <ndm>, with HBR keywords, reads as its KVN", "[cdm]") {
+  // The fixture as a 2.0 message with HBR keywords, then each KVN line as an XML element
+  // (`KEY = value [unit]` -> `<KEY units="unit">value</KEY>`) in the NDM/XML nesting.
+  std::string kvn = test::with_line(test::cdm_fixture_kvn(), "CCSDS_CDM_VERS", "CCSDS_CDM_VERS = 2.0");
+  kvn = test::with_line(kvn, "MASS", "MASS = 250 [kg]\nHBR = 5.0 [m]");
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ndm>\n<cdm id=\"CCSDS_CDM_VERS\" version=\"2.0\">\n";
+  xml += "<header>\n";
+  bool in_segment = false;
+  for (const std::string& line : test::lines_of(kvn)) {
+    if (test::line_has_key(line, "CCSDS_CDM_VERS")) continue;
+    if (test::line_has_key(line, "COMMENT")) {
+      xml += "<COMMENT>" + line.substr(8) + "</COMMENT>\n";
+      continue;
+    }
+    std::string key = line.substr(0, line.find_first_of(" ="));
+    std::string rest = line.substr(line.find('=') + 1);
+    std::string unit;
+    if (const auto open = rest.find('['); open != std::string::npos) {
+      unit = rest.substr(open + 1, rest.find(']') - open - 1);
+      rest = rest.substr(0, open);
+    }
+    if (key == "TCA") xml += "</header>\n<body>\n<relativeMetadataData>\n";
+    if (key == "OBJECT") {
+      xml += in_segment ? "</data></segment>\n" : "</relativeMetadataData>\n";
+      xml += "<segment><metadata>\n";
+      in_segment = true;
+    }
+    if (key == "TIME_LASTOB_START") xml += "</metadata><data>\n";
+    xml += "<" + key + (unit.empty() ? "" : " units=\"" + unit + "\"") + ">" + rest + "</" + key + ">\n";
+  }
+  xml += "</data></segment>\n</body>\n</cdm>\n</ndm>\n";
+  const Cdm from_xml = parse_cdm(xml, "v2.xml");
+  const Cdm from_kvn = parse_cdm(kvn, "v2.cdm");
+  CHECK(from_xml.version == "2.0");
+  CHECK(*from_xml.object1.hbr_m == 5.0);
+  CHECK(from_xml.warnings.empty());
+  CHECK(from_xml == from_kvn);
+  // Line numbers in messages are the XML's.
+  const std::string bad = xml.replace(xml.find("<CT_T units=\"m**2\"> 2500.0"), 26, "<CT_T units=\"m**2\"> -2500.");
+  const int line =
+      static_cast<int>(std::count(bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(bad.find("-2500.")), '\n')) +
+      1;
+  CHECK_THROWS_WITH(parse_cdm(bad, "v2.xml"), Contains("v2.xml:" + std::to_string(line) + ": CT_T: negative variance"));
+}
+
 // ---- Writing -------------------------------------------------------------------------
 
 TEST_CASE("write_cdm_kvn round-trips: parse(write(x)) == x", "[cdm]") {
