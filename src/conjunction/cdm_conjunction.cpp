@@ -27,6 +27,17 @@ FrameKind frame_kind(const Cdm& cdm, const CdmObject& o, cdm_detail::Reporter& r
                ") is not supported: cavoid reads EME2000, GCRF, ICRF (inertial) and ITRF (Earth-fixed)");
 }
 
+/// Rows: the R, T, N unit vectors of the object's RTN frame (r x v != 0 checked before).
+Matrix3d inertial_to_rtn(const ConjunctionObject& o) {
+  const Vector3d r_hat = o.r_m.normalized();
+  const Vector3d n_hat = o.r_m.cross(o.v_mps).normalized();
+  Matrix3d m;
+  m.row(0) = r_hat.transpose();
+  m.row(1) = n_hat.cross(r_hat).transpose();
+  m.row(2) = n_hat.transpose();
+  return m;
+}
+
 std::string fmt(double x) {
   std::ostringstream s;
   s.precision(9);
@@ -107,12 +118,7 @@ Conjunction conjunction_from_cdm(const Cdm& cdm) {
              fmt(*cdm.relative_speed_mps) + " m/s, but the states give " + fmt(speed) + " m/s: the states are used");
   }
   // RELATIVE_POSITION/VELOCITY_R/T/N: object 2 relative to object 1, in object 1's RTN.
-  const Vector3d r_hat = c.object1.r_m.normalized();
-  const Vector3d n_hat = c.object1.r_m.cross(c.object1.v_mps).normalized();
-  Matrix3d to_rtn;
-  to_rtn.row(0) = r_hat.transpose();
-  to_rtn.row(1) = n_hat.cross(r_hat).transpose();
-  to_rtn.row(2) = n_hat.transpose();
+  const Matrix3d to_rtn = inertial_to_rtn(c.object1);
   const auto check_relative = [&](const std::optional<Vector3d>& given, const Vector3d& inertial, double abs,
                                   const char* key, const char* unit) {
     if (!given) return;
@@ -135,5 +141,15 @@ Conjunction conjunction_from_cdm(const Cdm& cdm) {
 }
 
 Conjunction read_conjunction(const std::string& path) { return conjunction_from_cdm(read_cdm_file(path)); }
+
+void recompute_relative_state(Cdm& cdm) {
+  const Conjunction c = conjunction_from_cdm(cdm);
+  const Matrix3d to_rtn = inertial_to_rtn(c.object1);
+  const Vector3d dr = c.object2.r_m - c.object1.r_m, dv = c.object2.v_mps - c.object1.v_mps;
+  cdm.miss_distance_m = dr.norm();
+  cdm.relative_speed_mps = dv.norm();
+  cdm.relative_position_rtn_m = to_rtn * dr;
+  cdm.relative_velocity_rtn_mps = to_rtn * dv;
+}
 
 }  // namespace cavoid

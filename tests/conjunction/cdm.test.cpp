@@ -412,6 +412,21 @@ TEST_CASE("the fixture reads cleanly and its relative data agree with its states
   CHECK(cdm.object2.state_vector.comments == std::vector<std::string>{"state of object 2"});
 }
 
+TEST_CASE("recompute_relative_state gives the fixture's relative data from its states", "[cdm]") {
+  Cdm cdm = parse_cdm(test::cdm_fixture_kvn(), fixture_name);
+  cdm.miss_distance_m = cdm.relative_speed_mps = 0.0;
+  cdm.relative_position_rtn_m.reset();
+  cdm.relative_velocity_rtn_mps = Vector3d::Zero();
+  recompute_relative_state(cdm);
+  constexpr double python_rel = 1e-12;  // the fixture's relative data, computed in double precision
+  constexpr double rtn_abs = 1e-9;      // differences of 6.8e6 m positions
+  CHECK_THAT(*cdm.miss_distance_m, WithinRel(152.6433752246517, python_rel));
+  CHECK_THAT(*cdm.relative_speed_mps, WithinRel(10606.606431842372, python_rel));
+  CHECK_THAT(((*cdm.relative_position_rtn_m) - Vector3d(120, 34, 88)).norm(), WithinAbs(0.0, rtn_abs));
+  CHECK_THAT(((*cdm.relative_velocity_rtn_mps) - Vector3d(10, -7500, 7500)).norm(), WithinAbs(0.0, rtn_abs));
+  CHECK(conjunction_from_cdm(parse_cdm(write_cdm_kvn(cdm), "again.cdm")).warnings.empty());
+}
+
 TEST_CASE("quirks of real files are accepted with a warning", "[cdm]") {
   const std::string base = test::cdm_fixture_kvn();
   const Cdm reference = parse_cdm(base, fixture_name);

@@ -160,6 +160,12 @@ Conjunction read_conjunction(const std::string& path);
 /// string would not read back (line break, empty OBJECT...).
 std::string write_cdm_kvn(const Cdm& cdm);
 
+/// Sets MISS_DISTANCE, RELATIVE_SPEED and RELATIVE_POSITION/VELOCITY_R/T/N from the two
+/// state vectors (object 2 relative to object 1, in object 1's RTN frame built from its
+/// inertial state, as conjunction_from_cdm makes it): for writing a predicted message
+/// after changing a state. Throws what conjunction_from_cdm throws.
+void recompute_relative_state(Cdm& cdm);
+
 /// Earth's rotation rate used for ITRF states [rad/s] (IERS / WGS-84 value).
 inline constexpr double earth_rotation_rate_radps = 7.292115e-5;
 
