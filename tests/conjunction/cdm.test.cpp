@@ -186,6 +186,39 @@ TEST_CASE("CARA's CDMs: the RTN relative state in the file is the states' (frame
   CHECK(checked == 11);
 }
 
+TEST_CASE("CARA's CDMs: HBR, miss distance and relative speed are CARA's (expected.csv)", "[cdm]") {
+  const fs::path csv = fs::path(CAVOID_SHARED_CDM_DIR) / "cara-pc/expected.csv";
+  if (!fs::exists(csv)) {
+    WARN("no " << csv << ": skipped");
+    return;
+  }
+  std::istringstream in(slurp(csv));
+  std::string row;
+  std::getline(in, row);
+  REQUIRE(row.rfind("file,HBR_m,MissDist_m,Vrel_mps,", 0) == 0);
+  int checked = 0;
+  while (std::getline(in, row)) {
+    std::vector<std::string> cells;
+    std::istringstream cols(row);
+    for (std::string cell; std::getline(cols, cell, ',');) cells.push_back(cell);
+    REQUIRE(cells.size() >= 4);
+    INFO(cells[0]);
+    const Conjunction c = read_conjunction((csv.parent_path() / cells[0]).string());
+    CHECK(*c.hbr_comment_m == std::stod(cells[1]));
+    // CARA computed these from the same states in double precision and printed 15 digits;
+    // the difference of two 7e6 m positions carries a few ulps of |r| (two orders of
+    // operations: km then m, or m then difference).
+    constexpr double cara_printed_rel = 1e-13, eps = 2.220446049250313e-16, ulps = 4;
+    const double miss = std::stod(cells[2]), speed = std::stod(cells[3]);
+    CHECK_THAT((c.object2.r_m - c.object1.r_m).norm(),
+               WithinAbs(miss, cara_printed_rel * miss + ulps * eps * c.object1.r_m.norm()));
+    CHECK_THAT((c.object2.v_mps - c.object1.v_mps).norm(),
+               WithinAbs(speed, cara_printed_rel * speed + ulps * eps * c.object1.v_mps.norm()));
+    ++checked;
+  }
+  CHECK(checked == 11);
+}
+
 TEST_CASE("spot values of two real CDMs, read by eye from the files", "[cdm]") {
   const fs::path root(CAVOID_SHARED_CDM_DIR);
   if (!fs::is_directory(root)) {
