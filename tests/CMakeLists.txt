@@ -12,6 +12,7 @@ add_executable(cavoid_tests
   electrostatic/charge_schedule.test.cpp
   electrostatic/charged_simulation.test.cpp
   electrostatic/coulomb.test.cpp
+  electrostatic/shielded_flight.test.cpp
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
   impulsive/propellant.test.cpp
@@ -19,6 +20,7 @@ add_executable(cavoid_tests
   impulsive/thrusters.test.cpp
   io/csv_writer.test.cpp
   numerics/cvode_integrator.test.cpp
+  numerics/quadrature.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

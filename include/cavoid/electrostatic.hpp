@@ -9,3 +9,4 @@
 #include "cavoid/electrostatic/charged_simulation.hpp"
 #include "cavoid/electrostatic/coulomb.hpp"
 #include "cavoid/electrostatic/debye_compensation.hpp"
+#include "cavoid/electrostatic/shielded_flight.hpp"

@@ -1,8 +1,9 @@
 #pragma once
 /// @file numerics.hpp
-/// Umbrella header of the numerics area. Numerical building blocks: 1-D root finders and minimisers, the CVODE
-/// integrator.
+/// Umbrella header of the numerics area. Numerical building blocks: 1-D root finders and minimisers, Gauss-Kronrod
+/// quadrature, the CVODE integrator.
 
 #include "cavoid/numerics/cvode_integrator.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
+#include "cavoid/numerics/quadrature.hpp"
 #include "cavoid/numerics/roots.hpp"
