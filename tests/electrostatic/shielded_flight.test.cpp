@@ -5,8 +5,8 @@
 #include <random>
 
 #include "cavoid/electrostatic/charged_simulation.hpp"
+#include "cavoid/electrostatic/wang_schaub_cases.hpp"
 #include "tolerances.hpp"
-#include "wang_schaub_cases.hpp"
 
 using namespace cavoid;
 using Catch::Matchers::WithinAbs;
@@ -28,6 +28,28 @@ SimulationOptions tight_cvode() {
   o.cvode.relative_tolerance = 1e-13;
   o.cvode.absolute_tolerance = 1e-15;
   return o;
+}
+
+/// The end state of the three phases by CVODE (Cowell) without root finding: the check for
+/// schedules whose nearly circular Phase II stalls simulate_schedule's r . v root finder.
+KeplerState cowell_end_state(const ChargeSchedule& s, double debye) {
+  const double mus[3] = {s.mu_I_m3ps2, s.mu_II_m3ps2, s.mu_III_m3ps2};
+  const double durations[3] = {s.t_B_s, s.t_II_s, s.t_III_s};
+  double mu = mus[0];
+  Eigen::VectorXd y(6);
+  y << s.at_A.r_m, s.at_A.v_mps;
+  CvodeIntegrator integrator([&](double, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                 Eigen::Ref<Eigen::VectorXd> d) { charged_relative_derivative(mu, debye, x, d); },
+                             y, 0.0, CvodeOptions{1e-14, 1e-16, 1000000, 0});  // Cowell needs 1e-14 for 1e-10 m
+  double t = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    mu = mus[i];
+    if (i > 0) integrator.reinitialise(t, Eigen::VectorXd(integrator.state()));
+    t += durations[i];
+    integrator.advance_to(t);
+  }
+  const auto x = integrator.state();
+  return {x.head<3>(), x.tail<3>()};
 }
 
 double energy(const KeplerState& s, double mu, double debye) {
@@ -156,12 +178,12 @@ TEST_CASE("quadrature and CVODE fly random schedules to the same point within 1e
     const double u = pick(rng);
     const ScheduleBranch branch =
         u < 0.5 ? ScheduleBranch::periapsis : (u < 0.8 ? ScheduleBranch::apoapsis : ScheduleBranch::circular);
-    ScheduleRequest request = test::request(-0.01, branch);
+    ScheduleRequest request = wang_schaub::eq64_request(-0.01, branch);
     const TriggerPoint trigger = find_trigger_point(initial.relative(), request.r_o_m);
     request.mu_I_m3ps2 = mu_factor(rng) * circular_mu_I(trigger.at_A, request.gamma * request.r_s_m);
     ChargeSchedule s;
     try {
-      s = plan_three_phase(initial, test::pair50, request);
+      s = plan_three_phase(initial, wang_schaub::eq64_pair(), request);
     } catch (const no_solution&) {
       continue;
     } catch (const invalid_argument&) {
@@ -170,16 +192,20 @@ TEST_CASE("quadrature and CVODE fly random schedules to the same point within 1e
     const double debye = pick(rng) < 0.1 ? constants::no_shielding : std::pow(10.0, log_debye(rng));
     INFO("case " << i << ": d " << d << ", v0 " << v0 << ", " << branch_name(branch) << ", mu_I " << s.mu_I_m3ps2
                  << ", lambda " << debye);
+    const ShieldedFlight q = fly_schedule_shielded(s, debye);
     SimulationResult c;
     try {
       c = simulate_schedule(s, debye, tight_cvode());
     } catch (const integration_error&) {
-      // CVODE's root finder on r . v can stall on a nearly circular Phase II (circular
-      // branch, long lambda); such a case has no independent check here.
+      // CVODE's root finder on r . v stalls on a nearly circular Phase II (circular branch,
+      // lambda > 100 m): there the end state is checked against CVODE without root finding.
       ++cvode_failures;
+      const KeplerState end = cowell_end_state(s, debye);
+      INFO("|r_E diff| against CVODE without root finding " << (q.at_E.r_m - end.r_m).norm() << " m");
+      CHECK((q.at_E.r_m - end.r_m).norm() <= methods_agree_m);
+      ++compared;
       continue;
     }
-    const ShieldedFlight q = fly_schedule_shielded(s, debye);
     INFO("r_min " << q.r_min_m << " vs " << c.r_min_m << "; |r_E diff| " << (q.at_E.r_m - c.at_E.r_m).norm());
     CHECK_THAT(q.r_min_m, WithinAbs(c.r_min_m, methods_agree_m));
     CHECK((q.at_E.r_m - c.at_E.r_m).norm() <= methods_agree_m);
@@ -187,13 +213,14 @@ TEST_CASE("quadrature and CVODE fly random schedules to the same point within 1e
     ++compared;
   }
   CHECK(compared == 100);
-  CHECK(cvode_failures <= 5);
+  CHECK(cvode_failures <= 20);  // most cases keep the full check (r_min and the end state)
 }
 
 TEST_CASE("the paper's Eq. 65 manoeuvre under 50 m shielding: quadrature against CVODE",
           "[charge][quadrature][cvode]") {
   for (auto branch : {ScheduleBranch::periapsis, ScheduleBranch::apoapsis, ScheduleBranch::circular}) {
-    const ChargeSchedule s = plan_three_phase(test::eq65, test::pair50, test::request(-0.01, branch));
+    const ChargeSchedule s =
+        plan_three_phase(wang_schaub::eq65_state(), wang_schaub::eq64_pair(), wang_schaub::eq64_request(-0.01, branch));
     const ShieldedFlight q = fly_schedule_shielded(s, 50.0);
     const SimulationResult c = simulate_schedule(s, 50.0, tight_cvode());
     INFO(branch_name(branch) << ": r_min " << q.r_min_m << " vs " << c.r_min_m << ", exit angle " << q.exit_angle_deg
@@ -210,7 +237,8 @@ TEST_CASE("near-circular phases go to the conic, or with shielding to CVODE, and
           "[charge][quadrature][cvode]") {
   // The circular branch's Phase II is an exact circle without shielding, and within
   // (r/lambda)^2 / 2 ~ 2e-9 of one at lambda = 100 km.
-  const ChargeSchedule s = plan_three_phase(test::eq65, test::pair50, test::request(-0.01, ScheduleBranch::circular));
+  const ChargeSchedule s = plan_three_phase(wang_schaub::eq65_state(), wang_schaub::eq64_pair(),
+                                            wang_schaub::eq64_request(-0.01, ScheduleBranch::circular));
   const ShieldedFlight unshielded = fly_schedule_shielded(s, constants::no_shielding);
   CHECK(unshielded.phases[1].method == PhaseMethod::conic_near_circular);
   CHECK(unshielded.phases[0].method == PhaseMethod::quadrature);
