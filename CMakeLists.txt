@@ -37,6 +37,7 @@ add_library(cavoid
   src/electrostatic/charge_sweeps.cpp
   src/electrostatic/charged_simulation.cpp
   src/electrostatic/debye_compensation.cpp
+  src/electrostatic/debye_sweep.cpp
   src/electrostatic/encounter_flight.cpp
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp

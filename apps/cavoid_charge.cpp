@@ -35,6 +35,7 @@ struct Inputs {
   std::string branch = "periapsis";
   std::optional<double> debye_m;
   bool compensate = false;
+  std::string integrator = "quadrature";
   std::optional<double> sphere_radius_m;
   double coulomb_constant = cavoid::constants::wang_schaub_coulomb_constant;
   std::string out = "-";
@@ -44,6 +45,9 @@ struct Inputs {
     return {v(r1), v(v1), v(r2), v(v2)};
   }
   cavoid::ChargedPair pair() const { return {m1_kg, m2_kg, coulomb_constant}; }
+  cavoid::FlightIntegrator flight_integrator() const {
+    return integrator == "cvode" ? cavoid::FlightIntegrator::cvode : cavoid::FlightIntegrator::quadrature;
+  }
   cavoid::ScheduleRequest request() const {
     cavoid::ScheduleRequest q;
     q.r_o_m = r_o_m, q.r_s_m = r_s_m, q.gamma = gamma, q.mu_I_m3ps2 = mu_I;
@@ -53,6 +57,9 @@ struct Inputs {
     return q;
   }
 };
+
+void add_schedule_options(CLI::App& app, Inputs& in);
+void add_flight_options(CLI::App& app, Inputs& in);
 
 void add_common(CLI::App& app, Inputs& in, bool planning) {
   app.add_option("--m1-kg", in.m1_kg, "Mass of craft 1 [kg]")->check(finite_positive)->capture_default_str();
@@ -71,6 +78,16 @@ void add_common(CLI::App& app, Inputs& in, bool planning) {
   app.add_option("--coulomb-constant", in.coulomb_constant, "k_c [N m^2/C^2] (paper 8.99e9; CODATA 8.9875517923e9)")
       ->check(finite_positive);
   if (!planning) return;
+  add_schedule_options(app, in);
+  app.add_option("--debye-m", in.debye_m, "Debye length [m] for the shielded flight (omitted: no shielding)")
+      ->check(finite_positive);
+  add_flight_options(app, in);
+  app.add_option("--sphere-radius-m", in.sphere_radius_m,
+                 "Craft radius [m]: also report sphere potentials [V] for an equal split of each charge product")
+      ->check(finite_positive);
+}
+
+void add_schedule_options(CLI::App& app, Inputs& in) {
   auto* mu = app.add_option("--mu-I-m3ps2", in.mu_I, "Phase I parameter mu_I < 0 [m^3/s^2] (Eq. 6)")
                  ->check(finite_number)
                  ->capture_default_str();
@@ -80,13 +97,16 @@ void add_common(CLI::App& app, Inputs& in, bool planning) {
   app.add_option("--branch", in.branch, "D at the periapsis or apoapsis of Phase II, or a circular Phase II")
       ->check(CLI::IsMember({"periapsis", "apoapsis", "circular"}))
       ->capture_default_str();
-  app.add_option("--debye-m", in.debye_m, "Debye length [m] for the CVODE check (omitted: no shielding)")
-      ->check(finite_positive);
+}
+
+void add_flight_options(CLI::App& app, Inputs& in) {
   app.add_flag("--compensate-debye", in.compensate,
-               "Re-target the schedule with CVODE in the loop for --debye-m (beyond the paper)");
-  app.add_option("--sphere-radius-m", in.sphere_radius_m,
-                 "Craft radius [m]: also report sphere potentials [V] for an equal split of each charge product")
-      ->check(finite_positive);
+               "Re-target the schedule at the Debye length with the flight in the loop (beyond the paper)");
+  app.add_option("--integrator", in.integrator,
+                 "How the shielded flight is computed: exact quadrature (energy and angular momentum), or CVODE "
+                 "(the independent check)")
+      ->check(CLI::IsMember({"quadrature", "cvode"}))
+      ->capture_default_str();
 }
 
 cavoid::ChargeSchedule plan(const Inputs& in, std::optional<cavoid::MuIOptimum>* optimum = nullptr) {
@@ -100,7 +120,9 @@ cavoid::ChargeSchedule plan(const Inputs& in, std::optional<cavoid::MuIOptimum>*
 }
 
 cavoid::CompensatedSchedule compensate(const Inputs& in, const cavoid::ChargeSchedule& ideal, double debye_m) {
-  auto c = cavoid::compensate_debye(ideal, in.pair(), in.r_o_m, in.gamma * in.r_s_m, debye_m);
+  cavoid::CompensationOptions options;
+  options.integrator = in.flight_integrator();
+  auto c = cavoid::compensate_debye(ideal, in.pair(), in.r_o_m, in.gamma * in.r_s_m, debye_m, options);
   if (!c.converged) throw cavoid::convergence_error("Debye compensation did not converge: " + c.message);
   return c;
 }
@@ -109,7 +131,7 @@ void write_plan(std::ostream& out, const Inputs& in) {
   std::optional<cavoid::MuIOptimum> optimum;
   const cavoid::ChargeSchedule ideal = plan(in, &optimum);
   std::optional<cavoid::SimulationResult> check;
-  if (in.debye_m) check = cavoid::simulate_schedule(ideal, *in.debye_m);
+  if (in.debye_m) check = cavoid::fly_schedule(ideal, *in.debye_m, in.flight_integrator());
   std::optional<cavoid::CompensatedSchedule> compensated;
   if (in.compensate) compensated = compensate(in, ideal, *in.debye_m);
 
@@ -134,9 +156,10 @@ void write_simulation(std::ostream& out, const Inputs& in, double sample_s) {
   if (in.compensate) s = compensate(in, s, debye).schedule;
   cavoid::CsvWriter csv(out);
   cavoid::write_charge_trajectory_header(csv);
-  cavoid::fly_encounter(in.state(), in.pair(), s, debye, sample_s, [&](const cavoid::EncounterSample& sample) {
-    cavoid::write_charge_trajectory_row(csv, sample);
-  });
+  cavoid::fly_encounter(
+      in.state(), in.pair(), s, debye, sample_s,
+      [&](const cavoid::EncounterSample& sample) { cavoid::write_charge_trajectory_row(csv, sample); }, {},
+      in.flight_integrator());
 }
 
 /// Q_I = 1.0, 1.1, ..., 5.0 x Q_I,c: the periapsis rows of the Fig. 8 sweep.
@@ -146,8 +169,21 @@ std::vector<double> fig8_multiples() {
   return multiples;
 }
 
-void write_sweep(std::ostream& out, const Inputs& in, const std::string& kind, double lo, double hi, int points) {
+void write_sweep(std::ostream& out, const Inputs& in, const std::string& kind, double lo, double hi, int points,
+                 bool log_spacing) {
   cavoid::CsvWriter csv(out);
+  if (kind == "debye") {
+    const cavoid::DebyeSweepGrid grid{lo, hi, points, log_spacing};
+    grid.validate();
+    const cavoid::ChargeSchedule s = plan(in);
+    cavoid::write_debye_sweep_header(csv, in.compensate);
+    cavoid::DebyeSweepOptions options;
+    options.integrator = in.flight_integrator();
+    options.compensate = in.compensate;
+    cavoid::sweep_debye_length(s, in.pair(), in.r_o_m, in.gamma * in.r_s_m, grid, options,
+                               [&](const cavoid::DebyeSweepPoint& p) { cavoid::write_debye_sweep_row(csv, p); });
+    return;
+  }
   if (kind == "d") {
     const auto rows =
         cavoid::sweep_impact_parameter(in.state(), in.pair(), in.request(), lo, hi, points, fig8_multiples());
@@ -183,14 +219,15 @@ int main(int argc, char** argv) {
                          "t_A_s,t_B_s,t_II_s,t_III_s,mu_I_m3ps2,mu_II_m3ps2,Q_I_uC2,Q_II_uC2,Q_III_uC2,r_D_m,\n"
                          "r_min_ideal_m,r_min_debye_m,exit_angle_debye_deg,J1_uC2,J2_uC2, then schedule,branch,\n"
                          "mu_III_m3ps2,debye_m,exit_speed_change_debye_mps,optimum_on_edge,V_I_V,V_II_V,V_III_V.\n"
-                         "r_min_debye_m/exit_angle_debye_deg: CVODE flight at --debye-m, empty without it.");
+                         "r_min_debye_m/exit_angle_debye_deg: the flight at --debye-m (by --integrator, default\n"
+                         "quadrature), empty without it.");
   add_common(*plan_cmd, plan_in, true);
   plan_cmd->add_option("--out", plan_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
 
   double sample_s = 5.0;
   auto* sim_cmd =
       app.add_subcommand("simulate",
-                         "Fly the planned schedule with CVODE (at --debye-m, else unshielded) and write the\n"
+                         "Fly the planned schedule (at --debye-m, else unshielded; --integrator) and write the\n"
                          "trajectory: t_s (from the given state), phase (0 drift, 1-3, 4 coast), relative\n"
                          "x_m..vz_mps, r_m, and inertial r1_*_m, r2_*_m.");
   add_common(*sim_cmd, sim_in, true);
@@ -206,16 +243,29 @@ int main(int argc, char** argv) {
                          "V2=(0.03,0,0), r_s=7): mu_I_abs_m3ps2,Q_I_uC2,Q_II_uC2,t_B_s,t_II_s,J1_uC2,J2_uC2.\n"
                          "--kind d (paper Fig. 8; defaults Eq. 62: R2=(20,d,0), V2=(-0.03,0,0), r_s=5):\n"
                          "d_m,solution (circular|periapsis),Q_I_uC2,Q_II_uC2,Q_II_abs_gt_Q_I, the periapsis\n"
-                         "rows for Q_I = 1.0 ... 5.0 x Q_I,c.");
+                         "rows for Q_I = 1.0 ... 5.0 x Q_I,c.\n"
+                         "--kind debye (defaults as plan: Eqs. 64-65): the planned schedule flown at each Debye\n"
+                         "length from --from to --to [m] (default 10 to 1000, --log for geometric spacing):\n"
+                         "debye_m,r_min_m,exit_angle_deg,exit_speed_change_mps; --compensate-debye adds the\n"
+                         "schedule re-targeted at each: compensated_converged,compensated_r_min_m,\n"
+                         "compensated_exit_angle_deg,compensated_Q_II_uC2,compensated_Q_III_uC2,\n"
+                         "compensated_J1_uC2,compensated_J2_uC2,extra_J1_uC2,extra_J2_uC2.");
   add_common(*sweep_cmd, sweep_in, false);
-  sweep_cmd->add_option("--kind", kind, "mu-I or d")->check(CLI::IsMember({"mu-I", "d"}))->capture_default_str();
+  add_schedule_options(*sweep_cmd, sweep_in);
+  add_flight_options(*sweep_cmd, sweep_in);
+  bool log_spacing = false;
+  sweep_cmd->add_flag("--log", log_spacing, "--kind debye: geometric spacing of the Debye lengths");
+  sweep_cmd->add_option("--kind", kind, "mu-I, d or debye")
+      ->check(CLI::IsMember({"mu-I", "d", "debye"}))
+      ->capture_default_str();
   sweep_cmd
-      ->add_option("--from", lo, "Sweep start: |mu_I| [m^3/s^2] (default just above |mu_I,c|) or d [m] (default 0.1)")
+      ->add_option("--from", lo,
+                   "Sweep start: |mu_I| [m^3/s^2] (default just above |mu_I,c|), d [m] (default 0.1) or lambda_d [m]")
       ->check(finite_positive);
   sweep_cmd->add_option("--to", hi, "Sweep end: |mu_I| (default 20 |mu_I,c|) or d [m] (default 0.999 gamma r_s)")
       ->check(finite_positive);
-  sweep_cmd->add_option("--points", points, "Number of sweep values")
-      ->check(cavoid::cli::whole_number_in_range(2, 1000000))
+  sweep_cmd->add_option("--points", points, "Number of sweep values (mu-I: at least 2)")
+      ->check(cavoid::cli::whole_number_in_range(1, 1000000))
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
 
@@ -245,15 +295,24 @@ int main(int argc, char** argv) {
                                      : cavoid::wang_schaub::eq67_state());
         return figure;
       }();
-      if (!given("--r2-m")) sweep_in.r2 = defaults_of_figure.r2;
-      if (!given("--v2-mps")) sweep_in.v2 = defaults_of_figure.v2;
+      if (kind != "debye")
+        for (const char* debye_only :
+             {"--mu-I-m3ps2", "--optimize", "--branch", "--compensate-debye", "--integrator", "--log"})
+          if (given(debye_only)) throw cavoid::invalid_argument(std::string(debye_only) + " applies to --kind debye");
+      if (kind == "debye") {
+        if (!given("--from")) lo = 10.0;
+        if (!given("--to")) hi = 1000.0;
+      } else {
+        if (!given("--r2-m")) sweep_in.r2 = defaults_of_figure.r2;
+        if (!given("--v2-mps")) sweep_in.v2 = defaults_of_figure.v2;
+      }
       if (kind == "d") {
         if (!given("--r-s-m")) sweep_in.r_s_m = cavoid::wang_schaub::eq62_r_s_m;
         if (!given("--from")) lo = 0.1;
         if (!given("--to")) hi = 0.999 * sweep_in.gamma * sweep_in.r_s_m;
       }
       cavoid::AtomicOutputFile file(sweep_in.out);
-      write_sweep(file.stream(), sweep_in, kind, lo, hi, points);
+      write_sweep(file.stream(), sweep_in, kind, lo, hi, points, log_spacing);
       file.commit();
     }
     return int(cavoid::cli::exit_ok);

@@ -13,6 +13,7 @@ add_executable(cavoid_tests
   electrostatic/charge_schedule_property.test.cpp
   electrostatic/charged_simulation.test.cpp
   electrostatic/coulomb.test.cpp
+  electrostatic/debye_sweep.test.cpp
   electrostatic/encounter_flight.test.cpp
   electrostatic/shielded_flight.test.cpp
   impulsive/box_exit.test.cpp
@@ -127,6 +128,17 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(plan_optimize 0 "lower" plan --optimize j2)
   charge_cli_test(sweep_d 0 "d_m,solution" sweep --kind d --points 5)
   charge_cli_test(simulate 0 "r2_x_m" simulate --debye-m 50 --sample-s 60)
+  charge_cli_test(simulate_cvode 0 "r2_x_m" simulate --debye-m 50 --sample-s 60 --integrator cvode)
+  charge_cli_test(plan_integrator_cvode 0 "ideal,periapsis" plan --debye-m 50 --integrator cvode)
+  charge_cli_test(plan_integrator_unknown 2 "--integrator" plan --debye-m 50 --integrator rk4 --out plan.csv)
+  charge_cli_test(sweep_debye 0 "debye_m,r_min_m,exit_angle_deg,exit_speed_change_mps" sweep --kind debye --points 3 --log)
+  charge_cli_test(sweep_debye_compensated 0 "extra_J2_uC2" sweep --kind debye --points 2 --compensate-debye)
+  charge_cli_test(sweep_debye_reversed 2 "above its end" sweep --kind debye --from 100 --to 10 --out sweep.csv)
+  charge_cli_test(sweep_debye_zero_points 2 "--points" sweep --kind debye --points 0 --out sweep.csv)
+  charge_cli_test(sweep_debye_too_many_points 2 "--points" sweep --kind debye --points 1000001 --out sweep.csv)
+  charge_cli_test(sweep_debye_negative 2 "--from" sweep --kind debye --from -5 --out sweep.csv)
+  charge_cli_test(sweep_debye_nan 2 "--to" sweep --kind debye --to nan --out sweep.csv)
+  charge_cli_test(sweep_log_needs_debye 2 "applies to --kind debye" sweep --kind mu-I --log --out sweep.csv)
   charge_cli_test(rs_not_below_ro 2 "must be < r_o" plan --r-s-m 15 --out plan.csv)
   # Valid input without a schedule: exit 4 (issue 8, item 4; these were exit 2 before).
   charge_cli_test(mu_too_small 4 "below the minimum |mu_I,c| = 0.00214285" plan --mu-I-m3ps2 -0.001 --out plan.csv)

@@ -9,6 +9,7 @@
 #include "cavoid/electrostatic/charged_simulation.hpp"
 #include "cavoid/electrostatic/coulomb.hpp"
 #include "cavoid/electrostatic/debye_compensation.hpp"
+#include "cavoid/electrostatic/debye_sweep.hpp"
 #include "cavoid/electrostatic/encounter_flight.hpp"
 #include "cavoid/electrostatic/shielded_flight.hpp"
 #include "cavoid/electrostatic/wang_schaub_cases.hpp"

@@ -40,7 +40,7 @@ struct Shooting {
     const ChargeSchedule s = schedule_for(x);
     if (!(s.t_B_s > 0 && s.t_II_s > 0 && s.t_III_s > 0))
       detail::throw_invalid("compensated duration [s]", std::min({s.t_B_s, s.t_II_s, s.t_III_s}), "must stay > 0");
-    SimulationResult r = simulate_schedule(s, debye, flight);
+    SimulationResult r = fly_schedule(s, debye, options.integrator, flight);
     const Vector3d h = ideal.at_A.r_m.cross(ideal.at_A.v_mps).normalized();
     const Vector3d v0 = ideal.at_A.v_mps, v1 = r.at_E.v_mps;
     const double signed_angle = std::atan2(v0.cross(v1).dot(h), v0.dot(v1));

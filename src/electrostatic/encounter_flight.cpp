@@ -31,7 +31,8 @@ double encounter_sample_count(const ChargeSchedule& s, double dt) {
 
 SimulationResult fly_encounter(const TwoCraftState& initial, const ChargedPair& pair, const ChargeSchedule& schedule,
                                double debye_length_m, double dt,
-                               const std::function<void(const EncounterSample&)>& sink, SimulationOptions options) {
+                               const std::function<void(const EncounterSample&)>& sink, SimulationOptions options,
+                               FlightIntegrator integrator) {
   detail::require_positive("sample interval [s]", dt);
   const Barycentre cm = barycentre_of(initial, pair);
   auto emit = [&](double t, int phase, const KeplerState& relative) {
@@ -44,7 +45,9 @@ SimulationResult fly_encounter(const TwoCraftState& initial, const ChargedPair& 
   options.on_sample = [&](const TrajectorySample& sample) {
     emit(schedule.t_A_s + sample.t_from_A_s, sample.phase, sample.relative);
   };
-  const SimulationResult result = simulate_schedule(schedule, debye_length_m, options);
+  const SimulationResult result = integrator == FlightIntegrator::cvode
+                                      ? simulate_schedule(schedule, debye_length_m, options)
+                                      : sample_schedule_shielded(schedule, debye_length_m, dt, options.on_sample);
   const double t_E = schedule.t_A_s + schedule.t_B_s + schedule.t_II_s + schedule.t_III_s;
   for (double k = 1.0; k * dt <= schedule.t_A_s; k += 1.0) emit(t_E + k * dt, 4, drift(result.at_E, k * dt));
   return result;

@@ -493,4 +493,59 @@ ShieldedFlight fly_schedule_shielded(const ChargeSchedule& s, double debye, cons
   return f;
 }
 
+const char* flight_integrator_name(FlightIntegrator integrator) {
+  return integrator == FlightIntegrator::quadrature ? "quadrature" : "cvode";
+}
+
+SimulationResult to_simulation_result(const ShieldedFlight& f) {
+  SimulationResult r{};
+  r.r_min_m = f.r_min_m;
+  r.t_r_min_from_A_s = f.t_r_min_from_A_s;
+  r.at_E = f.at_E;
+  r.exit_angle_deg = f.exit_angle_deg;
+  r.exit_speed_change_mps = f.exit_speed_change_mps;
+  r.steps = 0;
+  return r;
+}
+
+SimulationResult fly_schedule(const ChargeSchedule& schedule, double debye, FlightIntegrator integrator,
+                              const SimulationOptions& cvode, const ShieldedFlightOptions& quadrature) {
+  if (integrator == FlightIntegrator::cvode) return simulate_schedule(schedule, debye, cvode);
+  return to_simulation_result(fly_schedule_shielded(schedule, debye, quadrature));
+}
+
+SimulationResult sample_schedule_shielded(const ChargeSchedule& s, double debye, double dt,
+                                          const std::function<void(const TrajectorySample&)>& on_sample,
+                                          const ShieldedFlightOptions& options) {
+  detail::require_positive("sample interval [s]", dt);
+  const ShieldedFlight flight = fly_schedule_shielded(s, debye, options);
+  const double mus[3] = {s.mu_I_m3ps2, s.mu_II_m3ps2, s.mu_III_m3ps2};
+  const double durations[3] = {s.t_B_s, s.t_II_s, s.t_III_s};
+  const KeplerState starts[3] = {s.at_A, flight.at_B, flight.at_C};
+  double t0 = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const ShieldedPhase& phase = flight.phases[i];
+    const bool periapsis_inside =
+        phase.r_min_m == phase.periapsis_m && phase.t_r_min_s > 0.0 && phase.t_r_min_s < durations[i];
+    bool periapsis_done = !periapsis_inside;
+    auto emit = [&](double t) {
+      const KeplerState k =
+          t == 0.0 ? starts[i] : propagate_shielded_phase(starts[i], mus[i], debye, t, options).at_end;
+      on_sample({t0 + t, i + 1, k});
+    };
+    emit(0.0);
+    for (double k = 1.0; k * dt < durations[i]; k += 1.0) {
+      if (!periapsis_done && phase.t_r_min_s <= k * dt) {
+        if (phase.t_r_min_s < k * dt) emit(phase.t_r_min_s);
+        periapsis_done = true;
+      }
+      emit(k * dt);
+    }
+    if (!periapsis_done) emit(phase.t_r_min_s);
+    on_sample({t0 + durations[i], i + 1, phase.at_end});
+    t0 += durations[i];
+  }
+  return to_simulation_result(flight);
+}
+
 }  // namespace cavoid

@@ -129,4 +129,34 @@ void write_mu_I_sweep_row(CsvWriter& csv, const MuIPoint& p) {
   csv.end_row();
 }
 
+std::vector<std::string> debye_sweep_columns(bool compensated) {
+  std::vector<std::string> columns{"debye_m", "r_min_m", "exit_angle_deg", "exit_speed_change_mps"};
+  if (compensated)
+    for (const char* c :
+         {"compensated_converged", "compensated_r_min_m", "compensated_exit_angle_deg", "compensated_Q_II_uC2",
+          "compensated_Q_III_uC2", "compensated_J1_uC2", "compensated_J2_uC2", "extra_J1_uC2", "extra_J2_uC2"})
+      columns.emplace_back(c);
+  return columns;
+}
+
+void write_debye_sweep_header(CsvWriter& csv, bool compensated) { write_header(csv, debye_sweep_columns(compensated)); }
+
+void write_debye_sweep_row(CsvWriter& csv, const DebyeSweepPoint& p) {
+  csv.field(p.debye_m).field(p.flight.r_min_m).field(p.flight.exit_angle_deg).field(p.flight.exit_speed_change_mps);
+  if (p.compensated) {
+    const CompensatedSchedule& c = *p.compensated;
+    csv.field(static_cast<long long>(c.converged));
+    if (c.converged) {
+      const ChargeSchedule& s = c.schedule;
+      csv.field(c.check.r_min_m).field(c.check.exit_angle_deg);
+      csv.field(s.Q_II_c2 * uc2_per_c2).field(s.Q_III_c2 * uc2_per_c2);
+      csv.field(s.J1_c2() * uc2_per_c2).field(s.J2_c2() * uc2_per_c2);
+      csv.field(c.extra_J1_c2 * uc2_per_c2).field(c.extra_J2_c2 * uc2_per_c2);
+    } else {
+      for (int i = 0; i < 8; ++i) csv.empty();
+    }
+  }
+  csv.end_row();
+}
+
 }  // namespace cavoid

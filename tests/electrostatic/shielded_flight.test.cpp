@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "cavoid/electrostatic/charged_simulation.hpp"
 #include "cavoid/electrostatic/wang_schaub_cases.hpp"
@@ -274,6 +275,29 @@ TEST_CASE("multi-revolution shielded ellipses agree with CVODE", "[charge][quadr
   INFO("r_p " << q.periapsis_m << " r_a " << q.apoapsis_m << "; |dr| " << (q.at_end.r_m - c.at_E.r_m).norm());
   CHECK((q.at_end.r_m - c.at_E.r_m).norm() <= methods_agree_m);
   CHECK_THAT(q.r_min_m, WithinAbs(c.r_min_m, methods_agree_m));
+}
+
+TEST_CASE("the quadrature's samples lie on CVODE's trajectory", "[charge][quadrature][cvode]") {
+  const ChargeSchedule s = plan_three_phase(wang_schaub::eq65_state(), wang_schaub::eq64_pair(),
+                                            wang_schaub::eq64_request(-0.01, ScheduleBranch::periapsis));
+  const double debye = 50.0, dt = 60.0;
+  std::vector<TrajectorySample> q, c;
+  sample_schedule_shielded(s, debye, dt, [&](const TrajectorySample& x) { q.push_back(x); });
+  SimulationOptions o = tight_cvode();
+  o.sample_interval_s = dt;
+  o.on_sample = [&](const TrajectorySample& x) { c.push_back(x); };
+  simulate_schedule(s, debye, o);
+  int matched = 0;
+  for (std::size_t i = 1; i < q.size(); ++i) CHECK(q[i].t_from_A_s >= q[i - 1].t_from_A_s);  // time order
+  for (const auto& a : q)
+    for (const auto& b : c)
+      if (a.phase == b.phase && std::abs(a.t_from_A_s - b.t_from_A_s) < 1e-9) {
+        INFO("t " << a.t_from_A_s << " phase " << a.phase << ": |dr| " << (a.relative.r_m - b.relative.r_m).norm());
+        CHECK((a.relative.r_m - b.relative.r_m).norm() <= methods_agree_m);
+        ++matched;
+      }
+  CHECK(matched >= static_cast<int>((s.t_B_s + s.t_II_s + s.t_III_s) / dt));
+  CHECK_THROWS_AS(sample_schedule_shielded(s, debye, 0.0, [](const TrajectorySample&) {}), invalid_argument);
 }
 
 TEST_CASE("shielded phase input is checked at the edge", "[charge][quadrature]") {

@@ -15,10 +15,14 @@
 #include <string>
 
 #include "cavoid/electrostatic/charged_simulation.hpp"
+#include "cavoid/electrostatic/shielded_flight.hpp"
 
 namespace cavoid {
 
 struct CompensationOptions {
+  /// How each trial schedule is flown: the quadrature (default: exact, ~4 us a flight) or
+  /// CVODE with `simulation`.
+  FlightIntegrator integrator = FlightIntegrator::quadrature;
   SimulationOptions simulation;
   /// Stop when every scaled residual is below this.
   double tolerance = 1e-9;
@@ -29,7 +33,7 @@ struct CompensationOptions {
 
 struct CompensatedSchedule {
   ChargeSchedule schedule;  ///< durations and mu_II, mu_III (and Q_II, Q_III) re-targeted
-  SimulationResult check;   ///< CVODE flight of it under the Debye length
+  SimulationResult check;   ///< flight of it under the Debye length (by options.integrator)
   bool converged;
   int iterations;
   double residual;  ///< largest scaled residual at the end

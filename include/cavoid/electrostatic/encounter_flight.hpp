@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "cavoid/electrostatic/charged_simulation.hpp"
+#include "cavoid/electrostatic/shielded_flight.hpp"
 
 namespace cavoid {
 
@@ -48,10 +49,13 @@ double encounter_sample_count(const ChargeSchedule& schedule, double sample_inte
 /// Flies the encounter: drift samples at t = k dt for t < t_A, the charged flight of
 /// `schedule` at Debye length lambda_d [m] (simulate_schedule, sampled every dt), then
 /// coast samples at t_E + k dt for k dt <= t_A (the coast lasts as long as the drift).
+/// `integrator` chooses the charged flight: CVODE with `options`, or the quadrature
+/// (sample_schedule_shielded; `options` is then unused).
 /// `initial` and `pair` must be those the schedule was planned from. Returns the flight's
 /// result. Throws cavoid::invalid_argument for a sample interval that is not finite and > 0.
 SimulationResult fly_encounter(const TwoCraftState& initial, const ChargedPair& pair, const ChargeSchedule& schedule,
                                double debye_length_m, double sample_interval_s,
-                               const std::function<void(const EncounterSample&)>& sink, SimulationOptions options = {});
+                               const std::function<void(const EncounterSample&)>& sink, SimulationOptions options = {},
+                               FlightIntegrator integrator = FlightIntegrator::cvode);
 
 }  // namespace cavoid

@@ -27,8 +27,11 @@
 /// lambda = inf gives Kepler motion (the conic of astro/conic.hpp); a lambda much smaller
 /// than the separation makes e^{-r/lambda} underflow to 0 and the motion a straight line.
 
+#include <functional>
+
 #include "cavoid/astro/conic.hpp"
 #include "cavoid/electrostatic/charge_schedule.hpp"
+#include "cavoid/electrostatic/charged_simulation.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
 #include "cavoid/numerics/quadrature.hpp"
 
@@ -96,5 +99,30 @@ struct ShieldedFlight {
 /// Throws as propagate_shielded_phase.
 ShieldedFlight fly_schedule_shielded(const ChargeSchedule& schedule, double debye_length_m,
                                      const ShieldedFlightOptions& options = {});
+
+/// The two ways cavoid flies a schedule under shielding: the quadrature of this file (the
+/// default) and CVODE (charged_simulation.hpp), kept as the independent check.
+enum class FlightIntegrator { quadrature, cvode };
+
+/// "quadrature" or "cvode".
+const char* flight_integrator_name(FlightIntegrator integrator);
+
+/// The quadrature flight in the form simulate_schedule returns (steps = 0).
+SimulationResult to_simulation_result(const ShieldedFlight& flight);
+
+/// Flies `schedule` at lambda_d by the chosen method; `cvode` is used by the CVODE method
+/// (its sampling included), `quadrature` by the other. Throws as the method does.
+SimulationResult fly_schedule(const ChargeSchedule& schedule, double debye_length_m, FlightIntegrator integrator,
+                              const SimulationOptions& cvode = {}, const ShieldedFlightOptions& quadrature = {});
+
+/// The quadrature flight with samples, as simulate_schedule gives them: for each phase its
+/// start, every sample_interval_s [s] (> 0) after it, its closest approach when a periapsis
+/// lies inside it, and its end, in time order, to on_sample. Each sample is propagated from
+/// its phase's start (no accumulation). Throws cavoid::invalid_argument for an interval that
+/// is not finite and > 0.
+SimulationResult sample_schedule_shielded(const ChargeSchedule& schedule, double debye_length_m,
+                                          double sample_interval_s,
+                                          const std::function<void(const TrajectorySample&)>& on_sample,
+                                          const ShieldedFlightOptions& options = {});
 
 }  // namespace cavoid

@@ -9,6 +9,7 @@
 
 #include "cavoid/electrostatic/charge_cost.hpp"
 #include "cavoid/electrostatic/charge_sweeps.hpp"
+#include "cavoid/electrostatic/debye_sweep.hpp"
 #include "cavoid/electrostatic/encounter_flight.hpp"
 #include "cavoid/io/csv_writer.hpp"
 
@@ -53,5 +54,13 @@ void write_impact_parameter_sweep_row(CsvWriter& csv, const ImpactParameterPoint
 const std::vector<std::string>& mu_I_sweep_columns();
 void write_mu_I_sweep_header(CsvWriter& csv);
 void write_mu_I_sweep_row(CsvWriter& csv, const MuIPoint& point);
+
+/// --kind debye: debye_m,r_min_m,exit_angle_deg,exit_speed_change_mps (the given schedule
+/// flown at debye_m); with compensation also compensated_converged (1/0),
+/// compensated_r_min_m,compensated_exit_angle_deg,compensated_Q_II_uC2,compensated_Q_III_uC2,
+/// compensated_J1_uC2,compensated_J2_uC2,extra_J1_uC2,extra_J2_uC2 (empty when not converged).
+std::vector<std::string> debye_sweep_columns(bool compensated);
+void write_debye_sweep_header(CsvWriter& csv, bool compensated);
+void write_debye_sweep_row(CsvWriter& csv, const DebyeSweepPoint& point);
 
 }  // namespace cavoid
