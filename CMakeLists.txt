@@ -39,6 +39,7 @@ add_library(cavoid
   src/electrostatic/debye_compensation.cpp
   src/electrostatic/debye_sweep.cpp
   src/electrostatic/encounter_flight.cpp
+  src/electrostatic/robust_schedule.cpp
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp

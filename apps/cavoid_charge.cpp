@@ -2,6 +2,7 @@
 // Subcommands plan, simulate and sweep; parses, calls the library, writes CSV.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -36,6 +37,7 @@ struct Inputs {
   std::optional<double> debye_m;
   bool compensate = false;
   std::string integrator = "quadrature";
+  std::optional<std::string> robust_debye;  // "L0,L1" as typed
   std::optional<double> sphere_radius_m;
   double coulomb_constant = cavoid::constants::wang_schaub_coulomb_constant;
   std::string out = "-";
@@ -127,25 +129,62 @@ cavoid::CompensatedSchedule compensate(const Inputs& in, const cavoid::ChargeSch
   return c;
 }
 
+/// --robust-debye-m "L0,L1": L0 finite and > 0, L1 >= L0 or inf.
+cavoid::RobustDebyeRequest robust_request(const Inputs& in) {
+  const std::string& text = *in.robust_debye;
+  const std::string option = "--robust-debye-m '" + text + "'";
+  const auto comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+    throw cavoid::invalid_argument(option + " must be two lengths L0,L1 [m]");
+  auto number = [&](const std::string& field, const char* which) {
+    char* end = nullptr;
+    const double v = std::strtod(field.c_str(), &end);
+    if (field.empty() || end != field.c_str() + field.size() || std::isnan(v))
+      throw cavoid::invalid_argument(option + ": " + which + " '" + field + "' is not a number");
+    return v;
+  };
+  cavoid::RobustDebyeRequest r;
+  r.from_m = number(text.substr(0, comma), "L0");
+  r.to_m = number(text.substr(comma + 1), "L1");
+  if (!(std::isfinite(r.from_m) && r.from_m > 0.0))
+    throw cavoid::invalid_argument(option + ": L0 must be finite and > 0");
+  if (!(r.to_m >= r.from_m)) throw cavoid::invalid_argument(option + ": L1 must be >= L0 (inf allowed)");
+  r.integrator = in.flight_integrator();
+  return r;
+}
+
 void write_plan(std::ostream& out, const Inputs& in) {
   std::optional<cavoid::MuIOptimum> optimum;
+  const std::optional<cavoid::RobustDebyeRequest> robust_in =
+      in.robust_debye ? std::optional<cavoid::RobustDebyeRequest>(robust_request(in)) : std::nullopt;
   const cavoid::ChargeSchedule ideal = plan(in, &optimum);
   std::optional<cavoid::SimulationResult> check;
   if (in.debye_m) check = cavoid::fly_schedule(ideal, *in.debye_m, in.flight_integrator());
   std::optional<cavoid::CompensatedSchedule> compensated;
   if (in.compensate) compensated = compensate(in, ideal, *in.debye_m);
+  std::optional<cavoid::RobustSchedule> robust;
+  if (robust_in) robust = cavoid::plan_debye_robust(ideal, in.pair(), in.r_o_m, in.gamma * in.r_s_m, *robust_in);
 
   cavoid::ChargePlanRow row;
+  row.robust_columns = robust.has_value();
   row.debye_length_m = in.debye_m;
   if (optimum) row.optimum_on_edge = optimum->on_lower_edge ? "lower" : optimum->on_upper_edge ? "upper" : "no";
   row.sphere_radius_m = in.sphere_radius_m;
   row.coulomb_constant = in.coulomb_constant;
   cavoid::CsvWriter csv(out);
-  cavoid::write_charge_plan_header(csv);
+  cavoid::write_charge_plan_header(csv, robust.has_value());
   row.schedule = &ideal, row.kind = "ideal", row.check = check ? &*check : nullptr;
   cavoid::write_charge_plan_row(csv, row);
   if (compensated) {
     row.schedule = &compensated->schedule, row.kind = "debye_compensated", row.check = &compensated->check;
+    cavoid::write_charge_plan_row(csv, row);
+  }
+  if (robust) {
+    // Its flight check is at the worst Debye length (debye_m empty when that is no shielding).
+    row.schedule = &robust->schedule, row.kind = "debye_robust", row.check = &robust->check_at_worst;
+    row.debye_length_m =
+        std::isfinite(robust->worst.debye_m) ? std::optional<double>(robust->worst.debye_m) : std::nullopt;
+    row.robust = &*robust;
     cavoid::write_charge_plan_row(csv, row);
   }
 }
@@ -222,6 +261,10 @@ int main(int argc, char** argv) {
                          "r_min_debye_m/exit_angle_debye_deg: the flight at --debye-m (by --integrator, default\n"
                          "quadrature), empty without it.");
   add_common(*plan_cmd, plan_in, true);
+  plan_cmd->add_option("--robust-debye-m", plan_in.robust_debye,
+                       "L0,L1 [m] (L1 may be inf): add the schedule=debye_robust row, one schedule keeping\n"
+                       "r_min >= gamma r_s for every Debye length in [L0, L1], with worst_debye_m, r_min_worst_m,\n"
+                       "extra_J1_uC2, extra_J2_uC2 (over the ideal schedule) appended to every row");
   plan_cmd->add_option("--out", plan_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
 
   double sample_s = 5.0;

@@ -15,6 +15,7 @@ add_executable(cavoid_tests
   electrostatic/coulomb.test.cpp
   electrostatic/debye_sweep.test.cpp
   electrostatic/encounter_flight.test.cpp
+  electrostatic/robust_schedule.test.cpp
   electrostatic/shielded_flight.test.cpp
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
@@ -139,6 +140,12 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(sweep_debye_negative 2 "--from" sweep --kind debye --from -5 --out sweep.csv)
   charge_cli_test(sweep_debye_nan 2 "--to" sweep --kind debye --to nan --out sweep.csv)
   charge_cli_test(sweep_log_needs_debye 2 "applies to --kind debye" sweep --kind mu-I --log --out sweep.csv)
+  charge_cli_test(plan_robust 0 "debye_robust" plan --robust-debye-m 30,inf)
+  charge_cli_test(plan_robust_columns 0 "worst_debye_m,r_min_worst_m,extra_J1_uC2,extra_J2_uC2" plan --robust-debye-m 30,300)
+  charge_cli_test(plan_robust_none 4 "no robust schedule" plan --robust-debye-m 0.3,inf --out plan.csv)
+  charge_cli_test(plan_robust_reversed 2 "L1 must be >= L0" plan --robust-debye-m 30,10 --out plan.csv)
+  charge_cli_test(plan_robust_nan 2 "'nan' is not a number" plan --robust-debye-m nan,10 --out plan.csv)
+  charge_cli_test(plan_robust_one_length 2 "two lengths" plan --robust-debye-m 30 --out plan.csv)
   charge_cli_test(rs_not_below_ro 2 "must be < r_o" plan --r-s-m 15 --out plan.csv)
   # Valid input without a schedule: exit 4 (issue 8, item 4; these were exit 2 before).
   charge_cli_test(mu_too_small 4 "below the minimum |mu_I,c| = 0.00214285" plan --mu-I-m3ps2 -0.001 --out plan.csv)

@@ -11,5 +11,6 @@
 #include "cavoid/electrostatic/debye_compensation.hpp"
 #include "cavoid/electrostatic/debye_sweep.hpp"
 #include "cavoid/electrostatic/encounter_flight.hpp"
+#include "cavoid/electrostatic/robust_schedule.hpp"
 #include "cavoid/electrostatic/shielded_flight.hpp"
 #include "cavoid/electrostatic/wang_schaub_cases.hpp"

@@ -47,7 +47,12 @@ const std::vector<std::string>& charge_plan_columns() {
   return columns;
 }
 
-void write_charge_plan_header(CsvWriter& csv) { write_header(csv, charge_plan_columns()); }
+void write_charge_plan_header(CsvWriter& csv, bool robust) {
+  for (const auto& c : charge_plan_columns()) csv.field(c);
+  if (robust)
+    for (const char* c : {"worst_debye_m", "r_min_worst_m", "extra_J1_uC2", "extra_J2_uC2"}) csv.field(std::string(c));
+  csv.end_row();
+}
 
 void write_charge_plan_row(CsvWriter& csv, const ChargePlanRow& row) {
   const ChargeSchedule& s = *row.schedule;
@@ -74,6 +79,19 @@ void write_charge_plan_row(CsvWriter& csv, const ChargePlanRow& row) {
       csv.field(sphere_potential_v(equal_split_charge_c(q), *row.sphere_radius_m, row.coulomb_constant));
     } else {
       csv.empty();
+    }
+  }
+  if (row.robust_columns) {
+    if (row.robust) {
+      const RobustSchedule& r = *row.robust;
+      if (std::isfinite(r.worst.debye_m)) {
+        csv.field(r.worst.debye_m);
+      } else {
+        csv.empty();
+      }
+      csv.field(r.worst.r_min_m).field(r.extra_J1_c2 * uc2_per_c2).field(r.extra_J2_c2 * uc2_per_c2);
+    } else {
+      csv.empty().empty().empty().empty();
     }
   }
   csv.end_row();

@@ -11,6 +11,7 @@
 #include "cavoid/electrostatic/charge_sweeps.hpp"
 #include "cavoid/electrostatic/debye_sweep.hpp"
 #include "cavoid/electrostatic/encounter_flight.hpp"
+#include "cavoid/electrostatic/robust_schedule.hpp"
 #include "cavoid/io/csv_writer.hpp"
 
 namespace cavoid {
@@ -31,13 +32,19 @@ struct ChargePlanRow {
   /// Craft radius [m] for the sphere potentials of an equal charge split, and k_c.
   std::optional<double> sphere_radius_m;
   double coulomb_constant = constants::wang_schaub_coulomb_constant;
+  /// With --robust-debye-m every row has the robust columns; this row's values, if it is
+  /// the robust schedule (else they are empty).
+  bool robust_columns = false;
+  const RobustSchedule* robust = nullptr;
 };
 
 /// t_A_s,t_B_s,t_II_s,t_III_s,mu_I_m3ps2,mu_II_m3ps2,Q_I_uC2,Q_II_uC2,Q_III_uC2,r_D_m,
 /// r_min_ideal_m,r_min_debye_m,exit_angle_debye_deg,J1_uC2,J2_uC2,schedule,branch,
 /// mu_III_m3ps2,debye_m,exit_speed_change_debye_mps,optimum_on_edge,V_I_V,V_II_V,V_III_V.
 const std::vector<std::string>& charge_plan_columns();
-void write_charge_plan_header(CsvWriter& csv);
+/// With robust = true the plan columns are followed by worst_debye_m (empty: the unshielded
+/// case is the worst), r_min_worst_m, extra_J1_uC2, extra_J2_uC2 (over the ideal schedule).
+void write_charge_plan_header(CsvWriter& csv, bool robust = false);
 void write_charge_plan_row(CsvWriter& csv, const ChargePlanRow& row);
 
 /// t_s,phase,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,r_m,r1_x_m,r1_y_m,r1_z_m,r2_x_m,r2_y_m,r2_z_m.
