@@ -3,6 +3,7 @@
 //   cavoid-bench-compare fixed leo|geo REPS   200 burn times in [0.25 h, 72 h]
 //   cavoid-bench-compare window leo|geo REPS  burn time free in [1 h, 72 h]
 //   cavoid-bench-compare charged REPS         Eq. (64)-(65), mu_I = -0.01, lambda_d = 50 m
+//                                             (CVODE, then the quadrature of shielded_flight.hpp)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -49,6 +50,15 @@ int main(int argc, char** argv) {
     std::printf(", ");
     print_array("r_E", {r.at_E.r_m(0), r.at_E.r_m(1), r.at_E.r_m(2)});
     std::printf(", \"steps\": %ld}\n", r.steps);
+    // The same schedule by quadrature (issue 10): no ODE.
+    ShieldedFlight q = fly_schedule_shielded(s, 50.0);
+    const int q_inner = 2000;
+    const double tq = median_seconds(reps, [&] {
+      for (int i = 0; i < q_inner; ++i) q = fly_schedule_shielded(s, 50.0);
+    });
+    std::printf("{\"tool\": \"cavoid-quadrature\", \"s_per_item\": %s, ", format_shortest(tq / q_inner).c_str());
+    print_array("r_E", {q.at_E.r_m(0), q.at_E.r_m(1), q.at_E.r_m(2)});
+    std::printf("}\n");
     return 0;
   }
   if (argc < 4) return 2;

@@ -210,20 +210,26 @@ def main():
     reference = heyoka_charged(ta_ref, plan, np.longdouble)
     ta = heyoka_integrator(1e-15)
     heyoka_charged(ta, plan)  # warm-up (JIT compilation is excluded from the timing)
-    cav, dop, hey = [], [], []
+    cav, quad, dop, hey = [], [], [], []
     for rep in range(reps):
-        cav.append(run_cavoid(args.build, "charged", "3")["cavoid-cvode"])
+        both = run_cavoid(args.build, "charged", "3")
+        cav.append(both["cavoid-cvode"])
+        quad.append(both["cavoid-quadrature"])
         dop.append(timed(lambda: scipy_charged(plan, 1e-12, 1e-14), 1))
         hey.append(timed(lambda: heyoka_charged(ta, plan), 20))
     cav_err = float(np.linalg.norm(np.array(cav[-1]["r_E"]) - reference))
     dop_err = float(np.linalg.norm(dop[-1][1] - reference))
     hey_err = float(np.linalg.norm(hey[-1][1] - reference))
-    for name, err in (("cavoid CVODE", cav_err), ("scipy DOP853", dop_err), ("heyoka", hey_err)):
+    quad_err = float(np.linalg.norm(np.array(quad[-1]["r_E"]) - reference))
+    for name, err in (("cavoid CVODE", cav_err), ("cavoid quadrature", quad_err), ("scipy DOP853", dop_err),
+                      ("heyoka", hey_err)):
         if err > 1e-6:
             problems.append(f"{name}: final position error {err:.3g} m is implausible (setup error?)")
     case = "charged two-body, Eq. (64)-(65), mu_I = -0.01, lambda_d = 50 m"
     add(case, "cavoid CVODE (Encke, rtol 1e-10)", statistics.median(c["s_per_item"] for c in cav), "per manoeuvre",
         f"final position error {cav_err:.2e} m ({cav[-1]['steps']} steps)")
+    add(case, "cavoid quadrature (shielded_flight)", statistics.median(q["s_per_item"] for q in quad), "per manoeuvre",
+        f"final position error {quad_err:.2e} m", ratio_to=("cavoid CVODE (Encke, rtol 1e-10)",))
     add(case, "scipy DOP853 (rtol 1e-12)", statistics.median(d[0] for d in dop), "per manoeuvre",
         f"final position error {dop_err:.2e} m", ratio_to=("cavoid CVODE (Encke, rtol 1e-10)",))
     add(case, "heyoka (tol 1e-15)", statistics.median(h[0] for h in hey), "per manoeuvre",

@@ -4,7 +4,9 @@
 Usage: make_wang_schaub_figures.py DATA_DIR OUT_DIR
 DATA_DIR holds: fig8.csv (sweep --kind d), fig10.csv (sweep --kind mu-I),
 sim_periapsis.csv, sim_apoapsis.csv (simulate, no shielding), sim_debye.csv
-(simulate --debye-m 50), sim_compensated.csv (simulate --debye-m 50 --compensate-debye).
+(simulate --debye-m 50), sim_compensated.csv (simulate --debye-m 50 --compensate-debye),
+and optionally debye_sweep.csv (sweep --kind debye --from 2 --to 5000 --points 200 --log
+--compensate-debye: Fig. 11 extended over the Debye length).
 """
 import csv
 import sys
@@ -110,7 +112,34 @@ def main(data_dir, out_dir):
     plt.close(fig)
 
 
+def debye_sweep_figure(path, out):
+    """Fig. 11 over lambda_d: the open-loop schedule's shortfall, exit angle, and the charge
+    the compensated schedule needs."""
+    data = rows(path)
+    lam = col(data, "debye_m")
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    axes[0].semilogx(lam, col(data, "r_min_m"), label="open-loop ideal schedule")
+    axes[0].axhline(7.0, color="k", lw=0.8, ls="--", label="gamma r_s = 7 m")
+    axes[0].set_ylabel("closest approach r_min [m]")
+    axes[0].legend()
+    axes[1].loglog(lam, col(data, "exit_angle_deg"))
+    axes[1].set_ylabel("exit-direction error [deg]")
+    ok = [r for r in data if r["compensated_converged"] == "1"]
+    axes[2].loglog([float(r["debye_m"]) for r in ok], [float(r["extra_J2_uC2"]) for r in ok])
+    axes[2].set_ylabel("compensation: extra J2 [uC^2]")
+    for ax in axes:
+        ax.set_xlabel("Debye length lambda_d [m]")
+        ax.axvline(50.0, color="gray", lw=0.6, ls=":")
+        ax.grid(True, which="both", lw=0.3)
+    fig.suptitle("Eq. (64)-(65) schedule, mu_I = -0.01, flown by quadrature (the paper's Fig. 11 is lambda_d = 50 m)")
+    fig.tight_layout()
+    fig.savefig(out / "wang-schaub-fig11-debye-sweep.png", dpi=110)
+    plt.close(fig)
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2])
+    if (Path(sys.argv[1]) / "debye_sweep.csv").exists():
+        debye_sweep_figure(Path(sys.argv[1]) / "debye_sweep.csv", Path(sys.argv[2]))
