@@ -519,6 +519,7 @@ SimulationResult sample_schedule_shielded(const ChargeSchedule& s, double debye,
                                           const ShieldedFlightOptions& options) {
   detail::require_positive("sample interval [s]", dt);
   const ShieldedFlight flight = fly_schedule_shielded(s, debye, options);
+  if (!on_sample) return to_simulation_result(flight);
   const double mus[3] = {s.mu_I_m3ps2, s.mu_II_m3ps2, s.mu_III_m3ps2};
   const double durations[3] = {s.t_B_s, s.t_II_s, s.t_III_s};
   const KeplerState starts[3] = {s.at_A, flight.at_B, flight.at_C};
