@@ -68,7 +68,9 @@ TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
     throw no_solution("the free drift never reaches r_o = " + detail::format_value(r_o_m) + " m (closest approach " +
                       detail::format_value(rv >= 0.0 ? r0 : d) + " m): no collision to avoid");
   // |r + v t| = r_o, first root: v^2 t^2 + 2 (r.v) t + r^2 - r_o^2 = 0.
-  const double disc = rv * rv - v2 * (r0 * r0 - r_o_m * r_o_m);
+  // The discriminant rv^2 - v^2 (r0^2 - r_o^2) equals v^2 (r_o^2 - d^2); written with d
+  // (from the cross product) it does not cancel when the start is far away (r0 >> r_o).
+  const double disc = v2 * (r_o_m - d) * (r_o_m + d);
   const double t = (r0 * r0 - r_o_m * r_o_m) / (-rv + std::sqrt(disc));  // stable form of (-rv - sqrt)/v^2
   return {t, {rel.r_m + t * rel.v_mps, rel.v_mps}, d};
 }

@@ -241,3 +241,19 @@ TEST_CASE("issue 8 class 3: the t_B search converges where a fixed 1e-10 m toler
   REQUIRE_NOTHROW(rows = sweep_impact_parameter(base, pair50, q, 0.1, 0.999 * 15, 10, {1.0, 1.5, 2.0, 3.0, 5.0}));
   CHECK(std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.circular; }) == 10);
 }
+
+TEST_CASE("a start far outside r_o gives the same schedule (no cancellation in the trigger point)",
+          "[charge][schedule]") {
+  // From x = -1e12 m the discriminant rv^2 - v^2 (r0^2 - r_o^2) cancelled to nothing and
+  // the trigger point was reported as bad input. The input itself carries |r0| eps = 1e-4 m
+  // of position, 1e-5 of r_o: 1e-4 relative is the margin.
+  constexpr double far_start_rel = 1e-4;
+  TwoCraftState far = eq65;
+  far.r2_m = Vector3d(-1e12, 3, 0);
+  const ChargeSchedule f = plan_three_phase(far, pair50, request(-0.01));
+  const ChargeSchedule n = plan_three_phase(eq65, pair50, request(-0.01));
+  CHECK_THAT(f.t_B_s, WithinRel(n.t_B_s, far_start_rel));
+  CHECK_THAT(f.t_II_s, WithinRel(n.t_II_s, far_start_rel));
+  CHECK_THAT(f.Q_II_c2, WithinRel(n.Q_II_c2, far_start_rel));
+  CHECK_THAT(f.t_A_s, WithinRel((1e12 - std::sqrt(216.0)) / 0.02, test::closed_form_rel));
+}
