@@ -32,6 +32,11 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/conjunction/avoidance.cpp
+  src/conjunction/encounter_geometry.cpp
+  src/conjunction/exact_avoidance.cpp
+  src/conjunction/hard_body_radius.cpp
+  src/conjunction/pc_2d.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp
   src/electrostatic/charge_sweeps.cpp
@@ -39,6 +44,7 @@ add_library(cavoid
   src/electrostatic/debye_compensation.cpp
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
+  src/impulsive/pc_manoeuvre.cpp
   src/impulsive/sweep.cpp
   src/impulsive/thrusters.cpp
   src/io/csv_writer.cpp

@@ -7,6 +7,9 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(cavoid_tests
   astro/conic.test.cpp
+  conjunction/encounter_geometry.test.cpp
+  conjunction/exact_avoidance.test.cpp
+  conjunction/pc_2d.test.cpp
   conjunction/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
@@ -14,6 +17,7 @@ add_executable(cavoid_tests
   electrostatic/coulomb.test.cpp
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
+  impulsive/pc_manoeuvre.test.cpp
   impulsive/propellant.test.cpp
   impulsive/sweep.test.cpp
   impulsive/thrusters.test.cpp

@@ -6,6 +6,7 @@
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/impulsive/pc_manoeuvre.hpp"
 #include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/impulsive/sweep.hpp"
 #include "cavoid/impulsive/thrusters.hpp"

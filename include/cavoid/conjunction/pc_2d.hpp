@@ -1,0 +1,90 @@
+#pragma once
+/// @file pc_2d.hpp
+/// Two-dimensional (short-term encounter) probability of collision: the integral of the
+/// Gaussian density of the relative position over the hard-body disk in the encounter plane
+/// (Foster 1992; Chan 2008, Ch. 2), computed to a stated relative accuracy for every geometry.
+///
+/// Method. In the eigenframe of the 2x2 encounter-plane covariance (sigma_x >= sigma_y) the
+/// inner integral over y of the disk chord [-h, h], h = sqrt(R^2 - x^2), is a difference of
+/// normal CDFs, Phi(b) - Phi(a); the outer integral over x = R sin(theta) (which removes the
+/// square-root end singularity: dx = h dtheta) is done by adaptive Gauss-Kronrod (7/15) with
+/// break points at the density's peak and where the chord equals |m_y|. Every factor is
+/// carried as a logarithm plus a bounded mantissa (normal tails by erfc or the asymptotic
+/// erfcx series, short chords by a Hermite series), so Pc down to the smallest double and
+/// log Pc below it come out with full relative accuracy.
+
+#include <Eigen/Core>
+#include <limits>
+
+#include "cavoid/core/eigen_types.hpp"
+
+namespace cavoid {
+
+using Vector2d = Eigen::Vector2d;
+using Matrix2d = Eigen::Matrix2d;
+
+struct Pc2dOptions {
+  /// Relative accuracy requested of Pc (on the Gauss-Kronrod error estimate |K15 - G7|,
+  /// which for these analytic integrands overestimates the true error by orders of magnitude).
+  double relative_tolerance = 1e-12;
+  /// Subdivision budget of the adaptive quadrature.
+  int max_intervals = 400;
+  /// CARA's eigenvalue clipping (PcCircle, Hall et al. 2017): an eigenvalue of the 2x2
+  /// covariance below (clip_factor * HBR)^2 is raised to it, and the result says so.
+  double clip_factor = 1e-4;
+};
+
+struct Pc2dResult {
+  /// Probability of collision; may be subnormal, and 0 only when below the smallest double.
+  double pc = 0.0;
+  /// ln(Pc), accurate even where pc underflows.
+  double log_pc = -std::numeric_limits<double>::infinity();
+  /// Gradient of ln(Pc) with respect to the miss vector [1/m] (encounter-plane frame of the input).
+  Vector2d grad_log_pc = Vector2d::Zero();
+  /// True when an eigenvalue of the covariance was clipped (non-positive-definite input).
+  bool covariance_remediated = false;
+  /// Quadrature's estimate of |error| / Pc, and whether it met the tolerance.
+  double relative_error_estimate = 0.0;
+  bool converged = false;
+  /// Integrand evaluations.
+  int evaluations = 0;
+};
+
+/// Pc for a hard-body disk of radius hbr_m centred at the origin of the encounter plane and
+/// a relative position ~ N(miss_m, covariance_m2). Throws cavoid::invalid_argument for a
+/// non-finite input, a negative or zero HBR, or a covariance whose largest eigenvalue is not
+/// positive (nothing to clip to); clips smaller non-positive eigenvalues as CARA does.
+Pc2dResult pc_2d(const Vector2d& miss_m, const Matrix2d& covariance_m2, double hbr_m, const Pc2dOptions& options = {});
+
+/// The same, precomputed for one covariance and HBR and evaluated at many miss vectors
+/// (the manoeuvre planner's inner loop). Construction validates and remediates.
+class Pc2dKernel {
+ public:
+  Pc2dKernel(const Matrix2d& covariance_m2, double hbr_m, const Pc2dOptions& options = {});
+
+  Pc2dResult operator()(const Vector2d& miss_m) const;
+
+  double hbr_m() const { return hbr_m_; }
+  /// The covariance actually used (after clipping).
+  const Matrix2d& covariance_m2() const { return covariance_; }
+  bool covariance_remediated() const { return remediated_; }
+  /// Eigen decomposition of covariance_m2(): columns of axes() are unit eigenvectors,
+  /// sigma_m() the standard deviations along them, sigma(0) >= sigma(1).
+  const Matrix2d& axes() const { return axes_; }
+  const Vector2d& sigma_m() const { return sigma_; }
+
+ private:
+  double hbr_m_;
+  Pc2dOptions options_;
+  Matrix2d covariance_;
+  Matrix2d axes_;
+  Vector2d sigma_;
+  bool remediated_ = false;
+};
+
+namespace detail {
+/// ln(Phi(b) - Phi(a)) for a <= b, standard normal (exact in the far tails); exposed for tests.
+double log_normal_interval(double a, double b);
+}  // namespace detail
+
+}  // namespace cavoid

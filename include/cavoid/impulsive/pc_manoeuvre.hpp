@@ -1,0 +1,48 @@
+#pragma once
+/// @file pc_manoeuvre.hpp
+/// Planning layer for Pc-sized manoeuvres: the exact planner (conjunction/exact_avoidance.hpp)
+/// and, independently, cavoid's NLopt planner on the PcCriterion; burn-time sweeps with the
+/// propellant of a thruster (memo Table 2 at its maximum I_sp, rocket equation from the
+/// pre-burn mass). It lives in impulsive/ because it combines conjunction/ with the NLopt
+/// planner and the propellant model.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "cavoid/conjunction/avoidance.hpp"
+#include "cavoid/conjunction/exact_avoidance.hpp"
+#include "cavoid/core/burn_window.hpp"
+#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/impulsive/thrusters.hpp"
+
+namespace cavoid {
+
+/// NLopt multistart on the PcCriterion of `problem` over `window` (fixed or free burn time),
+/// impulse components bounded by dv_max_mps. Never throws for a numerical failure.
+NloptResult solve_avoidance_nlopt(const AvoidanceProblem& problem, const BurnWindow& window, double dv_max_mps = 100.0,
+                                  const NloptOptions& options = {});
+
+/// Thruster and spacecraft mass for propellant_kg.
+struct PropellantModel {
+  Thruster thruster;
+  /// Mass before the burn [kg].
+  double mass_kg = 1.0;
+  /// Propellant [kg] for dv_mps at the thruster's maximum I_sp.
+  double propellant_kg(double dv_mps) const;
+};
+
+/// One burn time of a sweep: the exact burn, and the propellant if a model is given.
+struct AvoidanceSweepRow {
+  AvoidanceBurn burn;
+  std::optional<double> propellant_kg;
+};
+
+/// Burn times from window.t_max_before_tca_s down to t_min in steps of step_s (the last step
+/// may be shorter; a fixed window gives one row), each planned exactly and handed to `row`
+/// as it is computed (memory does not grow with the number of rows).
+void sweep_avoidance(const ExactAvoidancePlanner& planner, const BurnWindow& window, double step_s,
+                     const std::optional<PropellantModel>& propellant,
+                     const std::function<void(const AvoidanceSweepRow&)>& row);
+
+}  // namespace cavoid

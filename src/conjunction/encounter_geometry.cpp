@@ -1,0 +1,73 @@
+// Encounter-plane geometry of a conjunction; see encounter_geometry.hpp.
+#include "cavoid/conjunction/encounter_geometry.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+
+#include "cavoid/core/errors.hpp"
+
+namespace cavoid {
+namespace {
+
+void check_object(const ConjunctionObject& o, const std::string& which) {
+  for (int i = 0; i < 3; ++i) {
+    detail::require_finite((which + " position [m]").c_str(), o.r_m(i));
+    detail::require_finite((which + " velocity [m/s]").c_str(), o.v_mps(i));
+  }
+  for (int i = 0; i < 36; ++i) detail::require_finite((which + " RTN covariance element").c_str(), o.covariance_rtn(i));
+  static const char* names[3] = {"CR_R", "CT_T", "CN_N"};
+  for (int i = 0; i < 3; ++i)
+    if (o.covariance_rtn(i, i) < 0.0)
+      detail::throw_invalid(which + " variance " + names[i] + " [m^2]", o.covariance_rtn(i, i), "must be >= 0");
+}
+
+}  // namespace
+
+Matrix3d rtn_to_inertial(const Vector3d& r_m, const Vector3d& v_mps) {
+  const double r = r_m.norm();
+  const Vector3d h = r_m.cross(v_mps);
+  const double hn = h.norm();
+  if (!(r > 0.0) || !(hn > 1e-12 * r * v_mps.norm()))
+    detail::throw_invalid("|r x v| [m^2/s]", hn, "must be > 0 (position zero or parallel to velocity: no RTN frame)");
+  Matrix3d m;
+  m.col(0) = r_m / r;
+  m.col(2) = h / hn;
+  m.col(1) = m.col(2).cross(m.col(0));
+  return m;
+}
+
+EncounterGeometry encounter_geometry(const Conjunction& c) {
+  check_object(c.object1, "object 1");
+  check_object(c.object2, "object 2");
+  EncounterGeometry g;
+  g.relative_position_m = c.object1.r_m - c.object2.r_m;
+  g.relative_velocity_mps = c.object1.v_mps - c.object2.v_mps;
+  g.miss_distance_m = g.relative_position_m.norm();
+  g.relative_speed_mps = g.relative_velocity_mps.norm();
+  if (!(g.relative_speed_mps > 0.0))
+    detail::throw_invalid("relative speed [m/s]", g.relative_speed_mps, "must be > 0 for an encounter plane");
+  const Matrix3d m1 = rtn_to_inertial(c.object1.r_m, c.object1.v_mps);
+  const Matrix3d m2 = rtn_to_inertial(c.object2.r_m, c.object2.v_mps);
+  const Matrix3d p1 = c.object1.covariance_rtn.topLeftCorner<3, 3>();
+  const Matrix3d p2 = c.object2.covariance_rtn.topLeftCorner<3, 3>();
+  // Symmetrise: a CDM gives the lower triangle, and Matrix6d may carry both.
+  g.combined_covariance_m2 =
+      m1 * (0.5 * (p1 + p1.transpose())) * m1.transpose() + m2 * (0.5 * (p2 + p2.transpose())) * m2.transpose();
+
+  const Vector3d along = g.relative_velocity_mps / g.relative_speed_mps;
+  Vector3d e1 = g.relative_position_m - g.relative_position_m.dot(along) * along;
+  if (!(e1.norm() > 1e-12 * std::max(1.0, g.miss_distance_m))) {
+    // Zero miss in the plane: any in-plane axis will do; take the one closest to object 1's radial.
+    e1 = m1.col(0) - m1.col(0).dot(along) * along;
+    if (e1.norm() < 1e-6) e1 = m1.col(2) - m1.col(2).dot(along) * along;
+  }
+  e1.normalize();
+  g.plane_axes.col(0) = e1;
+  g.plane_axes.col(1) = along.cross(e1);
+  g.miss_m = g.plane_axes.transpose() * g.relative_position_m;
+  g.covariance_m2 = g.plane_axes.transpose() * g.combined_covariance_m2 * g.plane_axes;
+  return g;
+}
+
+}  // namespace cavoid

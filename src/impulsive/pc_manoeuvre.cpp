@@ -1,0 +1,45 @@
+// Planning layer for Pc-sized manoeuvres; see pc_manoeuvre.hpp.
+#include "cavoid/impulsive/pc_manoeuvre.hpp"
+
+#include <cmath>
+
+#include "cavoid/conjunction/pc_criterion.hpp"
+#include "cavoid/core/errors.hpp"
+#include "cavoid/impulsive/propellant.hpp"
+
+namespace cavoid {
+
+NloptResult solve_avoidance_nlopt(const AvoidanceProblem& problem, const BurnWindow& window, double dv_max_mps,
+                                  const NloptOptions& options) {
+  window.validate();
+  const PcCriterion criterion(problem);
+  // The planner's API before the LinearTransitionModel refactor: a circular orbit and the window ends.
+  return solve_nlopt(ImpulsiveProblem{problem.model().orbit(), &criterion, window.t_min_before_tca_s,
+                                      window.t_max_before_tca_s, dv_max_mps},
+                     options);
+}
+
+double PropellantModel::propellant_kg(double dv_mps) const {
+  return propellant_from_initial_mass_kg(dv_mps, thruster.exhaust_velocity_max_mps(), mass_kg);
+}
+
+void sweep_avoidance(const ExactAvoidancePlanner& planner, const BurnWindow& window, double step_s,
+                     const std::optional<PropellantModel>& propellant,
+                     const std::function<void(const AvoidanceSweepRow&)>& row) {
+  window.validate("--from-h/--to-h");
+  detail::require_positive("burn-time step (--step-s) [s]", step_s);
+  if (propellant) detail::require_positive("spacecraft mass (--mass-kg) [kg]", propellant->mass_kg);
+  const double from = window.t_max_before_tca_s, to = window.t_min_before_tca_s;
+  for (long i = 0;; ++i) {
+    const double t = std::max(to, from - static_cast<double>(i) * step_s);
+    AvoidanceSweepRow r;
+    r.burn = planner.plan_at(t);
+    if (propellant && (r.burn.status == AvoidanceStatus::ok || r.burn.status == AvoidanceStatus::uncertified ||
+                       r.burn.status == AvoidanceStatus::not_needed))
+      r.propellant_kg = propellant->propellant_kg(r.burn.dv_norm_mps);
+    row(r);
+    if (t <= to) break;
+  }
+}
+
+}  // namespace cavoid
