@@ -5,6 +5,7 @@
 
 #include "cavoid/conjunction/avoidance.hpp"
 #include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/collision_probability.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
