@@ -101,6 +101,19 @@ double ExactAvoidancePlanner::rho_exact(double alpha, double guess) const {
     const double v = problem_.violation(rho * lu, &grad) + margin;
     return std::pair<double, double>(v, grad.dot(lu));
   };
+  // Plain Newton from the guess first (the interpolated boundary is within ~1e-8 of the root,
+  // so it converges in one or two steps); the bracketed search below if it does not.
+  if (guess > 0.0) {
+    double x = guess;
+    for (int k = 0; k < 6; ++k) {
+      const auto [f, df] = fd(x);
+      if (!std::isfinite(f) || !(df < 0.0)) break;
+      const double next = x - f / df;
+      if (!(next > 0.5 * x && next < 2.0 * x)) break;
+      if (std::abs(next - x) <= 1e-14 * x) return next;
+      x = next;
+    }
+  }
   // Bracket [lo, hi] around the guess: v + margin > 0 at lo, < 0 at hi (v decreases along the ray).
   double lo = 0.0, hi = std::max(guess, 1e-3) * 1.01;
   if (guess > 0.0) {
@@ -222,10 +235,11 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   std::vector<Vector2d> zs(total);
   double best_cost = std::numeric_limits<double>::infinity();
   Vector2d best_point = points_[0];
+  double best_alpha = 0.0;
   for (int j = 0; j < total; ++j) {
     zs[j] = to_z(points_[j]);
     const double c = zs[j].norm();
-    if (c < best_cost) best_cost = c, best_point = points_[j];
+    if (c < best_cost) best_cost = c, best_point = points_[j], best_alpha = h * j;
   }
   std::vector<Arc> heap;
   heap.reserve(static_cast<std::size_t>(total) + 2 * static_cast<std::size_t>(options_.max_splits) + 4);
@@ -269,7 +283,7 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
     }
     const Vector2d b = boundary_point(split, rho);
     const Vector2d z = to_z(b);
-    if (z.norm() < best_cost) best_cost = z.norm(), best_point = b;
+    if (z.norm() < best_cost) best_cost = z.norm(), best_point = b, best_alpha = split;
     for (const Arc& child : {Arc{arc.a0, split, arc.rho0, rho, arc.z0, z, chord_distance(arc.z0, z)},
                              Arc{split, arc.a1, rho, arc.rho1, z, arc.z1, chord_distance(z, arc.z1)}}) {
       if (child.lower < best_cost) {
@@ -279,6 +293,37 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
     }
   }
   if (heap.empty()) certified = true;
+  // Polish: secant steps on dc/dalpha with the exact boundary (rho' by implicit
+  // differentiation), kept only while they lower the cost. The bound above certifies the
+  // basin; this settles the point to rounding within it.
+  auto exact_slope = [&](double alpha, Vector2d& point) {
+    const double rho = rho_exact(alpha, rho_interpolated(alpha));
+    if (!std::isfinite(rho)) return nan_value;
+    const Vector2d uu = unit(alpha), up(-uu(1), uu(0));
+    point = boundary_point(alpha, rho);
+    Vector2d grad;
+    problem_.violation(point, &grad);
+    const double radial = grad.dot(whitening_ * uu);
+    const double drho = radial != 0.0 ? -rho * grad.dot(whitening_ * up) / radial : 0.0;
+    const Vector2d db = whitening_ * (drho * uu + rho * up);
+    return 2.0 * to_z(point).dot(reduce * db);
+  };
+  {
+    Vector2d p0, p1;
+    double a0 = best_alpha, a1 = best_alpha + 1e-4 * h;
+    double s0 = exact_slope(a0, p0), s1 = exact_slope(a1, p1);
+    for (int k = 0; k < 6 && std::isfinite(s0) && std::isfinite(s1) && s1 != s0; ++k) {
+      const double a2 = a1 - s1 * (a1 - a0) / (s1 - s0);
+      if (!(std::abs(a2 - best_alpha) < h)) break;
+      Vector2d p2;
+      const double s2 = exact_slope(a2, p2);
+      if (!std::isfinite(s2)) break;
+      const double c2 = to_z(p2).norm();
+      if (c2 <= best_cost) best_cost = c2, best_point = p2, best_alpha = a2;
+      if (std::abs(a2 - a1) <= 1e-13 * std::max(1.0, std::abs(a2))) break;
+      a0 = a1, s0 = s1, a1 = a2, s1 = s2;
+    }
+  }
   double lower_bound = best_cost;
   for (const Arc& arc : heap) lower_bound = std::min(lower_bound, arc.lower);
   burn.dv_rtn_mps = v * (reduce * (best_point - m0));

@@ -164,10 +164,11 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
   const Frame frame{hbr_m_, sigma_(0), sigma_(1), m(0), m(1), std::log(sigma_(0)) + log_sqrt_2pi};
   constexpr double half_pi = constants::pi / 2;
 
-  // Break points: the density's peak across the disk, and where the chord half-length equals |m_y|.
+  // Break points: only where the density has features narrower than the disk (a sigma below
+  // the HBR); otherwise the integrand is one smooth bump across it.
   std::vector<double> cuts{-half_pi, half_pi};
-  if (std::abs(m(0)) < hbr_m_) cuts.push_back(std::asin(m(0) / hbr_m_));
-  if (std::abs(m(1)) < hbr_m_) {
+  if (std::abs(m(0)) < hbr_m_ && sigma_(0) < hbr_m_) cuts.push_back(std::asin(m(0) / hbr_m_));
+  if (std::abs(m(1)) < hbr_m_ && sigma_(1) < hbr_m_) {
     const double c = std::acos(std::abs(m(1)) / hbr_m_);
     cuts.push_back(c);
     cuts.push_back(-c);
@@ -180,7 +181,7 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
   result.covariance_remediated = remediated_;
   double log_scale = std::numeric_limits<double>::quiet_NaN();  // set from the first nodes
   std::vector<Interval> heap;
-  heap.reserve(static_cast<std::size_t>(options_.max_intervals) + 8);
+  heap.reserve(32);
   double total = 0.0, total_x = 0.0, total_y = 0.0, total_err = 0.0;
 
   Node nodes[15];

@@ -62,7 +62,7 @@ struct ExactAvoidanceOptions {
   int boundary_points = 96;
   /// Branch and bound stops when no arc of the boundary can hold a burn cheaper than the best
   /// found by more than this fraction (the certificate of the global minimum), ...
-  double certificate_gap = 1e-9;
+  double certificate_gap = 1e-7;
   /// ... or, uncertified, after this many arc splits (each one root find on the boundary).
   int max_splits = 400;
   /// The burn lands at v = -margin (Pc = max_pc e^-margin), so rounding never leaves it above.

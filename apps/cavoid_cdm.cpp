@@ -1,0 +1,366 @@
+// cavoid-cdm: collision probability of CCSDS conjunction data messages and the minimum burn that
+// brings it below a threshold. Parses, calls the library, streams CSV.
+#include <CLI/CLI.hpp>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cavoid/cavoid.hpp"
+#include "cli_exit.hpp"
+#include "cli_validators.hpp"
+
+namespace {
+
+using cavoid::cli::finite_positive;
+
+const char* const program = "cavoid-cdm";
+
+/// A probability strictly inside (0, 1), as a decimal number (no hex, nan, inf or junk).
+const CLI::Validator open_probability(
+    [](std::string& text) -> std::string {
+      const char* begin = text.c_str();
+      char* end = nullptr;
+      const bool decimal = !text.empty() && text.find_first_of("xXpP") == std::string::npos &&
+                           !std::isspace(static_cast<unsigned char>(text[0]));
+      const double value = decimal ? std::strtod(begin, &end) : 0.0;
+      if (!decimal || end == begin || *end != '\0' || !std::isfinite(value))
+        return "'" + text + "' is not a decimal number";
+      return value > 0.0 && value < 1.0 ? std::string() : "'" + text + "' is not in the open interval (0, 1)";
+    },
+    "PC");
+
+/// Options shared by plan and tradespace.
+struct PlanInputs {
+  std::vector<std::string> files;
+  std::optional<double> hbr_m;
+  double max_pc = 1e-4;
+  std::optional<double> min_miss_m;
+  double from_h = 24.0, to_h = 1.0, step_s = 60.0;
+  int object = 1;
+  std::string out = "-";
+};
+
+void warn(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << program << ": warning: " << w << "\n";
+}
+
+cavoid::Conjunction read(const std::string& path) {
+  cavoid::Conjunction c = cavoid::read_conjunction(path);
+  c.source = path;
+  warn(c.warnings);
+  return c;
+}
+
+double resolve_hbr(const cavoid::Conjunction& c, const std::optional<double>& user) {
+  const cavoid::HardBodyRadius hbr = cavoid::resolve_hard_body_radius(c, user);
+  warn(hbr.warnings);
+  return hbr.hbr_m;
+}
+
+cavoid::AvoidanceRequirement requirement(const PlanInputs& in) {
+  auto r = in.min_miss_m ? cavoid::AvoidanceRequirement::miss_at_least(*in.min_miss_m)
+                         : cavoid::AvoidanceRequirement::pc_at_most(in.max_pc);
+  r.validate();
+  return r;
+}
+
+cavoid::BurnWindow window(const PlanInputs& in) {
+  if (in.from_h < in.to_h)
+    throw cavoid::invalid_argument("--from-h = " + cavoid::format_shortest(in.from_h) +
+                                   " is below --to-h = " + cavoid::format_shortest(in.to_h) +
+                                   ": burns go from --from-h hours before TCA down to --to-h");
+  cavoid::BurnWindow w{in.to_h * 3600.0, in.from_h * 3600.0};
+  w.validate("--from-h/--to-h");
+  return w;
+}
+
+int run_pc(const std::vector<std::string>& files, const std::optional<double>& hbr_m, const std::string& miss,
+           const std::string& out) {
+  const auto convention = miss == "cara" ? cavoid::MissConvention::cara_pc_circle : cavoid::MissConvention::projected;
+  cavoid::AtomicOutputFile file(out);
+  cavoid::CsvWriter csv(file.stream());
+  for (const char* c :
+       {"file", "message_id", "tca_utc", "object1", "object2", "ref_frame", "miss_m", "relative_speed_mps", "hbr_m",
+        "pc", "covariance_remediated", "log10_pc", "encounter_miss_m", "hbr_source"})
+    csv.field(std::string(c));
+  csv.end_row();
+  for (const auto& path : files) {
+    const cavoid::Conjunction c = read(path);
+    const cavoid::HardBodyRadius hbr = cavoid::resolve_hard_body_radius(c, hbr_m);
+    warn(hbr.warnings);
+    const cavoid::ConjunctionPc r = cavoid::conjunction_pc(c, hbr.hbr_m, convention);
+    if (!r.pc.converged)
+      throw cavoid::convergence_error(path + ": Pc quadrature did not reach its tolerance (estimate " +
+                                      cavoid::format_shortest(r.pc.relative_error_estimate) + ")");
+    csv.field(path).field(c.message_id).field(c.tca_utc).field(c.object1.designator).field(c.object2.designator);
+    csv.field(c.ref_frame).field(r.geometry.miss_distance_m).field(r.geometry.relative_speed_mps).field(hbr.hbr_m);
+    csv.field(r.pc.pc).field(std::string(r.pc.covariance_remediated ? "true" : "false"));
+    csv.field(r.pc.log_pc / std::log(10.0)).field(r.miss_used_m.norm()).field(hbr.source);
+    csv.end_row();
+  }
+  file.commit();
+  return cavoid::cli::exit_ok;
+}
+
+int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::optional<double> mass_kg,
+             bool with_nlopt) {
+  if (in.files.size() > 1)
+    throw cavoid::invalid_argument(
+        "plan with several CDMs (one burn for all conjunctions) is not implemented yet: give one FILE");
+  const auto req = requirement(in);
+  const auto w = window(in);
+  cavoid::detail::require_positive("--step-s", in.step_s);
+  std::optional<cavoid::PropellantModel> propellant;
+  if (!thruster.empty()) propellant = cavoid::PropellantModel{cavoid::find_thruster(thruster), mass_kg.value_or(1.0)};
+  const cavoid::Conjunction c = read(in.files[0]);
+  const double hbr = resolve_hbr(c, in.hbr_m);
+  const cavoid::AvoidanceProblem problem(c, hbr, req, in.object);
+  const cavoid::ExactAvoidancePlanner planner(problem);
+  const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
+
+  cavoid::AtomicOutputFile file(in.out);
+  cavoid::CsvWriter csv(file.stream());
+  std::vector<std::string> columns{"t_before_tca_s",    "dv_min_mps", "dv_radial_mps", "dv_intrack_mps",
+                                   "dv_crosstrack_mps", "pc_before",  "pc_after",      "miss_before_m",
+                                   "miss_after_m",      "status"};
+  if (propellant) columns.emplace_back("propellant_kg");
+  if (with_nlopt) columns.insert(columns.end(), {"dv_nlopt_mps", "nlopt_status"});
+  for (const auto& col : columns) csv.field(col);
+  csv.end_row();
+  int exit_status = cavoid::cli::exit_ok;
+  auto write = [&](const cavoid::AvoidanceBurn& b, std::optional<double> prop) {
+    const bool has_burn = b.status != cavoid::AvoidanceStatus::failed;
+    if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified) {
+      exit_status = cavoid::cli::exit_uncertified;
+      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::avoidance_status_name(b.status) << ": "
+                << b.message << "\n";
+    }
+    csv.field(b.t_before_tca_s);
+    if (has_burn) {
+      csv.field(b.dv_norm_mps).field(b.dv_rtn_mps(0)).field(b.dv_rtn_mps(1)).field(b.dv_rtn_mps(2));
+    } else {
+      csv.empty().empty().empty().empty();
+    }
+    csv.field(before.pc);
+    if (has_burn) {
+      csv.field(b.pc_after);
+    } else {
+      csv.empty();
+    }
+    csv.field(problem.miss_before_m().norm());
+    if (has_burn) {
+      csv.field(b.miss_after_m.norm());
+    } else {
+      csv.empty();
+    }
+    csv.field(std::string(cavoid::avoidance_status_name(b.status)));
+    if (propellant) {
+      if (prop) {
+        csv.field(*prop);
+      } else {
+        csv.empty();
+      }
+    }
+    if (with_nlopt) {
+      const auto n = cavoid::solve_avoidance_nlopt(problem, cavoid::BurnWindow::at(b.t_before_tca_s));
+      if (b.status == cavoid::AvoidanceStatus::not_needed) {
+        csv.field(0.0).field(std::string("not_needed"));
+      } else if (n.status == cavoid::SolveStatus::failed) {
+        csv.empty().field(std::string("failed"));
+      } else {
+        csv.field(n.dv_norm_mps).field(std::string(cavoid::status_name(n.status)));
+      }
+    }
+    csv.end_row();
+  };
+  if (best) {
+    const cavoid::AvoidanceBurn b = planner.best_in(w, in.step_s);
+    std::optional<double> prop;
+    if (propellant && b.status != cavoid::AvoidanceStatus::failed) prop = propellant->propellant_kg(b.dv_norm_mps);
+    write(b, prop);
+  } else {
+    cavoid::sweep_avoidance(planner, w, in.step_s, propellant,
+                            [&](const cavoid::AvoidanceSweepRow& r) { write(r.burn, r.propellant_kg); });
+  }
+  file.commit();
+  return exit_status;
+}
+
+int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int dv_points) {
+  if (in.files.size() > 1) throw cavoid::invalid_argument("tradespace takes one FILE");
+  const auto req = requirement(in);
+  const auto w = window(in);
+  cavoid::detail::require_positive("--step-s", in.step_s);
+  const cavoid::Conjunction c = read(in.files[0]);
+  const double hbr = resolve_hbr(c, in.hbr_m);
+  const cavoid::AvoidanceProblem problem(c, hbr, req, in.object);
+  const cavoid::ExactAvoidancePlanner planner(problem);
+  const cavoid::Vector2d m0 = problem.miss_before_m();
+
+  // The dv axis: up to --dv-max-mps, or twice the largest minimum dv over the window.
+  double dv_max = dv_max_mps.value_or(0.0);
+  if (!dv_max_mps) {
+    cavoid::sweep_avoidance(planner, w, in.step_s, std::nullopt, [&](const cavoid::AvoidanceSweepRow& r) {
+      if (r.burn.status == cavoid::AvoidanceStatus::ok) dv_max = std::max(dv_max, 2.0 * r.burn.dv_norm_mps);
+    });
+    if (!(dv_max > 0.0)) dv_max = 1.0;
+  }
+  cavoid::AtomicOutputFile file(in.out);
+  cavoid::CsvWriter csv(file.stream());
+  for (const char* col : {"t_before_tca_s", "dv_mps", "pc_optimal_direction", "pc_radial", "pc_intrack",
+                          "pc_crosstrack", "dv_min_mps", "threshold_pc", "status"})
+    csv.field(std::string(col));
+  csv.end_row();
+  auto pc_along = [&](const cavoid::Matrix23d& a, const cavoid::Vector3d& dv) { return problem.pc(m0 + a * dv).pc; };
+  int exit_status = cavoid::cli::exit_ok;
+  cavoid::sweep_avoidance(planner, w, in.step_s, std::nullopt, [&](const cavoid::AvoidanceSweepRow& r) {
+    const cavoid::AvoidanceBurn& b = r.burn;
+    const double t = b.t_before_tca_s;
+    const cavoid::Matrix23d a = problem.miss_from_impulse(t);
+    if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified)
+      exit_status = cavoid::cli::exit_uncertified;
+    // Direction of the minimum burn at this time (radial if none is needed).
+    const cavoid::Vector3d dir =
+        b.dv_norm_mps > 0.0 ? cavoid::Vector3d(b.dv_rtn_mps / b.dv_norm_mps) : cavoid::Vector3d(1.0, 0.0, 0.0);
+    for (int k = 0; k < dv_points; ++k) {
+      const double dv = dv_max * k / (dv_points - 1);
+      csv.field(t).field(dv).field(pc_along(a, dv * dir));
+      for (int axis = 0; axis < 3; ++axis) {
+        cavoid::Vector3d e = cavoid::Vector3d::Zero();
+        e(axis) = dv;
+        csv.field(std::min(pc_along(a, e), pc_along(a, -e)));  // the better sign
+      }
+      if (b.status == cavoid::AvoidanceStatus::failed) {
+        csv.empty();
+      } else {
+        csv.field(b.dv_norm_mps);
+      }
+      csv.field(req.kind == cavoid::AvoidanceRequirement::Kind::max_pc ? req.max_pc : 0.0);
+      csv.field(std::string(cavoid::avoidance_status_name(b.status)));
+      csv.end_row();
+    }
+  });
+  file.commit();
+  return exit_status;
+}
+
+void add_plan_options(CLI::App& cmd, PlanInputs& in) {
+  cmd.add_option("FILE", in.files, "CDM file(s), KVN or XML")->required()->check(CLI::ExistingFile);
+  cmd.add_option("--hbr-m", in.hbr_m, "Combined hard-body radius [m] (default: from the CDM)")->check(finite_positive);
+  auto* max_pc =
+      cmd.add_option("--max-pc", in.max_pc, "Pc threshold, in (0, 1)")->check(open_probability)->capture_default_str();
+  cmd.add_option("--min-miss-m", in.min_miss_m, "Instead of a Pc threshold: encounter-plane miss distance to reach [m]")
+      ->check(finite_positive)
+      ->excludes(max_pc);
+  cmd.add_option("--from-h", in.from_h, "Earliest burn [h before TCA]")->check(finite_positive)->capture_default_str();
+  cmd.add_option("--to-h", in.to_h, "Latest burn [h before TCA] (<= --from-h)")
+      ->check(finite_positive)
+      ->capture_default_str();
+  cmd.add_option("--step-s", in.step_s, "Burn-time step [s]")->check(finite_positive)->capture_default_str();
+  cmd.add_option("--manoeuvring-object", in.object, "Which object burns: 1 or 2")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd.add_option("--out", in.out, "Output CSV ('-' for standard output)")->capture_default_str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "cavoid-cdm: 2-D probability of collision (Pc) of CCSDS conjunction data messages (CDM 1.0 and\n"
+      "the 2.0 draft, KVN or XML) and the minimum impulsive burn that brings it below a threshold.\n\n"
+      "Pc: both objects' RTN position covariances are rotated to the inertial frame with their own\n"
+      "state and summed; the encounter plane is perpendicular to the relative velocity; Pc is the\n"
+      "Gaussian integral over the hard-body disk, exact to ~1e-12 relative (down to 1e-308, and\n"
+      "log10_pc below that). A non-positive-definite 2x2 covariance is eigenvalue-clipped as CARA\n"
+      "does ((1e-4 HBR)^2) and covariance_remediated says so. HBR: --hbr-m, else the CDM 2.0 HBR\n"
+      "keywords summed, else a `COMMENT HBR = ...` line, else an error.\n\n"
+      "Burns (plan, tradespace): dv in the manoeuvring object's RTN frame at the burn (radial,\n"
+      "in-track, cross-track), Clohessy-Wiltshire about a circular orbit of its vis-viva semi-major\n"
+      "axis (mu = 3.986004418e14 m^3/s^2); encounter plane and covariance held fixed. Valid for\n"
+      "high relative speed (short encounters), lead times of hours to a few days, near-circular orbits.\n"
+      "See docs/conjunction.md.\n\n" +
+          std::string(cavoid::cli::exit_status_help()),
+      program};
+  app.set_version_flag("--version", CAVOID_VERSION_STRING);
+  app.require_subcommand(1);
+
+  std::vector<std::string> pc_files;
+  std::optional<double> pc_hbr;
+  std::string pc_out = "-", miss = "projected";
+  auto* pc_cmd = app.add_subcommand(
+      "pc",
+      "Pc of each FILE, one CSV row per file in the order given:\n"
+      "file (as given), message_id, tca_utc, object1, object2 (designators), ref_frame, miss_m (|r1 - r2| at\n"
+      "TCA), relative_speed_mps, hbr_m, pc, covariance_remediated (true|false), log10_pc, encounter_miss_m\n"
+      "(the miss integrated over: projected on the encounter plane, or |r| with --miss cara), hbr_source\n"
+      "(user|cdm|comment).");
+  pc_cmd->add_option("FILE", pc_files, "CDM file(s)")->required()->check(CLI::ExistingFile);
+  pc_cmd->add_option("--hbr-m", pc_hbr, "Combined hard-body radius [m] (default: from the CDM)")
+      ->check(finite_positive);
+  pc_cmd
+      ->add_option("--miss", miss,
+                   "projected: the relative position projected on the encounter plane (= CARA's Pc2D, states\n"
+                   "at the true TCA); cara: |r| along its in-plane direction, as CARA's PcCircle (= Pc2D_NoAdj)")
+      ->check(CLI::IsMember({"projected", "cara"}))
+      ->capture_default_str();
+  pc_cmd->add_option("--out", pc_out, "Output CSV ('-' for standard output)")->capture_default_str();
+
+  PlanInputs plan_in;
+  bool best = false, with_nlopt = false;
+  std::string thruster;
+  std::optional<double> mass_kg;
+  auto* plan_cmd = app.add_subcommand(
+      "plan",
+      "Minimum-|dv| burn that brings Pc to --max-pc (default 1e-4) or the encounter-plane miss to\n"
+      "--min-miss-m, one CSV row per burn time from --from-h down to --to-h hours before TCA in steps\n"
+      "of --step-s (--from-h 6 --to-h 6: one row), or with --best the one row at the optimal burn time\n"
+      "in that window. Columns: t_before_tca_s, dv_min_mps, dv_radial_mps, dv_intrack_mps,\n"
+      "dv_crosstrack_mps (RTN at the burn), pc_before, pc_after, miss_before_m, miss_after_m (encounter-\n"
+      "plane miss), status (ok | not_needed: already below, dv 0 | uncertified | failed: empty cells),\n"
+      "then propellant_kg with --thruster (rocket equation at its maximum I_sp from --mass-kg), then\n"
+      "dv_nlopt_mps,nlopt_status with --nlopt (NLopt multistart, 2 starts: an independent check; the\n"
+      "feasible set is not convex and it can stop in a worse local minimum).");
+  add_plan_options(*plan_cmd, plan_in);
+  plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");
+  auto* thruster_opt =
+      plan_cmd->add_option("--thruster", thruster, "Add propellant_kg for this thruster: " + cavoid::thruster_names());
+  plan_cmd->add_option("--mass-kg", mass_kg, "Spacecraft mass before the burn [kg], for propellant_kg")
+      ->check(finite_positive)
+      ->needs(thruster_opt);
+  plan_cmd->add_flag("--nlopt", with_nlopt, "Also solve each row with NLopt");
+
+  PlanInputs trade_in;
+  trade_in.step_s = 600.0;
+  std::optional<double> dv_max_mps;
+  int dv_points = 41;
+  auto* trade_cmd = app.add_subcommand(
+      "tradespace",
+      "The operator's trade space: for each burn time (--from-h down to --to-h, --step-s, default 600 s)\n"
+      "and each dv magnitude on [0, --dv-max-mps] (--dv-points values), the Pc after the burn. Columns:\n"
+      "t_before_tca_s, dv_mps, pc_optimal_direction (along that time's minimum-dv direction),\n"
+      "pc_radial, pc_intrack, pc_crosstrack (pure axis burns, the better sign), dv_min_mps (the minimum\n"
+      "dv at that time), threshold_pc (0 with --min-miss-m), status (of the minimum-dv solve).\n"
+      "docs/make_conjunction_figures.py turns it into a figure.");
+  add_plan_options(*trade_cmd, trade_in);
+  trade_cmd->add_option("--dv-max-mps", dv_max_mps, "Largest dv [m/s] (default: twice the largest minimum dv)")
+      ->check(finite_positive);
+  trade_cmd->add_option("--dv-points", dv_points, "Number of dv values (>= 2)")
+      ->check(CLI::Range(2, 100000))
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? cavoid::cli::exit_ok : cavoid::cli::exit_bad_input;
+  }
+  return cavoid::cli::run_reporting_errors(program, [&]() -> int {
+    if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
+    if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
+    return run_tradespace(trade_in, dv_max_mps, dv_points);
+  });
+}
