@@ -1,9 +1,7 @@
 // cavoid-cdm: collision probability of CCSDS conjunction data messages and the minimum burn that
 // brings it below a threshold. Parses, calls the library, streams CSV.
 #include <CLI/CLI.hpp>
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -20,18 +18,8 @@ using cavoid::cli::finite_positive;
 const char* const program = "cavoid-cdm";
 
 /// A probability strictly inside (0, 1), as a decimal number (no hex, nan, inf or junk).
-const CLI::Validator open_probability(
-    [](std::string& text) -> std::string {
-      const char* begin = text.c_str();
-      char* end = nullptr;
-      const bool decimal = !text.empty() && text.find_first_of("xXpP") == std::string::npos &&
-                           !std::isspace(static_cast<unsigned char>(text[0]));
-      const double value = decimal ? std::strtod(begin, &end) : 0.0;
-      if (!decimal || end == begin || *end != '\0' || !std::isfinite(value))
-        return "'" + text + "' is not a decimal number";
-      return value > 0.0 && value < 1.0 ? std::string() : "'" + text + "' is not in the open interval (0, 1)";
-    },
-    "PC");
+const CLI::Validator open_probability =
+    cavoid::cli::number_validator([](double v) { return v > 0.0 && v < 1.0; }, "in the open interval (0, 1)", "PC");
 
 /// Options shared by plan and tradespace.
 struct PlanInputs {

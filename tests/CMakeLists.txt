@@ -15,15 +15,19 @@ add_executable(cavoid_tests
   conjunction/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
+  electrostatic/charge_schedule_property.test.cpp
   electrostatic/charged_simulation.test.cpp
   electrostatic/coulomb.test.cpp
+  electrostatic/encounter_flight.test.cpp
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
   impulsive/pc_manoeuvre.test.cpp
   impulsive/propellant.test.cpp
   impulsive/sweep.test.cpp
   impulsive/thrusters.test.cpp
+  io/charge_csv.test.cpp
   io/csv_writer.test.cpp
+  io/output_file.test.cpp
   numerics/cvode_integrator.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp)
@@ -67,12 +71,77 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(negative_box 2 "--box-km" --box-km 1,-1,1)
   cavoid_cli_test(nan_altitude 2 "--altitude-km" --altitude-km nan)
   cavoid_cli_test(zero_altitude 2 "--altitude-km" --altitude-km 0)
-  cavoid_cli_test(empty_window 2 "to_before_tca_s = 72000" --from-h 1 --to-h 20)
+  cavoid_cli_test(empty_window 2 "--to-h 20 is earlier than --from-h 1" --from-h 1 --to-h 20)
   cavoid_cli_test(unknown_thruster 2 "unknown thruster 'warp'" --thruster warp)
   cavoid_cli_test(unknown_regime 2 "--regime" --regime meo)
   cavoid_cli_test(box_wrong_count 2 "--box-km" --box-km 1,1)
   cavoid_cli_test(unwritable_output 1 "cannot open" --out /nonexistent-dir/x.csv)
+  # Strict number parsing (apps/cli_validators.hpp): the message quotes the text as typed.
+  cavoid_cli_test(box_empty_field 2 "'1,,1': field 2 is empty" --box-km 1,,1)
+  cavoid_cli_test(box_four_fields 2 "has 4 fields" --box-km 1,2,3,4)
+  cavoid_cli_test(box_hex 2 "'0x10' is not a decimal number" --box-km 0x10,1,1)
+  cavoid_cli_test(box_not_positive 2 "field 3 is not > 0" --box-km 1,1,0)
+  cavoid_cli_test(seed_negative 2 "'-1' is not in the range 0 to 18446744073709551615" --seed -1)
+  cavoid_cli_test(starts_fraction 2 "'1.5' is not a whole number" --starts 1.5)
+  cavoid_cli_test(from_h_overflow 2 "'1e999' is too large for a double" --from-h 1e999)
+  cavoid_cli_test(step_trailing_junk 2 "'60s' is not a number" --step-s 60s)
   cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
+  # Issue 8, class 2: a request beyond the documented row limit is refused before any work.
+  cavoid_cli_test(row_limit 2 "implies 99623077 burn times x 1 regime(s) = 99623077 rows, more than the limit of 10000000"
+    --step-s 0.0026 --method closed --regime leo)
+  cavoid_cli_test(row_limit_counts_regimes 2 "implies 5180401 burn times x 2 regime(s) = 10360802 rows" --step-s 0.05
+    --method closed)
+  # Class 4: valid input, no solution (no burn time reachable within --dv-max-mps): exit 4, nothing written.
+  cavoid_cli_test(no_manoeuvre_within_dv_max 4 "can leave the box with every impulse component within --dv-max-mps 1e-6"
+    --dv-max-mps 1e-6 --regime geo --from-h 2 --to-h 1 --step-s 600)
+  # Class 5: inputs that used to overflow inside, or leave the physical domain, are input errors.
+  cavoid_cli_test(earth_radius_huge 2 "--earth-radius-km 1e100 is larger than the Sun" --earth-radius-km 1e100 --method closed)
+  cavoid_cli_test(mu_huge 2 "--mu-km3ps2 1e300 is larger than the Sun's" --mu-km3ps2 1e300 --method closed)
+  cavoid_cli_test(orbit_too_small 2 "gives a mean motion n = sqrt(mu/a^3) = inf"
+    --earth-radius-km 1e-200 --altitude-km 1e-200 --regime leo --method closed)
+  cavoid_cli_test(burn_too_late 2 "--to-h 1e-300: leo: t_before_tca_s = 3.6e-297 s is invalid: leaving the box needs dv"
+    --from-h 1e-300 --to-h 1e-300 --regime leo --method closed)
+  cavoid_cli_test(burn_too_early 2 "--from-h 1e151: leo orbit phase n t" --from-h 1e151 --regime leo --method closed)
+  cavoid_cli_test(box_larger_than_orbit 2 "(--box-km 1e4,1,1) is not smaller than the orbit radius a = 7178.137 km"
+    --regime leo --box-km 1e4,1,1 --method closed)
+  cavoid_cli_test(step_below_rounding 2 "--step-s 1e-9 is too small to separate burn times"
+    --from-h 1e8 --to-h 99999999.9999 --step-s 1e-9 --regime leo --method closed)
+  # Class 8: messages quote the option as typed; every regime's warning; no "worst gap" without a certified point.
+  cavoid_cli_test(altitude_beyond_moon 2 "--altitude-km 1e308 is beyond the Moon's mean distance" --altitude-km 1e308 --regime leo)
+  cavoid_cli_test(window_reversed 2 "--to-h 20 is earlier than --from-h 1" --from-h 1 --to-h 20)
+  # Exit 3 promises a complete CSV: these check that it is there, with every row.
+  function(cavoid_cli_complete_test name expect_exit expect_text expect_rows)
+    add_test(NAME cli.cavoid-sweep.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-sweep> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-sweep/${name}
+              -DEXPECT_EXIT=${expect_exit} "-DEXPECT_TEXT=${expect_text}" -DOUT_FILE=sweep.csv -DEXPECT_ROWS=${expect_rows}
+              "-DARGS=${ARGN};--out;sweep.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_complete.cmake)
+  endfunction()
+  # LEO is partly reachable within 0.1 m/s, GEO not at all: both regimes warn (once only the first did).
+  cavoid_cli_complete_test(warning_for_every_regime_leo 3 "leo: NLopt was not certified at" 24
+    --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
+  cavoid_cli_complete_test(warning_for_every_regime_geo 3 "geo: NLopt was not certified at 12 of 12 points" 24
+    --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
+  cavoid_cli_complete_test(no_gap_without_certified_point 3 "0/12 certified (no certified point, so no gap to report)" 24
+    --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
+  # Class 9: options that would be silently ignored are errors.
+  cavoid_cli_test(mass_without_thruster 2 "--mass-kg requires --thruster" --mass-kg 5)
+  cavoid_cli_test(altitude_with_both_regimes 2 "choose one regime with --regime leo or --regime geo" --altitude-km 500)
+  cavoid_cli_test(box_with_both_regimes 2 "--box-km 1,1,1 sets one orbit or box, but --regime is both" --box-km 1,1,1)
+  cavoid_cli_test(seed_with_closed 2 "--seed 3 applies only to NLopt, but --method is closed" --method closed --seed 3)
+  cavoid_cli_test(help_limits 0 "at most 10000000 rows in all" --help)
+  cavoid_cli_test(help_exit_4 0 "4 when, with NLopt, no burn time can leave the box" --help)
+
+  # Where --out writes (issue 8, class 1): devices, FIFOs, links, modes, long names, signals.
+  find_program(CAVOID_BASH bash)
+  if(CAVOID_BASH)
+    foreach(output_case IN ITEMS dev_null dev_full fifo stdout_link stdout_dash symlink mode_kept owner_kept hard_link
+                                 long_name empty_path directory interrupted_new interrupted_existing interrupted_sigint)
+      add_test(NAME cli.cavoid-sweep.output.${output_case}
+        COMMAND ${CAVOID_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_targets.sh $<TARGET_FILE:cavoid-sweep>
+                ${CMAKE_CURRENT_BINARY_DIR}/cli/output/${output_case} ${output_case})
+      set_tests_properties(cli.cavoid-sweep.output.${output_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+    endforeach()
+  endif()
 
   # ---- cavoid-cdm: every failure exits non-zero, names the problem, writes nothing ----
   set(cdm_bad ${CMAKE_CURRENT_SOURCE_DIR}/data/cdm/bad)
@@ -141,12 +210,16 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(sweep_d 0 "d_m,solution" sweep --kind d --points 5)
   charge_cli_test(simulate 0 "r2_x_m" simulate --debye-m 50 --sample-s 60)
   charge_cli_test(rs_not_below_ro 2 "must be < r_o" plan --r-s-m 15 --out plan.csv)
-  charge_cli_test(mu_too_small 2 "below the minimum" plan --mu-I-m3ps2 -0.001 --out plan.csv)
-  charge_cli_test(receding 2 "never reaches r_o" plan --v2-mps -0.02,0,0 --out plan.csv)
-  charge_cli_test(no_threat 2 "no collision to avoid" plan --r2-m -16,7.5,0 --out plan.csv)
+  # Valid input without a schedule: exit 4 (issue 8, item 4; these were exit 2 before).
+  charge_cli_test(mu_too_small 4 "below the minimum |mu_I,c| = 0.00214285" plan --mu-I-m3ps2 -0.001 --out plan.csv)
+  charge_cli_test(receding 4 "never reaches r_o" plan --v2-mps -0.02,0,0 --out plan.csv)
+  charge_cli_test(no_threat 4 "no collision to avoid" plan --r2-m -16,7.5,0 --out plan.csv)
   charge_cli_test(negative_mass 2 "--m1-kg" plan --m1-kg -5 --out plan.csv)
   charge_cli_test(negative_debye 2 "--debye-m" plan --debye-m -50 --out plan.csv)
   charge_cli_test(nan_state 2 "--r2-m" plan --r2-m nan,3,0 --out plan.csv)
+  charge_cli_test(vector_empty_field 2 "'-16,,3,0' has 4 fields" plan --r2-m -16,,3,0 --out plan.csv)
+  charge_cli_test(vector_trailing_comma 2 "field 3 is empty" plan --r2-m -16,3, --out plan.csv)
+  charge_cli_test(points_fraction 2 "'2.5' is not a whole number" sweep --points 2.5 --out sweep.csv)
   charge_cli_test(compensate_without_debye 2 "needs --debye-m" plan --compensate-debye --out plan.csv)
   charge_cli_test(optimize_and_mu 2 "excludes" plan --optimize j1 --mu-I-m3ps2 -0.01 --out plan.csv)
   charge_cli_test(sweep_bad_gamma 2 "gamma = 0.5" sweep --gamma 0.5 --out sweep.csv)
@@ -156,6 +229,12 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(compensation_fails_stdout 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out -)
   charge_cli_test(compensation_fails_file 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out plan.csv)
 endif()
+
+# ---- README's library example is the one the install test compiles -----------------
+add_test(NAME docs.readme_example_in_sync
+  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+          -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/readme_example.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_example.cmake)
 
 # ---- The installed package works for a consumer project -------------------------
 # Skipped under sanitizers: the consumer is built without them and cannot link an

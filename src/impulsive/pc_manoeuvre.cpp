@@ -13,10 +13,7 @@ NloptResult solve_avoidance_nlopt(const AvoidanceProblem& problem, const BurnWin
                                   const NloptOptions& options) {
   window.validate();
   const PcCriterion criterion(problem);
-  // The planner's API before the LinearTransitionModel refactor: a circular orbit and the window ends.
-  return solve_nlopt(ImpulsiveProblem{problem.model().orbit(), &criterion, window.t_min_before_tca_s,
-                                      window.t_max_before_tca_s, dv_max_mps},
-                     options);
+  return solve_nlopt(problem.model(), criterion, ImpulsiveProblem{window, dv_max_mps}, options);
 }
 
 double PropellantModel::propellant_kg(double dv_mps) const {

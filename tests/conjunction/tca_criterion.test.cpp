@@ -38,7 +38,7 @@ TEST_CASE("the box criterion's branches are the six faces of memo Eq. (4)", "[cr
   CHECK(box.is_satisfied(Vector3d(-200, 0, 0), 0.0));
   CHECK_FALSE(box.is_satisfied(Vector3d(199, 999, -999), 0.0));
   Vector3d grad;
-  CHECK(box.branch_constraint(5, Vector3d(0, 0, -500), &grad) == Approx(0.5));
+  CHECK(box.branch_constraint(5, Vector3d(0, 0, -500), &grad) == 0.5);  // 1 - 500/1000, exact in binary
   CHECK(grad == Vector3d(0, 0, 1.0 / 1000));
   CHECK_THROWS_AS(BoxExitCriterion(ProximityBox{Vector3d(0, 1, 1)}), cavoid::invalid_argument);
 }
@@ -49,9 +49,9 @@ TEST_CASE("a user-defined criterion plugs into the optimiser", "[criterion][nlop
   const SphereExit sphere(500.0);
   for (double t : {600.0, 3600.0, 6 * 3600.0, 48 * 3600.0}) {
     const double exact = 500.0 / Eigen::JacobiSVD<Matrix3d>(cw_phi_rv(n, t)).singularValues()(0);
-    const auto solved = solve_nlopt({leo, &sphere, t, t});
+    const auto solved = solve_nlopt(CwTransitionModel(leo), sphere, {BurnWindow::at(t)});
     INFO("t = " << t << ": exact " << exact << ", nlopt " << solved.dv_norm_mps << " (" << solved.message << ")");
     REQUIRE(solved.status == SolveStatus::ok);
-    CHECK(test::close(solved.dv_norm_mps, exact, test::nlopt_vs_exact_rel));
+    CHECK_THAT(solved.dv_norm_mps, Catch::Matchers::WithinRel(exact, test::nlopt_vs_exact_rel));
   }
 }
