@@ -227,7 +227,21 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
       }
     }
     iv.k *= half, iv.kx *= half, iv.ky *= half;
-    iv.err = std::abs(iv.k - g * half);
+    // QUADPACK's (qk15) error estimate: |K15 - G7| scaled by the integrand's variation
+    // (resasc), err = resasc min(1, (200 |K - G| / resasc)^1.5), which reflects that K15
+    // converges much faster than G7 on analytic integrands.
+    const double mean = iv.k / (2.0 * half);
+    double resasc = 0.0;
+    for (int j = 0; j < 8; ++j) {
+      const int count = j < 7 ? 2 : 1;
+      for (int s = 0; s < count; ++s) {
+        const Node& n = nodes[j < 7 ? 2 * j + s : 14];
+        resasc += gk_w[j] * std::abs(std::exp(n.log_value - log_scale) * n.f - mean);
+      }
+    }
+    resasc *= half;
+    const double raw = std::abs(iv.k - g * half);
+    iv.err = resasc > 0.0 && raw > 0.0 ? resasc * std::min(1.0, std::pow(200.0 * raw / resasc, 1.5)) : raw;
     return iv;
   };
   auto add = [&](const Interval& iv) {
