@@ -1,6 +1,8 @@
 // Timings of the conjunction code: 2-D Pc per conjunction, exact minimum-dv burn per burn time,
 // a 72 h sweep at 60 s steps, and the NLopt path. Prints; not a test.
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -13,23 +15,41 @@
 
 using namespace cavoid;
 
+namespace {
+/// Median process CPU time [s] of `repetitions` calls: the machine these run on is shared, and
+/// wall time under load says more about the neighbours than about the code.
+template <class F>
+double median_cpu_seconds(int repetitions, F&& f) {
+  std::vector<double> samples;
+  for (int r = 0; r < repetitions; ++r) {
+    const std::clock_t t0 = std::clock();
+    f();
+    samples.push_back(static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC);
+  }
+  std::sort(samples.begin(), samples.end());
+  return samples[samples.size() / 2];
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : CAVOID_SHARED_CDM_DIR;
   const std::vector<std::string> names = {"000038771_conj_000030802_20201216_182131_20201215_171306.cdm",
                                           "000044628_conj_000027127_20220313_181420_20220311_225243.cdm",
                                           "000048901_conj_000048903_20211220_012535_20211215_145954.cdm",
                                           "000027424_conj_000031201_20230823_165542_20230819_215513.cdm"};
-  std::printf("2-D Pc (relative tolerance 1e-12 on the Gauss-Kronrod estimate), per conjunction:\n");
+  std::printf(
+      "(process CPU time, medians)\n2-D Pc (relative tolerance 1e-12 on the Gauss-Kronrod estimate), per "
+      "conjunction:\n");
   for (const auto& name : names) {
     const Conjunction c = read_conjunction(dir + "/cara-pc/" + name);
     const double hbr = resolve_hard_body_radius(c).hbr_m;
     const EncounterGeometry g = encounter_geometry(c);
     const int reps = 20000;
-    const double t = bench::median_seconds(5, [&] {
+    const double t = median_cpu_seconds(5, [&] {
       for (int i = 0; i < reps; ++i) bench::sink = bench::sink + pc_2d(g.miss_m, g.covariance_m2, hbr).pc;
     });
     const Pc2dResult r = pc_2d(g.miss_m, g.covariance_m2, hbr);
-    const double t_full = bench::median_seconds(5, [&] {
+    const double t_full = median_cpu_seconds(5, [&] {
       for (int i = 0; i < 2000; ++i) bench::sink = bench::sink + conjunction_pc(c, hbr).pc.pc;
     });
     std::printf("  %.22s...  Pc %.6e  %5.2f us (%d integrand evaluations); with geometry %5.2f us\n", name.c_str(),
@@ -39,18 +59,18 @@ int main(int argc, char** argv) {
   const Conjunction c = read_conjunction(dir + "/cara-pc/" + names[0]);
   const double hbr = resolve_hard_body_radius(c).hbr_m;
   const AvoidanceProblem problem(c, hbr, AvoidanceRequirement::pc_at_most(1e-4), 1);
-  const double t_setup = bench::median_seconds(5, [&] { ExactAvoidancePlanner p(problem); });
+  const double t_setup = median_cpu_seconds(5, [&] { ExactAvoidancePlanner p(problem); });
   const ExactAvoidancePlanner planner(problem);
   std::printf("\nexact minimum-dv burn, %s (Pc 1.56e-3 -> 1e-4):\n  boundary (once per conjunction) %.1f us\n",
               names[0].substr(0, 22).c_str(), 1e6 * t_setup);
   for (double hours : {1.0, 6.0, 24.0, 72.0}) {
     const int reps = 200;
-    const double t = bench::median_seconds(5, [&] {
+    const double t = median_cpu_seconds(5, [&] {
       for (int i = 0; i < reps; ++i) bench::sink = bench::sink + planner.plan_at(hours * 3600 + i).dv_norm_mps;
     });
     std::printf("  t = %4.0f h: %6.1f us per burn time\n", hours, 1e6 * t / reps);
   }
-  const double t_sweep = bench::median_seconds(3, [&] {
+  const double t_sweep = median_cpu_seconds(3, [&] {
     const ExactAvoidancePlanner p(problem);
     sweep_avoidance(p, BurnWindow{60, 72 * 3600}, 60, std::nullopt,
                     [&](const AvoidanceSweepRow& r) { bench::sink = bench::sink + r.burn.dv_norm_mps; });
@@ -58,7 +78,7 @@ int main(int argc, char** argv) {
   std::printf("  72 h sweep at 60 s (4320 burn times, boundary included): %.3f s\n", t_sweep);
   for (double hours : {1.0, 6.0, 24.0}) {
     const int reps = 20;
-    const double t = bench::median_seconds(3, [&] {
+    const double t = median_cpu_seconds(3, [&] {
       for (int i = 0; i < reps; ++i)
         bench::sink = bench::sink + solve_avoidance_nlopt(problem, BurnWindow::at(hours * 3600 + i)).dv_norm_mps;
     });

@@ -203,27 +203,35 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
     log_scale = new_scale;
   };
   auto integrate_nodes = [&](double lo, double hi) {
-    double peak = -std::numeric_limits<double>::infinity();
-    for (const Node& n : nodes)
-      if (n.f > 0.0) peak = std::max(peak, n.log_value + std::log(n.f));
-    if (std::isnan(log_scale)) {
-      if (std::isfinite(peak)) log_scale = peak;
-    } else if (peak > log_scale + 300.0) {
-      rescale(peak);
+    // The mantissas are bounded (f <= HBR (1 + 2 e w)), so the scale is set from the first
+    // nodes with a logarithm each, and later only a node far above the scale costs one.
+    double top = -std::numeric_limits<double>::infinity();
+    for (const Node& n : nodes) top = std::max(top, n.log_value);
+    if (std::isnan(log_scale) || top > log_scale + 300.0) {
+      double peak = -std::numeric_limits<double>::infinity();
+      for (const Node& n : nodes)
+        if (n.f > 0.0) peak = std::max(peak, n.log_value + std::log(n.f));
+      if (std::isnan(log_scale)) {
+        if (std::isfinite(peak)) log_scale = peak;
+      } else if (peak > log_scale + 300.0) {
+        rescale(peak);
+      }
     }
     const double half = 0.5 * (hi - lo);
     Interval iv{lo, hi, 0, 0, 0, 0};
     if (std::isnan(log_scale)) return iv;  // every node exactly zero so far
+    double scaled[15];
+    for (int i = 0; i < 15; ++i) scaled[i] = std::exp(nodes[i].log_value - log_scale);
     double g = 0.0;
     for (int j = 0; j < 8; ++j) {
       const int count = j < 7 ? 2 : 1;
       for (int s = 0; s < count; ++s) {
-        const Node& n = nodes[j < 7 ? 2 * j + s : 14];
-        const double scale = std::exp(n.log_value - log_scale);
-        iv.k += gk_w[j] * scale * n.f;
-        iv.kx += gk_w[j] * scale * n.fx;
-        iv.ky += gk_w[j] * scale * n.fy;
-        if (j % 2 == 1) g += g_w[j / 2] * scale * n.f;
+        const int i = j < 7 ? 2 * j + s : 14;
+        const Node& n = nodes[i];
+        iv.k += gk_w[j] * scaled[i] * n.f;
+        iv.kx += gk_w[j] * scaled[i] * n.fx;
+        iv.ky += gk_w[j] * scaled[i] * n.fy;
+        if (j % 2 == 1) g += g_w[j / 2] * scaled[i] * n.f;
       }
     }
     iv.k *= half, iv.kx *= half, iv.ky *= half;
@@ -235,8 +243,8 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
     for (int j = 0; j < 8; ++j) {
       const int count = j < 7 ? 2 : 1;
       for (int s = 0; s < count; ++s) {
-        const Node& n = nodes[j < 7 ? 2 * j + s : 14];
-        resasc += gk_w[j] * std::abs(std::exp(n.log_value - log_scale) * n.f - mean);
+        const int i = j < 7 ? 2 * j + s : 14;
+        resasc += gk_w[j] * std::abs(scaled[i] * nodes[i].f - mean);
       }
     }
     resasc *= half;

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "cavoid/conjunction/collision_probability.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
@@ -141,4 +142,32 @@ TEST_CASE("best burn time in a window is no worse than any sampled time", "[conj
   }
   CHECK_THROWS_AS(AvoidanceProblem(c, 10.0, AvoidanceRequirement::pc_at_most(1.5), 1), cavoid::invalid_argument);
   CHECK_THROWS_AS(AvoidanceProblem(c, 10.0, AvoidanceRequirement::pc_at_most(1e-4), 3), cavoid::invalid_argument);
+}
+
+TEST_CASE("the burn's effect matches moving the manoeuvring object in the conjunction itself",
+          "[conjunction][avoidance]") {
+  // Independent of A(t): displace the object's TCA position by M_k Phi_rv(t) dv (its RTN
+  // frame), keep the velocities (the model's fixed encounter plane), recompute Pc from scratch.
+  const Conjunction c = test::synthetic_conjunction(Vector3d(20, 0, 15), Vector3d(50, 400, 20), Vector3d(80, 900, 40));
+  for (int object : {1, 2}) {
+    const AvoidanceProblem p(c, 10.0, AvoidanceRequirement::pc_at_most(1e-4), object);
+    const ExactAvoidancePlanner planner(p);
+    for (double t : {1500.0, 5.0 * 3600}) {
+      const AvoidanceBurn b = planner.plan_at(t);
+      REQUIRE(b.status == AvoidanceStatus::ok);
+      Conjunction moved = c;
+      ConjunctionObject& o = object == 1 ? moved.object1 : moved.object2;
+      o.r_m += rtn_to_inertial(o.r_m, o.v_mps) * (p.model().position_from_impulse(t) * b.dv_rtn_mps);
+      const Vector2d miss = p.geometry().plane_axes.transpose() * (moved.object1.r_m - moved.object2.r_m);
+      INFO("object " << object << ", t = " << t << ": planner miss " << b.miss_after_m.transpose() << ", moved "
+                     << miss.transpose());
+      // Rounding of positions ~7e6 m: 1e-9 m relative to misses of hundreds of metres.
+      CHECK((miss - b.miss_after_m).norm() <= 1e-6 * b.miss_after_m.norm());
+      CHECK_THAT(p.pc(miss).pc, WithinRel(b.pc_after, 1e-6));
+      // Recomputing everything from the moved conjunction also re-derives the object's RTN
+      // frame (rotated by |dr| / |r| ~ 4e-4 rad at 5 h), which turns its covariance: Pc then
+      // moves by ~1e-3, the size of what the fixed-covariance model neglects.
+      CHECK_THAT(conjunction_pc(moved, 10.0).pc.pc, WithinRel(b.pc_after, 5e-3));
+    }
+  }
 }
