@@ -311,8 +311,11 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   {
     Vector2d p0, p1;
     double a0 = best_alpha, a1 = best_alpha + 1e-4 * h;
-    double s0 = exact_slope(a0, p0), s1 = exact_slope(a1, p1);
-    for (int k = 0; k < 6 && std::isfinite(s0) && std::isfinite(s1) && s1 != s0; ++k) {
+    // |dc/dalpha| below 1e-9 c: the cost is then within ~1e-18 relative of the local minimum.
+    const double flat = 1e-9 * best_cost * best_cost;
+    double s0 = exact_slope(a0, p0);
+    double s1 = std::isfinite(s0) && std::abs(s0) > flat ? exact_slope(a1, p1) : s0;
+    for (int k = 0; k < 6 && std::isfinite(s0) && std::isfinite(s1) && s1 != s0 && std::abs(s1) > flat; ++k) {
       const double a2 = a1 - s1 * (a1 - a0) / (s1 - s0);
       if (!(std::abs(a2 - best_alpha) < h)) break;
       Vector2d p2;
