@@ -317,7 +317,9 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");
   auto* thruster_opt =
       plan_cmd->add_option("--thruster", thruster, "Add propellant_kg for this thruster: " + cavoid::thruster_names());
-  plan_cmd->add_option("--mass-kg", mass_kg, "Spacecraft mass before the burn [kg], for propellant_kg")
+  plan_cmd
+      ->add_option("--mass-kg", mass_kg,
+                   "Spacecraft mass before the burn [kg], for propellant_kg (default 1 kg, as cavoid-sweep)")
       ->check(finite_positive)
       ->needs(thruster_opt);
   plan_cmd->add_flag("--nlopt", with_nlopt, "Also solve each row with NLopt");
