@@ -186,6 +186,39 @@ TEST_CASE("CARA's CDMs: the RTN relative state in the file is the states' (frame
   CHECK(checked == 11);
 }
 
+TEST_CASE("CARA's CDMs: HBR, miss distance and relative speed are CARA's (expected.csv)", "[cdm]") {
+  const fs::path csv = fs::path(CAVOID_SHARED_CDM_DIR) / "cara-pc/expected.csv";
+  if (!fs::exists(csv)) {
+    WARN("no " << csv << ": skipped");
+    return;
+  }
+  std::istringstream in(slurp(csv));
+  std::string row;
+  std::getline(in, row);
+  REQUIRE(row.rfind("file,HBR_m,MissDist_m,Vrel_mps,", 0) == 0);
+  int checked = 0;
+  while (std::getline(in, row)) {
+    std::vector<std::string> cells;
+    std::istringstream cols(row);
+    for (std::string cell; std::getline(cols, cell, ',');) cells.push_back(cell);
+    REQUIRE(cells.size() >= 4);
+    INFO(cells[0]);
+    const Conjunction c = read_conjunction((csv.parent_path() / cells[0]).string());
+    CHECK(*c.hbr_comment_m == std::stod(cells[1]));
+    // CARA computed these from the same states in double precision and printed 15 digits;
+    // the difference of two 7e6 m positions carries a few ulps of |r| (two orders of
+    // operations: km then m, or m then difference).
+    constexpr double cara_printed_rel = 1e-13, eps = 2.220446049250313e-16, ulps = 4;
+    const double miss = std::stod(cells[2]), speed = std::stod(cells[3]);
+    CHECK_THAT((c.object2.r_m - c.object1.r_m).norm(),
+               WithinAbs(miss, cara_printed_rel * miss + ulps * eps * c.object1.r_m.norm()));
+    CHECK_THAT((c.object2.v_mps - c.object1.v_mps).norm(),
+               WithinAbs(speed, cara_printed_rel * speed + ulps * eps * c.object1.v_mps.norm()));
+    ++checked;
+  }
+  CHECK(checked == 11);
+}
+
 TEST_CASE("spot values of two real CDMs, read by eye from the files", "[cdm]") {
   const fs::path root(CAVOID_SHARED_CDM_DIR);
   if (!fs::is_directory(root)) {
@@ -410,6 +443,21 @@ TEST_CASE("the fixture reads cleanly and its relative data agree with its states
   CHECK(cdm.header.comments == std::vector<std::string>{"a synthetic LEO conjunction made for cavoid's tests"});
   CHECK(cdm.object1.od_parameters.comments == std::vector<std::string>{"OD of object 1"});
   CHECK(cdm.object2.state_vector.comments == std::vector<std::string>{"state of object 2"});
+}
+
+TEST_CASE("recompute_relative_state gives the fixture's relative data from its states", "[cdm]") {
+  Cdm cdm = parse_cdm(test::cdm_fixture_kvn(), fixture_name);
+  cdm.miss_distance_m = cdm.relative_speed_mps = 0.0;
+  cdm.relative_position_rtn_m.reset();
+  cdm.relative_velocity_rtn_mps = Vector3d::Zero();
+  recompute_relative_state(cdm);
+  constexpr double python_rel = 1e-12;  // the fixture's relative data, computed in double precision
+  constexpr double rtn_abs = 1e-9;      // differences of 6.8e6 m positions
+  CHECK_THAT(*cdm.miss_distance_m, WithinRel(152.6433752246517, python_rel));
+  CHECK_THAT(*cdm.relative_speed_mps, WithinRel(10606.606431842372, python_rel));
+  CHECK_THAT(((*cdm.relative_position_rtn_m) - Vector3d(120, 34, 88)).norm(), WithinAbs(0.0, rtn_abs));
+  CHECK_THAT(((*cdm.relative_velocity_rtn_mps) - Vector3d(10, -7500, 7500)).norm(), WithinAbs(0.0, rtn_abs));
+  CHECK(conjunction_from_cdm(parse_cdm(write_cdm_kvn(cdm), "again.cdm")).warnings.empty());
 }
 
 TEST_CASE("quirks of real files are accepted with a warning", "[cdm]") {
