@@ -8,6 +8,10 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 add_executable(cavoid_tests
   astro/conic.test.cpp
   conjunction/cdm.test.cpp
+  conjunction/encounter_geometry.test.cpp
+  conjunction/exact_avoidance.test.cpp
+  conjunction/pc_2d.test.cpp
+  conjunction/pc_validation.test.cpp
   conjunction/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
@@ -20,6 +24,7 @@ add_executable(cavoid_tests
   electrostatic/shielded_flight.test.cpp
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
+  impulsive/pc_manoeuvre.test.cpp
   impulsive/propellant.test.cpp
   impulsive/sweep.test.cpp
   impulsive/thrusters.test.cpp
@@ -141,6 +146,65 @@ if(CAVOID_BUILD_APPS)
       set_tests_properties(cli.cavoid-sweep.output.${output_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
     endforeach()
   endif()
+
+  # ---- cavoid-cdm: every failure exits non-zero, names the problem, writes nothing ----
+  set(cdm_bad ${CMAKE_CURRENT_SOURCE_DIR}/data/cdm/bad)
+  set(cdm_real ${CAVOID_SHARED_CDM_DIR}/cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm)
+  set(cdm_alfano ${CAVOID_SHARED_CDM_DIR}/alfano-2009/AlfanoTestCase01.cdm)
+  function(cdm_cli_test name expect_exit expect_text)
+    cavoid_cli_test_of(cavoid-cdm ${name} ${expect_exit} "${expect_text}" ${ARGN})
+  endfunction()
+  function(cdm_cli_keeps_output name expect_exit expect_text)
+    add_test(NAME cli.cavoid-cdm.keeps_output.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-cdm>
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-cdm/keeps_output.${name}
+              -DEXPECT_EXIT=${expect_exit} "-DEXPECT_TEXT=${expect_text}" "-DARGS=${ARGN}"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_keeps_output.cmake)
+  endfunction()
+  cdm_cli_test(help 0 "covariance_remediated" --help)
+  cdm_cli_test(plan_help 0 "not_needed" plan --help)
+  cdm_cli_test(tradespace_help 0 "pc_optimal_direction" tradespace --help)
+  cdm_cli_test(no_subcommand 2 "subcommand")
+  cdm_cli_test(pc_columns 0 "file,message_id,tca_utc,object1,object2,ref_frame,miss_m,relative_speed_mps,hbr_m,pc,covariance_remediated" pc ${cdm_real})
+  cdm_cli_test(pc_value 0 ",10,0.0015591439922" pc ${cdm_real})
+  cdm_cli_test(pc_cara_miss 0 ",0.00155914034873" pc --miss cara ${cdm_real})
+  cdm_cli_test(pc_user_hbr 0 ",user" pc --hbr-m 15 ${cdm_alfano})
+  cdm_cli_test(plan_columns 0 "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,propellant_kg" plan ${cdm_real} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500)
+  cdm_cli_test(plan_one_row_ok 0 ",ok" plan ${cdm_real} --from-h 6 --to-h 6)
+  cdm_cli_test(plan_not_needed 0 ",not_needed" plan ${cdm_real} --max-pc 0.01 --from-h 2 --to-h 2)
+  cdm_cli_test(plan_best 0 ",ok" plan ${cdm_real} --from-h 12 --to-h 1 --best)
+  cdm_cli_test(plan_object2_min_miss 0 ",ok" plan ${cdm_real} --min-miss-m 1000 --manoeuvring-object 2 --from-h 3 --to-h 3)
+  cdm_cli_test(tradespace_runs 0 "dv_min_mps,threshold_pc,status" tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3)
+  cdm_cli_test(empty_file 2 "empty.cdm:1: empty file" pc ${cdm_bad}/empty.cdm --out pc.csv)
+  cdm_cli_test(binary_file 2 "binary.cdm:1: non-ASCII" pc ${cdm_bad}/binary.cdm --out pc.csv)
+  cdm_cli_test(truncated_file 2 "truncated.cdm:61: OBJECT" pc ${cdm_bad}/truncated.cdm --out pc.csv)
+  cdm_cli_test(missing_tca 2 "TCA: missing" pc ${cdm_bad}/no_tca.cdm --out pc.csv)
+  cdm_cli_test(missing_object 2 "no OBJECT2 block" plan ${cdm_bad}/no_object2.cdm --out plan.csv)
+  cdm_cli_test(two_object1 2 "a second OBJECT1 block" pc ${cdm_bad}/two_object1.cdm --out pc.csv)
+  cdm_cli_test(non_numeric 2 "non_numeric.cdm:54: X: not a number" pc ${cdm_bad}/non_numeric.cdm --out pc.csv)
+  cdm_cli_test(nan_value 2 "nan_value.cdm:54: X: NaN" pc ${cdm_bad}/nan_value.cdm --out pc.csv)
+  cdm_cli_test(infinite_value 2 "inf_value.cdm:54: X: infinite" pc ${cdm_bad}/inf_value.cdm --out pc.csv)
+  cdm_cli_test(negative_variance 2 "CR_R: negative variance" pc ${cdm_bad}/negative_variance.cdm --out pc.csv)
+  cdm_cli_test(unknown_frame 2 "REF_FRAME: 'TEME'" pc ${cdm_bad}/unknown_frame.cdm --out pc.csv)
+  cdm_cli_test(no_hbr 2 "no hard-body radius" pc ${cdm_bad}/no_hbr.cdm --out pc.csv)
+  # A good file before a bad one: the whole run fails and writes nothing.
+  cdm_cli_test(good_then_bad 2 "negative variance" pc ${cdm_real} ${cdm_bad}/negative_variance.cdm --out pc.csv)
+  cdm_cli_test(max_pc_zero 2 "--max-pc" plan ${cdm_real} --max-pc 0 --out plan.csv)
+  cdm_cli_test(max_pc_one 2 "--max-pc" plan ${cdm_real} --max-pc 1 --out plan.csv)
+  cdm_cli_test(max_pc_above_one 2 "not in the open interval (0, 1)" plan ${cdm_real} --max-pc 1.5 --out plan.csv)
+  cdm_cli_test(max_pc_nan 2 "--max-pc" plan ${cdm_real} --max-pc nan --out plan.csv)
+  cdm_cli_test(max_pc_hex 2 "--max-pc" plan ${cdm_real} --max-pc 0x1p-10 --out plan.csv)
+  cdm_cli_test(negative_hbr 2 "--hbr-m" pc --hbr-m -1 ${cdm_real} --out pc.csv)
+  cdm_cli_test(negative_miss 2 "--min-miss-m" plan ${cdm_real} --min-miss-m -5 --out plan.csv)
+  cdm_cli_test(max_pc_and_min_miss 2 "excludes" plan ${cdm_real} --max-pc 1e-5 --min-miss-m 5 --out plan.csv)
+  cdm_cli_test(window_reversed 2 "--from-h = 1 is below --to-h = 6" plan ${cdm_real} --from-h 1 --to-h 6 --out plan.csv)
+  cdm_cli_test(object_3 2 "--manoeuvring-object" plan ${cdm_real} --manoeuvring-object 3 --out plan.csv)
+  cdm_cli_test(missing_file 2 "nonexistent.cdm" pc nonexistent.cdm --out pc.csv)
+  cdm_cli_test(unknown_thruster 2 "warp" plan ${cdm_real} --thruster warp --out plan.csv)
+  cdm_cli_test(unwritable_output 1 "cannot open" pc ${cdm_real} --out /nonexistent-dir/x.csv)
+  cdm_cli_keeps_output(bad_cdm 2 "negative variance" pc ${cdm_real} ${cdm_bad}/negative_variance.cdm --out @OUT@)
+  cdm_cli_keeps_output(bad_option 2 "--max-pc" plan ${cdm_real} --max-pc 2 --out @OUT@)
+  cdm_cli_keeps_output(no_hbr 2 "no hard-body radius" plan ${cdm_bad}/no_hbr.cdm --out @OUT@)
 
   charge_cli_test(help 0 "DURATIONS" --help)
   charge_cli_test(no_subcommand 2 "subcommand")
