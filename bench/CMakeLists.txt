@@ -15,8 +15,6 @@ add_executable(cavoid-bench-quadrature bench_quadrature.cpp)
 target_link_libraries(cavoid-bench-quadrature PRIVATE cavoid::cavoid)
 cavoid_target_options(cavoid-bench-quadrature)
 
-set(CAVOID_SHARED_CDM_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cdm" CACHE PATH
-  "Directory of the shared CDM test data (alfano-2009/, cara-pc/)")
 add_executable(cavoid-bench-conjunction bench_conjunction.cpp)
 target_link_libraries(cavoid-bench-conjunction PRIVATE cavoid::cavoid)
 target_compile_definitions(cavoid-bench-conjunction PRIVATE CAVOID_SHARED_CDM_DIR="${CAVOID_SHARED_CDM_DIR}")

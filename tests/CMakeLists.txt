@@ -38,10 +38,8 @@ add_executable(cavoid_tests
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2)
 cavoid_target_options(cavoid_tests)
-# The repository is cloned beside shared/ (CI copies it there too); tests that need its CDMs
-# skip with a warning if the directory is missing. A work tree elsewhere can point at it.
-set(CAVOID_SHARED_CDM_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cdm" CACHE PATH
-  "Directory of the shared CDM test data (alfano-2009/, cara-pc/)")
+# CAVOID_SHARED_CDM_DIR (top-level CMakeLists.txt): tests that need its CDMs skip with a
+# warning if the directory is missing.
 target_compile_definitions(cavoid_tests PRIVATE CAVOID_SHARED_CDM_DIR="${CAVOID_SHARED_CDM_DIR}"
   CAVOID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(cavoid_tests)
