@@ -39,6 +39,7 @@ add_library(cavoid
   src/electrostatic/debye_compensation.cpp
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
+  src/impulsive/restitution.cpp
   src/impulsive/sweep.cpp
   src/impulsive/thrusters.cpp
   src/io/csv_writer.cpp

@@ -15,14 +15,17 @@ add_executable(cavoid_tests
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
   impulsive/propellant.test.cpp
+  impulsive/restitution.test.cpp
   impulsive/sweep.test.cpp
   impulsive/thrusters.test.cpp
   io/csv_writer.test.cpp
   numerics/cvode_integrator.test.cpp
   numerics/roots.test.cpp
-  relative/cw.test.cpp)
+  relative/cw.test.cpp
+  relative/cw_rendezvous.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2)
+# NLopt directly too: tests check closed forms against an NLopt solution of the same problem.
+target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2 ${CAVOID_NLOPT_TARGET})
 cavoid_target_options(cavoid_tests)
 catch_discover_tests(cavoid_tests)
 

@@ -3,4 +3,5 @@
 /// Umbrella header of the relative area. Relative motion about a reference orbit: Clohessy-Wiltshire.
 
 #include "cavoid/relative/cw.hpp"
+#include "cavoid/relative/cw_rendezvous.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"

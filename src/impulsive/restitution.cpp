@@ -1,0 +1,411 @@
+// Restitution after a collision-avoidance burn; see restitution.hpp.
+//
+// optimise_return runs three steps: the closed-form cost on a grid of (t_1, T) built from
+// per-t_1 states and per-T linear maps (grid_cost_rows), the local minima of that grid
+// (collect_grid_minima), and the BOBYQA refinement of the best of them with its
+// certificate (refine). plan_minimum_total searches avoidance directions around it.
+#include "cavoid/impulsive/restitution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlopt.hpp>
+#include <sstream>
+#include <vector>
+
+#include "cavoid/core/constants.hpp"
+#include "cavoid/impulsive/box_exit.hpp"
+#include "cavoid/numerics/minimise_1d.hpp"
+
+namespace cavoid {
+
+void ReturnWindow::validate(const std::string& what) const {
+  detail::require_non_negative((what + ": start_after_tca_s (a return cannot start before TCA)").c_str(),
+                               start_after_tca_s);
+  detail::require_finite((what + ": end_after_tca_s").c_str(), end_after_tca_s);
+  if (!(end_after_tca_s > start_after_tca_s))
+    throw invalid_argument(what + " is empty: end_after_tca_s = " + detail::format_value(end_after_tca_s) +
+                           " s is not after start_after_tca_s = " + detail::format_value(start_after_tca_s) + " s");
+}
+
+void ReturnSearchOptions::validate() const {
+  if (grid_points_per_period < 8)
+    detail::throw_invalid("grid_points_per_period", grid_points_per_period, "must be >= 8");
+  if (min_grid_intervals < 4) detail::throw_invalid("min_grid_intervals", min_grid_intervals, "must be >= 4");
+  if (max_grid_intervals < min_grid_intervals)
+    detail::throw_invalid("max_grid_intervals", max_grid_intervals, "must be >= min_grid_intervals");
+  if (refine_candidates < 1) detail::throw_invalid("refine_candidates", refine_candidates, "must be >= 1");
+  if (max_evaluations_per_refinement < 10)
+    detail::throw_invalid("max_evaluations_per_refinement", max_evaluations_per_refinement, "must be >= 10");
+}
+
+void RestitutionOptions::validate() const {
+  return_search.validate();
+  if (direction_grid_points < 12)
+    detail::throw_invalid("direction_grid_points", direction_grid_points, "must be >= 12");
+  if (direction_refinements < 1) detail::throw_invalid("direction_refinements", direction_refinements, "must be >= 1");
+}
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+/// A refined minimum closer than this to its neighbourhood's edge (in grid steps) sits on it.
+constexpr double edge_tolerance_steps = 1e-6;
+
+/// The position at TCA is re-checked against the box with this relative margin: the joint
+/// plan scales its impulse onto the face, exact up to a few roundings.
+constexpr double keep_out_relative_tolerance = 1e-12;
+
+double drift_scale_m(double n, const Vector6d& x) { return x.head<3>().norm() + x.tail<3>().norm() / n; }
+
+void require_finite_state(const Vector6d& x) {
+  for (int i = 0; i < 6; ++i) detail::require_finite("state at TCA component", x(i));
+}
+
+/// |dv_1| + |dv_2| of the return at (t_1, t_2) after TCA; +inf when t_2 <= t_1 or singular.
+struct ReturnCost {
+  double n;
+  Vector6d x_tca;
+  mutable long evaluations = 0;
+
+  double operator()(double t_1, double t_2) const {
+    ++evaluations;
+    const double transfer = t_2 - t_1;
+    if (!(transfer > 0.0)) return infinity;
+    const Vector6d x = cw_propagate(x_tca, n, t_1);
+    if (detail::rendezvous_is_singular(cw_transfer_conditioning(n, transfer), x)) return infinity;
+    const auto imp = cw_rendezvous_unchecked(n, x, transfer);
+    const double cost = imp.dv_1_mps.norm() + imp.dv_2_mps.norm();
+    return std::isfinite(cost) ? cost : infinity;
+  }
+};
+
+CwReturn make_return(double n, const Vector6d& x_tca, double t_1, double t_2) {
+  const Vector6d x = cw_propagate(x_tca, n, t_1);
+  const auto imp = cw_rendezvous_unchecked(n, x, t_2 - t_1);
+  CwReturn r;
+  r.t_1_after_tca_s = t_1;
+  r.t_2_after_tca_s = t_2;
+  r.dv_1_mps = imp.dv_1_mps;
+  r.dv_2_mps = imp.dv_2_mps;
+  r.dv_total_mps = imp.dv_1_mps.norm() + imp.dv_2_mps.norm();
+  r.drift_scale_m = drift_scale_m(n, cw_propagate(x_tca, n, t_2));
+  return r;
+}
+
+/// dv_1 = -K r - v and dv_2 = -L r for the state [r, v] at t_1: the return after a transfer
+/// T, as matrices of T alone (K = Phi_rv^-1 Phi_rr, L = Phi_vr - Phi_vv K). A plane with a
+/// zero state gets zero blocks (its singular times do not matter).
+struct TransferMap {
+  bool usable = false;
+  Matrix3d k = Matrix3d::Zero();
+  Matrix3d l = Matrix3d::Zero();
+};
+
+TransferMap transfer_map(double n, double transfer, bool in_plane_active, bool out_of_plane_active) {
+  TransferMap m;
+  const CwTransferConditioning c = cw_transfer_conditioning(n, transfer);
+  if ((in_plane_active && c.in_plane_rcond < cw_rendezvous_singular_rcond) ||
+      (out_of_plane_active && c.out_of_plane_rcond < cw_rendezvous_singular_rcond))
+    return m;
+  const Matrix3d p = cw_phi_rv(n, transfer);
+  Matrix3d p_inv = Matrix3d::Zero();
+  if (in_plane_active) {
+    const double det = p(0, 0) * p(1, 1) - p(0, 1) * p(1, 0);
+    p_inv(0, 0) = p(1, 1) / det;
+    p_inv(0, 1) = -p(0, 1) / det;
+    p_inv(1, 0) = -p(1, 0) / det;
+    p_inv(1, 1) = p(0, 0) / det;
+  }
+  if (out_of_plane_active) p_inv(2, 2) = 1.0 / p(2, 2);
+  m.k = p_inv * cw_phi_rr(n, transfer);
+  m.l = cw_phi_vr(n, transfer) - cw_phi_vv(n, transfer) * m.k;
+  m.usable = m.k.allFinite() && m.l.allFinite();
+  return m;
+}
+
+struct GridMinimum {
+  double cost;
+  int i;  // t_1 = start + i h
+  int j;  // T = j h
+};
+
+/// The grid's local minima: cost(i, j) for t_1 = start + i h (0 <= i < N), T = j h
+/// (1 <= j <= N - i), three rows at a time (memory O(N), not O(N^2)).
+std::vector<GridMinimum> collect_grid_minima(double n, const Vector6d& x_tca, double start, double h, int intervals,
+                                             long& evaluations) {
+  const bool in_plane = !detail::in_plane_state_is_zero(x_tca);
+  const bool out_of_plane = !detail::out_of_plane_state_is_zero(x_tca);
+  std::vector<TransferMap> maps(static_cast<std::size_t>(intervals) + 1);
+  for (int j = 1; j <= intervals; ++j) maps[j] = transfer_map(n, j * h, in_plane, out_of_plane);
+  const Matrix6d step = cw_stm(n, h);
+  Vector6d x = cw_propagate(x_tca, n, start);
+  // Row i holds cost(i, j) at index j; index 0 and j > N - i are +inf (no transfer).
+  auto row_of = [&](const Vector6d& state, int i, std::vector<double>& row) {
+    std::fill(row.begin(), row.end(), infinity);
+    const Vector3d r = state.head<3>(), v = state.tail<3>();
+    for (int j = 1; j <= intervals - i; ++j) {
+      if (!maps[j].usable) continue;
+      const double cost = (maps[j].k * r + v).norm() + (maps[j].l * r).norm();
+      row[j] = std::isfinite(cost) ? cost : infinity;
+    }
+    evaluations += intervals - i;
+  };
+  const std::size_t width = static_cast<std::size_t>(intervals) + 2;
+  std::vector<double> prev(width, infinity), cur(width), next(width, infinity);
+  row_of(x, 0, cur);
+  std::vector<GridMinimum> minima;
+  for (int i = 0; i < intervals; ++i) {
+    // States at successive t_1 by one fixed STM step: exact up to rounding (group property).
+    if (i + 1 < intervals) {
+      x = step * x;
+      row_of(x, i + 1, next);
+    } else {
+      std::fill(next.begin(), next.end(), infinity);
+    }
+    for (int j = 1; j <= intervals - i; ++j) {
+      const double c = cur[j];
+      if (!std::isfinite(c)) continue;
+      bool is_min = true;
+      for (int dj = -1; dj <= 1 && is_min; ++dj) {
+        const std::size_t jj = static_cast<std::size_t>(j + dj);
+        if (prev[jj] < c || next[jj] < c || (dj != 0 && cur[jj] < c)) is_min = false;
+      }
+      if (is_min) minima.push_back({c, i, j});
+    }
+    std::swap(prev, cur);
+    std::swap(cur, next);
+  }
+  return minima;
+}
+
+struct RefineContext {
+  const ReturnCost* cost;
+  double c_1, c_2, h, penalty;
+};
+
+double refine_objective(unsigned, const double* x, double*, void* data) {
+  const auto* ctx = static_cast<const RefineContext*>(data);
+  const double f = (*ctx->cost)(ctx->c_1 + x[0] * ctx->h, ctx->c_2 + x[1] * ctx->h);
+  return std::isfinite(f) ? f : ctx->penalty;
+}
+
+struct Refined {
+  double cost, t_1, t_2;
+  bool on_cell_edge;
+};
+
+/// BOBYQA from grid point (t_1, t_2) inside [t_i -+ h] clipped to the window, in steps of h.
+Refined refine(const ReturnCost& cost, const ReturnWindow& window, double t_1, double t_2, double grid_cost, double h,
+               int max_evaluations) {
+  RefineContext ctx{&cost, t_1, t_2, h, 1e6 * grid_cost + 1.0};
+  const double lo_1 = std::max(-1.0, (window.start_after_tca_s - t_1) / h);
+  const double hi_1 = std::min(1.0, (window.end_after_tca_s - t_1) / h);
+  const double lo_2 = std::max(-1.0, (window.start_after_tca_s - t_2) / h);
+  const double hi_2 = std::min(1.0, (window.end_after_tca_s - t_2) / h);
+  nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+  opt.set_lower_bounds({lo_1, lo_2});
+  opt.set_upper_bounds({hi_1, hi_2});
+  opt.set_min_objective(refine_objective, &ctx);
+  opt.set_initial_step(0.125);
+  opt.set_xtol_abs(1e-10);
+  opt.set_ftol_rel(1e-15);
+  opt.set_maxeval(max_evaluations);
+  std::vector<double> x{0.0, 0.0};
+  double f = grid_cost;
+  try {
+    opt.optimize(x, f);
+  } catch (const std::exception&) {
+    // roundoff_limited and friends: NLopt keeps the best point it saw in x.
+    f = refine_objective(2, x.data(), nullptr, &ctx);
+  }
+  if (!(f <= grid_cost)) {  // never worse than the grid point it started from
+    x = {0.0, 0.0};
+    f = grid_cost;
+  }
+  // On the edge of the cell neighbourhood, where that edge is not the window's edge.
+  const auto on_edge = [](double value, double lo, double hi) {
+    return (lo == -1.0 && value <= lo + edge_tolerance_steps) || (hi == 1.0 && value >= hi - edge_tolerance_steps);
+  };
+  return {f, t_1 + x[0] * h, t_2 + x[1] * h, on_edge(x[0], lo_1, hi_1) || on_edge(x[1], lo_2, hi_2)};
+}
+
+}  // namespace
+
+CwReturn cw_return(const CircularOrbit& orbit, const Vector6d& state_at_tca, double t_1_after_tca_s,
+                   double t_2_after_tca_s) {
+  orbit.validate();
+  const double n = orbit.mean_motion_radps();
+  require_finite_state(state_at_tca);
+  detail::require_non_negative("t_1_after_tca_s (the return cannot start before TCA)", t_1_after_tca_s);
+  detail::require_finite("t_2_after_tca_s", t_2_after_tca_s);
+  if (!(t_2_after_tca_s > t_1_after_tca_s))
+    throw invalid_argument("t_2_after_tca_s = " + detail::format_value(t_2_after_tca_s) +
+                           " s is not after t_1_after_tca_s = " + detail::format_value(t_1_after_tca_s) + " s");
+  // cw_rendezvous throws for a singular transfer time, with the numbers.
+  cw_rendezvous(n, cw_propagate(state_at_tca, n, t_1_after_tca_s), t_2_after_tca_s - t_1_after_tca_s);
+  return make_return(n, state_at_tca, t_1_after_tca_s, t_2_after_tca_s);
+}
+
+ReturnOptimum optimise_return(const CircularOrbit& orbit, const Vector6d& state_at_tca, const ReturnWindow& window,
+                              const ReturnSearchOptions& options) {
+  orbit.validate();
+  require_finite_state(state_at_tca);
+  window.validate();
+  options.validate();
+  const double n = orbit.mean_motion_radps();
+  const double length = window.length_s();
+  const double wanted = std::ceil(length / orbit.period_s() * options.grid_points_per_period);
+  if (wanted > options.max_grid_intervals)
+    throw invalid_argument(
+        "return window of " + detail::format_value(length) + " s (" + detail::format_value(length / orbit.period_s()) +
+        " orbits) needs " + detail::format_value(wanted) +
+        " grid intervals, more than max_grid_intervals = " + std::to_string(options.max_grid_intervals));
+  ReturnOptimum out;
+  out.grid_intervals = std::max(options.min_grid_intervals, static_cast<int>(wanted));
+  if (state_at_tca.isZero(0.0)) {
+    out.status = SolveStatus::ok;
+    out.message = "zero state at TCA: no return needed";
+    out.manoeuvre = make_return(n, state_at_tca, window.start_after_tca_s, window.end_after_tca_s);
+    return out;
+  }
+  const double h = length / out.grid_intervals;
+  std::vector<GridMinimum> minima =
+      collect_grid_minima(n, state_at_tca, window.start_after_tca_s, h, out.grid_intervals, out.grid_evaluations);
+  if (minima.empty()) {
+    out.message = "no grid point of the return window is a usable (non-singular) transfer";
+    return out;
+  }
+  const std::size_t keep = std::min(minima.size(), static_cast<std::size_t>(options.refine_candidates));
+  std::partial_sort(minima.begin(), minima.begin() + static_cast<std::ptrdiff_t>(keep), minima.end(),
+                    [](const GridMinimum& a, const GridMinimum& b) { return a.cost < b.cost; });
+  const ReturnCost cost{n, state_at_tca};
+  Refined best{infinity, 0.0, 0.0, false};
+  for (std::size_t c = 0; c < keep; ++c) {
+    const double t_1 = window.start_after_tca_s + minima[c].i * h;
+    const double t_2 = std::min(window.end_after_tca_s, t_1 + minima[c].j * h);
+    const Refined r = refine(cost, window, t_1, t_2, minima[c].cost, h, options.max_evaluations_per_refinement);
+    if (r.cost < best.cost) best = r;
+  }
+  out.refinement_evaluations = cost.evaluations;
+  out.manoeuvre = make_return(n, state_at_tca, best.t_1, best.t_2);
+  std::ostringstream why;
+  why << minima.size() << " grid minima on " << out.grid_intervals << " intervals of " << h << " s, best " << keep
+      << " refined";
+  if (best.on_cell_edge) {
+    out.status = SolveStatus::uncertified;
+    why << "; the best refined minimum ends on the edge of its grid cell (t_1 = " << best.t_1
+        << " s, t_2 = " << best.t_2 << " s): the grid may be too coarse, raise grid_points_per_period";
+  } else {
+    out.status = SolveStatus::ok;
+  }
+  out.message = why.str();
+  return out;
+}
+
+namespace {
+
+void check_plan_inputs(const CircularOrbit& orbit, const ProximityBox& box, double t_avoid_before_tca_s,
+                       const ReturnWindow& window, const RestitutionOptions& options) {
+  orbit.validate();
+  box.validate();
+  detail::require_positive("t_avoid_before_tca_s", t_avoid_before_tca_s);
+  window.validate();
+  options.validate();
+}
+
+/// The plan for avoidance impulse dv at t: its optimal return and the keep-out check.
+RestitutionPlan finish_plan(const CircularOrbit& orbit, const ProximityBox& box, double t, const Vector3d& dv,
+                            const ReturnWindow& window, const ReturnSearchOptions& search) {
+  const double n = orbit.mean_motion_radps();
+  RestitutionPlan plan;
+  plan.t_avoid_before_tca_s = t;
+  plan.dv_avoid_mps = dv;
+  plan.dv_avoid_norm_mps = dv.norm();
+  const Vector6d x_tca = cw_state_at_tca_after_impulse(n, dv, t);
+  plan.r_tca_m = x_tca.head<3>();
+  int axis = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(plan.r_tca_m(i)) / box.half_size_m(i) > std::abs(plan.r_tca_m(axis)) / box.half_size_m(axis)) axis = i;
+  plan.exit_axis = static_cast<Axis>(axis);
+  plan.return_optimum = optimise_return(orbit, x_tca, window, search);
+  plan.dv_total_mps = plan.dv_avoid_norm_mps + plan.return_optimum.manoeuvre.dv_total_mps;
+  plan.status = plan.return_optimum.status;
+  plan.message = plan.return_optimum.message;
+  // The keep-out: the box at TCA. Return burns start at t_1 >= 0 (window.validate), so
+  // the position at TCA is the avoidance burn's alone.
+  if (!box.is_outside(plan.r_tca_m, keep_out_relative_tolerance) || plan.return_optimum.manoeuvre.t_1_after_tca_s < 0) {
+    plan.status = SolveStatus::failed;
+    std::ostringstream why;
+    why << "keep-out violated: position at TCA (" << plan.r_tca_m.transpose() << ") m is inside the box";
+    plan.message = why.str();
+  }
+  return plan;
+}
+
+}  // namespace
+
+RestitutionPlan plan_avoidance_then_return(const CircularOrbit& orbit, const ProximityBox& box,
+                                           double t_avoid_before_tca_s, const ReturnWindow& window,
+                                           const RestitutionOptions& options) {
+  check_plan_inputs(orbit, box, t_avoid_before_tca_s, window, options);
+  const auto m = box_exit_min_dv(orbit, t_avoid_before_tca_s, box);
+  return finish_plan(orbit, box, t_avoid_before_tca_s, m.dv_mps, window, options.return_search);
+}
+
+RestitutionPlan plan_minimum_total(const CircularOrbit& orbit, const ProximityBox& box, double t_avoid_before_tca_s,
+                                   const ReturnWindow& window, const RestitutionOptions& options) {
+  check_plan_inputs(orbit, box, t_avoid_before_tca_s, window, options);
+  const double n = orbit.mean_motion_radps();
+  const double t = t_avoid_before_tca_s;
+  const Matrix3d a = cw_phi_rv(n, t);
+
+  // The impulse along u that just reaches the nearest face, and the total it costs.
+  const auto impulse_along = [&](const Vector3d& u) -> Vector3d {
+    double ratio = 0.0;
+    for (int i = 0; i < 3; ++i) ratio = std::max(ratio, std::abs(a.row(i).dot(u)) / box.half_size_m(i));
+    return ratio > 0.0 ? Vector3d(u / ratio) : Vector3d::Constant(infinity);
+  };
+  const auto total_for = [&](const Vector3d& dv) {
+    if (!dv.allFinite()) return infinity;
+    const ReturnOptimum r =
+        optimise_return(orbit, cw_state_at_tca_after_impulse(n, dv, t), window, options.return_search);
+    return r.status == SolveStatus::failed ? infinity : dv.norm() + r.manoeuvre.dv_total_mps;
+  };
+  const auto in_plane = [](double phi) { return Vector3d(std::cos(phi), std::sin(phi), 0.0); };
+
+  // Candidates: the minimum-delta-v exit, the cross-track face, the in-plane direction grid.
+  const RestitutionPlan avoidance_only =
+      finish_plan(orbit, box, t, box_exit_min_dv_unchecked(n, t, box).dv_mps, window, options.return_search);
+  Vector3d best_dv = avoidance_only.dv_avoid_mps;
+  double best_total = avoidance_only.status == SolveStatus::failed ? infinity : avoidance_only.dv_total_mps;
+  const auto consider = [&](const Vector3d& dv, double total) {
+    if (total < best_total) best_total = total, best_dv = dv;
+  };
+  const Vector3d dv_crosstrack = impulse_along(Vector3d::UnitZ());
+  consider(dv_crosstrack, total_for(dv_crosstrack));
+
+  const int grid = options.direction_grid_points;
+  const double dphi = constants::pi / grid;
+  std::vector<double> j_grid(static_cast<std::size_t>(grid));
+  for (int k = 0; k < grid; ++k) j_grid[k] = total_for(impulse_along(in_plane(k * dphi)));
+  std::vector<std::pair<double, int>> local;  // J is pi-periodic in phi: the grid is cyclic
+  for (int k = 0; k < grid; ++k) {
+    const double left = j_grid[(k + grid - 1) % grid], right = j_grid[(k + 1) % grid];
+    if (std::isfinite(j_grid[k]) && j_grid[k] <= left && j_grid[k] <= right) local.push_back({j_grid[k], k});
+  }
+  std::sort(local.begin(), local.end());
+  MinimiseTolerance tol;
+  tol.absolute_x = 1e-7;  // rad: J is flat at its minimum, the total moves by ~1e-14 relative
+  tol.relative_x = 0.0;
+  for (std::size_t c = 0; c < local.size() && c < static_cast<std::size_t>(options.direction_refinements); ++c) {
+    const double phi_0 = local[c].second * dphi;
+    consider(impulse_along(in_plane(phi_0)), local[c].first);
+    const auto f = [&](double phi) { return total_for(impulse_along(in_plane(phi))); };
+    const MinimiseResult m = golden_section_minimise(f, phi_0 - dphi, phi_0 + dphi, tol);
+    if (std::isfinite(m.f)) consider(impulse_along(in_plane(m.x)), m.f);
+  }
+  return finish_plan(orbit, box, t, best_dv, window, options.return_search);
+}
+
+}  // namespace cavoid
