@@ -10,3 +10,7 @@ cavoid_target_options(cavoid-bench-charge)
 add_executable(cavoid-bench-compare bench_compare.cpp)
 target_link_libraries(cavoid-bench-compare PRIVATE cavoid::cavoid)
 cavoid_target_options(cavoid-bench-compare)
+
+add_executable(cavoid-bench-restitution bench_restitution.cpp)
+target_link_libraries(cavoid-bench-restitution PRIVATE cavoid::cavoid)
+cavoid_target_options(cavoid-bench-restitution)
