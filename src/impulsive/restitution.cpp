@@ -3,7 +3,9 @@
 // optimise_return runs three steps: the closed-form cost on a grid of (t_1, T) built from
 // per-t_1 states and per-T linear maps (grid_cost_rows), the local minima of that grid
 // (collect_grid_minima), and the BOBYQA refinement of the best of them with its
-// certificate (refine). plan_minimum_total searches avoidance directions around it.
+// certificate (refine). plan_minimum_total scans avoidance directions on the same time grid
+// in one pass (direction_grid), refines the best in (phi, t_1, t_2) and finishes each
+// candidate with optimise_return.
 #include "cavoid/impulsive/restitution.hpp"
 
 #include <algorithm>
@@ -14,7 +16,6 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
-#include "cavoid/numerics/minimise_1d.hpp"
 
 namespace cavoid {
 
@@ -230,6 +231,18 @@ Refined refine(const ReturnCost& cost, const ReturnWindow& window, double t_1, d
   return {f, t_1 + x[0] * h, t_2 + x[1] * h, on_edge(x[0], lo_1, hi_1) || on_edge(x[1], lo_2, hi_2)};
 }
 
+/// Grid intervals across the window (ReturnSearchOptions); throws past max_grid_intervals.
+int grid_intervals(const CircularOrbit& orbit, const ReturnWindow& window, const ReturnSearchOptions& options) {
+  const double length = window.length_s();
+  const double wanted = std::ceil(length / orbit.period_s() * options.grid_points_per_period);
+  if (wanted > options.max_grid_intervals)
+    throw invalid_argument(
+        "return window of " + detail::format_value(length) + " s (" + detail::format_value(length / orbit.period_s()) +
+        " orbits) needs " + detail::format_value(wanted) +
+        " grid intervals, more than max_grid_intervals = " + std::to_string(options.max_grid_intervals));
+  return std::max(options.min_grid_intervals, static_cast<int>(wanted));
+}
+
 }  // namespace
 
 CwReturn cw_return(const CircularOrbit& orbit, const Vector6d& state_at_tca, double t_1_after_tca_s,
@@ -353,59 +366,144 @@ RestitutionPlan plan_avoidance_then_return(const CircularOrbit& orbit, const Pro
   return finish_plan(orbit, box, t_avoid_before_tca_s, m.dv_mps, window, options.return_search);
 }
 
+namespace {
+
+/// The in-plane avoidance direction u(phi) = (cos phi, sin phi, 0) and the impulse along it
+/// that just reaches the nearest box face at TCA (|a_i . dv| = p_i for the best face i).
+struct DirectionGeometry {
+  Matrix3d a;  // Phi_rv(t): r_tca = a dv
+  ProximityBox box;
+
+  static Vector3d in_plane(double phi) { return Vector3d(std::cos(phi), std::sin(phi), 0.0); }
+  Vector3d impulse_along(const Vector3d& u) const {
+    double ratio = 0.0;
+    for (int i = 0; i < 3; ++i) ratio = std::max(ratio, std::abs(a.row(i).dot(u)) / box.half_size_m(i));
+    return ratio > 0.0 ? Vector3d(u / ratio) : Vector3d::Constant(infinity);
+  }
+};
+
+/// A grid point of the joint search: direction index and return-time grid point.
+struct DirectionGridPoint {
+  double total = infinity;
+  int i = 0, j = 0;
+};
+
+/// For every in-plane direction phi_k = k pi / directions, the smallest total on the
+/// return-time grid of optimise_return. Linearity makes this one pass over the time grid:
+/// the state at t_1 is X_i u (X_i = Phi(t_1) [Phi_rv(t); Phi_vv(t)], in-plane columns), so
+/// the return impulses are A_ij u and B_ij u with 2x2 matrices fixed per grid point.
+std::vector<DirectionGridPoint> direction_grid(double n, double t, const DirectionGeometry& geometry,
+                                               const ReturnWindow& window, int intervals, int directions) {
+  const double h = window.length_s() / intervals;
+  std::vector<TransferMap> maps(static_cast<std::size_t>(intervals) + 1);
+  for (int j = 1; j <= intervals; ++j) maps[j] = transfer_map(n, j * h, true, false);
+  Eigen::Matrix<double, 6, 2> x;  // in-plane columns of the state map, rows [x y z xd yd zd]
+  x.topRows<3>() = cw_phi_rv(n, t).leftCols<2>();
+  x.bottomRows<3>() = cw_phi_vv(n, t).leftCols<2>();
+  x = cw_stm(n, window.start_after_tca_s) * x;
+  const Matrix6d step = cw_stm(n, h);
+  Eigen::Matrix<double, 2, Eigen::Dynamic> u(2, directions);
+  Eigen::ArrayXd scale(directions);  // |dv| of the unit-direction impulse reaching the face
+  for (int k = 0; k < directions; ++k) {
+    const Vector3d dir = DirectionGeometry::in_plane(k * constants::pi / directions);
+    u.col(k) = dir.head<2>();
+    scale(k) = geometry.impulse_along(dir).norm();
+  }
+  std::vector<DirectionGridPoint> best(static_cast<std::size_t>(directions));
+  for (int i = 0; i < intervals; ++i, x = step * x) {
+    const Eigen::Matrix2d r = x.block<2, 2>(0, 0), v = x.block<2, 2>(3, 0);
+    for (int j = 1; j <= intervals - i; ++j) {
+      if (!maps[j].usable) continue;
+      const Eigen::Matrix2d a = maps[j].k.topLeftCorner<2, 2>() * r + v;
+      const Eigen::Matrix2d b = maps[j].l.topLeftCorner<2, 2>() * r;
+      for (int k = 0; k < directions; ++k) {  // plain loop: no temporaries per grid point
+        const double u0 = u(0, k), u1 = u(1, k);
+        const double a0 = a(0, 0) * u0 + a(0, 1) * u1, a1 = a(1, 0) * u0 + a(1, 1) * u1;
+        const double b0 = b(0, 0) * u0 + b(0, 1) * u1, b1 = b(1, 0) * u0 + b(1, 1) * u1;
+        const double total = scale(k) * (1.0 + std::sqrt(a0 * a0 + a1 * a1) + std::sqrt(b0 * b0 + b1 * b1));
+        if (total < best[k].total) best[k] = {total, i, j};
+      }
+    }
+  }
+  return best;
+}
+
+/// (phi, t_1, t_2) around a direction-grid point, in units of the grid steps.
+struct JointContext {
+  const DirectionGeometry* geometry;
+  double n, t, phi_0, dphi, t_1, t_2, h, penalty;
+  mutable long evaluations = 0;
+};
+
+double joint_objective(unsigned, const double* z, double*, void* data) {
+  const auto* c = static_cast<const JointContext*>(data);
+  ++c->evaluations;
+  const Vector3d dv = c->geometry->impulse_along(DirectionGeometry::in_plane(c->phi_0 + z[0] * c->dphi));
+  if (!dv.allFinite()) return c->penalty;
+  const ReturnCost cost{c->n, cw_state_at_tca_after_impulse(c->n, dv, c->t)};
+  const double r = cost(c->t_1 + z[1] * c->h, c->t_2 + z[2] * c->h);
+  return std::isfinite(r) ? dv.norm() + r : c->penalty;
+}
+
+}  // namespace
+
 RestitutionPlan plan_minimum_total(const CircularOrbit& orbit, const ProximityBox& box, double t_avoid_before_tca_s,
                                    const ReturnWindow& window, const RestitutionOptions& options) {
   check_plan_inputs(orbit, box, t_avoid_before_tca_s, window, options);
   const double n = orbit.mean_motion_radps();
   const double t = t_avoid_before_tca_s;
-  const Matrix3d a = cw_phi_rv(n, t);
+  const DirectionGeometry geometry{cw_phi_rv(n, t), box};
+  const auto& search = options.return_search;
 
-  // The impulse along u that just reaches the nearest face, and the total it costs.
-  const auto impulse_along = [&](const Vector3d& u) -> Vector3d {
-    double ratio = 0.0;
-    for (int i = 0; i < 3; ++i) ratio = std::max(ratio, std::abs(a.row(i).dot(u)) / box.half_size_m(i));
-    return ratio > 0.0 ? Vector3d(u / ratio) : Vector3d::Constant(infinity);
+  // Candidates, each finished with the full return search: the minimum-delta-v exit, the
+  // cross-track face, and the refined in-plane directions.
+  RestitutionPlan best = finish_plan(orbit, box, t, box_exit_min_dv_unchecked(n, t, box).dv_mps, window, search);
+  const auto consider = [&](const Vector3d& dv) {
+    if (!dv.allFinite()) return;
+    RestitutionPlan plan = finish_plan(orbit, box, t, dv, window, search);
+    if (plan.status != SolveStatus::failed &&
+        (best.status == SolveStatus::failed || plan.dv_total_mps < best.dv_total_mps))
+      best = std::move(plan);
   };
-  const auto total_for = [&](const Vector3d& dv) {
-    if (!dv.allFinite()) return infinity;
-    const ReturnOptimum r =
-        optimise_return(orbit, cw_state_at_tca_after_impulse(n, dv, t), window, options.return_search);
-    return r.status == SolveStatus::failed ? infinity : dv.norm() + r.manoeuvre.dv_total_mps;
-  };
-  const auto in_plane = [](double phi) { return Vector3d(std::cos(phi), std::sin(phi), 0.0); };
+  consider(geometry.impulse_along(Vector3d::UnitZ()));
 
-  // Candidates: the minimum-delta-v exit, the cross-track face, the in-plane direction grid.
-  const RestitutionPlan avoidance_only =
-      finish_plan(orbit, box, t, box_exit_min_dv_unchecked(n, t, box).dv_mps, window, options.return_search);
-  Vector3d best_dv = avoidance_only.dv_avoid_mps;
-  double best_total = avoidance_only.status == SolveStatus::failed ? infinity : avoidance_only.dv_total_mps;
-  const auto consider = [&](const Vector3d& dv, double total) {
-    if (total < best_total) best_total = total, best_dv = dv;
-  };
-  const Vector3d dv_crosstrack = impulse_along(Vector3d::UnitZ());
-  consider(dv_crosstrack, total_for(dv_crosstrack));
-
-  const int grid = options.direction_grid_points;
-  const double dphi = constants::pi / grid;
-  std::vector<double> j_grid(static_cast<std::size_t>(grid));
-  for (int k = 0; k < grid; ++k) j_grid[k] = total_for(impulse_along(in_plane(k * dphi)));
-  std::vector<std::pair<double, int>> local;  // J is pi-periodic in phi: the grid is cyclic
-  for (int k = 0; k < grid; ++k) {
-    const double left = j_grid[(k + grid - 1) % grid], right = j_grid[(k + 1) % grid];
-    if (std::isfinite(j_grid[k]) && j_grid[k] <= left && j_grid[k] <= right) local.push_back({j_grid[k], k});
+  const int intervals = grid_intervals(orbit, window, search);
+  const double h = window.length_s() / intervals;
+  const int directions = options.direction_grid_points;
+  const double dphi = constants::pi / directions;
+  const std::vector<DirectionGridPoint> grid = direction_grid(n, t, geometry, window, intervals, directions);
+  std::vector<std::pair<double, int>> local;  // the total is pi-periodic in phi: the grid is cyclic
+  for (int k = 0; k < directions; ++k) {
+    const double left = grid[(k + directions - 1) % directions].total, right = grid[(k + 1) % directions].total;
+    if (std::isfinite(grid[k].total) && grid[k].total <= left && grid[k].total <= right)
+      local.push_back({grid[k].total, k});
   }
   std::sort(local.begin(), local.end());
-  MinimiseTolerance tol;
-  tol.absolute_x = 1e-7;  // rad: J is flat at its minimum, the total moves by ~1e-14 relative
-  tol.relative_x = 0.0;
   for (std::size_t c = 0; c < local.size() && c < static_cast<std::size_t>(options.direction_refinements); ++c) {
-    const double phi_0 = local[c].second * dphi;
-    consider(impulse_along(in_plane(phi_0)), local[c].first);
-    const auto f = [&](double phi) { return total_for(impulse_along(in_plane(phi))); };
-    const MinimiseResult m = golden_section_minimise(f, phi_0 - dphi, phi_0 + dphi, tol);
-    if (std::isfinite(m.f)) consider(impulse_along(in_plane(m.x)), m.f);
+    const DirectionGridPoint& g = grid[local[c].second];
+    const double t_1 = window.start_after_tca_s + g.i * h;
+    const double t_2 = std::min(window.end_after_tca_s, t_1 + g.j * h);
+    JointContext ctx{&geometry, n, t, local[c].second * dphi, dphi, t_1, t_2, h, 1e6 * g.total + 1.0};
+    nlopt::opt opt(nlopt::LN_BOBYQA, 3);
+    opt.set_lower_bounds({-1.0, std::max(-1.0, (window.start_after_tca_s - t_1) / h),
+                          std::max(-1.0, (window.start_after_tca_s - t_2) / h)});
+    opt.set_upper_bounds(
+        {1.0, std::min(1.0, (window.end_after_tca_s - t_1) / h), std::min(1.0, (window.end_after_tca_s - t_2) / h)});
+    opt.set_min_objective(joint_objective, &ctx);
+    opt.set_initial_step(0.125);
+    opt.set_xtol_abs(1e-10);
+    opt.set_ftol_rel(1e-15);
+    opt.set_maxeval(3 * search.max_evaluations_per_refinement);
+    std::vector<double> z{0.0, 0.0, 0.0};
+    double f = g.total;
+    try {
+      opt.optimize(z, f);
+    } catch (const std::exception&) {  // NLopt keeps its best point in z
+    }
+    // The refined direction, finished with the full (global over return times) search.
+    consider(geometry.impulse_along(DirectionGeometry::in_plane(ctx.phi_0 + z[0] * dphi)));
   }
-  return finish_plan(orbit, box, t, best_dv, window, options.return_search);
+  return best;
 }
 
 }  // namespace cavoid

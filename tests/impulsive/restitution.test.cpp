@@ -163,29 +163,34 @@ TEST_CASE("the joint optimum never costs more than avoidance-only plus its retur
 }
 
 TEST_CASE("the joint optimum matches an independent scan of avoidance directions", "[impulsive][restitution]") {
-  // GEO, where each return search is fast; 1 h (the joint differs most) and 24 h.
-  const RegimePreset& geo = find_regime("geo");
-  const CircularOrbit orbit = geo.orbit();
-  const double n = orbit.mean_motion_radps();
-  const ReturnWindow w = windows.front();
-  for (double lead_h : {24.0, 1.0}) {
-    const double t = lead_h * 3600;
-    const auto joint = plan_minimum_total(orbit, geo.box, t, w);
-    const Matrix3d a = cw_phi_rv(n, t);
-    double scan = std::numeric_limits<double>::infinity();
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> normal;
-    for (int k = 0; k < 720; ++k) {
-      Vector3d u = k < 360 ? Vector3d(std::cos(k * constants::pi / 360), std::sin(k * constants::pi / 360), 0)
-                           : Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
-      double ratio = 0;
-      for (int i = 0; i < 3; ++i) ratio = std::max(ratio, std::abs(a.row(i).dot(u)) / geo.box.half_size_m(i));
-      const Vector3d dv = u / ratio;
-      const auto r = optimise_return(orbit, cw_state_at_tca_after_impulse(n, dv, t), w);
-      scan = std::min(scan, dv.norm() + r.manoeuvre.dv_total_mps);
+  // GEO with the 12-h window and LEO with the 3-h window (each return search is fast there);
+  // 24 h and 1 h before TCA (the joint optimum differs most at 1 h).
+  for (const auto& [regime, w] :
+       {std::pair<const char*, ReturnWindow>{"geo", windows.front()}, {"leo", windows.back()}}) {
+    const RegimePreset& preset = find_regime(regime);
+    const CircularOrbit orbit = preset.orbit();
+    const double n = orbit.mean_motion_radps();
+    for (double lead_h : {24.0, 1.0}) {
+      const double t = lead_h * 3600;
+      const auto joint = plan_minimum_total(orbit, preset.box, t, w);
+      const Matrix3d a = cw_phi_rv(n, t);
+      double scan = std::numeric_limits<double>::infinity();
+      std::mt19937_64 rng(7);
+      std::normal_distribution<double> normal;
+      // 360 in-plane directions over pi, then 360 random directions on the sphere.
+      for (int k = 0; k < 720; ++k) {
+        Vector3d u = k < 360 ? Vector3d(std::cos(k * constants::pi / 360), std::sin(k * constants::pi / 360), 0)
+                             : Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+        double ratio = 0;
+        for (int i = 0; i < 3; ++i) ratio = std::max(ratio, std::abs(a.row(i).dot(u)) / preset.box.half_size_m(i));
+        const Vector3d dv = u / ratio;
+        const auto r = optimise_return(orbit, cw_state_at_tca_after_impulse(n, dv, t), w);
+        scan = std::min(scan, dv.norm() + r.manoeuvre.dv_total_mps);
+      }
+      INFO(regime << ", " << lead_h << " h: joint " << joint.dv_total_mps << ", scan " << scan);
+      CHECK(joint.status == SolveStatus::ok);
+      CHECK(joint.dv_total_mps <= scan * (1 + direction_scan_slack_rel));
     }
-    INFO(lead_h << " h: joint " << joint.dv_total_mps << ", scan " << scan);
-    CHECK(joint.dv_total_mps <= scan * (1 + direction_scan_slack_rel));
   }
 }
 

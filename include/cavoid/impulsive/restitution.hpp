@@ -130,8 +130,8 @@ struct RestitutionOptions {
   /// In-plane avoidance directions on the grid over [0, pi) (at least 12): the total is
   /// even in the direction, J(-u) = J(u).
   int direction_grid_points = 48;
-  /// Grid local minima in direction refined by golden section.
-  int direction_refinements = 2;
+  /// Grid local minima in direction refined (BOBYQA in direction and return times).
+  int direction_refinements = 3;
 
   void validate() const;
 };
@@ -168,10 +168,15 @@ RestitutionPlan plan_avoidance_then_return(const CircularOrbit& orbit, const Pro
 /// minimum is on the face's boundary, dv = u p_i / |a_i . u| (a_i: row i of Phi_rv(t)):
 /// the search is over directions u only. The cross-track face needs only z (an in-plane part
 /// adds to every norm and reaches no other face), the radial and in-track faces only
-/// in-plane u = (cos phi, sin phi, 0), phi in [0, pi). The in-plane phi is searched on a grid
-/// of direction_grid_points, the best grid minima refined by golden section; the
-/// minimum-delta-v box exit's own direction and the cross-track burn are candidates too, so
-/// the result never costs more in total than plan_avoidance_then_return.
+/// in-plane u = (cos phi, sin phi, 0), phi in [0, pi). The total is evaluated for every phi
+/// of a grid of direction_grid_points and every point of optimise_return's return-time grid
+/// (one pass: the return impulses are linear in u); the direction_refinements best local
+/// minima in phi are refined by NLopt BOBYQA in (phi, t_1, t_2) within one grid step, and
+/// every refined direction is finished with the full optimise_return (global over return
+/// times). The minimum-delta-v box exit's own direction and the cross-track burn are
+/// candidates too, so the result never costs more in total than plan_avoidance_then_return.
+/// Global to the resolution of the direction grid (3.75 degrees by default): the tests
+/// compare it with an independent scan of 720 directions.
 RestitutionPlan plan_minimum_total(const CircularOrbit& orbit, const ProximityBox& box, double t_avoid_before_tca_s,
                                    const ReturnWindow& window, const RestitutionOptions& options = {});
 
