@@ -196,10 +196,10 @@ struct Refined {
   bool on_cell_edge;
 };
 
-/// BOBYQA from grid point (t_1, t_2) inside [t_i -+ h] clipped to the window, in steps of h.
-Refined refine(const ReturnCost& cost, const ReturnWindow& window, double t_1, double t_2, double grid_cost, double h,
-               int max_evaluations) {
-  RefineContext ctx{&cost, t_1, t_2, h, 1e6 * grid_cost + 1.0};
+/// BOBYQA inside [t_i -+ h] clipped to the window, in steps of h, from (t_1, t_2).
+Refined refine_in_cell(const ReturnCost& cost, const ReturnWindow& window, double t_1, double t_2, double start_cost,
+                       double h, int max_evaluations) {
+  RefineContext ctx{&cost, t_1, t_2, h, 1e6 * start_cost + 1.0};
   const double lo_1 = std::max(-1.0, (window.start_after_tca_s - t_1) / h);
   const double hi_1 = std::min(1.0, (window.end_after_tca_s - t_1) / h);
   const double lo_2 = std::max(-1.0, (window.start_after_tca_s - t_2) / h);
@@ -213,22 +213,34 @@ Refined refine(const ReturnCost& cost, const ReturnWindow& window, double t_1, d
   opt.set_ftol_rel(1e-15);
   opt.set_maxeval(max_evaluations);
   std::vector<double> x{0.0, 0.0};
-  double f = grid_cost;
+  double f = start_cost;
   try {
     opt.optimize(x, f);
   } catch (const std::exception&) {
     // roundoff_limited and friends: NLopt keeps the best point it saw in x.
     f = refine_objective(2, x.data(), nullptr, &ctx);
   }
-  if (!(f <= grid_cost)) {  // never worse than the grid point it started from
+  if (!(f <= start_cost)) {  // never worse than the point it started from
     x = {0.0, 0.0};
-    f = grid_cost;
+    f = start_cost;
   }
   // On the edge of the cell neighbourhood, where that edge is not the window's edge.
   const auto on_edge = [](double value, double lo, double hi) {
     return (lo == -1.0 && value <= lo + edge_tolerance_steps) || (hi == 1.0 && value >= hi - edge_tolerance_steps);
   };
   return {f, t_1 + x[0] * h, t_2 + x[1] * h, on_edge(x[0], lo_1, hi_1) || on_edge(x[1], lo_2, hi_2)};
+}
+
+/// A minimum that runs into the edge of its neighbourhood (a valley running across cells)
+/// is followed by re-centring the neighbourhood on it, up to max_recentrings times.
+constexpr int max_recentrings = 50;
+
+Refined refine(const ReturnCost& cost, const ReturnWindow& window, double t_1, double t_2, double grid_cost, double h,
+               int max_evaluations) {
+  Refined r = refine_in_cell(cost, window, t_1, t_2, grid_cost, h, max_evaluations);
+  for (int k = 0; k < max_recentrings && r.on_cell_edge; ++k)
+    r = refine_in_cell(cost, window, r.t_1, r.t_2, r.cost, h, max_evaluations);
+  return r;
 }
 
 /// Grid intervals across the window (ReturnSearchOptions); throws past max_grid_intervals.
@@ -307,7 +319,7 @@ ReturnOptimum optimise_return(const CircularOrbit& orbit, const Vector6d& state_
       << " refined";
   if (best.on_cell_edge) {
     out.status = SolveStatus::uncertified;
-    why << "; the best refined minimum ends on the edge of its grid cell (t_1 = " << best.t_1
+    why << "; the best refined minimum is still on the edge of its neighbourhood after re-centring (t_1 = " << best.t_1
         << " s, t_2 = " << best.t_2 << " s): the grid may be too coarse, raise grid_points_per_period";
   } else {
     out.status = SolveStatus::ok;

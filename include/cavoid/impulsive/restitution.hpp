@@ -95,8 +95,8 @@ struct ReturnSearchOptions {
 
 /// The optimum return over a window.
 struct ReturnOptimum {
-  /// ok: the best refined minimum stayed inside its grid cell (or on the window's edge);
-  /// uncertified: it left its cell (grid too coarse to trust it is global);
+  /// ok: the best refined minimum is a local minimum inside its (re-centred) neighbourhood
+  /// or on the window's edge; uncertified: it did not settle (see optimise_return);
   /// failed: no grid point was a usable transfer.
   SolveStatus status = SolveStatus::failed;
   std::string message;
@@ -115,8 +115,10 @@ struct ReturnOptimum {
 /// singular transfer times (cw_rendezvous.hpp; the cost grows without bound towards them,
 /// so no minimum lies there). Every grid local minimum (no lower valid 8-neighbour) is a
 /// candidate; the refine_candidates best are refined by NLopt BOBYQA in (t_1, t_2) inside
-/// their own cell neighbourhood (+-h, clipped to the window). A refined minimum that ends on
-/// the edge of its neighbourhood (not the window's) is reported uncertified. The result is
+/// their own cell neighbourhood (+-h, clipped to the window); a minimum that reaches the edge
+/// of its neighbourhood (a valley running across cells) is followed by re-centring the
+/// neighbourhood on it, up to 50 times. A refined minimum still on the edge of its
+/// neighbourhood (not the window's) is reported uncertified. The result is
 /// global to the grid's resolution: a basin narrower than h could be missed; the tests
 /// compare with a grid eight times denser and an independent NLopt multistart.
 /// Throws cavoid::invalid_argument for a bad orbit, state, window or options, or a window
