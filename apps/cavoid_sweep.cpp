@@ -46,12 +46,19 @@ struct Summary {
   double t_first_s = 0.0, t_last_s = 0.0;  ///< the burn times actually swept (the step may not reach --to-h)
   double dv_min_seen = std::numeric_limits<double>::infinity(), t_of_dv_min_seen = 0.0;
   std::size_t exit_counts[3] = {0, 0, 0};
-  std::size_t nlopt_certified = 0;    ///< status ok
-  std::size_t nlopt_unreachable = 0;  ///< proven: no manoeuvre within --dv-max-mps
-  std::size_t nlopt_not_ok = 0;       ///< uncertified, or failed without a proof
-  double worst_gap = 0.0;             ///< over certified points only
+  std::size_t nlopt_certified = 0;                ///< status ok
+  std::size_t nlopt_unreachable = 0;              ///< proven: no manoeuvre within --dv-max-mps
+  std::size_t nlopt_not_ok = 0;                   ///< uncertified, or failed without a proof
+  double worst_gap = 0.0;                         ///< over certified points only
+  double total_at_from = 0.0, total_at_to = 0.0;  ///< with a return: dv_total_mps
+  std::size_t return_not_ok = 0;                  ///< return search uncertified
 
   void add(const cavoid::SweepRow& row) {
+    if (row.restitution) {
+      if (points == 0) total_at_from = row.restitution->dv_total_mps;
+      total_at_to = row.restitution->dv_total_mps;
+      if (row.restitution->status != cavoid::SolveStatus::ok) ++return_not_ok;
+    }
     const double dv = row.exact.dv_norm_mps;
     if (points == 0) dv_at_from = dv, t_first_s = row.t_before_tca_s;
     dv_at_to = dv, t_last_s = row.t_before_tca_s;
@@ -84,11 +91,14 @@ struct Inputs {
   std::string thruster;
   std::string out = "cavoid-sweep.csv";
   bool quiet = false;
+  std::optional<double> restitution_after_h, restitution_within_h;
+  bool optimise_total = false;
 };
 
 /// The options as registered, to quote what the user typed.
 struct Options {
   CLI::Option *regime, *altitude, *box, *earth_radius, *mu, *from, *to, *step, *dv_max, *seed, *starts;
+  CLI::Option *after, *within;
 };
 
 [[noreturn]] void bad(const std::string& message) { throw cavoid::invalid_argument(message); }
@@ -108,6 +118,17 @@ void check_combinations(const Inputs& in, const Options& o) {
   if (in.to_h > in.from_h)
     bad("--to-h " + typed(o.to, in.to_h) + " is earlier than --from-h " + typed(o.from, in.from_h) +
         ": burns run from --from-h down to --to-h hours before TCA, so --to-h must not exceed --from-h");
+}
+
+/// The return window after TCA (restitution.hpp), as typed.
+void check_restitution(const Inputs& in, const Options& o) {
+  if (!in.restitution_after_h) return;
+  if (*in.restitution_after_h < 0.0)
+    bad("--restitution-after-h " + typed(o.after, *in.restitution_after_h) +
+        " is before TCA: the return starts after the conjunction, so it must be >= 0");
+  if (!(*in.restitution_within_h > 0.0))
+    bad("--restitution-within-h " + typed(o.within, *in.restitution_within_h) +
+        " gives an empty return window: both return burns must fit in it, so it must be > 0");
 }
 
 /// Physical ranges of the scalar inputs, checked before anything is derived from them.
@@ -155,6 +176,14 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
     } catch (const cavoid::invalid_argument& e) {
       bad("--to-h " + typed(o.to, in.to_h) + ": " + c.regime + ": " + e.what());
     }
+    if (in.settings.restitution) {
+      try {  // the return search's grid must fit its limit
+        cavoid::return_grid_intervals(c.orbit, *in.settings.restitution, in.settings.restitution_options.return_search);
+      } catch (const cavoid::invalid_argument& e) {
+        bad("--restitution-within-h " + typed(o.within, *in.restitution_within_h) + ": " + c.regime + ": " + e.what() +
+            "; use a shorter window");
+      }
+    }
     cases.push_back(c);
   }
   return cases;
@@ -179,7 +208,12 @@ int run(Inputs& in, const Options& o) {
   if (in.out.empty()) bad("--out '' is empty: give a file name, or '-' for standard output");
   check_combinations(in, o);
   check_ranges(in, o);
+  check_restitution(in, o);
   cavoid::SweepSettings& settings = in.settings;
+  if (in.restitution_after_h)
+    settings.restitution =
+        cavoid::ReturnWindow::after_within(*in.restitution_after_h * 3600.0, *in.restitution_within_h * 3600.0);
+  settings.optimise_total = in.optimise_total;
   settings.method = in.method == "closed"  ? cavoid::SweepMethod::closed
                     : in.method == "nlopt" ? cavoid::SweepMethod::nlopt
                                            : cavoid::SweepMethod::both;
@@ -239,6 +273,10 @@ int run(Inputs& in, const Options& o) {
           << s.t_last_s / 3600.0 << " h (max " << s.dv_max_seen << " m/s)\n"
           << "  exit face: radial " << s.exit_counts[0] << ", intrack " << s.exit_counts[1] << ", crosstrack "
           << s.exit_counts[2] << " points\n";
+      if (settings.restitution)
+        log << "  with the return" << (settings.optimise_total ? " (avoidance burn minimising the total)" : "")
+            << ": dv_total = " << s.total_at_from << " m/s at " << s.t_first_s / 3600.0 << " h, " << s.total_at_to
+            << " m/s at " << s.t_last_s / 3600.0 << " h\n";
       if (settings.uses_nlopt()) {
         log << "  nlopt: " << s.nlopt_certified << "/" << s.points << " certified";
         if (s.nlopt_certified > 0)
@@ -256,6 +294,11 @@ int run(Inputs& in, const Options& o) {
   bool uncertified = false;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Summary& s = summaries[i];
+    if (s.return_not_ok > 0) {
+      uncertified = true;
+      std::cerr << "cavoid-sweep: warning: " << cases[i].regime << ": the return search was not certified at "
+                << s.return_not_ok << " of " << s.points << " points (see return_status)\n";
+    }
     if (s.nlopt_not_ok + s.nlopt_unreachable == 0) continue;
     uncertified = true;
     std::cerr << "cavoid-sweep: warning: " << cases[i].regime << ": NLopt was not certified at "
@@ -285,6 +328,17 @@ int main(int argc, char** argv) {
       "reach the face),ddv_dt_mps_per_h (d dv_min / d t_before_tca; negative: waiting costs delta-v),\n"
       "then with NLopt dv_nlopt_mps,nlopt_rel_gap (dv_nlopt/dv_min - 1; both empty when NLopt failed),\n"
       "nlopt_status (ok|uncertified|failed), then with --thruster propellant_kg.\n"
+      "With --restitution-after-h A --restitution-within-h W, the two-impulse CW return that brings\n"
+      "the relative state back to zero (first burn no earlier than A h after TCA, second no later\n"
+      "than A + W h after TCA, both chosen to minimise |dv_return_1| + |dv_return_2|): columns\n"
+      "t_return_1_after_tca_s,dv_return_1_radial_mps,dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,\n"
+      "t_return_2_after_tca_s,dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,\n"
+      "dv_return_total_mps,dv_total_mps (avoidance + return),return_status (ok|uncertified), then with\n"
+      "--thruster propellant_total_kg. Return impulses are in the CW frame at each burn. Transfer times\n"
+      "at which the CW return is singular (whole orbits, tan(nT/2) = 3nT/8; half orbits out of plane)\n"
+      "are never chosen. --optimise-total makes the avoidance burn the one that minimises\n"
+      "avoidance + return (still leaving the box at TCA): the avoidance columns then describe that\n"
+      "burn, ddv_dt_mps_per_h is empty, nlopt_rel_gap still compares with the minimum-delta-v exit.\n"
       "The impulse shown exits through the + face of exit_axis; its negative costs the same.\n"
       "Every number written is finite; rows are written as they are computed.\n\n"
       "Limits (input errors, exit 2, checked before any work): at most 10000000 rows in all (burn\n"
@@ -296,7 +350,8 @@ int main(int argc, char** argv) {
           std::string(cavoid::cli::exit_status_help()) +
           "\nFor cavoid-sweep: 4 when, with NLopt, no burn time can leave the box within --dv-max-mps;\n"
           "3 when NLopt is not ok at some point, including points with no manoeuvre within --dv-max-mps\n"
-          "(nlopt_status failed: the warning counts them separately).",
+          "(nlopt_status failed: the warning counts them separately), or the return search is not\n"
+          "certified at some point (return_status).",
       "cavoid-sweep"};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
 
@@ -352,6 +407,20 @@ int main(int argc, char** argv) {
       ->needs(thruster);
   app.add_option("--out", in.out, "Output CSV file ('-' for standard output); it appears only when complete")
       ->capture_default_str();
+  o.after = app.add_option("--restitution-after-h", in.restitution_after_h,
+                           "Add the return to the reference: its first burn no earlier than this many hours "
+                           "after TCA (>= 0; needs --restitution-within-h)")
+                ->check(cavoid::cli::finite_number);
+  o.within = app.add_option("--restitution-within-h", in.restitution_within_h,
+                            "... and its second burn no later than --restitution-after-h + this many hours after "
+                            "TCA (> 0)")
+                 ->check(cavoid::cli::finite_number);
+  o.after->needs(o.within);
+  o.within->needs(o.after);
+  app.add_flag("--optimise-total", in.optimise_total,
+               "Make the avoidance burn the one that minimises avoidance + return delta-v (needs the "
+               "--restitution options)")
+      ->needs(o.after);
   app.add_flag("--quiet", in.quiet, "No progress or summary");
 
   try {

@@ -121,6 +121,31 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(seed_with_closed 2 "--seed 3 applies only to NLopt, but --method is closed" --method closed --seed 3)
   cavoid_cli_test(help_limits 0 "at most 10000000 rows in all" --help)
   cavoid_cli_test(help_exit_4 0 "4 when, with NLopt, no burn time can leave the box" --help)
+  # Restitution (issue 12): columns, the joint optimum, bad windows, the grid limit.
+  set(restitution_geo --regime geo --from-h 2 --to-h 1 --step-s 1800 --method closed --quiet --out -)
+  cavoid_cli_test(restitution_columns 0
+    "t_return_1_after_tca_s,dv_return_1_radial_mps,dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,t_return_2_after_tca_s,dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,dv_return_total_mps,dv_total_mps,return_status"
+    ${restitution_geo} --restitution-after-h 0.5 --restitution-within-h 12)
+  cavoid_cli_test(restitution_propellant_total 0 "return_status,propellant_total_kg"
+    ${restitution_geo} --restitution-after-h 0.5 --restitution-within-h 12 --thruster solid)
+  cavoid_cli_test(restitution_optimise_total 0 "avoidance burn minimising the total"
+    --regime geo --from-h 1 --to-h 1 --method closed --restitution-after-h 0.5 --restitution-within-h 12 --optimise-total --out -)
+  cavoid_cli_test(restitution_before_tca 2 "--restitution-after-h -1 is before TCA"
+    --restitution-after-h -1 --restitution-within-h 12 --out r.csv)
+  cavoid_cli_test(restitution_empty_window 2 "--restitution-within-h 0 gives an empty return window"
+    --restitution-after-h 1 --restitution-within-h 0 --out r.csv)
+  cavoid_cli_test(restitution_negative_window 2 "--restitution-within-h -3 gives an empty return window"
+    --restitution-after-h 1 --restitution-within-h -3 --out r.csv)
+  cavoid_cli_test(restitution_nan 2 "'nan' is not finite" --restitution-after-h nan --restitution-within-h 1 --out r.csv)
+  cavoid_cli_test(restitution_after_alone 2 "--restitution-after-h requires --restitution-within-h"
+    --restitution-after-h 1 --out r.csv)
+  cavoid_cli_test(optimise_total_alone 2 "--optimise-total requires --restitution-after-h" --optimise-total --out r.csv)
+  cavoid_cli_test(restitution_window_too_long 2 "max_grid_intervals = 3000; use a shorter window"
+    --regime leo --restitution-after-h 0 --restitution-within-h 1000 --out r.csv)
+  # A window exactly one LEO orbit long (1.6812259990452816 h, a singular transfer time): the
+  # search skips the singular transfer times and succeeds.
+  cavoid_cli_test(restitution_singular_window_length 0 ",ok"
+    --regime leo --from-h 1 --to-h 1 --method closed --restitution-after-h 0 --restitution-within-h 1.6812259990452816 --quiet --out -)
 
   # Where --out writes (issue 8, class 1): devices, FIFOs, links, modes, long names, signals.
   find_program(CAVOID_BASH bash)

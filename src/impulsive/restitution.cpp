@@ -243,8 +243,12 @@ Refined refine(const ReturnCost& cost, const ReturnWindow& window, double t_1, d
   return r;
 }
 
-/// Grid intervals across the window (ReturnSearchOptions); throws past max_grid_intervals.
-int grid_intervals(const CircularOrbit& orbit, const ReturnWindow& window, const ReturnSearchOptions& options) {
+}  // namespace
+
+int return_grid_intervals(const CircularOrbit& orbit, const ReturnWindow& window, const ReturnSearchOptions& options) {
+  orbit.validate();
+  window.validate();
+  options.validate();
   const double length = window.length_s();
   const double wanted = std::ceil(length / orbit.period_s() * options.grid_points_per_period);
   if (wanted > options.max_grid_intervals)
@@ -254,8 +258,6 @@ int grid_intervals(const CircularOrbit& orbit, const ReturnWindow& window, const
         " grid intervals, more than max_grid_intervals = " + std::to_string(options.max_grid_intervals));
   return std::max(options.min_grid_intervals, static_cast<int>(wanted));
 }
-
-}  // namespace
 
 CwReturn cw_return(const CircularOrbit& orbit, const Vector6d& state_at_tca, double t_1_after_tca_s,
                    double t_2_after_tca_s) {
@@ -280,14 +282,8 @@ ReturnOptimum optimise_return(const CircularOrbit& orbit, const Vector6d& state_
   options.validate();
   const double n = orbit.mean_motion_radps();
   const double length = window.length_s();
-  const double wanted = std::ceil(length / orbit.period_s() * options.grid_points_per_period);
-  if (wanted > options.max_grid_intervals)
-    throw invalid_argument(
-        "return window of " + detail::format_value(length) + " s (" + detail::format_value(length / orbit.period_s()) +
-        " orbits) needs " + detail::format_value(wanted) +
-        " grid intervals, more than max_grid_intervals = " + std::to_string(options.max_grid_intervals));
   ReturnOptimum out;
-  out.grid_intervals = std::max(options.min_grid_intervals, static_cast<int>(wanted));
+  out.grid_intervals = return_grid_intervals(orbit, window, options);
   if (state_at_tca.isZero(0.0)) {
     out.status = SolveStatus::ok;
     out.message = "zero state at TCA: no return needed";
@@ -375,7 +371,12 @@ RestitutionPlan plan_avoidance_then_return(const CircularOrbit& orbit, const Pro
                                            const RestitutionOptions& options) {
   check_plan_inputs(orbit, box, t_avoid_before_tca_s, window, options);
   const auto m = box_exit_min_dv(orbit, t_avoid_before_tca_s, box);
-  return finish_plan(orbit, box, t_avoid_before_tca_s, m.dv_mps, window, options.return_search);
+  RestitutionPlan plan = finish_plan(orbit, box, t_avoid_before_tca_s, m.dv_mps, window, options.return_search);
+  // The closed form's own norm p / |a_i| (equal to |dv| up to rounding), so that the plan
+  // reports the very number box_exit_min_dv does.
+  plan.dv_avoid_norm_mps = m.dv_norm_mps;
+  plan.dv_total_mps = m.dv_norm_mps + plan.return_optimum.manoeuvre.dv_total_mps;
+  return plan;
 }
 
 namespace {
@@ -469,7 +470,7 @@ RestitutionPlan plan_minimum_total(const CircularOrbit& orbit, const ProximityBo
 
   // Candidates, each finished with the full return search: the minimum-delta-v exit, the
   // cross-track face, and the refined in-plane directions.
-  RestitutionPlan best = finish_plan(orbit, box, t, box_exit_min_dv_unchecked(n, t, box).dv_mps, window, search);
+  RestitutionPlan best = plan_avoidance_then_return(orbit, box, t, window, options);
   const auto consider = [&](const Vector3d& dv) {
     if (!dv.allFinite()) return;
     RestitutionPlan plan = finish_plan(orbit, box, t, dv, window, search);
@@ -479,7 +480,7 @@ RestitutionPlan plan_minimum_total(const CircularOrbit& orbit, const ProximityBo
   };
   consider(geometry.impulse_along(Vector3d::UnitZ()));
 
-  const int intervals = grid_intervals(orbit, window, search);
+  const int intervals = return_grid_intervals(orbit, window, search);
   const double h = window.length_s() / intervals;
   const int directions = options.direction_grid_points;
   const double dphi = constants::pi / directions;

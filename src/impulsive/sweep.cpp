@@ -42,6 +42,12 @@ void SweepSettings::validate() const {
   if (!window.is_fixed() && step_s < min_step_ulps * std::numeric_limits<double>::epsilon() * window.t_max_before_tca_s)
     throw_step(step_s, "is too small to separate burn times near t_max_before_tca_s = " +
                            detail::shortest(window.t_max_before_tca_s) + " s in double precision");
+  if (restitution) {
+    restitution->validate("return window");
+    restitution_options.validate();
+  }
+  if (optimise_total && !restitution)
+    throw invalid_argument("optimise_total needs a return window (restitution): the total is avoidance + return");
   const double points = step_count(*this) + 1.0;
   if (!(points <= static_cast<double>(max_sweep_points)))
     throw_step(step_s, "over a window of " + detail::shortest(window.length_s()) + " s gives " +
@@ -71,6 +77,8 @@ SweepRow compute_row(const SweepCase& c, const SweepSettings& settings, const Li
                box_exit_min_dv(c.orbit, t, c.box),
                intrack_theory_dv_mps(c.orbit.mean_motion_radps(), t, c.box.half_size(Axis::intrack)),
                std::nullopt,
+               std::nullopt,
+               std::nullopt,
                std::nullopt};
   if (settings.uses_nlopt()) {
     row.nlopt = solve_nlopt(model, criterion, {BurnWindow::at(t), settings.dv_max_mps}, settings.nlopt);
@@ -80,9 +88,22 @@ SweepRow compute_row(const SweepCase& c, const SweepSettings& settings, const Li
       row.nlopt->message = "non-finite NLopt result discarded (" + row.nlopt->message + ")";
     }
   }
-  if (settings.thruster)  // finite: m0 (1 - exp(-dv / v_e)) with m0 finite and dv >= 0
-    row.propellant_kg = propellant_from_initial_mass_kg(
-        row.exact.dv_norm_mps, settings.thruster->exhaust_velocity_max_mps(), settings.mass_kg);
+  if (settings.restitution) {
+    row.restitution =
+        settings.optimise_total
+            ? plan_minimum_total(c.orbit, c.box, t, *settings.restitution, settings.restitution_options)
+            : plan_avoidance_then_return(c.orbit, c.box, t, *settings.restitution, settings.restitution_options);
+    if (row.restitution->status == SolveStatus::failed)
+      throw no_solution("no return to the reference in the window: " + row.restitution->message);
+  }
+  if (settings.thruster) {  // finite: m0 (1 - exp(-dv / v_e)) with m0 finite and dv >= 0
+    const double v_e = settings.thruster->exhaust_velocity_max_mps();
+    row.propellant_kg = propellant_from_initial_mass_kg(row.avoidance_dv_norm_mps(), v_e, settings.mass_kg);
+    // One exhaust velocity for all three burns: the rocket equation composes, so the total
+    // delta-v gives the total propellant.
+    if (row.restitution)
+      row.propellant_total_kg = propellant_from_initial_mass_kg(row.restitution->dv_total_mps, v_e, settings.mass_kg);
+  }
   return row;
 }
 
@@ -104,6 +125,13 @@ std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings
       throw invalid_argument(where(t) + e.what());
     }
   }
+  if (settings.restitution) {  // a return window too long for the search's grid, up front
+    try {
+      return_grid_intervals(sweep_case.orbit, *settings.restitution, settings.restitution_options.return_search);
+    } catch (const invalid_argument& e) {
+      throw invalid_argument("sweep " + sweep_case.regime + ": " + e.what());
+    }
+  }
   const BoxExitCriterion criterion(sweep_case.box);
   const CwTransitionModel model(sweep_case.orbit);
   for (std::size_t k = 0; k < count; ++k) {
@@ -113,6 +141,8 @@ std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings
       row = compute_row(sweep_case, settings, model, criterion, t);
     } catch (const invalid_argument& e) {
       throw invalid_argument(where(t) + e.what());
+    } catch (const no_solution& e) {
+      throw no_solution(where(t) + e.what());
     }
     sink(row);
     if (progress) progress(k + 1, count);

@@ -13,6 +13,13 @@ std::vector<std::string> sweep_csv_columns(const SweepSettings& settings) {
                                    "exit_axis",     "dv_intrack_theory_mps", "ddv_dt_mps_per_h"};
   if (settings.uses_nlopt()) columns.insert(columns.end(), {"dv_nlopt_mps", "nlopt_rel_gap", "nlopt_status"});
   if (settings.thruster) columns.emplace_back("propellant_kg");
+  if (settings.restitution) {
+    columns.insert(columns.end(), {"t_return_1_after_tca_s", "dv_return_1_radial_mps", "dv_return_1_intrack_mps",
+                                   "dv_return_1_crosstrack_mps", "t_return_2_after_tca_s", "dv_return_2_radial_mps",
+                                   "dv_return_2_intrack_mps", "dv_return_2_crosstrack_mps", "dv_return_total_mps",
+                                   "dv_total_mps", "return_status"});
+    if (settings.thruster) columns.emplace_back("propellant_total_kg");
+  }
   return columns;
 }
 
@@ -55,17 +62,25 @@ class FiniteRow {
 
 void write_sweep_csv_row(std::ostream& out, const SweepSettings& settings, const SweepRow& row) {
   FiniteRow csv(out, row);
-  csv.text(row.regime).number("t_before_tca_s", row.t_before_tca_s).number("dv_min_mps", row.exact.dv_norm_mps);
-  csv.number("dv_radial_mps", row.exact.dv_mps(0))
-      .number("dv_intrack_mps", row.exact.dv_mps(1))
-      .number("dv_crosstrack_mps", row.exact.dv_mps(2))
-      .text(axis_name(row.exact.exit_axis));
+  if (settings.restitution && !row.restitution)
+    throw io_error("sweep row without its return although one is asked for");
+  // The avoidance columns: the minimum-delta-v exit, or with optimise_total the joint optimum's burn.
+  const Vector3d& dv = row.avoidance_dv_mps();
+  csv.text(row.regime).number("t_before_tca_s", row.t_before_tca_s).number("dv_min_mps", row.avoidance_dv_norm_mps());
+  csv.number("dv_radial_mps", dv(0))
+      .number("dv_intrack_mps", dv(1))
+      .number("dv_crosstrack_mps", dv(2))
+      .text(axis_name(row.avoidance_exit_axis()));
   // +inf exactly where 4 sin(nt) = 3 nt: in-track thrust cannot reach the face at all.
   if (std::isinf(row.dv_intrack_theory_mps) && row.dv_intrack_theory_mps > 0)
     csv.empty();
   else
     csv.number("dv_intrack_theory_mps", row.dv_intrack_theory_mps);
-  csv.number("ddv_dt_mps_per_h", row.exact.ddv_dt_mps_per_s * 3600.0);
+  // The rate of change of the minimum: it does not describe the joint optimum's burn.
+  if (settings.optimise_total)
+    csv.empty();
+  else
+    csv.number("ddv_dt_mps_per_h", row.exact.ddv_dt_mps_per_s * 3600.0);
   if (settings.uses_nlopt()) {
     if (row.nlopt && row.nlopt->status != SolveStatus::failed) {
       csv.number("dv_nlopt_mps", row.nlopt->dv_norm_mps)
@@ -78,6 +93,24 @@ void write_sweep_csv_row(std::ostream& out, const SweepSettings& settings, const
   if (settings.thruster) {
     if (!row.propellant_kg) throw io_error("sweep row without propellant_kg although a thruster is set");
     csv.number("propellant_kg", *row.propellant_kg);
+  }
+  if (settings.restitution) {
+    const CwReturn& r = row.restitution->return_optimum.manoeuvre;
+    csv.number("t_return_1_after_tca_s", r.t_1_after_tca_s)
+        .number("dv_return_1_radial_mps", r.dv_1_mps(0))
+        .number("dv_return_1_intrack_mps", r.dv_1_mps(1))
+        .number("dv_return_1_crosstrack_mps", r.dv_1_mps(2))
+        .number("t_return_2_after_tca_s", r.t_2_after_tca_s)
+        .number("dv_return_2_radial_mps", r.dv_2_mps(0))
+        .number("dv_return_2_intrack_mps", r.dv_2_mps(1))
+        .number("dv_return_2_crosstrack_mps", r.dv_2_mps(2))
+        .number("dv_return_total_mps", r.dv_total_mps)
+        .number("dv_total_mps", row.restitution->dv_total_mps)
+        .text(status_name(row.restitution->status));
+    if (settings.thruster) {
+      if (!row.propellant_total_kg) throw io_error("sweep row without propellant_total_kg although a thruster is set");
+      csv.number("propellant_total_kg", *row.propellant_total_kg);
+    }
   }
   csv.end();
 }

@@ -5,6 +5,7 @@
 
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
+#include "cavoid/impulsive/sweep.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
 #include "tolerances.hpp"
 
@@ -239,4 +240,33 @@ TEST_CASE("a zero state needs no return", "[impulsive][restitution]") {
   const auto r = optimise_return(orbit, Vector6d::Zero(), ReturnWindow::after_within(0, 3600));
   CHECK(r.status == SolveStatus::ok);
   CHECK(r.manoeuvre.dv_total_mps == 0.0);
+}
+
+TEST_CASE("a sweep with a return window carries the plans, and optimise_total the joint burn",
+          "[impulsive][restitution][sweep]") {
+  const RegimePreset& geo = find_regime("geo");
+  const SweepCase c{geo.name, geo.orbit(), geo.box};
+  SweepSettings settings;
+  settings.window = {3600.0, 2 * 3600.0};
+  settings.step_s = 1800.0;
+  settings.restitution = windows.front();
+  std::vector<SweepRow> alone, joint;
+  run_sweep(c, settings, [&](const SweepRow& row) { alone.push_back(row); });
+  settings.optimise_total = true;
+  run_sweep(c, settings, [&](const SweepRow& row) { joint.push_back(row); });
+  REQUIRE(alone.size() == 3);
+  REQUIRE(joint.size() == 3);
+  for (std::size_t k = 0; k < alone.size(); ++k) {
+    const RestitutionPlan direct = plan_avoidance_then_return(c.orbit, c.box, alone[k].t_before_tca_s, windows.front());
+    REQUIRE(alone[k].restitution);
+    CHECK(alone[k].restitution->dv_total_mps == direct.dv_total_mps);
+    CHECK(alone[k].avoidance_dv_norm_mps() == alone[k].exact.dv_norm_mps);
+    REQUIRE(joint[k].restitution);
+    CHECK(joint[k].restitution->dv_total_mps <= alone[k].restitution->dv_total_mps);
+    CHECK(joint[k].avoidance_dv_norm_mps() == joint[k].restitution->dv_avoid_norm_mps);
+  }
+  // 1 h before TCA the joint burn differs (see the GEO test above): the row says so.
+  CHECK(joint.back().avoidance_dv_norm_mps() > joint.back().exact.dv_norm_mps);
+  settings.restitution.reset();
+  CHECK_THROWS_WITH(settings.validate(), Catch::Matchers::Contains("optimise_total needs a return window"));
 }

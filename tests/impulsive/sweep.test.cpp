@@ -182,7 +182,7 @@ TEST_CASE("every number of a sweep row is finite - over seeded random orbits, bo
 
 TEST_CASE("the CSV writer refuses a non-finite number - naming the column", "[sweep][csv][finite]") {
   const SweepSettings settings;
-  SweepRow row{"leo", 3600.0, {}, 1.0, std::nullopt, std::nullopt};
+  SweepRow row{"leo", 3600.0, {}, 1.0, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
   row.exact.dv_mps = Vector3d(0.1, 0.2, 0.0);
   row.exact.dv_norm_mps = std::numeric_limits<double>::quiet_NaN();
   row.exact.exit_axis = Axis::intrack;

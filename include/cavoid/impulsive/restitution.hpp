@@ -93,6 +93,12 @@ struct ReturnSearchOptions {
   void validate() const;
 };
 
+/// Grid intervals optimise_return uses across `window`: ceil(length / period *
+/// grid_points_per_period), at least min_grid_intervals. Throws cavoid::invalid_argument
+/// (with the window's length in orbits) when it exceeds max_grid_intervals, and for a bad
+/// orbit, window or options.
+int return_grid_intervals(const CircularOrbit& orbit, const ReturnWindow& window, const ReturnSearchOptions& options);
+
 /// The optimum return over a window.
 struct ReturnOptimum {
   /// ok: the best refined minimum is a local minimum inside its (re-centred) neighbourhood

@@ -18,6 +18,7 @@
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/impulsive/restitution.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 
 namespace cavoid {
@@ -56,11 +57,19 @@ struct SweepSettings {
   std::optional<Thruster> thruster;
   /// ... for a spacecraft of this mass before the burn [kg].
   double mass_kg = 1.0;
+  /// If set, every row also carries the optimal two-impulse return to the reference with
+  /// burns in this window (seconds AFTER TCA; restitution.hpp) and the total delta-v ...
+  std::optional<ReturnWindow> restitution;
+  /// ... and, when true, the avoidance burn is the one that minimises avoidance + return
+  /// (plan_minimum_total) rather than the minimum-delta-v box exit. Needs restitution.
+  bool optimise_total = false;
+  RestitutionOptions restitution_options;
 
   bool uses_nlopt() const { return method != SweepMethod::closed; }
   /// Throws cavoid::invalid_argument naming the first bad value: a bad window, step,
   /// dv_max or mass, a step too small to separate consecutive burn times in double
-  /// precision, or more than max_sweep_points burn times (the message gives the count).
+  /// precision, or more than max_sweep_points burn times (the message gives the count), a
+  /// bad return window or restitution options, optimise_total without a return window.
   void validate() const;
   /// Number of burn times (validates first).
   std::size_t point_count() const;
@@ -75,7 +84,19 @@ struct SweepRow {
   /// Memo Eq. (6); +inf where in-track thrust cannot move y at TCA (written as an empty cell).
   double dv_intrack_theory_mps;
   std::optional<NloptResult> nlopt;
+  /// Propellant of the avoidance burn written in the row (with optimise_total, the joint one).
   std::optional<double> propellant_kg;
+  /// With SweepSettings::restitution: the avoidance burn (exact's, or the joint optimum's
+  /// with optimise_total), its return and the total. Its status is never failed (such a
+  /// point throws cavoid::no_solution).
+  std::optional<RestitutionPlan> restitution;
+  /// With restitution and a thruster: propellant for the total delta-v [kg].
+  std::optional<double> propellant_total_kg;
+
+  /// The avoidance impulse [m/s] written in the row's avoidance columns, its norm and face.
+  const Vector3d& avoidance_dv_mps() const { return restitution ? restitution->dv_avoid_mps : exact.dv_mps; }
+  double avoidance_dv_norm_mps() const { return restitution ? restitution->dv_avoid_norm_mps : exact.dv_norm_mps; }
+  Axis avoidance_exit_axis() const { return restitution ? restitution->exit_axis : exact.exit_axis; }
 };
 
 /// The burn times of a sweep, descending (furthest from TCA first). Holds them all: for
@@ -94,7 +115,10 @@ using SweepProgress = std::function<void(std::size_t, std::size_t)>;
 /// the checked box_exit_min_dv, so each number in a row is finite (an empty optional, or
 /// an NLopt result whose status is failed, carries no number). Throws
 /// cavoid::invalid_argument naming the regime and burn time of a point that fails.
-/// Per-point NLopt failures are not exceptions: they are in row.nlopt->status.
+/// Per-point NLopt failures are not exceptions: they are in row.nlopt->status. With
+/// restitution, the return window is checked up front against the grid limit
+/// (return_grid_intervals); an uncertified return search is in row.restitution->status, a
+/// point with no usable return throws cavoid::no_solution naming the point.
 std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings, const SweepRowSink& sink,
                       const SweepProgress& progress = {});
 

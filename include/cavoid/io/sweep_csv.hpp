@@ -12,7 +12,14 @@ namespace cavoid {
 
 /// Column names, in order: regime,t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,
 /// dv_crosstrack_mps,exit_axis,dv_intrack_theory_mps,ddv_dt_mps_per_h, then with NLopt
-/// dv_nlopt_mps,nlopt_rel_gap,nlopt_status, then with a thruster propellant_kg.
+/// dv_nlopt_mps,nlopt_rel_gap,nlopt_status, then with a thruster propellant_kg, then with a
+/// return window (SweepSettings::restitution) t_return_1_after_tca_s,dv_return_1_radial_mps,
+/// dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,t_return_2_after_tca_s,
+/// dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,
+/// dv_return_total_mps,dv_total_mps,return_status (ok|uncertified), and with a thruster too
+/// propellant_total_kg. With optimise_total the avoidance columns (dv_min_mps, its three
+/// components, exit_axis, propellant_kg) describe the joint optimum's burn, ddv_dt_mps_per_h
+/// is empty, and nlopt_rel_gap still compares NLopt with the minimum-delta-v exit.
 std::vector<std::string> sweep_csv_columns(const SweepSettings& settings);
 
 void write_sweep_csv_header(std::ostream& out, const SweepSettings& settings);

@@ -103,7 +103,8 @@ CwRendezvousImpulses<Scalar> cw_rendezvous_unchecked(const Scalar& n_radps, cons
   if (r(2) != Scalar(0) || v(2) != Scalar(0)) w(2) = rhs(2) / p(2, 2);
   CwRendezvousImpulses<Scalar> out;
   out.dv_1_mps = w - v;
-  out.dv_2_mps = -(cw_phi_vr(n_radps, transfer_s) * r + cw_phi_vv(n_radps, transfer_s) * w);
+  // 0 - x rather than -x: no negative zeros in a plane without motion.
+  out.dv_2_mps = Vector3<Scalar>::Zero() - (cw_phi_vr(n_radps, transfer_s) * r + cw_phi_vv(n_radps, transfer_s) * w);
   return out;
 }
 
