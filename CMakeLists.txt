@@ -55,6 +55,7 @@ add_library(cavoid
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
   src/impulsive/pc_manoeuvre.cpp
+  src/impulsive/restitution.cpp
   src/impulsive/sweep.cpp
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp

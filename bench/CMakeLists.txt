@@ -19,3 +19,7 @@ add_executable(cavoid-bench-conjunction bench_conjunction.cpp)
 target_link_libraries(cavoid-bench-conjunction PRIVATE cavoid::cavoid)
 target_compile_definitions(cavoid-bench-conjunction PRIVATE CAVOID_SHARED_CDM_DIR="${CAVOID_SHARED_CDM_DIR}")
 cavoid_target_options(cavoid-bench-conjunction)
+
+add_executable(cavoid-bench-restitution bench_restitution.cpp)
+target_link_libraries(cavoid-bench-restitution PRIVATE cavoid::cavoid)
+cavoid_target_options(cavoid-bench-restitution)
