@@ -9,6 +9,7 @@ option(CAVOID_BUILD_BENCHMARKS "Build the benchmark programs (not run by ctest)"
 option(CAVOID_WARNINGS_AS_ERRORS "Treat compiler warnings as errors on cavoid's own targets" OFF)
 option(CAVOID_SANITIZE "Build cavoid's own targets with address+undefined sanitizers" OFF)
 option(CAVOID_INSTALL "Generate cavoid's install rules and CMake package" ${PROJECT_IS_TOP_LEVEL})
+option(CAVOID_BUILD_PYTHON "Build the Python extension module cavoid._cavoid (python/)" OFF)
 
 # A default build type only when cavoid is the top-level project: a parent project's
 # choice (or its lack of one) is its own business.
@@ -70,6 +71,9 @@ endif()
 if(CAVOID_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CAVOID_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- build-tree package: find_package(cavoid) against this build directory ----------
