@@ -29,7 +29,7 @@ pybind11_add_module(_cavoid MODULE
 target_link_libraries(_cavoid PRIVATE cavoid::cavoid)
 cavoid_target_options(_cavoid)
 
-set(CAVOID_PY_FILES __init__.py __init__.pyi _cavoid.pyi py.typed)
+set(CAVOID_PY_FILES __init__.py __init__.pyi _cavoid.pyi constants.pyi wang_schaub.pyi py.typed)
 
 if(SKBUILD)
   install(TARGETS _cavoid LIBRARY DESTINATION cavoid)
@@ -57,8 +57,11 @@ if(CAVOID_BUILD_TESTS)
       "python.pytest skipped: ${Python_EXECUTABLE} lacks numpy or pytest (see scripts/run-python-tests.sh)")
     set(skip_cmd TRUE)
   endif()
-  set_tests_properties(python.pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};CAVOID_TEST_ROOT=${PROJECT_SOURCE_DIR}")
+  set(test_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
+  if(TARGET cavoid-sweep)  # the CSV cross-check against the C++ CLI
+    list(APPEND test_env "CAVOID_SWEEP_EXE=$<TARGET_FILE:cavoid-sweep>")
+  endif()
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${test_env}")
   if(skip_cmd)
     set_tests_properties(python.pytest PROPERTIES SKIP_REGULAR_EXPRESSION "python.pytest skipped")
   endif()

@@ -1,1 +1,1317 @@
-
+"""
+cavoid: spacecraft collision-avoidance manoeuvre planning (Gavigan 2013 impulsive CW box exit, Wang & Schaub 2009 electrostatic three-phase charge schedule). SI units (m, s, kg, C) unless a name says otherwise; CW / RTN frame x radial, y in-track, z cross-track.
+"""
+from __future__ import annotations
+import numpy
+import typing
+from . import constants
+from . import wang_schaub
+class Error(Exception):
+    """Base class of every error cavoid raises."""
+class InvalidArgument(Error, ValueError):
+    """A value outside a function's documented domain; the message names the value."""
+class NoSolution(Error):
+    """Valid input for which the requested solution does not exist."""
+class ConvergenceError(Error):
+    """An iterative method did not reach its tolerance."""
+class IntegrationError(ConvergenceError):
+    """The ODE integrator (CVODE) failed."""
+class IoError(Error, OSError):
+    """Reading or writing a file failed."""
+__all__: list[str] = ['Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'Error', 'Formulation', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'ProximityBox', 'RegimePreset', 'ScheduleBranch', 'ScheduleRequest', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'intrack_theory_dv_mps', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'plan_three_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'regime_presets', 'run_sweep', 'simulate_schedule', 'solve_nlopt', 'status_name', 'sweep_impact_parameter', 'sweep_mu_I', 'thruster_catalogue', 'thruster_names', 'wang_schaub']
+class Axis:
+    """
+    CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
+    
+    Members:
+    
+      radial
+    
+      intrack
+    
+      crosstrack
+    """
+    __members__: typing.ClassVar[dict[str, Axis]]
+    crosstrack: typing.ClassVar[Axis]
+    intrack: typing.ClassVar[Axis]
+    radial: typing.ClassVar[Axis]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ProximityBox:
+    """
+    Proximity box centred on the un-manoeuvred position: half sizes [m] along radial, in-track, cross-track (memo Table 1).
+    """
+    def __init__(self, half_size_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        """
+        half_size_m: (3,) half sizes [m], each finite and > 0 (else InvalidArgument).
+        """
+    def __repr__(self) -> str:
+        ...
+    def half_size(self, axis: Axis) -> float:
+        """
+        Half size [m] along `axis`.
+        """
+    def is_outside(self, r_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], relative_tolerance: float = 0.0) -> bool:
+        """
+        Memo Eq. (4): True when some |r_i| [m] >= half size i (1 - relative_tolerance).
+        """
+    def validate(self) -> None:
+        """
+        Raises InvalidArgument unless every half size is finite and > 0.
+        """
+    @property
+    def half_size_m(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) half sizes [m]: radial, in-track, cross-track.
+        """
+    @half_size_m.setter
+    def half_size_m(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+class CircularOrbit:
+    """
+    Circular reference orbit: semi-major axis [m], gravitational parameter [m^3/s^2] (default WGS-84 Earth).
+    """
+    @staticmethod
+    def from_altitude(altitude_m: float, body_radius_m: float = 6378137.0, mu_m3ps2: float = 398600441800000.0) -> CircularOrbit:
+        """
+        Circular orbit at altitude_m [m] above a sphere of body_radius_m [m] (default WGS-84 Earth).
+        """
+    def __init__(self, semi_major_axis_m: float, mu_m3ps2: float = 398600441800000.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def mean_motion_radps(self) -> float:
+        """
+        Mean motion n = sqrt(mu / a^3) [rad/s].
+        """
+    def period_s(self) -> float:
+        """
+        Orbital period 2 pi / n [s].
+        """
+    def validate(self) -> None:
+        ...
+    @property
+    def mu_m3ps2(self) -> float:
+        """
+        [m^3/s^2]
+        """
+    @mu_m3ps2.setter
+    def mu_m3ps2(self, arg0: float) -> None:
+        ...
+    @property
+    def semi_major_axis_m(self) -> float:
+        """
+        [m]
+        """
+    @semi_major_axis_m.setter
+    def semi_major_axis_m(self, arg0: float) -> None:
+        ...
+class BurnWindow:
+    """
+    Burn times t in [t_min_before_tca_s, t_max_before_tca_s], seconds BEFORE TCA (0 < t_min <= t_max; equal ends: a fixed burn time).
+    """
+    @staticmethod
+    def at(t_before_tca_s: float) -> BurnWindow:
+        """
+        A fixed burn time [s before TCA].
+        """
+    def __init__(self, t_min_before_tca_s: float, t_max_before_tca_s: float) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def contains(self, t_before_tca_s: float) -> bool:
+        ...
+    def is_fixed(self) -> bool:
+        ...
+    def length_s(self) -> float:
+        """
+        t_max - t_min [s].
+        """
+    def validate(self, what: str = 'burn window') -> None:
+        ...
+    @property
+    def t_max_before_tca_s(self) -> float:
+        """
+        Earliest burn [s before TCA].
+        """
+    @t_max_before_tca_s.setter
+    def t_max_before_tca_s(self, arg0: float) -> None:
+        ...
+    @property
+    def t_min_before_tca_s(self) -> float:
+        """
+        Burn closest to TCA [s before TCA].
+        """
+    @t_min_before_tca_s.setter
+    def t_min_before_tca_s(self, arg0: float) -> None:
+        ...
+class KeplerState:
+    """
+    A position [m] and velocity [m/s] (relative or inertial).
+    """
+    def __init__(self, r_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], v_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def r_m(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) position [m]
+        """
+    @r_m.setter
+    def r_m(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    @property
+    def v_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) velocity [m/s]
+        """
+    @v_mps.setter
+    def v_mps(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+class LinearTransitionModel:
+    """
+    Linear relative-motion model for a planner: r_tca = B(t) dv for one impulse dv [m/s] given t seconds before TCA. Subclass it in Python and override name, position_from_impulse, position_from_impulse_rate and time_scale_s to plan with your own dynamics.
+    """
+    def __init__(self) -> None:
+        ...
+    def name(self) -> str:
+        ...
+    def position_from_impulse(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        B(t) [s], (3, 3): position at TCA [m] per unit impulse [m/s].
+        """
+    def position_from_impulse_rate(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        dB/dt (dimensionless), (3, 3).
+        """
+    def time_scale_s(self) -> float:
+        """
+        Time scale of B(t) [s] (CW: 1/n).
+        """
+class CwTransitionModel(LinearTransitionModel):
+    """
+    Clohessy-Wiltshire about a circular orbit: B(t) = Phi_rv(t), dB/dt = Phi_vv(t).
+    """
+    def __init__(self, orbit: CircularOrbit) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def mean_motion_radps(self) -> float:
+        """
+        [rad/s]
+        """
+    def orbit(self) -> CircularOrbit:
+        ...
+class TcaCriterion:
+    """
+    What a manoeuvre must achieve at TCA: a union of branches g_k(r_tca) <= 0 (r_tca [m], CW frame). Subclass it in Python and override name, branch_count, branch_label and branch_constraint (which returns (g, grad) with grad = dg/dr [1/m], shape (3,)); optionally branch_is_affine and mirror_of. solve_nlopt then optimises it in C++.
+    """
+    def __init__(self) -> None:
+        ...
+    def branch_constraint(self, branch: int, r_tca_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> tuple:
+        """
+        (g, grad): g_k(r) (dimensionless, <= 0 where branch k holds) and dg_k/dr [1/m], shape (3,).
+        """
+    def branch_count(self) -> int:
+        ...
+    def branch_is_affine(self, branch: int) -> bool:
+        ...
+    def branch_label(self, branch: int) -> str:
+        ...
+    def is_satisfied(self, r_tca_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], tolerance: float = 0.0) -> bool:
+        ...
+    def mirror_of(self, branch: int) -> int | None:
+        """
+        j < k when branch k is branch j seen through r -> -r, else None.
+        """
+    def name(self) -> str:
+        ...
+class BoxExitCriterion(TcaCriterion):
+    """
+    Memo Eq. (4): |r_i| >= p_i for some axis i; branch 2i is the + face of axis i, 2i+1 the - face.
+    """
+    def __init__(self, box: ProximityBox) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def box(self) -> ProximityBox:
+        ...
+class ConjunctionObject:
+    """
+    One object of a conjunction at TCA, inertial frame, SI units; covariance in its RTN frame [m^2, m^2/s, m^2/s^2].
+    """
+    designator: str
+    name: str
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def covariance_rtn(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]:
+        """
+        (6, 6) RTN covariance
+        """
+    @covariance_rtn.setter
+    def covariance_rtn(self, arg0: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    @property
+    def hbr_m(self) -> float | None:
+        """
+        Hard-body radius [m] or None
+        """
+    @hbr_m.setter
+    def hbr_m(self, arg0: float | None) -> None:
+        ...
+    @property
+    def r_m(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) position at TCA [m]
+        """
+    @r_m.setter
+    def r_m(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    @property
+    def v_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) velocity at TCA [m/s]
+        """
+    @v_mps.setter
+    def v_mps(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+class Conjunction:
+    """
+    A conjunction at TCA as a CDM gives it, SI units, inertial frame.
+    """
+    message_id: str
+    object1: ConjunctionObject
+    object2: ConjunctionObject
+    ref_frame: str
+    source: str
+    tca_utc: str
+    warnings: list[str]
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def hbr_comment_m(self) -> float | None:
+        """
+        Combined HBR [m] from a COMMENT line, or None
+        """
+    @hbr_comment_m.setter
+    def hbr_comment_m(self, arg0: float | None) -> None:
+        ...
+class BoxExitManoeuvre:
+    """
+    Closed-form minimum box-exit impulse at one burn time.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def ddv_dt_mps_per_s(self) -> float:
+        """
+        d|dv| / d(t_before_tca) [m/s per s]: negative where waiting costs delta-v.
+        """
+    @property
+    def dv_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) optimal impulse [m/s], CW frame at the burn; -dv_mps (the - face) costs the same.
+        """
+    @property
+    def dv_norm_mps(self) -> float:
+        """
+        |dv| [m/s] = min_i p_i / |a_i|.
+        """
+    @property
+    def exit_axis(self) -> Axis:
+        """
+        Face reached: the axis with the smallest p_i / |a_i|.
+        """
+class BoxExitArrays:
+    """
+    box_exit_min_dv over an array of burn times, as arrays of the burn-time array's shape.
+    """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def ddv_dt_mps_per_s(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+        """
+        d|dv|/dt [m/s per s]
+        """
+    @property
+    def dv_mps(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+        """
+        shape + (3,): optimal impulses [m/s], CW frame
+        """
+    @property
+    def dv_norm_mps(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+        """
+        |dv| [m/s]
+        """
+    @property
+    def exit_axis(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.int32]]:
+        """
+        face reached: 0 radial, 1 intrack, 2 crosstrack
+        """
+    @property
+    def t_before_tca_s(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+        """
+        burn times [s before TCA]
+        """
+class BoxExitWindowOptimum:
+    """
+    Best burn time in a window and its manoeuvre.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def manoeuvre(self) -> BoxExitManoeuvre:
+        ...
+    @property
+    def t_before_tca_s(self) -> float:
+        """
+        [s before TCA]
+        """
+class ImpulsiveProblem:
+    """
+    One impulse in `window` [s before TCA], each component bounded by dv_max_mps [m/s].
+    """
+    window: BurnWindow
+    def __init__(self, window: BurnWindow, dv_max_mps: float = 100.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def dv_max_mps(self) -> float:
+        """
+        [m/s]
+        """
+    @dv_max_mps.setter
+    def dv_max_mps(self, arg0: float) -> None:
+        ...
+class NloptOptions:
+    """
+    Multistart and tolerance settings of solve_nlopt.
+    """
+    burn_time_starts_per_period: int
+    constraint_tolerance: float
+    ftol_rel: float
+    kkt_tolerance: float
+    max_burn_time_starts: int
+    max_evaluations_per_start: int
+    restarts: int
+    seed: int
+    starts_per_branch: int
+    starts_per_burn_time: int
+    xtol_rel: float
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class SolveStatus:
+    """
+    ok: certified; uncertified: feasible but failed KKT; failed: none feasible.
+    
+    Members:
+    
+      ok
+    
+      uncertified
+    
+      failed
+    """
+    __members__: typing.ClassVar[dict[str, SolveStatus]]
+    failed: typing.ClassVar[SolveStatus]
+    ok: typing.ClassVar[SolveStatus]
+    uncertified: typing.ClassVar[SolveStatus]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class NloptResult:
+    """
+    Outcome of solve_nlopt.
+    """
+    def __repr__(self) -> str:
+        ...
+    def proven_unreachable(self) -> bool:
+        """
+        True when no branch can be reached within dv_max (decided exactly, fixed burn time, affine branches).
+        """
+    @property
+    def branch(self) -> int:
+        """
+        criterion branch the best point satisfies
+        """
+    @property
+    def dv_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) best impulse [m/s], model frame; NaN when failed
+        """
+    @property
+    def dv_norm_mps(self) -> float:
+        """
+        [m/s]; NaN when failed
+        """
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def failed_starts(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def starts(self) -> int:
+        ...
+    @property
+    def status(self) -> SolveStatus:
+        ...
+    @property
+    def t_before_tca_s(self) -> float:
+        """
+        burn time of the best point [s before TCA]
+        """
+    @property
+    def unreachable_branches(self) -> int:
+        ...
+class Thruster:
+    """
+    A row of the memo's Table 2: specific impulse range [s].
+    """
+    label: str
+    name: str
+    def __init__(self, name: str, label: str, isp_min_s: float, isp_max_s: float) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def exhaust_velocity_max_mps(self) -> float:
+        """
+        [m/s], memo g0 = 9.81
+        """
+    def exhaust_velocity_min_mps(self) -> float:
+        """
+        [m/s], memo g0 = 9.81
+        """
+    @property
+    def isp_max_s(self) -> float:
+        """
+        [s]
+        """
+    @isp_max_s.setter
+    def isp_max_s(self, arg0: float) -> None:
+        ...
+    @property
+    def isp_min_s(self) -> float:
+        """
+        [s]
+        """
+    @isp_min_s.setter
+    def isp_min_s(self, arg0: float) -> None:
+        ...
+class RegimePreset:
+    """
+    One of the memo's regimes (Section 4, Table 1).
+    """
+    def __repr__(self) -> str:
+        ...
+    def orbit(self) -> CircularOrbit:
+        """
+        Circular orbit with the memo's mu and the WGS-84 radius.
+        """
+    @property
+    def altitude_m(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def box(self) -> ProximityBox:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+class SweepMethod:
+    """
+    closed form only, or with an NLopt solve at every point.
+    
+    Members:
+    
+      closed
+    
+      nlopt
+    
+      both
+    """
+    __members__: typing.ClassVar[dict[str, SweepMethod]]
+    both: typing.ClassVar[SweepMethod]
+    closed: typing.ClassVar[SweepMethod]
+    nlopt: typing.ClassVar[SweepMethod]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SweepCase:
+    """
+    One orbit and box to sweep.
+    """
+    box: ProximityBox
+    orbit: CircularOrbit
+    regime: str
+    def __init__(self, regime: str, orbit: CircularOrbit, box: ProximityBox) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class SweepSettings:
+    """
+    Burn times from window.t_max_before_tca_s down to t_min in steps of step_s [s].
+    """
+    method: SweepMethod
+    nlopt: NloptOptions
+    window: BurnWindow
+    def __init__(self) -> None:
+        ...
+    def burn_times_s(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+        ...
+    def point_count(self) -> int:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def dv_max_mps(self) -> float:
+        """
+        [m/s]
+        """
+    @dv_max_mps.setter
+    def dv_max_mps(self, arg0: float) -> None:
+        ...
+    @property
+    def mass_kg(self) -> float:
+        """
+        spacecraft mass before the burn [kg]
+        """
+    @mass_kg.setter
+    def mass_kg(self, arg0: float) -> None:
+        ...
+    @property
+    def step_s(self) -> float:
+        """
+        [s]
+        """
+    @step_s.setter
+    def step_s(self, arg0: float) -> None:
+        ...
+    @property
+    def thruster(self) -> Thruster | None:
+        """
+        Thruster or None: propellant at its maximum I_sp
+        """
+    @thruster.setter
+    def thruster(self, arg0: Thruster | None) -> None:
+        ...
+class ChargedPair:
+    """
+    Masses of the two craft [kg] and the Coulomb constant [N m^2/C^2].
+    """
+    m1_kg: float
+    m2_kg: float
+    def __init__(self, m1_kg: float, m2_kg: float, coulomb_constant: float = 8990000000.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def charge_product_from_mu(self, mu_m3ps2: float) -> float:
+        """
+        Inverse of Eq. (6): Q [C^2] for mu [m^3/s^2].
+        """
+    def mu_from_charge_product(self, q_c2: float) -> float:
+        """
+        Eq. (6): mu [m^3/s^2] for the charge product Q [C^2].
+        """
+    def validate(self) -> None:
+        ...
+    @property
+    def coulomb_constant(self) -> float:
+        """
+        [N m^2/C^2]
+        """
+    @coulomb_constant.setter
+    def coulomb_constant(self, arg0: float) -> None:
+        ...
+class TwoCraftState:
+    """
+    Inertial states of both craft [m, m/s].
+    """
+    r1_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    r2_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    v1_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    v2_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]
+    def __init__(self, r1_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], v1_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], r2_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], v2_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def relative(self) -> KeplerState:
+        """
+        State of craft 2 relative to craft 1.
+        """
+class ScheduleBranch:
+    """
+    Where the Phase II symmetry point D lies.
+    
+    Members:
+    
+      periapsis
+    
+      apoapsis
+    
+      circular
+    """
+    __members__: typing.ClassVar[dict[str, ScheduleBranch]]
+    apoapsis: typing.ClassVar[ScheduleBranch]
+    circular: typing.ClassVar[ScheduleBranch]
+    periapsis: typing.ClassVar[ScheduleBranch]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ScheduleRequest:
+    """
+    Trigger separation r_o [m], safety distance r_s [m] and factor gamma (closest approach gamma r_s), Phase I mu_I < 0 [m^3/s^2], branch, t_B search tolerance.
+    """
+    branch: ScheduleBranch
+    gamma: float
+    mu_I_m3ps2: float
+    r_o_m: float
+    r_s_m: float
+    relative_tolerance: float
+    def __init__(self, r_o_m: float = 15.0, r_s_m: float = 7.0, gamma: float = 1.0, mu_I_m3ps2: float = -0.01, branch: ScheduleBranch = ..., relative_tolerance: float = 1e-11) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        ...
+class ChargeSchedule:
+    """
+    A planned three-phase schedule. Times [s] (Phase I starts at A), mu [m^3/s^2], charge products Q [C^2] (1 uC^2 = 1e-12 C^2), radii [m], angles [rad].
+    """
+    def J1_c2(self) -> float:
+        """
+        Eq. (66) peak charge product max |Q| [C^2].
+        """
+    def J2_c2(self) -> float:
+        """
+        Eq. (66) time-averaged |Q| over A to E [C^2].
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def Q_III_c2(self) -> float:
+        ...
+    @property
+    def Q_II_c2(self) -> float:
+        ...
+    @property
+    def Q_I_c2(self) -> float:
+        ...
+    @property
+    def angle_AOD_rad(self) -> float:
+        ...
+    @property
+    def angle_BOD_rad(self) -> float:
+        ...
+    @property
+    def at_A(self) -> KeplerState:
+        ...
+    @property
+    def at_B(self) -> KeplerState:
+        ...
+    @property
+    def at_C(self) -> KeplerState:
+        ...
+    @property
+    def at_E(self) -> KeplerState:
+        ...
+    @property
+    def branch(self) -> ScheduleBranch:
+        ...
+    @property
+    def exit_direction_error_rad(self) -> float:
+        ...
+    @property
+    def exit_radius_error_m(self) -> float:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def mu_III_m3ps2(self) -> float:
+        ...
+    @property
+    def mu_II_m3ps2(self) -> float:
+        ...
+    @property
+    def mu_I_m3ps2(self) -> float:
+        ...
+    @property
+    def r_D_m(self) -> float:
+        ...
+    @property
+    def r_min_ideal_m(self) -> float:
+        ...
+    @property
+    def residual_m(self) -> float:
+        ...
+    @property
+    def t_A_s(self) -> float:
+        """
+        free drift from the initial state to A [s]
+        """
+    @property
+    def t_B_s(self) -> float:
+        ...
+    @property
+    def t_III_s(self) -> float:
+        ...
+    @property
+    def t_II_s(self) -> float:
+        ...
+    @property
+    def t_periapsis_I_s(self) -> float:
+        ...
+class TriggerPoint:
+    """
+    Free-drift geometry: time to A [s], state at A, impact parameter [m].
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def at_A(self) -> KeplerState:
+        ...
+    @property
+    def impact_parameter_m(self) -> float:
+        ...
+    @property
+    def t_A_s(self) -> float:
+        ...
+class ChargeCost:
+    """
+    j1: peak charge product; j2: time-averaged charge product (Eq. 66).
+    
+    Members:
+    
+      j1
+    
+      j2
+    """
+    __members__: typing.ClassVar[dict[str, ChargeCost]]
+    j1: typing.ClassVar[ChargeCost]
+    j2: typing.ClassVar[ChargeCost]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class MuIOptimum:
+    """
+    The schedule at the cost-minimising mu_I.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def cost_c2(self) -> float:
+        """
+        J1 or J2 at the optimum [C^2]
+        """
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def on_lower_edge(self) -> bool:
+        ...
+    @property
+    def on_upper_edge(self) -> bool:
+        ...
+    @property
+    def schedule(self) -> ChargeSchedule:
+        ...
+class CvodeOptions:
+    """
+    CVODE (Adams) tolerances: relative, absolute [m, m/s].
+    """
+    absolute_tolerance: float
+    fixed_point_acceleration: int
+    max_steps: int
+    relative_tolerance: float
+    def __init__(self, relative_tolerance: float = 1e-12, absolute_tolerance: float = 1e-12, max_steps: int = 1000000, fixed_point_acceleration: int = 0) -> None:
+        ...
+class Formulation:
+    """
+    encke: deviation from each phase's conic; cowell: direct.
+    
+    Members:
+    
+      encke
+    
+      cowell
+    """
+    __members__: typing.ClassVar[dict[str, Formulation]]
+    cowell: typing.ClassVar[Formulation]
+    encke: typing.ClassVar[Formulation]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class TrajectorySample:
+    @property
+    def phase(self) -> int:
+        ...
+    @property
+    def relative(self) -> KeplerState:
+        ...
+    @property
+    def t_from_A_s(self) -> float:
+        ...
+class SimulationOptions:
+    """
+    How simulate_schedule integrates (CVODE).
+    """
+    cvode: CvodeOptions
+    formulation: Formulation
+    def __init__(self) -> None:
+        ...
+    @property
+    def on_sample(self) -> typing.Callable[[TrajectorySample], None]:
+        """
+        callable(TrajectorySample) or None
+        """
+    @on_sample.setter
+    def on_sample(self, arg0: typing.Callable[[TrajectorySample], None]) -> None:
+        ...
+    @property
+    def sample_interval_s(self) -> float:
+        """
+        > 0: sample every this [s]
+        """
+    @sample_interval_s.setter
+    def sample_interval_s(self, arg0: float) -> None:
+        ...
+class SimulationResult:
+    """
+    CVODE flight of a schedule from A to E.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def at_E(self) -> KeplerState:
+        ...
+    @property
+    def exit_angle_deg(self) -> float:
+        """
+        [deg]
+        """
+    @property
+    def exit_speed_change_mps(self) -> float:
+        """
+        [m/s]
+        """
+    @property
+    def r_min_m(self) -> float:
+        """
+        closest approach [m]
+        """
+    @property
+    def steps(self) -> int:
+        ...
+    @property
+    def t_r_min_from_A_s(self) -> float:
+        """
+        [s]
+        """
+class CompensationOptions:
+    """
+    Shooting settings of compensate_debye.
+    """
+    jacobian_step: float
+    max_iterations: int
+    simulation: SimulationOptions
+    tolerance: float
+    def __init__(self) -> None:
+        ...
+class CompensatedSchedule:
+    """
+    A schedule re-targeted for Debye shielding.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def check(self) -> SimulationResult:
+        """
+        CVODE flight of the compensated schedule
+        """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def extra_J1_c2(self) -> float:
+        """
+        [C^2]
+        """
+    @property
+    def extra_J2_c2(self) -> float:
+        """
+        [C^2]
+        """
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def residual(self) -> float:
+        ...
+    @property
+    def schedule(self) -> ChargeSchedule:
+        ...
+class ImpactParameterPoint:
+    @property
+    def Q_II_c2(self) -> float:
+        ...
+    @property
+    def Q_I_c2(self) -> float:
+        ...
+    @property
+    def circular(self) -> bool:
+        ...
+    @property
+    def d_m(self) -> float:
+        ...
+class MuIPoint:
+    @property
+    def mu_I_abs_m3ps2(self) -> float:
+        ...
+    @property
+    def schedule(self) -> ChargeSchedule:
+        ...
+def axis_name(axis: Axis) -> str:
+    """
+    'radial', 'intrack' or 'crosstrack' (the CSV spelling).
+    """
+@typing.overload
+def box_exit_min_dv(orbit: CircularOrbit, t_before_tca_s: float, box: ProximityBox) -> BoxExitManoeuvre:
+    """
+    Exact minimum-delta-v impulse that leaves `box` at TCA for a burn t_before_tca_s [s] (> 0) before TCA. A float gives a BoxExitManoeuvre; an array gives BoxExitArrays (one call, no Python loop). Raises InvalidArgument for a bad orbit, box or burn time (phase n t beyond constants.max_burn_phase_rad, a box not smaller than the orbit, dv at or above the speed of light).
+    """
+@typing.overload
+def box_exit_min_dv(orbit: CircularOrbit, t_before_tca_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], box: ProximityBox) -> BoxExitArrays:
+    ...
+def box_exit_window_optimum(orbit: CircularOrbit, window: BurnWindow, box: ProximityBox, grid_points_per_period: int = 64) -> BoxExitWindowOptimum:
+    """
+    Exact box-exit optimum over the burn times of `window` [s before TCA]: critical points bracketed on a grid of grid_points_per_period (>= 16) per orbit and refined by bisection. Raises InvalidArgument, or ConvergenceError if a bracketed critical point cannot be refined.
+    """
+def branch_name(branch: ScheduleBranch) -> str:
+    ...
+def circular_mu_I(at_A: KeplerState, rho_m: float) -> float:
+    """
+    Eq. (24): circular-transition mu_I,c [m^3/s^2] for the state at A, rho = gamma r_s [m].
+    """
+def compensate_debye(ideal: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho_m: float, debye_length_m: float, options: CompensationOptions = ...) -> CompensatedSchedule:
+    """
+    Re-targets `ideal` so that the shielded flight keeps r_min = rho [m] and exits at r_o [m]. Shooting failures are converged = False with a message, never raised.
+    """
+def critical_impact_parameter_m(r_o_m: float, r_s_m: float) -> float:
+    """
+    Theorem 3 corrected: d* = r_s sqrt(r_o / (3 r_o - 2 r_s)) [m].
+    """
+def cw_derivative(state: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], n_radps: float) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+    """
+    Right-hand side of the CW equations d/dt [r, v] [m/s, m/s^2].
+    """
+@typing.overload
+def cw_phi_rr(n_radps: float, t_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+    """
+    CW position-from-position block Phi_rr(t) (memo Eq. 1). n_radps: mean motion [rad/s]; t_s: elapsed time [s], a float or an array (result shape t.shape + (3, 3)).
+    """
+@typing.overload
+def cw_phi_rr(n_radps: float, t_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+    """
+    CW position-from-position block Phi_rr(t) (memo Eq. 1). n_radps: mean motion [rad/s]; t_s: elapsed time [s], a float or an array (result shape t.shape + (3, 3)).
+    """
+@typing.overload
+def cw_phi_rv(n_radps: float, t_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+    """
+    CW position-from-velocity block Phi_rv(t) [s]: r(t) = Phi_rv v0 for r0 = 0 (memo Eq. 1). t_s a float or an array (result t.shape + (3, 3)).
+    """
+@typing.overload
+def cw_phi_rv(n_radps: float, t_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+    """
+    CW position-from-velocity block Phi_rv(t) [s]: r(t) = Phi_rv v0 for r0 = 0 (memo Eq. 1). t_s a float or an array (result t.shape + (3, 3)).
+    """
+@typing.overload
+def cw_phi_vr(n_radps: float, t_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+    """
+    CW velocity-from-position block Phi_vr(t) [1/s]. t_s a float or an array.
+    """
+@typing.overload
+def cw_phi_vr(n_radps: float, t_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+    """
+    CW velocity-from-position block Phi_vr(t) [1/s]. t_s a float or an array.
+    """
+@typing.overload
+def cw_phi_vv(n_radps: float, t_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+    """
+    CW velocity-from-velocity block Phi_vv(t) (dimensionless). t_s a float or an array.
+    """
+@typing.overload
+def cw_phi_vv(n_radps: float, t_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+    """
+    CW velocity-from-velocity block Phi_vv(t) (dimensionless). t_s a float or an array.
+    """
+@typing.overload
+def cw_propagate(state: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], n_radps: float, t_s: float) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+    """
+    CW state [m, m/s] (6,) propagated by t_s [s].
+    """
+@typing.overload
+def cw_propagate(state: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], n_radps: float, t_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+    """
+    CW state [m, m/s] (6,) propagated to each time of the array t_s [s]: result t.shape + (6,).
+    """
+@typing.overload
+def cw_stm(n_radps: float, t_s: float) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]:
+    """
+    Full 6x6 CW state-transition matrix, x(t) = Phi(t) x(0), state [x, y, z, xdot, ydot, zdot] [m, m/s]. t_s a float or an array (result t.shape + (6, 6)).
+    """
+@typing.overload
+def cw_stm(n_radps: float, t_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+    """
+    Full 6x6 CW state-transition matrix, x(t) = Phi(t) x(0), state [x, y, z, xdot, ydot, zdot] [m, m/s]. t_s a float or an array (result t.shape + (6, 6)).
+    """
+def encounter_sample_count(schedule: ChargeSchedule, sample_interval_s: float) -> float:
+    ...
+def exhaust_velocity_mps(isp_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], g0_mps2: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]] = 9.81) -> typing.Any:
+    """
+    Memo Eq. (2): v_e = I_sp g0 [m/s]. Vectorised.
+    """
+def find_regime(name: str) -> RegimePreset:
+    """
+    'leo' or 'geo'; InvalidArgument otherwise.
+    """
+def find_thruster(name: str) -> Thruster:
+    """
+    The thruster called `name`; InvalidArgument otherwise.
+    """
+def find_trigger_point(relative: KeplerState, r_o_m: float) -> TriggerPoint:
+    ...
+def fly_encounter(initial: TwoCraftState, pair: ChargedPair, schedule: ChargeSchedule, debye_length_m: float, sample_interval_s: float, options: SimulationOptions = ...) -> tuple:
+    """
+    The whole encounter (drift to A = phase 0, charged phases 1-3, coast = 4) sampled every sample_interval_s [s]: returns (SimulationResult, dict of NumPy arrays t_s, phase, relative_r_m, relative_v_mps, r1_m, r2_m (inertial, [m])).
+    """
+def intrack_theory_dv_mps(n_radps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], t_before_tca_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], intrack_half_m: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> typing.Any:
+    """
+    Memo Eq. (6) magnitude: in-track-only impulse [m/s] reaching the in-track face, y_p / |4 sin(nt)/n - 3t|; inf where in-track thrust cannot move y at TCA. Vectorised.
+    """
+def maximum_relative_speed_mps(pair: ChargedPair, q_max_c2: float, r_o_m: float, r_s_m: float, d_m: float) -> float:
+    """
+    Eq. (63) corrected: largest turnable speed [m/s].
+    """
+def memo_orbit_from_altitude(altitude_m: float) -> CircularOrbit:
+    """
+    Circular orbit at altitude_m [m] with the memo's mu and the WGS-84 radius.
+    """
+def minimum_phase_I_charge_product_c2(pair: ChargedPair, r_o_m: float, r_s_m: float, d_m: float, v0_mps: float) -> float:
+    """
+    Eq. (61): lower bound of Q_I [C^2].
+    """
+def optimize_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, cost: ChargeCost, mu_I_max_abs: float = 0.0) -> MuIOptimum:
+    """
+    Minimises J1 or J2 over |mu_I| in (|mu_I,c|, mu_I_max_abs] (<= 0: 100 |mu_I,c|) for the request's branch.
+    """
+def plan_three_phase(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest) -> ChargeSchedule:
+    """
+    Plans the three-phase schedule. InvalidArgument for bad input, NoSolution for valid input without a schedule (the message says which condition fails), ConvergenceError if the t_B search fails.
+    """
+def propellant_from_final_mass_kg(dv_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], exhaust_velocity_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], final_mass_kg: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> typing.Any:
+    """
+    Memo Eq. (9): propellant [kg] for dv [m/s] given the post-burn mass [kg]. Vectorised.
+    """
+def propellant_from_initial_mass_kg(dv_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], exhaust_velocity_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], initial_mass_kg: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> typing.Any:
+    """
+    Memo Eqs. (7)-(8): propellant [kg] for dv [m/s] given the pre-burn mass [kg]. Vectorised.
+    """
+def regime_presets() -> list[RegimePreset]:
+    """
+    LEO (800 km, box 0.2/1/1 km) and GEO (35 786 km, 10/10/10 km).
+    """
+def run_sweep(sweep_case: SweepCase, settings: SweepSettings) -> dict:
+    """
+    The cavoid-sweep table as a dict of NumPy columns named as the CSV's (t_before_tca_s, dv_min_mps, dv_mps (N, 3) for dv_radial/intrack/crosstrack_mps, exit_axis 0/1/2, dv_intrack_theory_mps (inf where the CSV cell is empty), ddv_dt_mps_per_h; with NLopt dv_nlopt_mps, nlopt_rel_gap (NaN when failed), nlopt_status; with a thruster propellant_kg). Raises InvalidArgument as run_sweep does.
+    """
+def simulate_schedule(schedule: ChargeSchedule, debye_length_m: float, options: SimulationOptions = ...) -> SimulationResult:
+    """
+    Flies `schedule` from A under Debye length [m] (inf: no shielding) with CVODE. InvalidArgument for a bad Debye length, IntegrationError if CVODE fails.
+    """
+@typing.overload
+def solve_nlopt(model: LinearTransitionModel, criterion: TcaCriterion, problem: ImpulsiveProblem, options: NloptOptions = ...) -> NloptResult:
+    """
+    Minimum |dv| [m/s] reaching `criterion` at TCA under linear dynamics `model` by NLopt multistart SLSQP, each point KKT-certified. `model` and `criterion` may be Python subclasses. Numerical failure is a status, not an exception; InvalidArgument for a bad problem or options; an exception raised by a Python override is re-raised.
+    """
+@typing.overload
+def solve_nlopt(orbit: CircularOrbit, criterion: TcaCriterion, problem: ImpulsiveProblem, options: NloptOptions = ...) -> NloptResult:
+    """
+    The same with Clohessy-Wiltshire dynamics about `orbit`.
+    """
+def status_name(status: SolveStatus) -> str:
+    ...
+def sweep_impact_parameter(base: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, d_min_m: float, d_max_m: float, points: int, q_multiples: list[float]) -> list[ImpactParameterPoint]:
+    """
+    Fig. 8 sweep of the charge products against the impact parameter d [m].
+    """
+def sweep_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, mu_min_abs: float, mu_max_abs: float, points: int) -> list[MuIPoint]:
+    """
+    Fig. 10 sweep over |mu_I| (log-spaced).
+    """
+def thruster_catalogue() -> list[Thruster]:
+    """
+    Memo Table 2, in the memo's order.
+    """
+def thruster_names() -> str:
+    ...
+__version__: str = '0.1.0'

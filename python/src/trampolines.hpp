@@ -63,8 +63,7 @@ class PendingError {
       pending_ = e;
       throw;
     } catch (const py::cast_error& e) {
-      PyErr_SetString(PyExc_TypeError,
-                      (std::string(name) + " returned a value of the wrong type: " + e.what()).c_str());
+      PyErr_SetString(PyExc_TypeError, (std::string(name) + " must return " + expected + ": " + e.what()).c_str());
       record_current();
     }
   }
