@@ -25,7 +25,8 @@ pybind11_add_module(_cavoid MODULE
   src/module.cpp
   src/bind_core.cpp
   src/bind_impulsive.cpp
-  src/bind_electrostatic.cpp)
+  src/bind_electrostatic.cpp
+  src/bind_cdm.cpp)
 target_link_libraries(_cavoid PRIVATE cavoid::cavoid)
 cavoid_target_options(_cavoid)
 
@@ -58,6 +59,9 @@ if(CAVOID_BUILD_TESTS)
     set(skip_cmd TRUE)
   endif()
   set(test_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
+  if(CAVOID_SHARED_CDM_DIR)  # tests/CMakeLists.txt's cache entry: the shared CDMs
+    list(APPEND test_env "CAVOID_SHARED_CDM_DIR=${CAVOID_SHARED_CDM_DIR}")
+  endif()
   if(TARGET cavoid-sweep)  # the CSV cross-check against the C++ CLI
     list(APPEND test_env "CAVOID_SWEEP_EXE=$<TARGET_FILE:cavoid-sweep>")
   endif()

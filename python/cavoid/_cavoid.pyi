@@ -18,7 +18,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'Error', 'Formulation', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'ProximityBox', 'RegimePreset', 'ScheduleBranch', 'ScheduleRequest', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'intrack_theory_dv_mps', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'plan_three_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'regime_presets', 'run_sweep', 'simulate_schedule', 'solve_nlopt', 'status_name', 'sweep_impact_parameter', 'sweep_mu_I', 'thruster_catalogue', 'thruster_names', 'wang_schaub']
+__all__: list[str] = ['Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'Error', 'Formulation', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'ProximityBox', 'RegimePreset', 'ScheduleBranch', 'ScheduleRequest', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'intrack_theory_dv_mps', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'parse_cdm', 'plan_three_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'run_sweep', 'simulate_schedule', 'solve_nlopt', 'status_name', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'wang_schaub', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -700,6 +700,10 @@ class ChargedPair:
         """
         Eq. (6): mu [m^3/s^2] for the charge product Q [C^2].
         """
+    def mu_per_charge_product(self) -> float:
+        """
+        k_c (1/m1 + 1/m2) [m^3/s^2 per C^2].
+        """
     def validate(self) -> None:
         ...
     @property
@@ -1099,6 +1103,11 @@ class CompensatedSchedule:
         [C^2]
         """
     @property
+    def force_vanishes(self) -> bool:
+        """
+        the shielding screens the force at gamma r_s: no schedule can be compensated
+        """
+    @property
     def iterations(self) -> int:
         ...
     @property
@@ -1110,25 +1119,295 @@ class CompensatedSchedule:
     @property
     def schedule(self) -> ChargeSchedule:
         ...
+class SweepPointStatus:
+    """
+    Whether a sweep point has a schedule.
+    
+    Members:
+    
+      ok
+    
+      no_solution
+    """
+    __members__: typing.ClassVar[dict[str, SweepPointStatus]]
+    no_solution: typing.ClassVar[SweepPointStatus]
+    ok: typing.ClassVar[SweepPointStatus]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class ImpactParameterPoint:
+    """
+    A Fig. 8 sweep point (charge products [C^2]).
+    """
+    def __repr__(self) -> str:
+        ...
     @property
     def Q_II_c2(self) -> float:
-        ...
+        """
+        NaN when status is no_solution
+        """
     @property
     def Q_I_c2(self) -> float:
-        ...
+        """
+        NaN when status is no_solution
+        """
     @property
     def circular(self) -> bool:
         ...
     @property
     def d_m(self) -> float:
         ...
+    @property
+    def q_multiple(self) -> float:
+        """
+        k of Q_I = k Q_I,c (1 for the circular row)
+        """
+    @property
+    def reason(self) -> str:
+        """
+        the no_solution message, empty when ok
+        """
+    @property
+    def status(self) -> SweepPointStatus:
+        ...
 class MuIPoint:
+    """
+    A Fig. 10 sweep point.
+    """
+    def __repr__(self) -> str:
+        ...
     @property
     def mu_I_abs_m3ps2(self) -> float:
         ...
     @property
+    def reason(self) -> str:
+        ...
+    @property
     def schedule(self) -> ChargeSchedule:
+        """
+        meaningful only when status is ok
+        """
+    @property
+    def status(self) -> SweepPointStatus:
+        ...
+class CdmEntry:
+    """
+    A KEY = value [unit] line kept but not interpreted.
+    """
+    __hash__: typing.ClassVar[None] = None
+    key: str
+    def __eq__(self, arg0: CdmEntry) -> bool:
+        ...
+    def __init__(self, key: str, value: str, unit: str = '') -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def line(self) -> int:
+        """
+        source line (0 if built in code)
+        """
+    @line.setter
+    def line(self, arg0: int) -> None:
+        ...
+    @property
+    def unit(self) -> str:
+        """
+        as written between brackets, '' if none
+        """
+    @unit.setter
+    def unit(self, arg0: str) -> None:
+        ...
+    @property
+    def value(self) -> str:
+        """
+        as written
+        """
+    @value.setter
+    def value(self, arg0: str) -> None:
+        ...
+class CdmBlock:
+    """
+    A block's COMMENT lines and its uninterpreted keywords, in order.
+    """
+    __hash__: typing.ClassVar[None] = None
+    comments: list[str]
+    entries: list[CdmEntry]
+    def __eq__(self, arg0: CdmBlock) -> bool:
+        ...
+    def __init__(self) -> None:
+        ...
+    def find(self, key: str) -> CdmEntry | None:
+        """
+        The entry with this key (a copy), or None.
+        """
+class CdmObject:
+    """
+    One object's segment of a CDM, in the message's units ([km], [km/s]).
+    """
+    __hash__: typing.ClassVar[None] = None
+    additional_parameters: CdmBlock
+    catalog_name: str
+    covariance_block: CdmBlock
+    covariance_extra: CdmBlock
+    covariance_method: str
+    ephemeris_name: str
+    has_drag_row: bool
+    has_srp_row: bool
+    has_thrust_row: bool
+    international_designator: str
+    maneuverable: str
+    metadata: CdmBlock
+    object_designator: str
+    object_name: str
+    od_parameters: CdmBlock
+    ref_frame: str
+    state_vector: CdmBlock
+    def __eq__(self, arg0: CdmObject) -> bool:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def covariance_rtn_6x6(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]:
+        """
+        (6, 6) position-velocity block
+        """
+    @property
+    def covariance(self) -> numpy.ndarray[tuple[typing.Literal[9], typing.Literal[9]], numpy.dtype[numpy.float64]]:
+        """
+        (9, 9) symmetric RTN covariance [m**2, m**2/s, ...]
+        """
+    @covariance.setter
+    def covariance(self, arg0: numpy.ndarray[tuple[typing.Literal[9], typing.Literal[9]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    @property
+    def hbr_m(self) -> float | None:
+        """
+        CDM 2.0 HBR [m] or None
+        """
+    @hbr_m.setter
+    def hbr_m(self, arg0: float | None) -> None:
+        ...
+    @property
+    def object(self) -> str:
+        """
+        'OBJECT1' or 'OBJECT2'
+        """
+    @object.setter
+    def object(self, arg0: str) -> None:
+        ...
+    @property
+    def position_km(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) [km] in REF_FRAME
+        """
+    @position_km.setter
+    def position_km(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+    @property
+    def velocity_kmps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) [km/s] in REF_FRAME
+        """
+    @velocity_kmps.setter
+    def velocity_kmps(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> None:
+        ...
+class Cdm:
+    """
+    One Conjunction Data Message as written (CCSDS 508.0-B-1 / 2.0 draft), message units.
+    """
+    __hash__: typing.ClassVar[None] = None
+    collision_probability: float | None
+    collision_probability_method: str
+    creation_date: str
+    header: CdmBlock
+    message_for: str
+    message_id: str
+    object1: CdmObject
+    object2: CdmObject
+    originator: str
+    relative: CdmBlock
+    source: str
+    tca_line: int
+    version: str
+    warnings: list[str]
+    def __eq__(self, arg0: Cdm) -> bool:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def hbr_comment_m(self) -> float | None:
+        """
+        combined HBR [m] from a COMMENT HBR line, or None
+        """
+    @hbr_comment_m.setter
+    def hbr_comment_m(self, arg0: float | None) -> None:
+        ...
+    @property
+    def miss_distance_m(self) -> float | None:
+        """
+        [m] or None
+        """
+    @miss_distance_m.setter
+    def miss_distance_m(self, arg0: float | None) -> None:
+        ...
+    @property
+    def relative_position_rtn_m(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]] | None:
+        """
+        (3,) [m] or None
+        """
+    @relative_position_rtn_m.setter
+    def relative_position_rtn_m(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]] | None) -> None:
+        ...
+    @property
+    def relative_speed_mps(self) -> float | None:
+        """
+        [m/s] or None
+        """
+    @relative_speed_mps.setter
+    def relative_speed_mps(self, arg0: float | None) -> None:
+        ...
+    @property
+    def relative_velocity_rtn_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]] | None:
+        """
+        (3,) [m/s] or None
+        """
+    @relative_velocity_rtn_mps.setter
+    def relative_velocity_rtn_mps(self, arg0: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]] | None) -> None:
+        ...
+    @property
+    def tca(self) -> str:
+        """
+        TCA as written (UTC)
+        """
+    @tca.setter
+    def tca(self, arg0: str) -> None:
         ...
 def axis_name(axis: Axis) -> str:
     """
@@ -1155,6 +1434,10 @@ def circular_mu_I(at_A: KeplerState, rho_m: float) -> float:
 def compensate_debye(ideal: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho_m: float, debye_length_m: float, options: CompensationOptions = ...) -> CompensatedSchedule:
     """
     Re-targets `ideal` so that the shielded flight keeps r_min = rho [m] and exits at r_o [m]. Shooting failures are converged = False with a message, never raised.
+    """
+def conjunction_from_cdm(cdm: Cdm) -> Conjunction:
+    """
+    The conjunction in SI units, inertial frame (EME2000/GCRF/ICRF; ITRF velocities made inertial).
     """
 def critical_impact_parameter_m(r_o_m: float, r_s_m: float) -> float:
     """
@@ -1224,6 +1507,10 @@ def cw_stm(n_radps: float, t_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.floa
     """
     Full 6x6 CW state-transition matrix, x(t) = Phi(t) x(0), state [x, y, z, xdot, ydot, zdot] [m, m/s]. t_s a float or an array (result t.shape + (6, 6)).
     """
+def debye_factor(r_m: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], debye_length_m: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> typing.Any:
+    """
+    Debye shielding factor (1 + r/lambda) exp(-r/lambda) of Eqs. (2)-(5); 1 for lambda = inf. Vectorised.
+    """
 def encounter_sample_count(schedule: ChargeSchedule, sample_interval_s: float) -> float:
     ...
 def exhaust_velocity_mps(isp_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], g0_mps2: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]] = 9.81) -> typing.Any:
@@ -1264,6 +1551,10 @@ def optimize_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRe
     """
     Minimises J1 or J2 over |mu_I| in (|mu_I,c|, mu_I_max_abs] (<= 0: 100 |mu_I,c|) for the request's branch.
     """
+def parse_cdm(text: str, source_name: str = '<string>') -> Cdm:
+    """
+    Parses a CDM held in a str, KVN or XML. InvalidArgument naming source, line and keyword.
+    """
 def plan_three_phase(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest) -> ChargeSchedule:
     """
     Plans the three-phase schedule. InvalidArgument for bad input, NoSolution for valid input without a schedule (the message says which condition fails), ConvergenceError if the t_B search fails.
@@ -1275,6 +1566,18 @@ def propellant_from_final_mass_kg(dv_mps: numpy.ndarray[typing.Any, numpy.dtype[
 def propellant_from_initial_mass_kg(dv_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], exhaust_velocity_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], initial_mass_kg: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> typing.Any:
     """
     Memo Eqs. (7)-(8): propellant [kg] for dv [m/s] given the pre-burn mass [kg]. Vectorised.
+    """
+def read_cdm_file(path: str) -> Cdm:
+    """
+    Reads and parses a CDM file (IoError if unreadable).
+    """
+def read_conjunction(path: str) -> Conjunction:
+    """
+    read_cdm_file then conjunction_from_cdm.
+    """
+def recompute_relative_state(cdm: Cdm) -> None:
+    """
+    Sets MISS_DISTANCE, RELATIVE_SPEED and the RTN relative state of `cdm` (in place) from its two state vectors, for writing a predicted message after changing a state.
     """
 def regime_presets() -> list[RegimePreset]:
     """
@@ -1300,18 +1603,25 @@ def solve_nlopt(orbit: CircularOrbit, criterion: TcaCriterion, problem: Impulsiv
     """
 def status_name(status: SolveStatus) -> str:
     ...
-def sweep_impact_parameter(base: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, d_min_m: float, d_max_m: float, points: int, q_multiples: list[float]) -> list[ImpactParameterPoint]:
+def sweep_impact_parameter(base: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, d_min_m: float, d_max_m: float, points: int, q_multiples: list[float], feasible_only: bool = True) -> list[ImpactParameterPoint]:
     """
-    Fig. 8 sweep of the charge products against the impact parameter d [m].
+    Fig. 8 sweep of the charge products against the impact parameter d [m], both ends included: for each d the circular row and one row per multiple k of Q_I,c; feasible_only drops the no_solution points.
     """
-def sweep_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, mu_min_abs: float, mu_max_abs: float, points: int) -> list[MuIPoint]:
+def sweep_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, mu_min_abs: float, mu_max_abs: float, points: int, feasible_only: bool = True) -> list[MuIPoint]:
     """
-    Fig. 10 sweep over |mu_I| (log-spaced).
+    Fig. 10 sweep over |mu_I| [m^3/s^2], log-spaced, both ends included (<= 0: just above |mu_I,c| and 20 |mu_I,c|); feasible_only drops the no_solution points.
     """
+def sweep_point_status_name(status: SweepPointStatus) -> str:
+    ...
 def thruster_catalogue() -> list[Thruster]:
     """
     Memo Table 2, in the memo's order.
     """
 def thruster_names() -> str:
     ...
+def write_cdm_kvn(cdm: Cdm) -> str:
+    """
+    A KVN CDM as a str: parse_cdm(write_cdm_kvn(x)) == x. InvalidArgument for what would not read back.
+    """
 __version__: str = '0.1.0'
+earth_rotation_rate_radps: float = 7.292115e-05

@@ -18,6 +18,7 @@
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/electrostatic/charge_schedule.hpp"
 #include "cavoid/electrostatic/coulomb.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/sweep.hpp"
@@ -105,6 +106,8 @@ void bind_constants(py::module_& m) {
   c.attr("max_burn_phase_rad") = max_burn_phase_rad;
   c.attr("max_window_grid_intervals") = max_window_grid_intervals;
   c.attr("max_sweep_points") = max_sweep_points;
+  c.attr("max_mu_I_over_mu_I_c") = max_mu_I_over_mu_I_c;
+  c.attr("debye_factor_zero_beyond") = debye_factor_zero_beyond;
 }
 
 void bind_geometry(py::module_& m) {

@@ -49,6 +49,7 @@ void bind_pair_and_request(py::module_& m) {
       .def_readwrite("m2_kg", &ChargedPair::m2_kg)
       .def_readwrite("coulomb_constant", &ChargedPair::coulomb_constant, "[N m^2/C^2]")
       .def("validate", &ChargedPair::validate)
+      .def("mu_per_charge_product", &ChargedPair::mu_per_charge_product, "k_c (1/m1 + 1/m2) [m^3/s^2 per C^2].")
       .def("mu_from_charge_product", &ChargedPair::mu_from_charge_product, py::arg("q_c2"),
            "Eq. (6): mu [m^3/s^2] for the charge product Q [C^2].")
       .def("charge_product_from_mu", &ChargedPair::charge_product_from_mu, py::arg("mu_m3ps2"),
@@ -113,6 +114,13 @@ void bind_pair_and_request(py::module_& m) {
             .field("branch", branch_name(q.branch))
             .str();
       });
+}
+
+void bind_coulomb(py::module_& m) {
+  m.def("debye_factor",
+        py::vectorize([](double r_m, double debye_length_m) { return debye_factor(r_m, debye_length_m); }),
+        py::arg("r_m"), py::arg("debye_length_m"),
+        "Debye shielding factor (1 + r/lambda) exp(-r/lambda) of Eqs. (2)-(5); 1 for lambda = inf. Vectorised.");
 }
 
 void bind_schedule(py::module_& m) {
@@ -293,6 +301,8 @@ void bind_flight(py::module_& m) {
       .def_readonly("extra_J1_c2", &CompensatedSchedule::extra_J1_c2, "[C^2]")
       .def_readonly("extra_J2_c2", &CompensatedSchedule::extra_J2_c2, "[C^2]")
       .def_readonly("message", &CompensatedSchedule::message)
+      .def_readonly("force_vanishes", &CompensatedSchedule::force_vanishes,
+                    "the shielding screens the force at gamma r_s: no schedule can be compensated")
       .def("__repr__", [](const CompensatedSchedule& c) {
         return ReprBuilder("CompensatedSchedule")
             .raw("converged", c.converged ? "True" : "False")
@@ -319,25 +329,61 @@ void bind_cases_and_sweeps(py::module_& m) {
   ws.attr("eq62_r_s_m") = wang_schaub::eq62_r_s_m;
   ws.attr("eq62_default_d_m") = wang_schaub::eq62_default_d_m;
 
-  py::class_<ImpactParameterPoint>(m, "ImpactParameterPoint")
+  py::enum_<SweepPointStatus>(m, "SweepPointStatus", "Whether a sweep point has a schedule.")
+      .value("ok", SweepPointStatus::ok)
+      .value("no_solution", SweepPointStatus::no_solution);
+  m.def("sweep_point_status_name", &sweep_point_status_name, py::arg("status"));
+
+  py::class_<ImpactParameterPoint>(m, "ImpactParameterPoint", "A Fig. 8 sweep point (charge products [C^2]).")
       .def_readonly("d_m", &ImpactParameterPoint::d_m)
       .def_readonly("circular", &ImpactParameterPoint::circular)
-      .def_readonly("Q_I_c2", &ImpactParameterPoint::Q_I_c2)
-      .def_readonly("Q_II_c2", &ImpactParameterPoint::Q_II_c2);
-  m.def("sweep_impact_parameter", &sweep_impact_parameter, py::arg("base"), py::arg("pair"), py::arg("request"),
-        py::arg("d_min_m"), py::arg("d_max_m"), py::arg("points"), py::arg("q_multiples"),
-        "Fig. 8 sweep of the charge products against the impact parameter d [m].");
-  py::class_<MuIPoint>(m, "MuIPoint")
+      .def_readonly("Q_I_c2", &ImpactParameterPoint::Q_I_c2, "NaN when status is no_solution")
+      .def_readonly("Q_II_c2", &ImpactParameterPoint::Q_II_c2, "NaN when status is no_solution")
+      .def_readonly("status", &ImpactParameterPoint::status)
+      .def_readonly("reason", &ImpactParameterPoint::reason, "the no_solution message, empty when ok")
+      .def_readonly("q_multiple", &ImpactParameterPoint::q_multiple, "k of Q_I = k Q_I,c (1 for the circular row)")
+      .def("__repr__", [](const ImpactParameterPoint& p) {
+        return ReprBuilder("ImpactParameterPoint")
+            .field("d_m", p.d_m)
+            .raw("circular", p.circular ? "True" : "False")
+            .field("q_multiple", p.q_multiple)
+            .field("Q_I_c2", p.Q_I_c2)
+            .field("Q_II_c2", p.Q_II_c2)
+            .field("status", sweep_point_status_name(p.status))
+            .str();
+      });
+  using ImpactSweep =
+      std::vector<ImpactParameterPoint> (*)(const TwoCraftState&, const ChargedPair&, const ScheduleRequest&, double,
+                                            double, int, const std::vector<double>&, bool);
+  m.def("sweep_impact_parameter", static_cast<ImpactSweep>(&sweep_impact_parameter), py::arg("base"), py::arg("pair"),
+        py::arg("request"), py::arg("d_min_m"), py::arg("d_max_m"), py::arg("points"), py::arg("q_multiples"),
+        py::arg("feasible_only") = true,
+        "Fig. 8 sweep of the charge products against the impact parameter d [m], both ends included: for each d "
+        "the circular row and one row per multiple k of Q_I,c; feasible_only drops the no_solution points.");
+  py::class_<MuIPoint>(m, "MuIPoint", "A Fig. 10 sweep point.")
       .def_readonly("mu_I_abs_m3ps2", &MuIPoint::mu_I_abs_m3ps2)
-      .def_readonly("schedule", &MuIPoint::schedule);
-  m.def("sweep_mu_I", &sweep_mu_I, py::arg("initial"), py::arg("pair"), py::arg("request"), py::arg("mu_min_abs"),
-        py::arg("mu_max_abs"), py::arg("points"), "Fig. 10 sweep over |mu_I| (log-spaced).");
+      .def_readonly("schedule", &MuIPoint::schedule, "meaningful only when status is ok")
+      .def_readonly("status", &MuIPoint::status)
+      .def_readonly("reason", &MuIPoint::reason)
+      .def("__repr__", [](const MuIPoint& p) {
+        return ReprBuilder("MuIPoint")
+            .field("mu_I_abs_m3ps2", p.mu_I_abs_m3ps2)
+            .field("status", sweep_point_status_name(p.status))
+            .str();
+      });
+  using MuSweep = std::vector<MuIPoint> (*)(const TwoCraftState&, const ChargedPair&, const ScheduleRequest&, double,
+                                            double, int, bool);
+  m.def("sweep_mu_I", static_cast<MuSweep>(&sweep_mu_I), py::arg("initial"), py::arg("pair"), py::arg("request"),
+        py::arg("mu_min_abs"), py::arg("mu_max_abs"), py::arg("points"), py::arg("feasible_only") = true,
+        "Fig. 10 sweep over |mu_I| [m^3/s^2], log-spaced, both ends included (<= 0: just above |mu_I,c| and "
+        "20 |mu_I,c|); feasible_only drops the no_solution points.");
 }
 
 }  // namespace
 
 void bind_electrostatic(py::module_& m) {
   bind_pair_and_request(m);
+  bind_coulomb(m);
   bind_schedule(m);
   bind_flight(m);
   bind_cases_and_sweeps(m);
