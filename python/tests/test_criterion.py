@@ -178,3 +178,17 @@ def test_criterion_usable_again_after_error(leo):
         cavoid.solve_nlopt(leo.orbit(), crit, problem)
     crit.fail = False
     assert cavoid.solve_nlopt(leo.orbit(), crit, problem).status == cavoid.SolveStatus.ok
+
+
+def test_exception_inside_nlopt_is_reraised(leo):
+    """An override that raises only after some calls raises inside NLopt's callbacks, which
+    turn every exception into a forced stop: the binding must still re-raise the original."""
+
+    class Late(Sphere):
+        def branch_constraint(self, branch, r):
+            if self.calls >= 3:
+                raise ZeroDivisionError("late failure")
+            return super().branch_constraint(branch, r)
+
+    with pytest.raises(ZeroDivisionError, match="late failure"):
+        cavoid.solve_nlopt(leo.orbit(), Late(1000.0), cavoid.ImpulsiveProblem(cavoid.BurnWindow.at(3600.0)))
