@@ -14,7 +14,10 @@ add_executable(cavoid_tests
   electrostatic/charge_schedule_property.test.cpp
   electrostatic/charged_simulation.test.cpp
   electrostatic/coulomb.test.cpp
+  electrostatic/debye_sweep.test.cpp
   electrostatic/encounter_flight.test.cpp
+  electrostatic/robust_schedule.test.cpp
+  electrostatic/shielded_flight.test.cpp
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
   impulsive/propellant.test.cpp
@@ -24,6 +27,7 @@ add_executable(cavoid_tests
   io/csv_writer.test.cpp
   io/output_file.test.cpp
   numerics/cvode_integrator.test.cpp
+  numerics/quadrature.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -145,6 +149,23 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(plan_optimize 0 "lower" plan --optimize j2)
   charge_cli_test(sweep_d 0 "d_m,solution" sweep --kind d --points 5)
   charge_cli_test(simulate 0 "r2_x_m" simulate --debye-m 50 --sample-s 60)
+  charge_cli_test(simulate_cvode 0 "r2_x_m" simulate --debye-m 50 --sample-s 60 --integrator cvode)
+  charge_cli_test(plan_integrator_cvode 0 "ideal,periapsis" plan --debye-m 50 --integrator cvode)
+  charge_cli_test(plan_integrator_unknown 2 "--integrator" plan --debye-m 50 --integrator rk4 --out plan.csv)
+  charge_cli_test(sweep_debye 0 "debye_m,r_min_m,exit_angle_deg,exit_speed_change_mps" sweep --kind debye --points 3 --log)
+  charge_cli_test(sweep_debye_compensated 0 "extra_J2_uC2" sweep --kind debye --points 2 --compensate-debye)
+  charge_cli_test(sweep_debye_reversed 2 "above its end" sweep --kind debye --from 100 --to 10 --out sweep.csv)
+  charge_cli_test(sweep_debye_zero_points 2 "--points" sweep --kind debye --points 0 --out sweep.csv)
+  charge_cli_test(sweep_debye_too_many_points 2 "--points" sweep --kind debye --points 1000001 --out sweep.csv)
+  charge_cli_test(sweep_debye_negative 2 "--from" sweep --kind debye --from -5 --out sweep.csv)
+  charge_cli_test(sweep_debye_nan 2 "--to" sweep --kind debye --to nan --out sweep.csv)
+  charge_cli_test(sweep_log_needs_debye 2 "applies to --kind debye" sweep --kind mu-I --log --out sweep.csv)
+  charge_cli_test(plan_robust 0 "debye_robust" plan --robust-debye-m 30,inf)
+  charge_cli_test(plan_robust_columns 0 "worst_debye_m,r_min_worst_m,extra_J1_uC2,extra_J2_uC2" plan --robust-debye-m 30,300)
+  charge_cli_test(plan_robust_none 4 "no robust schedule" plan --robust-debye-m 0.3,inf --out plan.csv)
+  charge_cli_test(plan_robust_reversed 2 "L1 must be >= L0" plan --robust-debye-m 30,10 --out plan.csv)
+  charge_cli_test(plan_robust_nan 2 "'nan' is not a number" plan --robust-debye-m nan,10 --out plan.csv)
+  charge_cli_test(plan_robust_one_length 2 "two lengths" plan --robust-debye-m 30 --out plan.csv)
   charge_cli_test(rs_not_below_ro 2 "must be < r_o" plan --r-s-m 15 --out plan.csv)
   # Valid input without a schedule: exit 4 (issue 8, item 4; these were exit 2 before).
   charge_cli_test(mu_too_small 4 "below the minimum |mu_I,c| = 0.00214285" plan --mu-I-m3ps2 -0.001 --out plan.csv)
