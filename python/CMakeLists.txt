@@ -26,7 +26,8 @@ pybind11_add_module(_cavoid MODULE
   src/bind_core.cpp
   src/bind_impulsive.cpp
   src/bind_electrostatic.cpp
-  src/bind_cdm.cpp)
+  src/bind_cdm.cpp
+  src/bind_shielded.cpp)
 target_link_libraries(_cavoid PRIVATE cavoid::cavoid)
 cavoid_target_options(_cavoid)
 

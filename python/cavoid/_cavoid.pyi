@@ -18,7 +18,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'Error', 'Formulation', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'ProximityBox', 'RegimePreset', 'ScheduleBranch', 'ScheduleRequest', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'intrack_theory_dv_mps', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'parse_cdm', 'plan_three_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'run_sweep', 'simulate_schedule', 'solve_nlopt', 'status_name', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'wang_schaub', 'write_cdm_kvn']
+__all__: list[str] = ['Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'Error', 'FlightIntegrator', 'Formulation', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'PhaseMethod', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'parse_cdm', 'phase_method_name', 'plan_debye_robust', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_nlopt', 'status_name', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -953,6 +953,45 @@ class MuIOptimum:
     @property
     def schedule(self) -> ChargeSchedule:
         ...
+class FlightIntegrator:
+    """
+    quadrature (default, exact) or cvode (independent check).
+    
+    Members:
+    
+      quadrature
+    
+      cvode
+    """
+    __members__: typing.ClassVar[dict[str, FlightIntegrator]]
+    cvode: typing.ClassVar[FlightIntegrator]
+    quadrature: typing.ClassVar[FlightIntegrator]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class CvodeOptions:
     """
     CVODE (Adams) tolerances: relative, absolute [m, m/s].
@@ -1077,6 +1116,14 @@ class CompensationOptions:
     simulation: SimulationOptions
     tolerance: float
     def __init__(self) -> None:
+        ...
+    @property
+    def integrator(self) -> FlightIntegrator:
+        """
+        quadrature (default) or cvode
+        """
+    @integrator.setter
+    def integrator(self, arg0: FlightIntegrator) -> None:
         ...
 class CompensatedSchedule:
     """
@@ -1212,6 +1259,212 @@ class MuIPoint:
         """
     @property
     def status(self) -> SweepPointStatus:
+        ...
+class QuadratureTolerance:
+    """
+    Adaptive Gauss-Kronrod acceptance.
+    """
+    absolute: float
+    max_subintervals: int
+    relative: float
+    def __init__(self, relative: float = 1e-13, absolute: float = 0.0, max_subintervals: int = 64) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class ShieldedFlightOptions:
+    """
+    Settings of the quadrature flight.
+    """
+    near_circular_cvode: CvodeOptions
+    near_circular_eccentricity: float
+    quadrature: QuadratureTolerance
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class PhaseMethod:
+    """
+    How a constant-charge phase was flown.
+    
+    Members:
+    
+      quadrature
+    
+      cvode_near_circular
+    
+      conic_near_circular
+    """
+    __members__: typing.ClassVar[dict[str, PhaseMethod]]
+    conic_near_circular: typing.ClassVar[PhaseMethod]
+    cvode_near_circular: typing.ClassVar[PhaseMethod]
+    quadrature: typing.ClassVar[PhaseMethod]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ShieldedPhase:
+    """
+    One constant-charge phase flown for a duration.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def apoapsis_m(self) -> float:
+        """
+        inf for an unbound phase
+        """
+    @property
+    def at_end(self) -> KeplerState:
+        ...
+    @property
+    def energy_m2ps2(self) -> float:
+        ...
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def h_m2ps(self) -> float:
+        ...
+    @property
+    def method(self) -> PhaseMethod:
+        ...
+    @property
+    def periapsis_m(self) -> float:
+        ...
+    @property
+    def r_min_m(self) -> float:
+        ...
+    @property
+    def t_r_min_s(self) -> float:
+        """
+        from the phase start [s]
+        """
+class ShieldedFlight:
+    """
+    A three-phase schedule flown by quadrature from A.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def at_B(self) -> KeplerState:
+        ...
+    @property
+    def at_C(self) -> KeplerState:
+        ...
+    @property
+    def at_E(self) -> KeplerState:
+        ...
+    @property
+    def exit_angle_deg(self) -> float:
+        ...
+    @property
+    def exit_speed_change_mps(self) -> float:
+        ...
+    @property
+    def phases(self) -> list[ShieldedPhase]:
+        """
+        [Phase I, II, III]
+        """
+    @property
+    def r_min_m(self) -> float:
+        ...
+    @property
+    def t_r_min_from_A_s(self) -> float:
+        ...
+class DebyeSweepGrid:
+    """
+    Debye lengths from from_m to to_m [m], even or log spacing.
+    """
+    from_m: float
+    log_spacing: bool
+    points: int
+    to_m: float
+    def __init__(self, from_m: float = 10.0, to_m: float = 1000.0, points: int = 200, log_spacing: bool = False) -> None:
+        ...
+    def at(self, k: int) -> float:
+        ...
+    def validate(self) -> None:
+        ...
+class DebyeSweepOptions:
+    compensate: bool
+    integrator: FlightIntegrator
+    def __init__(self, integrator: FlightIntegrator = ..., compensate: bool = False) -> None:
+        ...
+class RobustDebyeRequest:
+    """
+    Debye-length range [from_m, to_m] [m] (to_m may be inf).
+    """
+    from_m: float
+    grid_points: int
+    integrator: FlightIntegrator
+    max_design_ratio: float
+    to_m: float
+    def __init__(self, from_m: float = 30.0, to_m: float = ..., grid_points: int = 24, max_design_ratio: float = 100.0, integrator: FlightIntegrator = ...) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class WorstDebye:
+    """
+    The smallest closest approach over a Debye-length range.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def debye_m(self) -> float:
+        """
+        inf when the unshielded case is the worst
+        """
+    @property
+    def flights(self) -> int:
+        ...
+    @property
+    def r_min_m(self) -> float:
+        ...
+class RobustSchedule:
+    """
+    A schedule keeping r_min >= gamma r_s over a Debye range.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def check_at_worst(self) -> SimulationResult:
+        ...
+    @property
+    def design_debye_m(self) -> float:
+        ...
+    @property
+    def extra_J1_c2(self) -> float:
+        ...
+    @property
+    def extra_J2_c2(self) -> float:
+        ...
+    @property
+    def schedule(self) -> ChargeSchedule:
+        ...
+    @property
+    def worst(self) -> WorstDebye:
         ...
 class CdmEntry:
     """
@@ -1527,9 +1780,19 @@ def find_thruster(name: str) -> Thruster:
     """
 def find_trigger_point(relative: KeplerState, r_o_m: float) -> TriggerPoint:
     ...
-def fly_encounter(initial: TwoCraftState, pair: ChargedPair, schedule: ChargeSchedule, debye_length_m: float, sample_interval_s: float, options: SimulationOptions = ...) -> tuple:
+def flight_integrator_name(integrator: FlightIntegrator) -> str:
+    ...
+def fly_encounter(initial: TwoCraftState, pair: ChargedPair, schedule: ChargeSchedule, debye_length_m: float, sample_interval_s: float, options: SimulationOptions = ..., integrator: FlightIntegrator = ...) -> tuple:
     """
     The whole encounter (drift to A = phase 0, charged phases 1-3, coast = 4) sampled every sample_interval_s [s]: returns (SimulationResult, dict of NumPy arrays t_s, phase, relative_r_m, relative_v_mps, r1_m, r2_m (inertial, [m])).
+    """
+def fly_schedule(schedule: ChargeSchedule, debye_length_m: float, integrator: FlightIntegrator = ..., cvode: SimulationOptions = ..., quadrature: ShieldedFlightOptions = ...) -> SimulationResult:
+    """
+    Flies `schedule` at Debye length [m] by the chosen integrator; a SimulationResult either way.
+    """
+def fly_schedule_shielded(schedule: ChargeSchedule, debye_length_m: float, options: ShieldedFlightOptions = ...) -> ShieldedFlight:
+    """
+    Quadrature flight of `schedule` from its point A.
     """
 def intrack_theory_dv_mps(n_radps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], t_before_tca_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], intrack_half_m: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> typing.Any:
     """
@@ -1555,9 +1818,19 @@ def parse_cdm(text: str, source_name: str = '<string>') -> Cdm:
     """
     Parses a CDM held in a str, KVN or XML. InvalidArgument naming source, line and keyword.
     """
+def phase_method_name(method: PhaseMethod) -> str:
+    ...
+def plan_debye_robust(ideal: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho_m: float, request: RobustDebyeRequest) -> RobustSchedule:
+    """
+    The least-J2 compensated schedule that keeps r_min >= rho over the request's Debye range; NoSolution when none does.
+    """
 def plan_three_phase(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest) -> ChargeSchedule:
     """
     Plans the three-phase schedule. InvalidArgument for bad input, NoSolution for valid input without a schedule (the message says which condition fails), ConvergenceError if the t_B search fails.
+    """
+def propagate_shielded_phase(start: KeplerState, mu_m3ps2: float, debye_length_m: float, duration_s: float, options: ShieldedFlightOptions = ...) -> ShieldedPhase:
+    """
+    Flies the relative state `start` for duration_s [s] under mu [m^3/s^2] and Debye length [m] by energy / angular-momentum quadrature (no ODE). ConvergenceError if a quadrature fails.
     """
 def propellant_from_final_mass_kg(dv_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], exhaust_velocity_mps: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], final_mass_kg: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> typing.Any:
     """
@@ -1587,6 +1860,10 @@ def run_sweep(sweep_case: SweepCase, settings: SweepSettings) -> dict:
     """
     The cavoid-sweep table as a dict of NumPy columns named as the CSV's (t_before_tca_s, dv_min_mps, dv_mps (N, 3) for dv_radial/intrack/crosstrack_mps, exit_axis 0/1/2, dv_intrack_theory_mps (inf where the CSV cell is empty), ddv_dt_mps_per_h; with NLopt dv_nlopt_mps, nlopt_rel_gap (NaN when failed), nlopt_status; with a thruster propellant_kg). Raises InvalidArgument as run_sweep does.
     """
+def sample_schedule_shielded(schedule: ChargeSchedule, debye_length_m: float, sample_interval_s: float, on_sample: typing.Callable[[TrajectorySample], None], options: ShieldedFlightOptions = ...) -> SimulationResult:
+    """
+    The quadrature flight with samples every sample_interval_s [s] passed to on_sample(TrajectorySample).
+    """
 def simulate_schedule(schedule: ChargeSchedule, debye_length_m: float, options: SimulationOptions = ...) -> SimulationResult:
     """
     Flies `schedule` from A under Debye length [m] (inf: no shielding) with CVODE. InvalidArgument for a bad Debye length, IntegrationError if CVODE fails.
@@ -1603,6 +1880,10 @@ def solve_nlopt(orbit: CircularOrbit, criterion: TcaCriterion, problem: Impulsiv
     """
 def status_name(status: SolveStatus) -> str:
     ...
+def sweep_debye_length(schedule: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho_m: float, grid: DebyeSweepGrid, options: DebyeSweepOptions = ...) -> dict:
+    """
+    Flies `schedule` at every Debye length of `grid` in one call: a dict of NumPy columns debye_m, r_min_m, exit_angle_deg, exit_speed_change_mps (and with options.compensate: compensated_converged, compensated_r_min_m, extra_J1_c2, extra_J2_c2 [C^2]).
+    """
 def sweep_impact_parameter(base: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, d_min_m: float, d_max_m: float, points: int, q_multiples: list[float], feasible_only: bool = True) -> list[ImpactParameterPoint]:
     """
     Fig. 8 sweep of the charge products against the impact parameter d [m], both ends included: for each d the circular row and one row per multiple k of Q_I,c; feasible_only drops the no_solution points.
@@ -1619,9 +1900,14 @@ def thruster_catalogue() -> list[Thruster]:
     """
 def thruster_names() -> str:
     ...
+def to_simulation_result(flight: ShieldedFlight) -> SimulationResult:
+    ...
+def worst_debye_length(schedule: ChargeSchedule, request: RobustDebyeRequest) -> WorstDebye:
+    ...
 def write_cdm_kvn(cdm: Cdm) -> str:
     """
     A KVN CDM as a str: parse_cdm(write_cdm_kvn(x)) == x. InvalidArgument for what would not read back.
     """
 __version__: str = '0.1.0'
 earth_rotation_rate_radps: float = 7.292115e-05
+max_debye_sweep_points: int = 1000000

@@ -17,6 +17,7 @@
 #include "cavoid/electrostatic/coulomb.hpp"
 #include "cavoid/electrostatic/debye_compensation.hpp"
 #include "cavoid/electrostatic/encounter_flight.hpp"
+#include "cavoid/electrostatic/shielded_flight.hpp"
 #include "cavoid/electrostatic/wang_schaub_cases.hpp"
 
 namespace cavoid::python {
@@ -202,6 +203,11 @@ void bind_schedule(py::module_& m) {
 }
 
 void bind_flight(py::module_& m) {
+  // Registered here (not in bind_shielded.cpp): fly_encounter's default argument needs it.
+  py::enum_<FlightIntegrator>(m, "FlightIntegrator", "quadrature (default, exact) or cvode (independent check).")
+      .value("quadrature", FlightIntegrator::quadrature)
+      .value("cvode", FlightIntegrator::cvode);
+  m.def("flight_integrator_name", &flight_integrator_name, py::arg("integrator"));
   py::class_<CvodeOptions>(m, "CvodeOptions", "CVODE (Adams) tolerances: relative, absolute [m, m/s].")
       .def(py::init([](double rtol, double atol, long max_steps, int fp) {
              return CvodeOptions{rtol, atol, max_steps, fp};
@@ -254,7 +260,7 @@ void bind_flight(py::module_& m) {
   m.def(
       "fly_encounter",
       [](const TwoCraftState& initial, const ChargedPair& pair, const ChargeSchedule& schedule, double debye, double dt,
-         const SimulationOptions& options) {
+         const SimulationOptions& options, FlightIntegrator integrator) {
         std::vector<double> t, rel_r, rel_v, r1, r2;
         std::vector<int> phase;
         const SimulationResult result = fly_encounter(
@@ -267,7 +273,7 @@ void bind_flight(py::module_& m) {
               r1.insert(r1.end(), s.r1_m.data(), s.r1_m.data() + 3);
               r2.insert(r2.end(), s.r2_m.data(), s.r2_m.data() + 3);
             },
-            options);
+            options, integrator);
         const auto n = static_cast<py::ssize_t>(t.size());
         const std::vector<py::ssize_t> shape3{n, 3};
         py::dict track;
@@ -280,7 +286,7 @@ void bind_flight(py::module_& m) {
         return py::make_tuple(result, track);
       },
       py::arg("initial"), py::arg("pair"), py::arg("schedule"), py::arg("debye_length_m"), py::arg("sample_interval_s"),
-      py::arg("options") = SimulationOptions{},
+      py::arg("options") = SimulationOptions{}, py::arg("integrator") = FlightIntegrator::cvode,
       "The whole encounter (drift to A = phase 0, charged phases 1-3, coast = 4) sampled every "
       "sample_interval_s [s]: returns (SimulationResult, dict of NumPy arrays t_s, phase, relative_r_m, "
       "relative_v_mps, r1_m, r2_m (inertial, [m])).");
@@ -291,7 +297,8 @@ void bind_flight(py::module_& m) {
       .def_readwrite("simulation", &CompensationOptions::simulation)
       .def_readwrite("tolerance", &CompensationOptions::tolerance)
       .def_readwrite("max_iterations", &CompensationOptions::max_iterations)
-      .def_readwrite("jacobian_step", &CompensationOptions::jacobian_step);
+      .def_readwrite("jacobian_step", &CompensationOptions::jacobian_step)
+      .def_readwrite("integrator", &CompensationOptions::integrator, "quadrature (default) or cvode");
   py::class_<CompensatedSchedule>(m, "CompensatedSchedule", "A schedule re-targeted for Debye shielding.")
       .def_readonly("schedule", &CompensatedSchedule::schedule)
       .def_readonly("check", &CompensatedSchedule::check, "CVODE flight of the compensated schedule")

@@ -14,5 +14,6 @@ PYBIND11_MODULE(_cavoid, m) {
   cavoid::python::bind_core(m);
   cavoid::python::bind_impulsive(m);
   cavoid::python::bind_electrostatic(m);
+  cavoid::python::bind_shielded(m);
   cavoid::python::bind_cdm(m);
 }
