@@ -34,11 +34,16 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/conjunction/avoidance.cpp
   src/conjunction/cdm_conjunction.cpp
   src/conjunction/cdm_keywords.cpp
   src/conjunction/cdm_reader.cpp
   src/conjunction/cdm_values.cpp
   src/conjunction/cdm_writer.cpp
+  src/conjunction/encounter_geometry.cpp
+  src/conjunction/exact_avoidance.cpp
+  src/conjunction/hard_body_radius.cpp
+  src/conjunction/pc_2d.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp
   src/electrostatic/charge_sweeps.cpp
@@ -50,6 +55,7 @@ add_library(cavoid
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
+  src/impulsive/pc_manoeuvre.cpp
   src/impulsive/sweep.cpp
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
