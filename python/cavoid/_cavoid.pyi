@@ -18,7 +18,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'Error', 'FlightIntegrator', 'Formulation', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'PhaseMethod', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'parse_cdm', 'phase_method_name', 'plan_debye_robust', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_nlopt', 'status_name', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
+__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'phase_method_name', 'plan_debye_robust', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -1662,6 +1662,399 @@ class Cdm:
     @tca.setter
     def tca(self, arg0: str) -> None:
         ...
+class EncounterGeometry:
+    """
+    Short-term encounter frame at TCA: relative state (object 1 - object 2), combined covariance, encounter plane, miss vector and its 2x2 covariance.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def combined_covariance_m2(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def covariance_m2(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        """
+        (2, 2) [m^2]
+        """
+    @property
+    def miss_distance_m(self) -> float:
+        ...
+    @property
+    def miss_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (2,) [m]
+        """
+    @property
+    def plane_axes(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        """
+        (3, 2) inertial unit vectors of the plane
+        """
+    @property
+    def relative_position_m(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    @property
+    def relative_speed_mps(self) -> float:
+        ...
+    @property
+    def relative_velocity_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+class HardBodyRadius:
+    """
+    The combined HBR [m] a Pc uses and where it came from.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def hbr_m(self) -> float:
+        ...
+    @property
+    def source(self) -> str:
+        """
+        'user', 'cdm' or 'comment'
+        """
+    @property
+    def warnings(self) -> list[str]:
+        ...
+class Pc2dOptions:
+    """
+    Accuracy of pc_2d.
+    """
+    max_intervals: int
+    relative_tolerance: float
+    def __init__(self) -> None:
+        ...
+    @property
+    def clip_factor(self) -> float:
+        """
+        CARA's eigenvalue clipping factor
+        """
+    @clip_factor.setter
+    def clip_factor(self, arg0: float) -> None:
+        ...
+class Pc2dResult:
+    """
+    2-D probability of collision.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def covariance_remediated(self) -> bool:
+        ...
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def grad_log_pc(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (2,) d ln Pc / d miss [1/m]
+        """
+    @property
+    def log_pc(self) -> float:
+        """
+        ln Pc, accurate where pc underflows
+        """
+    @property
+    def pc(self) -> float:
+        ...
+    @property
+    def relative_error_estimate(self) -> float:
+        ...
+class Pc2dKernel:
+    """
+    pc_2d precomputed for one covariance and HBR, many miss vectors.
+    """
+    def __call__(self, miss_m: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> Pc2dResult:
+        ...
+    def __init__(self, covariance_m2: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]], hbr_m: float, options: Pc2dOptions = ...) -> None:
+        ...
+    def axes(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        ...
+    def covariance_m2(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]]:
+        ...
+    def covariance_remediated(self) -> bool:
+        ...
+    def hbr_m(self) -> float:
+        ...
+    def pc(self, miss_m: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> tuple:
+        """
+        (pc, log_pc) arrays for miss vectors of shape (..., 2) [m], in one call.
+        """
+    def sigma_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+class MissConvention:
+    """
+    projected: the relative position projected on the encounter plane (reproduces CARA's Pc2D); cara_pc_circle: |r| along its in-plane direction (CARA's Pc2D_NoAdj).
+    
+    Members:
+    
+      projected
+    
+      cara_pc_circle
+    """
+    __members__: typing.ClassVar[dict[str, MissConvention]]
+    cara_pc_circle: typing.ClassVar[MissConvention]
+    projected: typing.ClassVar[MissConvention]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ConjunctionPc:
+    """
+    A conjunction's 2-D Pc with its geometry.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def geometry(self) -> EncounterGeometry:
+        ...
+    @property
+    def hbr_m(self) -> float:
+        ...
+    @property
+    def miss_used_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (2,) miss vector integrated over [m]
+        """
+    @property
+    def pc(self) -> Pc2dResult:
+        ...
+class AvoidanceRequirement:
+    """
+    When a conjunction counts as avoided: Pc <= max_pc, or miss >= min_miss_m.
+    """
+    class Kind:
+        """
+        Members:
+        
+          max_pc
+        
+          min_miss
+        """
+        __members__: typing.ClassVar[dict[str, AvoidanceRequirement.Kind]]
+        max_pc: typing.ClassVar[AvoidanceRequirement.Kind]
+        min_miss: typing.ClassVar[AvoidanceRequirement.Kind]
+        def __eq__(self, other: typing.Any) -> bool:
+            ...
+        def __getstate__(self) -> int:
+            ...
+        def __hash__(self) -> int:
+            ...
+        def __index__(self) -> int:
+            ...
+        def __init__(self, value: int) -> None:
+            ...
+        def __int__(self) -> int:
+            ...
+        def __ne__(self, other: typing.Any) -> bool:
+            ...
+        def __repr__(self) -> str:
+            ...
+        def __setstate__(self, state: int) -> None:
+            ...
+        def __str__(self) -> str:
+            ...
+        @property
+        def name(self) -> str:
+            ...
+        @property
+        def value(self) -> int:
+            ...
+    kind: AvoidanceRequirement.Kind
+    max_pc: float
+    min_miss_m: float
+    @staticmethod
+    def miss_at_least(min_miss_m: float) -> AvoidanceRequirement:
+        ...
+    @staticmethod
+    def pc_at_most(max_pc: float) -> AvoidanceRequirement:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        ...
+class AvoidanceProblem:
+    """
+    One conjunction's linearised avoidance problem for a burn of object 1 or 2.
+    """
+    def __init__(self, conjunction: Conjunction, hbr_m: float, requirement: AvoidanceRequirement, manoeuvring_object: int, pc_options: Pc2dOptions = ...) -> None:
+        ...
+    def burn_needed(self) -> bool:
+        ...
+    def geometry(self) -> EncounterGeometry:
+        ...
+    def manoeuvring_object(self) -> int:
+        ...
+    def miss_before_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        ...
+    def miss_from_impulse(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        (2, 3) A(t) = P Phi_rv(t): miss change [m] per burn [m/s]
+        """
+    def model(self) -> CwTransitionModel:
+        ...
+    def pc(self, miss_m: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> Pc2dResult:
+        ...
+    def plane_from_cw(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        (2, 3) P
+        """
+    def requirement(self) -> AvoidanceRequirement:
+        ...
+    def violation(self, miss_m: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> tuple:
+        """
+        (v, dv/dm): ln(Pc/max_pc) or ln(min_miss/|m|); avoided when v <= 0.
+        """
+class AvoidanceStatus:
+    """
+    Members:
+    
+      ok
+    
+      not_needed
+    
+      uncertified
+    
+      failed
+    """
+    __members__: typing.ClassVar[dict[str, AvoidanceStatus]]
+    failed: typing.ClassVar[AvoidanceStatus]
+    not_needed: typing.ClassVar[AvoidanceStatus]
+    ok: typing.ClassVar[AvoidanceStatus]
+    uncertified: typing.ClassVar[AvoidanceStatus]
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: int) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: int) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class AvoidanceBurn:
+    """
+    A minimum-|dv| avoidance burn.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dv_norm_mps(self) -> float:
+        ...
+    @property
+    def dv_rtn_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) [m/s], manoeuvring object's RTN at the burn
+        """
+    @property
+    def log_pc_after(self) -> float:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def miss_after_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (2,) [m]
+        """
+    @property
+    def pc_after(self) -> float:
+        ...
+    @property
+    def status(self) -> AvoidanceStatus:
+        ...
+    @property
+    def t_before_tca_s(self) -> float:
+        ...
+    @property
+    def violation_after(self) -> float:
+        ...
+class ExactAvoidanceOptions:
+    boundary_points: int
+    certificate_gap: float
+    kkt_tolerance: float
+    margin: float
+    max_splits: int
+    def __init__(self) -> None:
+        ...
+class ExactAvoidancePlanner:
+    """
+    Exact, certified minimum-|dv| avoidance burn (keeps `problem` alive).
+    """
+    def __init__(self, problem: AvoidanceProblem, options: ExactAvoidanceOptions = ...) -> None:
+        ...
+    def best_in(self, window: BurnWindow, step_s: float) -> AvoidanceBurn:
+        ...
+    def boundary_m(self) -> numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]:
+        ...
+    def plan_at(self, t_before_tca_s: float) -> AvoidanceBurn:
+        """
+        Minimum-|dv| burn t [s] before TCA; never raises for a numerical failure (see status).
+        """
+    def plan_at_many(self, t_before_tca_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]]) -> dict:
+        """
+        plan_at over an array of burn times in one call: dict of arrays (status as int AvoidanceStatus).
+        """
+    def problem(self) -> AvoidanceProblem:
+        ...
+class PcCriterion(TcaCriterion):
+    """
+    The avoidance requirement as a TcaCriterion (keeps `problem` alive).
+    """
+    def __init__(self, problem: AvoidanceProblem) -> None:
+        ...
+class PropellantModel:
+    """
+    Thruster (maximum I_sp) and pre-burn mass [kg].
+    """
+    mass_kg: float
+    thruster: Thruster
+    def __init__(self, thruster: Thruster, mass_kg: float = 1.0) -> None:
+        ...
+    def propellant_kg(self, dv_mps: float) -> float:
+        ...
+def avoidance_status_name(status: AvoidanceStatus) -> str:
+    ...
 def axis_name(axis: Axis) -> str:
     """
     'radial', 'intrack' or 'crosstrack' (the CSV spelling).
@@ -1691,6 +2084,10 @@ def compensate_debye(ideal: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho
 def conjunction_from_cdm(cdm: Cdm) -> Conjunction:
     """
     The conjunction in SI units, inertial frame (EME2000/GCRF/ICRF; ITRF velocities made inertial).
+    """
+def conjunction_pc(conjunction: Conjunction, hbr_m: float, convention: MissConvention = ..., options: Pc2dOptions = ...) -> ConjunctionPc:
+    """
+    2-D Pc of a conjunction at the message's TCA with hard-body radius hbr_m [m].
     """
 def critical_impact_parameter_m(r_o_m: float, r_s_m: float) -> float:
     """
@@ -1764,6 +2161,8 @@ def debye_factor(r_m: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], deb
     """
     Debye shielding factor (1 + r/lambda) exp(-r/lambda) of Eqs. (2)-(5); 1 for lambda = inf. Vectorised.
     """
+def encounter_geometry(conjunction: Conjunction) -> EncounterGeometry:
+    ...
 def encounter_sample_count(schedule: ChargeSchedule, sample_interval_s: float) -> float:
     ...
 def exhaust_velocity_mps(isp_s: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]], g0_mps2: numpy.ndarray[typing.Any, numpy.dtype[numpy.float64]] = 9.81) -> typing.Any:
@@ -1818,6 +2217,10 @@ def parse_cdm(text: str, source_name: str = '<string>') -> Cdm:
     """
     Parses a CDM held in a str, KVN or XML. InvalidArgument naming source, line and keyword.
     """
+def pc_2d(miss_m: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]], covariance_m2: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[2]], numpy.dtype[numpy.float64]], hbr_m: float, options: Pc2dOptions = ...) -> Pc2dResult:
+    """
+    2-D Pc of a hard-body disk of radius hbr_m [m] for a relative position ~ N(miss_m (2,) [m], covariance_m2 (2, 2) [m^2]). InvalidArgument for bad input.
+    """
 def phase_method_name(method: PhaseMethod) -> str:
     ...
 def plan_debye_robust(ideal: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho_m: float, request: RobustDebyeRequest) -> RobustSchedule:
@@ -1856,6 +2259,14 @@ def regime_presets() -> list[RegimePreset]:
     """
     LEO (800 km, box 0.2/1/1 km) and GEO (35 786 km, 10/10/10 km).
     """
+def resolve_hard_body_radius(conjunction: Conjunction, user_hbr_m: float | None = None) -> HardBodyRadius:
+    """
+    The user's HBR [m] if given, else the CDM 2.0 HBRs summed, else COMMENT HBR; InvalidArgument if none.
+    """
+def rtn_to_inertial(r_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], v_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+    """
+    (3, 3): columns R, T, N of the RTN frame of (r [m], v [m/s]) in the inertial frame.
+    """
 def run_sweep(sweep_case: SweepCase, settings: SweepSettings) -> dict:
     """
     The cavoid-sweep table as a dict of NumPy columns named as the CSV's (t_before_tca_s, dv_min_mps, dv_mps (N, 3) for dv_radial/intrack/crosstrack_mps, exit_axis 0/1/2, dv_intrack_theory_mps (inf where the CSV cell is empty), ddv_dt_mps_per_h; with NLopt dv_nlopt_mps, nlopt_rel_gap (NaN when failed), nlopt_status; with a thruster propellant_kg). Raises InvalidArgument as run_sweep does.
@@ -1867,6 +2278,10 @@ def sample_schedule_shielded(schedule: ChargeSchedule, debye_length_m: float, sa
 def simulate_schedule(schedule: ChargeSchedule, debye_length_m: float, options: SimulationOptions = ...) -> SimulationResult:
     """
     Flies `schedule` from A under Debye length [m] (inf: no shielding) with CVODE. InvalidArgument for a bad Debye length, IntegrationError if CVODE fails.
+    """
+def solve_avoidance_nlopt(problem: AvoidanceProblem, window: BurnWindow, dv_max_mps: float = 100.0, options: NloptOptions = ...) -> NloptResult:
+    """
+    NLopt multistart on the PcCriterion over `window`; never raises for a numerical failure.
     """
 @typing.overload
 def solve_nlopt(model: LinearTransitionModel, criterion: TcaCriterion, problem: ImpulsiveProblem, options: NloptOptions = ...) -> NloptResult:
@@ -1880,6 +2295,10 @@ def solve_nlopt(orbit: CircularOrbit, criterion: TcaCriterion, problem: Impulsiv
     """
 def status_name(status: SolveStatus) -> str:
     ...
+def sweep_avoidance(planner: ExactAvoidancePlanner, window: BurnWindow, step_s: float, propellant: PropellantModel | None = None) -> dict:
+    """
+    Exact burns from window.t_max down to t_min in steps of step_s [s]: dict of NumPy columns.
+    """
 def sweep_debye_length(schedule: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho_m: float, grid: DebyeSweepGrid, options: DebyeSweepOptions = ...) -> dict:
     """
     Flies `schedule` at every Debye length of `grid` in one call: a dict of NumPy columns debye_m, r_min_m, exit_angle_deg, exit_speed_change_mps (and with options.compensate: compensated_converged, compensated_r_min_m, extra_J1_c2, extra_J2_c2 [C^2]).

@@ -16,4 +16,5 @@ PYBIND11_MODULE(_cavoid, m) {
   cavoid::python::bind_electrostatic(m);
   cavoid::python::bind_shielded(m);
   cavoid::python::bind_cdm(m);
+  cavoid::python::bind_pc(m);
 }

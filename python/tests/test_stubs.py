@@ -40,7 +40,7 @@ def test_stub_members_of_classes():
     tree = ast.parse((STUBS / "_cavoid.pyi").read_text())
     classes = {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}
     for name, node in classes.items():
-        members = {m.name for m in node.body if isinstance(m, ast.FunctionDef)}
+        members = {m.name for m in node.body if isinstance(m, (ast.FunctionDef, ast.ClassDef))}
         members |= {m.target.id for m in node.body if isinstance(m, ast.AnnAssign) and isinstance(m.target, ast.Name)}
         bound = {m for m in vars(getattr(ext, name)) if not m.startswith("_")}
         assert bound <= members, f"{name}: {sorted(bound - members)} not in the stub"
