@@ -360,7 +360,15 @@ AvoidanceBurn ExactAvoidancePlanner::best_in(const BurnWindow& window, double st
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
   const double period = 2.0 * constants::pi * problem_.model().time_scale_s();
   const double h = std::min(step_s, period / 32.0);
-  const long count = std::max(1L, static_cast<long>(std::ceil(window.length_s() / h)));
+  // The scan's cost is one exact plan per grid point: refuse, before any work, a step that
+  // implies more points than a sweep may have rows (the same documented limit, 1e7).
+  constexpr double max_grid_points = 1e7;
+  const double wanted = std::ceil(window.length_s() / h);
+  if (!(wanted <= max_grid_points))
+    throw invalid_argument("--step-s = " + detail::format_value(step_s) + " s over a window of " +
+                           detail::format_value(window.length_s()) + " s implies " + detail::format_value(wanted) +
+                           " burn times to scan, more than the limit of 10000000 rows");
+  const long count = std::max(1L, static_cast<long>(wanted));
   auto time_at = [&](long i) {
     return window.t_min_before_tca_s + window.length_s() * static_cast<double>(i) / static_cast<double>(count);
   };

@@ -57,10 +57,16 @@ TriggerPoint find_trigger_point(const KeplerState& rel, double r_o_m) {
   }
   const double v2 = rel.v_mps.squaredNorm();
   const double r0 = rel.r_m.norm();
+  // Finite components can still overflow the drift geometry (|r|^2, |v|^2, r x v): such a
+  // state is outside any encounter this scheme can describe, so it is bad input, named.
+  const double h = rel.r_m.cross(rel.v_mps).norm();
+  if (!std::isfinite(v2) || !std::isfinite(r0 * r0) || !std::isfinite(h) || !std::isfinite(rel.r_m.dot(rel.v_mps)))
+    throw invalid_argument("initial relative state |r| = " + detail::format_value(r0) + " m, |v| = " +
+                           detail::format_value(rel.v_mps.norm()) + " m/s is too large: its squares overflow a double");
   if (!(v2 > 0.0))
     throw no_solution("the relative velocity is zero: the drift never reaches r_o, no collision to avoid");
   const double rv = rel.r_m.dot(rel.v_mps);
-  const double d = rel.r_m.cross(rel.v_mps).norm() / std::sqrt(v2);
+  const double d = h / std::sqrt(v2);
   if (!(r0 > r_o_m))
     throw invalid_argument("initial separation " + detail::format_value(r0) +
                            " m is not outside r_o = " + detail::format_value(r_o_m) + " m");

@@ -6,6 +6,7 @@
 #include "cavoid/conjunction/pc_criterion.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
+#include "cavoid/impulsive/sweep.hpp"
 
 namespace cavoid {
 
@@ -27,6 +28,17 @@ void sweep_avoidance(const ExactAvoidancePlanner& planner, const BurnWindow& win
   detail::require_positive("burn-time step (--step-s) [s]", step_s);
   if (propellant) detail::require_positive("spacecraft mass (--mass-kg) [kg]", propellant->mass_kg);
   const double from = window.t_max_before_tca_s, to = window.t_min_before_tca_s;
+  // Refuse, before any work, a sweep beyond the documented row limit (memory would not
+  // grow, but time would) and a step too small to move the burn time in double precision.
+  const double rows = std::floor((from - to) / step_s) + 1.0;
+  if (!(rows <= static_cast<double>(max_sweep_points)))
+    throw invalid_argument("--step-s = " + detail::format_value(step_s) + " s over --from-h/--to-h (" +
+                           detail::format_value(from) + " s to " + detail::format_value(to) +
+                           " s before TCA) implies " + detail::format_value(rows) +
+                           " burn times, more than the limit of " + std::to_string(max_sweep_points) + " rows");
+  if (from > to && !(from - step_s < from))
+    throw invalid_argument("--step-s = " + detail::format_value(step_s) +
+                           " s is below the resolution of a burn time of " + detail::format_value(from) + " s");
   for (long i = 0;; ++i) {
     const double t = std::max(to, from - static_cast<double>(i) * step_s);
     AvoidanceSweepRow r;

@@ -40,7 +40,8 @@ struct AvoidanceSweepRow {
 
 /// Burn times from window.t_max_before_tca_s down to t_min in steps of step_s (the last step
 /// may be shorter; a fixed window gives one row), each planned exactly and handed to `row`
-/// as it is computed (memory does not grow with the number of rows).
+/// as it is computed (memory does not grow with the number of rows). Throws
+/// cavoid::invalid_argument, before any work, for more than max_sweep_points rows.
 void sweep_avoidance(const ExactAvoidancePlanner& planner, const BurnWindow& window, double step_s,
                      const std::optional<PropellantModel>& propellant,
                      const std::function<void(const AvoidanceSweepRow&)>& row);
