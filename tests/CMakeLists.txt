@@ -137,6 +137,7 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(help_exit_4 0 "4 when, with NLopt, no burn time can leave the box" --help)
   # Restitution (issue 12): columns, the joint optimum, bad windows, the grid limit.
   set(restitution_geo --regime geo --from-h 2 --to-h 1 --step-s 1800 --method closed --quiet --out -)
+  cavoid_cli_test(restitution_faster_than_light 2 "at or above the speed of light" --regime leo --method closed --step-s 3600 --restitution-after-h 0 --restitution-within-h 1e-9 --out r.csv)
   cavoid_cli_test(restitution_columns 0
     "t_return_1_after_tca_s,dv_return_1_radial_mps,dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,t_return_2_after_tca_s,dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,dv_return_total_mps,dv_total_mps,return_status"
     ${restitution_geo} --restitution-after-h 0.5 --restitution-within-h 12)

@@ -95,6 +95,13 @@ SweepRow compute_row(const SweepCase& c, const SweepSettings& settings, const Li
             : plan_avoidance_then_return(c.orbit, c.box, t, *settings.restitution, settings.restitution_options);
     if (row.restitution->status == SolveStatus::failed)
       throw no_solution("no return to the reference in the window: " + row.restitution->message);
+    // Results are checked as the avoidance is: a return window so short that the return
+    // needs an impulse at or above the speed of light is not a physical request.
+    if (!(row.restitution->dv_total_mps < speed_of_light_mps))
+      throw invalid_argument("the return window (--restitution-after-h/--restitution-within-h) is too short: at " +
+                             detail::format_value(t) + " s before TCA the return needs a total of " +
+                             detail::format_value(row.restitution->dv_total_mps) +
+                             " m/s, at or above the speed of light");
   }
   if (settings.thruster) {  // finite: m0 (1 - exp(-dv / v_e)) with m0 finite and dv >= 0
     const double v_e = settings.thruster->exhaust_velocity_max_mps();
