@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
                                           "000048901_conj_000048903_20211220_012535_20211215_145954.cdm",
                                           "000027424_conj_000031201_20230823_165542_20230819_215513.cdm"};
   std::printf(
-      "(process CPU time, medians)\n2-D Pc (relative tolerance 1e-12 on the Gauss-Kronrod estimate), per "
+      "(process CPU time, medians)\n2-D Pc (relative tolerance 1e-12 on the quadrature's error estimate), per "
       "conjunction:\n");
   for (const auto& name : names) {
     const Conjunction c = read_conjunction(dir + "/cara-pc/" + name);

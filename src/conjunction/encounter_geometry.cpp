@@ -10,7 +10,12 @@
 namespace cavoid {
 namespace {
 
-void check_object(const ConjunctionObject& o, const std::string& which) {
+void check_object(const ConjunctionObject& o, const char* which_name) {
+  // The messages are built only on failure: this runs once per Pc.
+  if (o.r_m.allFinite() && o.v_mps.allFinite() && o.covariance_rtn.allFinite() &&
+      (o.covariance_rtn.diagonal().head<3>().array() >= 0.0).all())
+    return;
+  const std::string which(which_name);
   for (int i = 0; i < 3; ++i) {
     detail::require_finite((which + " position [m]").c_str(), o.r_m(i));
     detail::require_finite((which + " velocity [m/s]").c_str(), o.v_mps(i));

@@ -100,8 +100,10 @@ struct Node {
 
 struct Frame {
   double r, sx, sy, mx, my, log_norm_x;
-  Node at(double theta) const {
-    const double x = r * std::sin(theta), h = r * std::cos(theta);
+  Node at(double theta) const { return at_unit(std::sin(theta), std::cos(theta)); }
+  /// The integrand at the node with sin(theta) = s, cos(theta) = c (c >= 0).
+  Node at_unit(double s, double c) const {
+    const double x = r * s, h = r * c;
     const double zx = (x - mx) / sx;
     const NormalInterval inner = normal_interval(-my / sy, h / sy);
     const double f = h * inner.mass;
@@ -114,6 +116,88 @@ struct Interval {
   double k, kx, ky, err;
   bool operator<(const Interval& o) const { return err < o.err; }
 };
+
+/// sin and cos of theta_k = -pi/2 + pi k / trapezoid_table_nodes, k = 0..nodes: every
+/// trapezoid level (a power of two up to the table's size) takes every stride-th entry.
+constexpr int trapezoid_table_nodes = 1024;
+struct TrapezoidTable {
+  double sin_theta[trapezoid_table_nodes + 1];
+  double cos_theta[trapezoid_table_nodes + 1];
+  TrapezoidTable() {
+    for (int k = 0; k <= trapezoid_table_nodes; ++k) {
+      // theta_k + pi/2 = pi k / N: sin(theta_k) = -cos(pi k / N), cos(theta_k) = sin(pi k / N).
+      const double phi = constants::pi * k / trapezoid_table_nodes;
+      sin_theta[k] = -std::cos(phi);
+      cos_theta[k] = std::max(0.0, std::sin(phi));
+    }
+  }
+};
+const TrapezoidTable& trapezoid_table() {
+  static const TrapezoidTable table;
+  return table;
+}
+
+/// Pc by the periodic trapezoid rule (pc_2d.hpp): false when the geometry needs more than
+/// max_nodes nodes or the sums do not settle, leaving `result` for Gauss-Kronrod.
+bool integrate_periodic_trapezoid(const Frame& frame, double tolerance, int max_nodes, const Matrix2d& axes,
+                                  Pc2dResult& result) {
+  max_nodes = std::min(max_nodes, trapezoid_table_nodes);
+  // The narrowest feature in theta, from the curvature of the log-density along the disk's
+  // edge R u(theta), u = (sin, cos): |d^2/dtheta^2 (R u - m)^T C^-1 (R u - m) / 2| <=
+  // R^2 / sigma_y^2 + R |C^-1 m|. The first term also covers the chord's edges (their
+  // argument (h -+ m_y) / sigma_y moves by R / sigma_y per radian) and the x-Gaussian.
+  const double curvature = frame.r * frame.r / (frame.sy * frame.sy) +
+                           frame.r * std::hypot(frame.mx / (frame.sx * frame.sx), frame.my / (frame.sy * frame.sy));
+  const double feature = 1.0 / std::sqrt(curvature);
+  const double needed = constants::pi / feature;   // nodes for a spacing pi / M <= feature
+  if (!(needed <= 0.5 * max_nodes)) return false;  // room for at least one doubling
+  int nodes = 8;
+  while (nodes < needed) nodes *= 2;
+
+  const TrapezoidTable& table = trapezoid_table();
+  double log_scale = -std::numeric_limits<double>::infinity();
+  double sum = 0.0, sum_x = 0.0, sum_y = 0.0, previous = 0.0;
+  auto add = [&](int index) {
+    const Node n = frame.at_unit(table.sin_theta[index], table.cos_theta[index]);
+    ++result.evaluations;
+    if (!(n.f > 0.0) || n.log_value == -std::numeric_limits<double>::infinity()) return;
+    double weight = 1.0;
+    if (n.log_value > log_scale) {  // a new largest node: everything so far is rescaled to it
+      const double factor = std::exp(log_scale - n.log_value);
+      sum *= factor, sum_x *= factor, sum_y *= factor, previous *= factor;
+      log_scale = n.log_value;
+    } else {
+      weight = std::exp(n.log_value - log_scale);
+    }
+    sum += weight * n.f, sum_x += weight * n.fx, sum_y += weight * n.fy;
+  };
+  // The first level: interior nodes k = 1 .. nodes - 1 (the ends are zero: h = 0).
+  int stride = trapezoid_table_nodes / nodes;
+  for (int k = 1; k < nodes; ++k) add(k * stride);
+  previous = sum * (constants::pi / nodes);
+  while (2 * nodes <= max_nodes) {
+    // Doubling: the new nodes are the odd multiples of the halved stride.
+    nodes *= 2;
+    stride /= 2;
+    for (int k = 1; k < nodes; k += 2) add(k * stride);
+    const double current = sum * (constants::pi / nodes);
+    if (!(current > 0.0)) return false;
+    const double change = std::abs(current - previous);
+    if (change <= tolerance * current) {
+      // Geometric convergence: the error of `current` is far below the change from `previous`,
+      // which is reported as the estimate.
+      result.log_pc = log_scale + std::log(current);
+      result.pc = std::exp(result.log_pc);
+      result.relative_error_estimate = change / current;
+      result.converged = true;
+      result.periodic_trapezoid = true;
+      result.grad_log_pc = axes * Vector2d(sum_x / sum, sum_y / sum);
+      return true;
+    }
+    previous = current;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -137,6 +221,8 @@ Pc2dKernel::Pc2dKernel(const Matrix2d& covariance_m2, double hbr_m, const Pc2dOp
   detail::require_positive("Pc relative_tolerance", options.relative_tolerance);
   detail::require_non_negative("Pc clip_factor", options.clip_factor);
   if (options.max_intervals < 1) detail::throw_invalid("Pc max_intervals", options.max_intervals, "must be >= 1");
+  if (options.max_trapezoid_nodes < 0)
+    detail::throw_invalid("Pc max_trapezoid_nodes", options.max_trapezoid_nodes, "must be >= 0");
   for (int i = 0; i < 4; ++i) detail::require_finite("encounter-plane covariance element [m^2]", covariance_m2(i));
   Matrix2d c = covariance_m2;
   c(0, 1) = c(1, 0) = 0.5 * (covariance_m2(0, 1) + covariance_m2(1, 0));
@@ -164,6 +250,12 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
   const Frame frame{hbr_m_, sigma_(0), sigma_(1), m(0), m(1), std::log(sigma_(0)) + log_sqrt_2pi};
   constexpr double half_pi = constants::pi / 2;
 
+  Pc2dResult result;
+  result.covariance_remediated = remediated_;
+  if (options_.max_trapezoid_nodes > 0 &&
+      integrate_periodic_trapezoid(frame, options_.relative_tolerance, options_.max_trapezoid_nodes, axes_, result))
+    return result;
+
   // Break points: only where the density has features narrower than the disk (a sigma below
   // the HBR); otherwise the integrand is one smooth bump across it.
   std::vector<double> cuts{-half_pi, half_pi};
@@ -177,8 +269,6 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
   cuts.erase(std::unique(cuts.begin(), cuts.end(), [](double a, double b) { return b - a < 1e-9; }), cuts.end());
   if (cuts.back() < half_pi) cuts.back() = half_pi;
 
-  Pc2dResult result;
-  result.covariance_remediated = remediated_;
   double log_scale = std::numeric_limits<double>::quiet_NaN();  // set from the first nodes
   std::vector<Interval> heap;
   heap.reserve(32);

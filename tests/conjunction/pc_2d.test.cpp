@@ -1,7 +1,9 @@
 #include "cavoid/conjunction/pc_2d.hpp"
 
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "cavoid/core/errors.hpp"
 #include "conjunction/pc_reference.hpp"
@@ -135,4 +137,41 @@ TEST_CASE("a non-positive-definite covariance is clipped as CARA does, and flagg
   CHECK_THROWS_AS(pc_2d(Vector2d(1, 1), negative, hbr), cavoid::invalid_argument);
   CHECK_THROWS_AS(pc_2d(Vector2d(1, 1), clipped, -1.0), cavoid::invalid_argument);
   CHECK_THROWS_AS(pc_2d(Vector2d(NAN, 1), clipped, 1.0), cavoid::invalid_argument);
+}
+
+TEST_CASE("the periodic trapezoid and adaptive Gauss-Kronrod agree on random geometries", "[conjunction][pc]") {
+  // Two different rules for the same outer integral: where the trapezoid settles (most
+  // conjunctions), Gauss-Kronrod alone must give the same Pc to the 1e-10 target.
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Pc2dOptions gauss_kronrod_only;
+  gauss_kronrod_only.max_trapezoid_nodes = 0;
+  int trapezoid = 0, cases = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double sx = std::pow(10.0, -1.0 + 5.0 * unit(rng));  // 0.1 m .. 10 km
+    const double sy = sx / std::pow(10.0, 3.0 * unit(rng));    // aspect 1 .. 1000
+    const double hbr = sy * std::pow(10.0, -3.0 + 5.0 * unit(rng));  // 1e-3 .. 100 sigma_y
+    const double angle = constants::pi * unit(rng);
+    // Miss up to ~12 sigma along each axis (Pc down to ~1e-30 and below).
+    const Vector2d eig_miss(sx * 12.0 * (2.0 * unit(rng) - 1.0), sy * 12.0 * (2.0 * unit(rng) - 1.0));
+    const Matrix2d cov = test::rotated_covariance(sx, sy, angle);
+    const Vector2d miss = Eigen::Rotation2Dd(angle) * eig_miss;
+    const Pc2dResult fast = pc_2d(miss, cov, hbr);
+    const Pc2dResult gk = pc_2d(miss, cov, hbr, gauss_kronrod_only);
+    ++cases;
+    if (fast.periodic_trapezoid) ++trapezoid;
+    INFO("case " << i << ": sigma " << sx << " x " << sy << " m, HBR " << hbr << " m, miss " << miss.transpose()
+                 << ": ln Pc " << fast.log_pc << " (" << fast.evaluations << " evaluations, trapezoid "
+                 << fast.periodic_trapezoid << ") vs Gauss-Kronrod " << gk.log_pc);
+    REQUIRE(fast.converged);
+    REQUIRE(gk.converged);
+    CHECK_FALSE(gk.periodic_trapezoid);
+    CHECK_THAT(fast.log_pc, WithinAbs(gk.log_pc, pc_target_rel));
+    CHECK_THAT(fast.grad_log_pc(0), WithinAbs(gk.grad_log_pc(0), 1e-9 * (gk.grad_log_pc.norm() + 1.0 / sy)));
+    CHECK_THAT(fast.grad_log_pc(1), WithinAbs(gk.grad_log_pc(1), 1e-9 * (gk.grad_log_pc.norm() + 1.0 / sy)));
+  }
+  INFO(trapezoid << " of " << cases << " by the trapezoid rule");
+  // Both paths must be exercised for the comparison to mean anything.
+  CHECK(trapezoid > cases / 2);
+  CHECK(trapezoid < cases);
 }

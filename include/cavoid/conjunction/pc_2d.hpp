@@ -6,9 +6,17 @@
 ///
 /// Method. In the eigenframe of the 2x2 encounter-plane covariance (sigma_x >= sigma_y) the
 /// inner integral over y of the disk chord [-h, h], h = sqrt(R^2 - x^2), is a difference of
-/// normal CDFs, Phi(b) - Phi(a); the outer integral over x = R sin(theta) (which removes the
-/// square-root end singularity: dx = h dtheta) is done by adaptive Gauss-Kronrod (7/15) with
-/// break points at the density's peak and where the chord equals |m_y|. Every factor is
+/// normal CDFs, Phi(b) - Phi(a); the outer integral is over x = R sin(theta) (which removes the
+/// square-root end singularity: dx = h dtheta). The outer integrand g(theta) = h (Phi(b) -
+/// Phi(a)) phi_x, continued to theta in [pi/2, 3 pi/2] by the same formula (h < 0 reverses the
+/// chord and the sign of Phi(b) - Phi(a) together), is analytic and 2 pi-periodic with
+/// g(pi - theta) = g(theta), so the integral over [-pi/2, pi/2] is half the integral over a
+/// whole period and the trapezoid rule with zero end values converges geometrically. It is
+/// used (nodes doubling from a spacing that resolves the narrowest feature, sigma_y /
+/// sqrt(R max(R, |m|)), until two successive sums agree to the tolerance) whenever that
+/// needs at most max_trapezoid_nodes nodes; otherwise, and whenever it does not settle, by
+/// adaptive Gauss-Kronrod (7/15) with break points at the density's peak and where the chord
+/// equals |m_y|. Every factor is
 /// carried as a logarithm plus a bounded mantissa (normal tails by erfc or the asymptotic
 /// erfcx series, short chords by a Hermite series), so Pc down to the smallest double and
 /// log Pc below it come out with full relative accuracy.
@@ -24,11 +32,15 @@ using Vector2d = Eigen::Vector2d;
 using Matrix2d = Eigen::Matrix2d;
 
 struct Pc2dOptions {
-  /// Relative accuracy requested of Pc (on the Gauss-Kronrod error estimate |K15 - G7|,
-  /// which for these analytic integrands overestimates the true error by orders of magnitude).
+  /// Relative accuracy requested of Pc: on the change between the last two trapezoid levels,
+  /// or on the Gauss-Kronrod error estimate |K15 - G7|; for these analytic integrands both
+  /// overestimate the true error by orders of magnitude.
   double relative_tolerance = 1e-12;
   /// Subdivision budget of the adaptive quadrature.
   int max_intervals = 400;
+  /// Largest number of trapezoid nodes over [-pi/2, pi/2] before Gauss-Kronrod takes over
+  /// (0: Gauss-Kronrod only, for tests comparing the two).
+  int max_trapezoid_nodes = 256;
   /// CARA's eigenvalue clipping (PcCircle, Hall et al. 2017): an eigenvalue of the 2x2
   /// covariance below (clip_factor * HBR)^2 is raised to it, and the result says so.
   double clip_factor = 1e-4;
@@ -48,6 +60,8 @@ struct Pc2dResult {
   bool converged = false;
   /// Integrand evaluations.
   int evaluations = 0;
+  /// True when the periodic trapezoid rule settled; false when Gauss-Kronrod was used.
+  bool periodic_trapezoid = false;
 };
 
 /// Pc for a hard-body disk of radius hbr_m centred at the origin of the encounter plane and
