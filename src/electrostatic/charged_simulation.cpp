@@ -132,6 +132,15 @@ SimulationResult simulate_schedule(const ChargeSchedule& schedule, double debye_
       const double target = std::min(next_sample, t_end);
       const bool at_root = circular ? (integrator.advance_to(target), false) : integrator.advance_to_root_or(target);
       note(k + 1);
+      // On a nearly circular orbit (the circular branch under shielding) r . v is so flat that
+      // the root finder can land on an exact 0 that is still 0 a rounding step later, and
+      // CVODE's next call then fails (CV_ILL_INPUT, "root found at and very near t").
+      // Restarting at the root makes CVODE treat such a zero as at a start (cvRcheck1: the
+      // root function rests inactive until it moves off zero) instead.
+      if (at_root) {
+        steps += integrator.steps();  // the restart zeroes CVODE's count
+        integrator.reinitialise(integrator.time(), Eigen::VectorXd(integrator.state()));
+      }
       if (!at_root && target == next_sample) next_sample += interval;
     }
   }

@@ -31,28 +31,6 @@ SimulationOptions tight_cvode() {
   return o;
 }
 
-/// The end state of the three phases by CVODE (Cowell) without root finding: the check for
-/// schedules whose nearly circular Phase II stalls simulate_schedule's r . v root finder.
-KeplerState cowell_end_state(const ChargeSchedule& s, double debye) {
-  const double mus[3] = {s.mu_I_m3ps2, s.mu_II_m3ps2, s.mu_III_m3ps2};
-  const double durations[3] = {s.t_B_s, s.t_II_s, s.t_III_s};
-  double mu = mus[0];
-  Eigen::VectorXd y(6);
-  y << s.at_A.r_m, s.at_A.v_mps;
-  CvodeIntegrator integrator([&](double, const Eigen::Ref<const Eigen::VectorXd>& x,
-                                 Eigen::Ref<Eigen::VectorXd> d) { charged_relative_derivative(mu, debye, x, d); },
-                             y, 0.0, CvodeOptions{1e-14, 1e-16, 1000000, 0});  // Cowell needs 1e-14 for 1e-10 m
-  double t = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    mu = mus[i];
-    if (i > 0) integrator.reinitialise(t, Eigen::VectorXd(integrator.state()));
-    t += durations[i];
-    integrator.advance_to(t);
-  }
-  const auto x = integrator.state();
-  return {x.head<3>(), x.tail<3>()};
-}
-
 double energy(const KeplerState& s, double mu, double debye) {
   const double r = s.r_m.norm();
   return 0.5 * s.v_mps.squaredNorm() -
@@ -172,7 +150,7 @@ TEST_CASE("quadrature and CVODE fly random schedules to the same point within 1e
   std::mt19937_64 rng(2009);
   std::uniform_real_distribution<double> impact(0.5, 6.5), speed(0.01, 0.04), mu_factor(1.05, 3.0), log_debye(0.7, 3.0),
       pick(0.0, 1.0);
-  int compared = 0, cvode_failures = 0;
+  int compared = 0, circular_cases = 0;
   for (int i = 0; i < 200 && compared < 100; ++i) {
     const double d = impact(rng), v0 = speed(rng);
     const TwoCraftState initial{Vector3d::Zero(), Vector3d::Zero(), Vector3d(-20, d, 0), Vector3d(v0, 0, 0)};
@@ -194,19 +172,10 @@ TEST_CASE("quadrature and CVODE fly random schedules to the same point within 1e
     INFO("case " << i << ": d " << d << ", v0 " << v0 << ", " << branch_name(branch) << ", mu_I " << s.mu_I_m3ps2
                  << ", lambda " << debye);
     const ShieldedFlight q = fly_schedule_shielded(s, debye);
-    SimulationResult c;
-    try {
-      c = simulate_schedule(s, debye, tight_cvode());
-    } catch (const integration_error&) {
-      // CVODE's root finder on r . v stalls on a nearly circular Phase II (circular branch,
-      // lambda > 100 m): there the end state is checked against CVODE without root finding.
-      ++cvode_failures;
-      const KeplerState end = cowell_end_state(s, debye);
-      INFO("|r_E diff| against CVODE without root finding " << (q.at_E.r_m - end.r_m).norm() << " m");
-      CHECK((q.at_E.r_m - end.r_m).norm() <= methods_agree_m);
-      ++compared;
-      continue;
-    }
+    if (branch == ScheduleBranch::circular) ++circular_cases;
+    // CVODE's root finder on r . v used to stall on a nearly circular Phase II (6 of these
+    // 100 cases, circular branch, lambda > 100 m); simulate_schedule now restarts at each root.
+    const SimulationResult c = simulate_schedule(s, debye, tight_cvode());
     INFO("r_min " << q.r_min_m << " vs " << c.r_min_m << "; |r_E diff| " << (q.at_E.r_m - c.at_E.r_m).norm());
     CHECK_THAT(q.r_min_m, WithinAbs(c.r_min_m, methods_agree_m));
     CHECK((q.at_E.r_m - c.at_E.r_m).norm() <= methods_agree_m);
@@ -214,7 +183,7 @@ TEST_CASE("quadrature and CVODE fly random schedules to the same point within 1e
     ++compared;
   }
   CHECK(compared == 100);
-  CHECK(cvode_failures <= 20);  // most cases keep the full check (r_min and the end state)
+  CHECK(circular_cases >= 6);  // the nearly circular Phase II that used to stall CVODE is in the sample
 }
 
 TEST_CASE("the paper's Eq. 65 manoeuvre under 50 m shielding: quadrature against CVODE",
