@@ -18,7 +18,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'phase_method_name', 'plan_debye_robust', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
+__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'phase_method_name', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -1731,6 +1731,14 @@ class Pc2dOptions:
     @clip_factor.setter
     def clip_factor(self, arg0: float) -> None:
         ...
+    @property
+    def max_trapezoid_nodes(self) -> int:
+        """
+        nodes before Gauss-Kronrod takes over from the periodic trapezoid rule (0: Gauss-Kronrod only)
+        """
+    @max_trapezoid_nodes.setter
+    def max_trapezoid_nodes(self, arg0: int) -> None:
+        ...
 class Pc2dResult:
     """
     2-D probability of collision.
@@ -1759,6 +1767,11 @@ class Pc2dResult:
     @property
     def pc(self) -> float:
         ...
+    @property
+    def periodic_trapezoid(self) -> bool:
+        """
+        True when the periodic trapezoid rule settled; False when Gauss-Kronrod was used
+        """
     @property
     def relative_error_estimate(self) -> float:
         ...
@@ -2053,6 +2066,158 @@ class PropellantModel:
         ...
     def propellant_kg(self, dv_mps: float) -> float:
         ...
+class ReturnWindow:
+    """
+    Return-burn times in seconds AFTER TCA: the first burn no earlier than start_after_tca_s, the second no later than end_after_tca_s (0 <= start < end).
+    """
+    @staticmethod
+    def after_within(after_s: float, within_s: float) -> ReturnWindow:
+        """
+        {after_s, after_s + within_s} (the CLIs' --restitution-after-h / --restitution-within-h).
+        """
+    def __init__(self, start_after_tca_s: float, end_after_tca_s: float) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def length_s(self) -> float:
+        ...
+    def validate(self, what: str = 'return window') -> None:
+        ...
+    @property
+    def end_after_tca_s(self) -> float:
+        """
+        [s after TCA]
+        """
+    @end_after_tca_s.setter
+    def end_after_tca_s(self, arg0: float) -> None:
+        ...
+    @property
+    def start_after_tca_s(self) -> float:
+        """
+        [s after TCA]
+        """
+    @start_after_tca_s.setter
+    def start_after_tca_s(self, arg0: float) -> None:
+        ...
+class CwReturn:
+    """
+    A two-impulse CW return: the relative state is zero after the second burn.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def drift_scale_m(self) -> float:
+        """
+        |r| + |v| / n at t_2 without the return [m]: the drift it removes
+        """
+    @property
+    def dv_1_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) CW frame at the first return burn [m/s]
+        """
+    @property
+    def dv_2_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) CW frame at the second return burn [m/s]
+        """
+    @property
+    def dv_total_mps(self) -> float:
+        """
+        |dv_1| + |dv_2| [m/s]
+        """
+    @property
+    def t_1_after_tca_s(self) -> float:
+        ...
+    @property
+    def t_2_after_tca_s(self) -> float:
+        ...
+class ReturnSearchOptions:
+    """
+    Grid and refinement settings of optimise_return.
+    """
+    grid_points_per_period: int
+    max_evaluations_per_refinement: int
+    max_grid_intervals: int
+    min_grid_intervals: int
+    refine_candidates: int
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class ReturnOptimum:
+    """
+    The optimum return over a window, and how it was found.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def grid_evaluations(self) -> int:
+        ...
+    @property
+    def grid_intervals(self) -> int:
+        ...
+    @property
+    def manoeuvre(self) -> CwReturn:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def refinement_evaluations(self) -> int:
+        ...
+    @property
+    def status(self) -> SolveStatus:
+        ...
+class RestitutionOptions:
+    """
+    Settings of the joint (avoidance + return) search.
+    """
+    direction_grid_points: int
+    direction_refinements: int
+    return_search: ReturnSearchOptions
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class RestitutionPlan:
+    """
+    An avoidance burn, its optimal return, and the total.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dv_avoid_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) CW frame at the avoidance burn [m/s]
+        """
+    @property
+    def dv_avoid_norm_mps(self) -> float:
+        ...
+    @property
+    def dv_total_mps(self) -> float:
+        """
+        |dv_avoid| + |dv_return_1| + |dv_return_2|
+        """
+    @property
+    def exit_axis(self) -> Axis:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def r_tca_m(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) CW position at TCA [m], outside the box
+        """
+    @property
+    def return_optimum(self) -> ReturnOptimum:
+        ...
+    @property
+    def status(self) -> SolveStatus:
+        ...
+    @property
+    def t_avoid_before_tca_s(self) -> float:
+        ...
 def avoidance_status_name(status: AvoidanceStatus) -> str:
     ...
 def axis_name(axis: Axis) -> str:
@@ -2147,6 +2312,14 @@ def cw_propagate(state: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]
     """
     CW state [m, m/s] (6,) propagated to each time of the array t_s [s]: result t.shape + (6,).
     """
+def cw_return(orbit: CircularOrbit, state_at_tca: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], t_1_after_tca_s: float, t_2_after_tca_s: float) -> CwReturn:
+    """
+    The return with burns t_1 and t_2 [s after TCA] from the CW state at TCA; InvalidArgument at a singular transfer time (in-plane at whole orbits and where tan(nT/2) = 3nT/8, out-of-plane every half orbit).
+    """
+def cw_state_at_tca_after_impulse(n_radps: float, dv_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+    """
+    (6,) CW state at TCA [m, m/s] after an impulse t_before_tca_s [s] before TCA from rest at the reference.
+    """
 @typing.overload
 def cw_stm(n_radps: float, t_s: float) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[6]], numpy.dtype[numpy.float64]]:
     """
@@ -2209,6 +2382,10 @@ def minimum_phase_I_charge_product_c2(pair: ChargedPair, r_o_m: float, r_s_m: fl
     """
     Eq. (61): lower bound of Q_I [C^2].
     """
+def optimise_return(orbit: CircularOrbit, state_at_tca: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], window: ReturnWindow, options: ReturnSearchOptions = ...) -> ReturnOptimum:
+    """
+    Minimum |dv_1| + |dv_2| over return burns in `window` from the CW state at TCA (global to the grid's resolution; see restitution.hpp).
+    """
 def optimize_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, cost: ChargeCost, mu_I_max_abs: float = 0.0) -> MuIOptimum:
     """
     Minimises J1 or J2 over |mu_I| in (|mu_I,c|, mu_I_max_abs] (<= 0: 100 |mu_I,c|) for the request's branch.
@@ -2223,9 +2400,17 @@ def pc_2d(miss_m: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], num
     """
 def phase_method_name(method: PhaseMethod) -> str:
     ...
+def plan_avoidance_then_return(orbit: CircularOrbit, box: ProximityBox, t_avoid_before_tca_s: float, window: ReturnWindow, options: RestitutionOptions = ...) -> RestitutionPlan:
+    """
+    The minimum-dv box exit at t_avoid_before_tca_s followed by its optimal return in `window`.
+    """
 def plan_debye_robust(ideal: ChargeSchedule, pair: ChargedPair, r_o_m: float, rho_m: float, request: RobustDebyeRequest) -> RobustSchedule:
     """
     The least-J2 compensated schedule that keeps r_min >= rho over the request's Debye range; NoSolution when none does.
+    """
+def plan_minimum_total(orbit: CircularOrbit, box: ProximityBox, t_avoid_before_tca_s: float, window: ReturnWindow, options: RestitutionOptions = ...) -> RestitutionPlan:
+    """
+    The box-exit burn at t_avoid_before_tca_s that minimises avoidance + return in total (never dearer in total than plan_avoidance_then_return).
     """
 def plan_three_phase(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest) -> ChargeSchedule:
     """
@@ -2262,6 +2447,10 @@ def regime_presets() -> list[RegimePreset]:
 def resolve_hard_body_radius(conjunction: Conjunction, user_hbr_m: float | None = None) -> HardBodyRadius:
     """
     The user's HBR [m] if given, else the CDM 2.0 HBRs summed, else COMMENT HBR; InvalidArgument if none.
+    """
+def return_grid_intervals(orbit: CircularOrbit, window: ReturnWindow, options: ReturnSearchOptions = ...) -> int:
+    """
+    Grid intervals optimise_return uses across `window`; InvalidArgument beyond max_grid_intervals.
     """
 def rtn_to_inertial(r_m: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]], v_mps: numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
     """

@@ -62,7 +62,9 @@ void bind_pc_types(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("relative_tolerance", &Pc2dOptions::relative_tolerance)
       .def_readwrite("max_intervals", &Pc2dOptions::max_intervals)
-      .def_readwrite("clip_factor", &Pc2dOptions::clip_factor, "CARA's eigenvalue clipping factor");
+      .def_readwrite("clip_factor", &Pc2dOptions::clip_factor, "CARA's eigenvalue clipping factor")
+      .def_readwrite("max_trapezoid_nodes", &Pc2dOptions::max_trapezoid_nodes,
+                     "nodes before Gauss-Kronrod takes over from the periodic trapezoid rule (0: Gauss-Kronrod only)");
   py::class_<Pc2dResult>(m, "Pc2dResult", "2-D probability of collision.")
       .def_readonly("pc", &Pc2dResult::pc)
       .def_readonly("log_pc", &Pc2dResult::log_pc, "ln Pc, accurate where pc underflows")
@@ -71,6 +73,8 @@ void bind_pc_types(py::module_& m) {
       .def_readonly("relative_error_estimate", &Pc2dResult::relative_error_estimate)
       .def_readonly("converged", &Pc2dResult::converged)
       .def_readonly("evaluations", &Pc2dResult::evaluations)
+      .def_readonly("periodic_trapezoid", &Pc2dResult::periodic_trapezoid,
+                    "True when the periodic trapezoid rule settled; False when Gauss-Kronrod was used")
       .def("__repr__", [](const Pc2dResult& r) {
         return ReprBuilder("Pc2dResult")
             .field("pc", r.pc)
