@@ -364,10 +364,19 @@ def conjunction_section(build, quick, problems):
     ref_t = {c["file"]: c["s_per_call_1e10"] for c in pcs}
     cav_pc = {c["file"]: c["pc"] for c in pcs}
 
-    def summary(name, per_file):
+    agree = {}  # tool -> largest |Pc / Pc_cavoid - 1| when it answered on every CDM
+
+    def summary(name, per_file, reference=False):
         """per_file: file -> (pc or None, seconds or None, pc_swapped or None)."""
         times = [v[1] for v in per_file.values() if v[1] is not None]
         diffs = {f: abs(rel(v[0], cav_pc[f])) for f, v in per_file.items() if v[0] is not None}
+        if reference:
+            lines.append(f"| {name} | {duration(statistics.median(times))} | {duration(max(times))} | "
+                         f"{statistics.median(per_file[f][1] / ref_t[f] for f in per_file):.3g}x | (reference) | "
+                         f"(reference) | 0 of {len(per_file)} | - |")
+            return
+        if diffs and len(diffs) == len(per_file):
+            agree[name] = max(diffs.values())
         swapped = [abs(rel(v[2], v[0])) for v in per_file.values() if v[2] is not None and v[0] is not None]
         exc = sum(1 for v in per_file.values() if v[0] is None)
         worst = max(diffs, key=diffs.get) if diffs else None
@@ -382,7 +391,7 @@ def conjunction_section(build, quick, problems):
 
     summary("cavoid `pc_2d`, tolerance 1e-10", {c["file"]: (c["pc_1e10"], c["s_per_call_1e10"], None) for c in pcs})
     summary("cavoid `pc_2d`, tolerance 1e-12 (default; the reference)",
-            {c["file"]: (c["pc"], c["s_per_call"], None) for c in pcs})
+            {c["file"]: (c["pc"], c["s_per_call"], None) for c in pcs}, reference=True)
     summary("scipy `quad` (Foster, epsrel 1e-10)", {f: (v[0], v[1], None) for f, v in scipy_pc.items()})
     orekit_rows = {}
     if "skipped" not in orekit:
@@ -394,6 +403,9 @@ def conjunction_section(build, quick, problems):
             summary(f"Orekit {name}", {row["file"]: (row.get("pc"), row.get("s_per_call"), row.get("pc_swapped"))
                                        for row in m["rows"]})
     lines.append("")
+    close = [f"{k} ({v:.1e})" for k, v in agree.items() if v <= 1e-6]
+    lines += [f"Within 1e-6 of cavoid on all {n_pc} CDMs, without an exception (largest difference): "
+              f"{', '.join(close) if close else 'none'}.", ""]
 
     # Per CDM.
     names = list(orekit_rows)
@@ -416,7 +428,8 @@ def conjunction_section(build, quick, problems):
     lines += ["### Minimum-dv burn beside scipy", "",
               f"The same linearised problem (A(t), m0, covariance and HBR from cavoid) solved by scipy SLSQP from "
               f"{scipy_plan['starts']} seeded starts with Pc by `quad` (bench/scipy_min_dv.py). dv differences are "
-              "relative to cavoid's exact plan.", "",
+              "relative to cavoid's exact plan, which lands at ln(Pc / max_pc) = -1e-12 (its margin) where the "
+              "others land on the boundary itself, so differences below 1e-12 in magnitude are that margin.", "",
               "| burn time before TCA | cavoid exact: dv [m/s] | time | cavoid NLopt: dv diff | time | "
               f"scipy SLSQP x{scipy_plan['starts']}: dv diff | time | starts ok | Pc evaluations | "
               "scipy / cavoid exact |", "|---|---|---|---|---|---|---|---|---|---|"]
