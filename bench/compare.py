@@ -411,7 +411,7 @@ def conjunction_section(build, quick, problems):
     names = list(orekit_rows)
     lines += ["Per CDM: Pc / Pc_cavoid - 1 (\"exc.\": the method threw; the published values are CARA's `Pc2D` "
               "for cara-pc and CARA's Pc2D_Foster test values for Alfano, checked to 1e-8 and 1e-3 relative).", "",
-              "| CDM | HBR [m] | cavoid Pc | cavoid time (1e-10) | published | scipy quad | " + " | ".join(names) + " |",
+              "| CDM | HBR [m] | cavoid Pc | cavoid time (1e-10) | published | scipy quad |" + "".join(f" {n} |" for n in names),
               "|---|---|---|---|---|---|" + "---|" * len(names)]
     for c in pcs:
         pub = published.get(c["file"])
