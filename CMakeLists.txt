@@ -56,6 +56,7 @@ add_library(cavoid
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
   src/impulsive/pc_manoeuvre.cpp
+  src/impulsive/pc_restitution.cpp
   src/impulsive/restitution.cpp
   src/impulsive/sweep.cpp
   src/impulsive/thrusters.cpp

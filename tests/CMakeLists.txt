@@ -25,6 +25,7 @@ add_executable(cavoid_tests
   impulsive/box_exit.test.cpp
   impulsive/nlopt_planner.test.cpp
   impulsive/pc_manoeuvre.test.cpp
+  impulsive/pc_restitution.test.cpp
   impulsive/propellant.test.cpp
   impulsive/restitution.test.cpp
   impulsive/sweep.test.cpp

@@ -7,6 +7,7 @@
 #include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/impulsive/pc_manoeuvre.hpp"
+#include "cavoid/impulsive/pc_restitution.hpp"
 #include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/impulsive/restitution.hpp"
 #include "cavoid/impulsive/sweep.hpp"

@@ -324,6 +324,46 @@ ReturnOptimum optimise_return(const CircularOrbit& orbit, const Vector6d& state_
   return out;
 }
 
+std::vector<ReturnGridMinimum> return_grid_minima(const CircularOrbit& orbit,
+                                                  const std::vector<Vector6d>& states_at_tca,
+                                                  const ReturnWindow& window, const ReturnSearchOptions& options) {
+  orbit.validate();
+  for (const Vector6d& x : states_at_tca) require_finite_state(x);
+  const int intervals = return_grid_intervals(orbit, window, options);
+  const double n = orbit.mean_motion_radps();
+  const double h = window.length_s() / intervals;
+  const Eigen::Index count = static_cast<Eigen::Index>(states_at_tca.size());
+  std::vector<ReturnGridMinimum> best(states_at_tca.size());
+  if (count == 0) return best;
+  bool in_plane = false, out_of_plane = false;
+  for (const Vector6d& x : states_at_tca) {
+    in_plane = in_plane || !detail::in_plane_state_is_zero(x);
+    out_of_plane = out_of_plane || !detail::out_of_plane_state_is_zero(x);
+  }
+  std::vector<TransferMap> maps(static_cast<std::size_t>(intervals) + 1);
+  for (int j = 1; j <= intervals; ++j) maps[j] = transfer_map(n, j * h, in_plane, out_of_plane);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> x(6, count), next(6, count);
+  for (Eigen::Index k = 0; k < count; ++k) x.col(k) = cw_propagate(states_at_tca[k], n, window.start_after_tca_s);
+  const Matrix6d step = cw_stm(n, h);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> a(3, count), b(3, count);
+  for (int i = 0; i < intervals; ++i) {
+    const double t_1 = window.start_after_tca_s + i * h;
+    for (int j = 1; j <= intervals - i; ++j) {
+      if (!maps[j].usable) continue;
+      a.noalias() = maps[j].k * x.topRows<3>();
+      a += x.bottomRows<3>();
+      b.noalias() = maps[j].l * x.topRows<3>();
+      for (Eigen::Index k = 0; k < count; ++k) {
+        const double cost = a.col(k).norm() + b.col(k).norm();
+        if (cost < best[k].cost_mps) best[k] = {cost, t_1, std::min(window.end_after_tca_s, t_1 + j * h)};
+      }
+    }
+    next.noalias() = step * x;  // states at successive t_1 by one fixed STM step
+    x.swap(next);
+  }
+  return best;
+}
+
 namespace {
 
 void check_plan_inputs(const CircularOrbit& orbit, const ProximityBox& box, double t_avoid_before_tca_s,

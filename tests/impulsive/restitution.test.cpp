@@ -6,7 +6,7 @@
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/impulsive/sweep.hpp"
-#include "cavoid/numerics/cvode_integrator.hpp"
+#include "impulsive/cw_burns_cvode.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
@@ -15,8 +15,6 @@ namespace {
 /// The target: the state after the return, integrated by CVODE from the reported
 /// burns, is zero to this fraction of the drift scale (CwReturn::drift_scale_m).
 constexpr double cvode_arrival_rel = 1e-9;
-/// CVODE tolerances for that integration (Adams; a few tens of orbits at most).
-constexpr double cvode_tolerance = 1e-13;
 /// The search's optimum against a grid eight times denser: the refined continuous minimum
 /// must not be above the best dense grid point (up to the rounding of the cost, ~1e-15).
 constexpr double dense_grid_slack_rel = 1e-12;
@@ -30,36 +28,7 @@ constexpr double direction_scan_slack_rel = 1e-9;
 /// allow CVODE's error there.
 constexpr double keep_out_cvode_rel = 1e-9;
 
-struct Leg {
-  double t_s;  // time relative to TCA
-  Vector3d dv;
-};
-
-void cw_rhs(double n, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) {
-  ydot = cw_derivative<double>(y, n);
-}
-
-/// Integrates the CW equations through the burns (applied as velocity jumps) with CVODE;
-/// returns the state at TCA and after the last burn.
-std::pair<Vector6d, Vector6d> integrate_burns(double n, const std::vector<Leg>& legs) {
-  CvodeOptions options;
-  options.relative_tolerance = cvode_tolerance;
-  options.absolute_tolerance = cvode_tolerance;
-  Vector6d y = Vector6d::Zero();
-  y.tail<3>() = legs.front().dv;
-  CvodeIntegrator integrator([n](double, const auto& s, auto d) { cw_rhs(n, s, d); }, y, legs.front().t_s, options);
-  integrator.advance_to(0.0);
-  const Vector6d at_tca = integrator.state();
-  double t = 0.0;
-  for (std::size_t k = 1; k < legs.size(); ++k) {
-    if (legs[k].t_s > t) integrator.advance_to(legs[k].t_s);
-    y = integrator.state();
-    y.tail<3>() += legs[k].dv;
-    t = legs[k].t_s;
-    integrator.reinitialise(t, y);
-  }
-  return {at_tca, integrator.state()};
-}
+using test::integrate_burns;
 
 void check_plan_by_cvode(const CircularOrbit& orbit, const ProximityBox& box, const RestitutionPlan& plan) {
   const double n = orbit.mean_motion_radps();

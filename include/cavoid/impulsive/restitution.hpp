@@ -17,6 +17,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
@@ -131,6 +132,24 @@ struct ReturnOptimum {
 /// needing more than max_grid_intervals. A zero state returns zero impulses at the window's ends.
 ReturnOptimum optimise_return(const CircularOrbit& orbit, const Vector6d& state_at_tca, const ReturnWindow& window,
                               const ReturnSearchOptions& options = {});
+
+/// The least |dv_1| + |dv_2| of one state on optimise_return's (t_1, T) grid, and where.
+struct ReturnGridMinimum {
+  /// +inf when no grid point is a usable (non-singular) transfer.
+  double cost_mps = std::numeric_limits<double>::infinity();
+  double t_1_after_tca_s = std::numeric_limits<double>::quiet_NaN();
+  double t_2_after_tca_s = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// optimise_return's first, global stage (the closed-form cost on its grid of return times,
+/// no refinement) for many states at TCA in one pass: the transfer maps are built once and
+/// shared, so the joint searches can score thousands of candidate avoidance burns. Memory
+/// O(states + grid intervals). A singular transfer time is skipped for every state when it
+/// is singular for the plane of any state that is not zero in that plane. Throws
+/// cavoid::invalid_argument as optimise_return does.
+std::vector<ReturnGridMinimum> return_grid_minima(const CircularOrbit& orbit,
+                                                  const std::vector<Vector6d>& states_at_tca,
+                                                  const ReturnWindow& window, const ReturnSearchOptions& options = {});
 
 /// Settings of the joint (avoidance + return) search.
 struct RestitutionOptions {

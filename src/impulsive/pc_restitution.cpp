@@ -1,0 +1,391 @@
+// Restitution for the Pc criterion; see pc_restitution.hpp.
+//
+// plan_pc_minimum_total: the boundary of the infeasible cylinder, dv(alpha, zeta), is scored on
+// an alpha x zeta grid in one pass of the return-time grid (return_grid_minima); the best grid
+// local minima are refined by BOBYQA in (alpha, zeta, t_1, t_2) with the closed-form return at
+// fixed times, and each refined burn is finished with optimise_return (global over times).
+#include "cavoid/impulsive/pc_restitution.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <nlopt.hpp>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "cavoid/core/constants.hpp"
+#include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/roots.hpp"
+
+namespace cavoid {
+
+void PcRestitutionOptions::validate() const {
+  return_search.validate();
+  if (boundary_angles < 16) detail::throw_invalid("boundary_angles", boundary_angles, "must be >= 16");
+  if (null_points < 5 || null_points % 2 == 0)
+    detail::throw_invalid("null_points", null_points, "must be odd and >= 5 (zeta = 0 on the grid)");
+  if (refinements < 1) detail::throw_invalid("refinements", refinements, "must be >= 1");
+  if (max_evaluations_per_refinement < 20)
+    detail::throw_invalid("max_evaluations_per_refinement", max_evaluations_per_refinement, "must be >= 20");
+}
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+/// Boundary points land at v = -margin, as the exact planner's do (ExactAvoidanceOptions::margin),
+/// so that the rounding of dv -> m0 + A dv never leaves them above the threshold.
+constexpr double boundary_margin = 1e-12;
+/// A rank-1 miss map A(t): the second singular value below this fraction of the first (as the
+/// exact planner's rank-1 branch).
+constexpr double rank_one_ratio = 1e-10;
+/// A refined point closer than this (in grid steps) to its neighbourhood's edge sits on it.
+constexpr double edge_tolerance_steps = 1e-6;
+/// Re-centrings of a refinement that ends on its neighbourhood's edge in alpha or zeta.
+constexpr int max_recentrings = 50;
+/// The angle grid is doubled at most up to this many angles around the circle (2^16: arcs of
+/// 1e-4 rad).
+constexpr int max_boundary_angles = 65536;
+
+int rank(SolveStatus s) { return s == SolveStatus::ok ? 0 : s == SolveStatus::uncertified ? 1 : 2; }
+SolveStatus worst(SolveStatus a, SolveStatus b) { return rank(a) >= rank(b) ? a : b; }
+
+/// The boundary of S = {v > 0} at the planner's angle alpha: b = L s u(alpha), L the whitening
+/// (covariance axes times standard deviations for Pc, identity for a miss distance), s the
+/// root of v(L s u) = -margin (S is star-shaped about 0, so the root is unique).
+class SetBoundary {
+ public:
+  explicit SetBoundary(const AvoidanceProblem& problem) : problem_(problem) {
+    by_pc_ = problem.requirement().kind == AvoidanceRequirement::Kind::max_pc;
+    whitening_ = by_pc_ ? Eigen::Matrix2d(problem.pc_kernel().axes() * problem.pc_kernel().sigma_m().asDiagonal())
+                        : Eigen::Matrix2d::Identity();
+  }
+
+  /// The boundary point [m]; NaN when the root find fails. `guess` (whitened radius, <= 0 for
+  /// none) is updated with the root.
+  Vector2d point(double alpha, double& guess) const {
+    const Vector2d lu = whitening_ * Vector2d(std::cos(alpha), std::sin(alpha));
+    if (!by_pc_) return lu * (problem_.requirement().min_miss_m * std::exp(boundary_margin) / lu.norm());
+    auto fd = [&](double s) {
+      Vector2d grad;
+      const double v = problem_.violation(s * lu, &grad) + boundary_margin;
+      return std::pair<double, double>(v, grad.dot(lu));
+    };
+    // v > -margin at s = 0 (Pc is largest at m = 0 and above the threshold at m0); expand.
+    double lo = 0.0, hi = guess > 0.0 ? 1.25 * guess : 1.0;
+    for (int k = 0; k < 80 && fd(hi).first > 0.0; ++k) lo = hi, hi *= 2.0;
+    RootTolerance tol;
+    tol.relative_x = 1e-14;
+    const RootResult r = safeguarded_newton(fd, lo, hi, guess > 0.0 ? std::clamp(guess, lo, hi) : 0.5 * hi, tol);
+    if (!r.converged()) return Vector2d::Constant(nan_value);
+    guess = r.x;
+    return r.x * lu;
+  }
+
+ private:
+  const AvoidanceProblem& problem_;
+  bool by_pc_ = true;
+  Eigen::Matrix2d whitening_;
+};
+
+/// The avoidance impulse that reaches boundary point b, plus zeta along the null direction.
+struct BurnGeometry {
+  Matrix23d a;
+  Eigen::Matrix<double, 3, 2> pseudo_inverse;
+  Vector3d null_direction;
+  bool rank_one = false;
+
+  explicit BurnGeometry(const Matrix23d& a_in) : a(a_in) {
+    const Eigen::JacobiSVD<Matrix23d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Vector2d s = svd.singularValues();
+    rank_one = !(s(1) > rank_one_ratio * s(0));
+    pseudo_inverse = svd.matrixV().leftCols<2>() * s.cwiseInverse().asDiagonal() * svd.matrixU().transpose();
+    null_direction = svd.matrixV().col(2);
+  }
+  Vector3d impulse(const Vector2d& b, const Vector2d& m0, double zeta) const {
+    return pseudo_inverse * (b - m0) + zeta * null_direction;
+  }
+};
+
+/// The burn record for impulse dv at t, re-evaluated at TCA with the Pc kernel.
+AvoidanceBurn assess(const AvoidanceProblem& problem, double t, const Vector3d& dv) {
+  AvoidanceBurn burn;
+  burn.t_before_tca_s = t;
+  burn.dv_rtn_mps = dv;
+  burn.dv_norm_mps = dv.norm();
+  burn.miss_after_m = problem.miss_before_m() + problem.miss_from_impulse(t) * dv;
+  const Pc2dResult pc = problem.pc(burn.miss_after_m);
+  burn.pc_after = pc.pc;
+  burn.log_pc_after = pc.log_pc;
+  burn.violation_after = problem.violation(burn.miss_after_m);
+  const bool feasible = burn.violation_after <= 0.0;
+  burn.status = feasible ? AvoidanceStatus::ok : AvoidanceStatus::failed;
+  burn.message = feasible ? "meets the requirement (chosen for the least total, not the least |dv|)"
+                          : "violates the requirement (v = " + detail::format_value(burn.violation_after) + ")";
+  return burn;
+}
+
+/// The plan for a burn: its optimal return from the state at TCA, the total and the status.
+PcRestitutionPlan with_return(const AvoidanceProblem& problem, const AvoidanceBurn& burn, const ReturnWindow& window,
+                              const ReturnSearchOptions& search) {
+  const CircularOrbit& orbit = problem.model().orbit();
+  PcRestitutionPlan plan;
+  plan.burn = burn;
+  const Vector3d dv = burn.status == AvoidanceStatus::not_needed ? Vector3d::Zero() : burn.dv_rtn_mps;
+  const Vector6d x_tca = cw_state_at_tca_after_impulse(orbit.mean_motion_radps(), dv, burn.t_before_tca_s);
+  plan.return_optimum = optimise_return(orbit, x_tca, window, search);
+  plan.dv_total_mps = dv.norm() + plan.return_optimum.manoeuvre.dv_total_mps;
+  plan.status = plan.return_optimum.status;
+  plan.message = "return: " + plan.return_optimum.message;
+  if (burn.status == AvoidanceStatus::uncertified) {
+    plan.status = worst(plan.status, SolveStatus::uncertified);
+    plan.message = "avoidance burn uncertified: " + burn.message + "; " + plan.message;
+  }
+  // The keep-out: the requirement at TCA, which the return burns (after TCA) cannot change.
+  if (burn.status != AvoidanceStatus::not_needed && !(burn.violation_after <= 0.0)) {
+    plan.status = SolveStatus::failed;
+    plan.message =
+        "the avoidance burn leaves the requirement violated at TCA (v = " + detail::format_value(burn.violation_after) +
+        ")";
+  }
+  return plan;
+}
+
+void check_inputs(double t, const ReturnWindow& window) {
+  detail::require_positive("t_before_tca_s", t);
+  window.validate();
+}
+
+/// |dv_1| + |dv_2| of the closed-form return at (t_1, t_2) from x_tca; +inf if none.
+double return_cost(double n, const Vector6d& x_tca, double t_1, double t_2) {
+  const double transfer = t_2 - t_1;
+  if (!(transfer > 0.0) || !(t_1 >= 0.0)) return infinity;
+  const Vector6d x = cw_propagate(x_tca, n, t_1);
+  if (detail::rendezvous_is_singular(cw_transfer_conditioning(n, transfer), x)) return infinity;
+  const auto imp = cw_rendezvous_unchecked(n, x, transfer);
+  const double cost = imp.dv_1_mps.norm() + imp.dv_2_mps.norm();
+  return std::isfinite(cost) ? cost : infinity;
+}
+
+/// BOBYQA around (alpha_0, zeta_0, t_1, t_2), each within one grid step.
+struct JointRefinement {
+  const SetBoundary* boundary;
+  const BurnGeometry* geometry;
+  Vector2d m0;
+  double n, t, alpha_0, dalpha, zeta_0, dzeta, t_1, t_2, h, penalty;
+  mutable double radius_guess;
+
+  Vector3d impulse(double alpha, double zeta) const {
+    const Vector2d b = boundary->point(alpha, radius_guess);
+    return b.allFinite() ? geometry->impulse(b, m0, zeta) : Vector3d::Constant(nan_value);
+  }
+  double total(const double* z) const {
+    const Vector3d dv = impulse(alpha_0 + z[0] * dalpha, zeta_0 + z[1] * dzeta);
+    if (!dv.allFinite()) return penalty;
+    const double r = return_cost(n, cw_state_at_tca_after_impulse(n, dv, t), t_1 + z[2] * h, t_2 + z[3] * h);
+    return std::isfinite(r) ? dv.norm() + r : penalty;
+  }
+};
+
+double joint_objective(unsigned, const double* z, double*, void* data) {
+  return static_cast<const JointRefinement*>(data)->total(z);
+}
+
+struct RefinedBurn {
+  Vector3d dv;
+  bool on_edge;
+};
+
+/// Half-width of a refinement's neighbourhood, in grid steps of each variable.
+constexpr double neighbourhood_steps = 2.0;
+
+RefinedBurn refine(JointRefinement ctx, const ReturnWindow& window, int max_evaluations) {
+  bool on_edge = true;
+  Vector3d dv = ctx.impulse(ctx.alpha_0, ctx.zeta_0);
+  const double w = neighbourhood_steps;
+  for (int pass = 0; pass <= max_recentrings && on_edge; ++pass) {
+    const double lo_1 = std::max(-w, (window.start_after_tca_s - ctx.t_1) / ctx.h);
+    const double hi_1 = std::min(w, (window.end_after_tca_s - ctx.t_1) / ctx.h);
+    const double lo_2 = std::max(-w, (window.start_after_tca_s - ctx.t_2) / ctx.h);
+    const double hi_2 = std::min(w, (window.end_after_tca_s - ctx.t_2) / ctx.h);
+    nlopt::opt opt(nlopt::LN_BOBYQA, 4);
+    opt.set_lower_bounds({-w, -w, lo_1, lo_2});
+    opt.set_upper_bounds({w, w, hi_1, hi_2});
+    opt.set_min_objective(joint_objective, &ctx);
+    opt.set_initial_step(0.25);
+    opt.set_xtol_abs(1e-10);
+    opt.set_ftol_rel(1e-15);
+    opt.set_maxeval(max_evaluations);
+    std::vector<double> z{0.0, 0.0, 0.0, 0.0};
+    const double start = ctx.total(z.data());
+    double f = start;
+    try {
+      opt.optimize(z, f);
+    } catch (const std::exception&) {  // roundoff_limited and friends: NLopt keeps its best point in z
+      f = ctx.total(z.data());
+    }
+    if (!(f <= start)) z = {0.0, 0.0, 0.0, 0.0};
+    // On the neighbourhood's edge where that edge is not the window's: re-centre and go on.
+    const auto at_edge = [&](double value, double lo, double hi) {
+      return (lo == -w && value <= lo + edge_tolerance_steps) || (hi == w && value >= hi - edge_tolerance_steps);
+    };
+    on_edge = at_edge(z[0], -w, w) || at_edge(z[1], -w, w) || at_edge(z[2], lo_1, hi_1) || at_edge(z[3], lo_2, hi_2);
+    ctx.alpha_0 += z[0] * ctx.dalpha;
+    ctx.zeta_0 += z[1] * ctx.dzeta;
+    ctx.t_1 += z[2] * ctx.h;
+    ctx.t_2 += z[3] * ctx.h;
+    dv = ctx.impulse(ctx.alpha_0, ctx.zeta_0);
+  }
+  return {dv, on_edge};
+}
+
+}  // namespace
+
+PcRestitutionPlan plan_pc_avoidance_then_return(const ExactAvoidancePlanner& planner, double t_before_tca_s,
+                                                const ReturnWindow& window, const ReturnSearchOptions& options) {
+  check_inputs(t_before_tca_s, window);
+  options.validate();
+  const AvoidanceBurn burn = planner.plan_at(t_before_tca_s);
+  if (burn.status == AvoidanceStatus::failed) {
+    PcRestitutionPlan plan;
+    plan.burn = burn;
+    plan.message = "no avoidance burn: " + burn.message;
+    return plan;
+  }
+  return with_return(planner.problem(), burn, window, options);
+}
+
+PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, double t_before_tca_s,
+                                        const ReturnWindow& window, const PcRestitutionOptions& options) {
+  check_inputs(t_before_tca_s, window);
+  options.validate();
+  const double t = t_before_tca_s;
+  const AvoidanceProblem& problem = planner.problem();
+  const CircularOrbit& orbit = problem.model().orbit();
+  const double n = orbit.mean_motion_radps();
+  const auto& search = options.return_search;
+
+  PcRestitutionPlan best = plan_pc_avoidance_then_return(planner, t, window, search);
+  if (best.burn.status == AvoidanceStatus::not_needed || best.status == SolveStatus::failed) return best;
+  const BurnGeometry geometry(problem.miss_from_impulse(t));
+  if (geometry.rank_one) {
+    best.status = worst(best.status, SolveStatus::uncertified);
+    best.message =
+        "rank-1 miss map at this burn time (a whole number of orbits): joint search not done, the "
+        "minimum-|dv| burn and its return; " +
+        best.message;
+    return best;
+  }
+  const double j_0 = best.dv_total_mps;
+  const Vector2d m0 = problem.miss_before_m();
+  const SetBoundary boundary(problem);
+
+  // The grid. |zeta| <= |dv| <= J and |dv_p(alpha)| >= |dv_min| bound zeta by
+  // zeta_max = sqrt(J_0^2 - |dv_min|^2). Angles: a uniform circle of M angles, doubled until at
+  // least boundary_angles of them have |dv_p(alpha)| < J_0 (only those can beat J_0; the rest
+  // of the circle is skipped), so the arc that matters is resolved however narrow it is.
+  const int nulls = options.null_points;
+  const double dv_min = best.burn.dv_norm_mps;
+  const double zeta_max = std::sqrt(std::max(0.0, j_0 * j_0 - dv_min * dv_min));
+  const double dzeta = 2.0 * zeta_max / (nulls - 1);
+  int angles = options.boundary_angles;
+  std::vector<Vector2d> points;
+  std::vector<double> radii;
+  for (;;) {
+    // After a doubling the even angles are the previous grid's: only the odd ones are new.
+    std::vector<Vector2d> previous_points = std::move(points);
+    std::vector<double> previous_radii = std::move(radii);
+    points.assign(static_cast<std::size_t>(angles), Vector2d::Constant(nan_value));
+    radii.assign(static_cast<std::size_t>(angles), -1.0);
+    double guess = -1.0;
+    int useful = 0;
+    for (int k = 0; k < angles; ++k) {
+      if (!previous_points.empty() && k % 2 == 0) {
+        points[k] = previous_points[k / 2];
+        guess = radii[k] = previous_radii[k / 2];
+      } else {
+        points[k] = boundary.point(2.0 * constants::pi * k / angles, guess);
+        radii[k] = guess;
+      }
+      if (points[k].allFinite() && geometry.impulse(points[k], m0, 0.0).norm() < j_0) ++useful;
+    }
+    if (useful >= options.boundary_angles || angles >= max_boundary_angles) break;
+    angles *= 2;
+  }
+  const double dalpha = 2.0 * constants::pi / angles;
+  const auto zeta_of = [&](int l) { return (l - (nulls - 1) / 2) * dzeta; };
+  std::vector<Vector6d> states;
+  std::vector<int> index_of_state;
+  std::vector<double> totals(static_cast<std::size_t>(angles) * nulls, infinity);
+  for (int k = 0; k < angles; ++k) {
+    if (!points[k].allFinite()) continue;
+    for (int l = 0; l < nulls; ++l) {
+      const Vector3d dv = geometry.impulse(points[k], m0, zeta_of(l));
+      if (!(dv.norm() < j_0)) continue;  // J >= |dv|: cannot beat J_0
+      states.push_back(cw_state_at_tca_after_impulse(n, dv, t));
+      index_of_state.push_back(k * nulls + l);
+      totals[static_cast<std::size_t>(k) * nulls + l] = dv.norm();
+    }
+  }
+  const std::vector<ReturnGridMinimum> grid = return_grid_minima(orbit, states, window, search);
+  std::vector<std::pair<double, double>> times(totals.size(), {nan_value, nan_value});
+  for (std::size_t s = 0; s < grid.size(); ++s) {
+    const auto idx = static_cast<std::size_t>(index_of_state[s]);
+    totals[idx] += grid[s].cost_mps;
+    times[idx] = {grid[s].t_1_after_tca_s, grid[s].t_2_after_tca_s};
+  }
+  // Local minima of the grid: no lower 8-neighbour (alpha cyclic, zeta bounded).
+  std::vector<std::pair<double, int>> minima;
+  for (int k = 0; k < angles; ++k)
+    for (int l = 0; l < nulls; ++l) {
+      const double c = totals[static_cast<std::size_t>(k) * nulls + l];
+      if (!std::isfinite(c)) continue;
+      bool is_min = true;
+      for (int dk = -1; dk <= 1 && is_min; ++dk)
+        for (int dl = -1; dl <= 1 && is_min; ++dl) {
+          const int kk = (k + dk + angles) % angles, ll = l + dl;
+          if ((dk != 0 || dl != 0) && ll >= 0 && ll < nulls && totals[static_cast<std::size_t>(kk) * nulls + ll] < c)
+            is_min = false;
+        }
+      if (is_min) minima.push_back({c, k * nulls + l});
+    }
+  std::sort(minima.begin(), minima.end());
+
+  const int intervals = return_grid_intervals(orbit, window, search);
+  const double h = window.length_s() / intervals;
+  bool best_on_edge = false;
+  int refined = 0;
+  for (std::size_t c = 0; c < minima.size() && c < static_cast<std::size_t>(options.refinements); ++c, ++refined) {
+    const int k = minima[c].second / nulls, l = minima[c].second % nulls;
+    const auto [t_1, t_2] = times[static_cast<std::size_t>(minima[c].second)];
+    const JointRefinement ctx{
+        &boundary, &geometry, m0, n, t, k * dalpha, dalpha, zeta_of(l), dzeta, t_1, t_2, h, 1e6 * minima[c].first + 1.0,
+        radii[k]};
+    const RefinedBurn r = refine(ctx, window, options.max_evaluations_per_refinement);
+    if (!r.dv.allFinite()) continue;
+    const AvoidanceBurn burn = assess(problem, t, r.dv);
+    if (burn.status != AvoidanceStatus::ok) continue;  // infeasible after rounding: dropped
+    PcRestitutionPlan plan = with_return(problem, burn, window, search);
+    if (plan.status != SolveStatus::failed && plan.dv_total_mps < best.dv_total_mps) {
+      best = std::move(plan);
+      best_on_edge = r.on_edge;
+    }
+  }
+  best.grid_candidates = static_cast<long>(states.size());
+  best.alpha_step_rad = dalpha;
+  best.zeta_step_mps = dzeta;
+  std::ostringstream why;
+  why << "joint search: " << states.size() << " boundary candidates (angles of " << dalpha << " rad x " << nulls
+      << " null offsets of " << dzeta << " m/s), " << minima.size() << " grid minima, " << refined << " refined";
+  if (best_on_edge) {
+    best.status = worst(best.status, SolveStatus::uncertified);
+    why << "; the chosen refinement is still on its neighbourhood's edge after " << max_recentrings
+        << " re-centrings: raise boundary_angles or null_points";
+  }
+  best.message = why.str() + "; " + best.message;
+  return best;
+}
+
+}  // namespace cavoid
