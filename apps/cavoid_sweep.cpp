@@ -15,6 +15,7 @@
 
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
+#include "cli_restitution.hpp"
 #include "cli_validators.hpp"
 
 namespace {
@@ -91,14 +92,12 @@ struct Inputs {
   std::string thruster;
   std::string out = "cavoid-sweep.csv";
   bool quiet = false;
-  std::optional<double> restitution_after_h, restitution_within_h;
-  bool optimise_total = false;
+  cavoid::cli::RestitutionOptionInputs restitution;
 };
 
 /// The options as registered, to quote what the user typed.
 struct Options {
   CLI::Option *regime, *altitude, *box, *earth_radius, *mu, *from, *to, *step, *dv_max, *seed, *starts;
-  CLI::Option *after, *within;
 };
 
 [[noreturn]] void bad(const std::string& message) { throw cavoid::invalid_argument(message); }
@@ -118,17 +117,6 @@ void check_combinations(const Inputs& in, const Options& o) {
   if (in.to_h > in.from_h)
     bad("--to-h " + typed(o.to, in.to_h) + " is earlier than --from-h " + typed(o.from, in.from_h) +
         ": burns run from --from-h down to --to-h hours before TCA, so --to-h must not exceed --from-h");
-}
-
-/// The return window after TCA (restitution.hpp), as typed.
-void check_restitution(const Inputs& in, const Options& o) {
-  if (!in.restitution_after_h) return;
-  if (*in.restitution_after_h < 0.0)
-    bad("--restitution-after-h " + typed(o.after, *in.restitution_after_h) +
-        " is before TCA: the return starts after the conjunction, so it must be >= 0");
-  if (!(*in.restitution_within_h > 0.0))
-    bad("--restitution-within-h " + typed(o.within, *in.restitution_within_h) +
-        " gives an empty return window: both return burns must fit in it, so it must be > 0");
 }
 
 /// Physical ranges of the scalar inputs, checked before anything is derived from them.
@@ -176,14 +164,9 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
     } catch (const cavoid::invalid_argument& e) {
       bad("--to-h " + typed(o.to, in.to_h) + ": " + c.regime + ": " + e.what());
     }
-    if (in.settings.restitution) {
-      try {  // the return search's grid must fit its limit
-        cavoid::return_grid_intervals(c.orbit, *in.settings.restitution, in.settings.restitution_options.return_search);
-      } catch (const cavoid::invalid_argument& e) {
-        bad("--restitution-within-h " + typed(o.within, *in.restitution_within_h) + ": " + c.regime + ": " + e.what() +
-            "; use a shorter window");
-      }
-    }
+    if (in.settings.restitution)  // the return search's grid must fit its limit
+      cavoid::cli::check_return_grid(in.restitution, c.orbit, *in.settings.restitution,
+                                     in.settings.restitution_options.return_search, c.regime + ": ");
     cases.push_back(c);
   }
   return cases;
@@ -208,12 +191,9 @@ int run(Inputs& in, const Options& o) {
   if (in.out.empty()) bad("--out '' is empty: give a file name, or '-' for standard output");
   check_combinations(in, o);
   check_ranges(in, o);
-  check_restitution(in, o);
   cavoid::SweepSettings& settings = in.settings;
-  if (in.restitution_after_h)
-    settings.restitution =
-        cavoid::ReturnWindow::after_within(*in.restitution_after_h * 3600.0, *in.restitution_within_h * 3600.0);
-  settings.optimise_total = in.optimise_total;
+  if (in.restitution.requested()) settings.restitution = cavoid::cli::checked_return_window(in.restitution);
+  settings.optimise_total = in.restitution.optimise_total;
   settings.method = in.method == "closed"  ? cavoid::SweepMethod::closed
                     : in.method == "nlopt" ? cavoid::SweepMethod::nlopt
                                            : cavoid::SweepMethod::both;
@@ -407,20 +387,7 @@ int main(int argc, char** argv) {
       ->needs(thruster);
   app.add_option("--out", in.out, "Output CSV file ('-' for standard output); it appears only when complete")
       ->capture_default_str();
-  o.after = app.add_option("--restitution-after-h", in.restitution_after_h,
-                           "Add the return to the reference: its first burn no earlier than this many hours "
-                           "after TCA (>= 0; needs --restitution-within-h)")
-                ->check(cavoid::cli::finite_number);
-  o.within = app.add_option("--restitution-within-h", in.restitution_within_h,
-                            "... and its second burn no later than --restitution-after-h + this many hours after "
-                            "TCA (> 0)")
-                 ->check(cavoid::cli::finite_number);
-  o.after->needs(o.within);
-  o.within->needs(o.after);
-  app.add_flag("--optimise-total", in.optimise_total,
-               "Make the avoidance burn the one that minimises avoidance + return delta-v (needs the "
-               "--restitution options)")
-      ->needs(o.after);
+  cavoid::cli::add_restitution_options(app, in.restitution);
   app.add_flag("--quiet", in.quiet, "No progress or summary");
 
   try {

@@ -234,6 +234,52 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(missing_file 2 "nonexistent.cdm" pc nonexistent.cdm --out pc.csv)
   cdm_cli_test(unknown_thruster 2 "warp" plan ${cdm_real} --thruster warp --out plan.csv)
   cdm_cli_test(unwritable_output 1 "cannot open" pc ${cdm_real} --out /nonexistent-dir/x.csv)
+  # ---- cavoid-cdm plan with the return to the reference (issue 12) ----
+  function(cdm_cli_csv_test name nonempty value_column column_value)
+    add_test(NAME cli.cavoid-cdm.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-cdm> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-cdm/${name}
+              -DEXPECT_EXIT=0 -DEXPECT_TEXT=t_before_tca_s "-DNONEMPTY=${nonempty}" -DVALUE_COLUMN=${value_column}
+              -DCOLUMN_VALUE=${column_value} "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_csv.cmake)
+  endfunction()
+  set(cdm_return --restitution-after-h 0.5 --restitution-within-h 12)
+  set(return_columns "t_return_1_after_tca_s,dv_return_1_radial_mps,dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,t_return_2_after_tca_s,dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,dv_return_total_mps,dv_total_mps,return_status")
+  cdm_cli_test(plan_help_restitution 0 "--restitution-within-h" plan --help)
+  # The existing columns first and unchanged, then the return's, as cavoid-sweep writes them.
+  cdm_cli_test(plan_restitution_columns 0
+    "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,propellant_kg,${return_columns},propellant_total_kg"
+    plan ${cdm_real} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500 ${cdm_return})
+  cdm_cli_test(plan_restitution_nlopt_columns 0 "status,dv_nlopt_mps,nlopt_status,${return_columns}\n"
+    plan ${cdm_real} --from-h 6 --to-h 6 --nlopt ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_rows "${return_columns},propellant_total_kg" return_status ok
+    plan ${cdm_real} --from-h 3 --to-h 1 --step-s 3600 --thruster monopropellant ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_optimise_total "dv_min_mps,dv_total_mps" status ok
+    plan ${cdm_real} --from-h 1 --to-h 1 --optimise-total ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_best "dv_min_mps,dv_total_mps" return_status ok
+    plan ${cdm_real} --from-h 12 --to-h 1 --best ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_best_total "dv_min_mps,dv_total_mps" return_status ok
+    plan ${cdm_real} --from-h 2 --to-h 1 --best --optimise-total ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_not_needed "dv_total_mps" status not_needed
+    plan ${cdm_real} --max-pc 0.01 --from-h 2 --to-h 2 ${cdm_return})
+  # Without the options the output is what it was (no return columns).
+  cdm_cli_test(plan_without_restitution 0 "miss_before_m,miss_after_m,status\n21600," plan ${cdm_real} --from-h 6 --to-h 6)
+  cdm_cli_test(plan_restitution_before_tca 2 "--restitution-after-h -1 is before TCA"
+    plan ${cdm_real} --restitution-after-h -1 --restitution-within-h 12 --out plan.csv)
+  cdm_cli_test(plan_restitution_empty_window 2 "--restitution-within-h 0 gives an empty return window"
+    plan ${cdm_real} --restitution-after-h 1 --restitution-within-h 0 --out plan.csv)
+  cdm_cli_test(plan_restitution_negative_window 2 "--restitution-within-h -3 gives an empty return window"
+    plan ${cdm_real} --restitution-after-h 1 --restitution-within-h -3 --out plan.csv)
+  cdm_cli_test(plan_restitution_nan 2 "'nan' is not finite"
+    plan ${cdm_real} --restitution-after-h nan --restitution-within-h 1 --out plan.csv)
+  cdm_cli_test(plan_restitution_after_alone 2 "--restitution-after-h requires --restitution-within-h"
+    plan ${cdm_real} --restitution-after-h 1 --out plan.csv)
+  cdm_cli_test(plan_optimise_total_alone 2 "--optimise-total requires --restitution-after-h"
+    plan ${cdm_real} --optimise-total --out plan.csv)
+  cdm_cli_test(plan_restitution_window_too_long 2 "--restitution-within-h 1000: return window"
+    plan ${cdm_real} --restitution-after-h 0 --restitution-within-h 1000 --out plan.csv)
+  cdm_cli_test(plan_restitution_several_files 2 "several CDMs"
+    plan ${cdm_real} ${cdm_real} --restitution-after-h 0 --restitution-within-h 3 --out plan.csv)
+  cdm_cli_keeps_output(restitution_bad_window 2 "empty return window"
+    plan ${cdm_real} --restitution-after-h 1 --restitution-within-h 0 --out @OUT@)
   cdm_cli_keeps_output(bad_cdm 2 "negative variance" pc ${cdm_real} ${cdm_bad}/negative_variance.cdm --out @OUT@)
   cdm_cli_keeps_output(bad_option 2 "--max-pc" plan ${cdm_real} --max-pc 2 --out @OUT@)
   cdm_cli_keeps_output(no_hbr 2 "no hard-body radius" plan ${cdm_bad}/no_hbr.cdm --out @OUT@)

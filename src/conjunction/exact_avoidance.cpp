@@ -9,6 +9,7 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/burn_time_search.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/roots.hpp"
 
@@ -358,44 +359,17 @@ AvoidanceBurn ExactAvoidancePlanner::best_in(const BurnWindow& window, double st
   window.validate();
   detail::require_positive("burn-time step [s]", step_s);
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
-  const double period = 2.0 * constants::pi * problem_.model().time_scale_s();
-  const double h = std::min(step_s, period / 32.0);
-  // The scan's cost is one exact plan per grid point: refuse, before any work, a step that
-  // implies more points than a sweep may have rows (the same documented limit, 1e7).
-  constexpr double max_grid_points = 1e7;
-  const double wanted = std::ceil(window.length_s() / h);
-  if (!(wanted <= max_grid_points))
-    throw invalid_argument("--step-s = " + detail::format_value(step_s) + " s over a window of " +
-                           detail::format_value(window.length_s()) + " s implies " + detail::format_value(wanted) +
-                           " burn times to scan, more than the limit of 10000000 rows");
-  const long count = std::max(1L, static_cast<long>(wanted));
-  auto time_at = [&](long i) {
-    return window.t_min_before_tca_s + window.length_s() * static_cast<double>(i) / static_cast<double>(count);
-  };
+  // The scan's cost is one exact plan per grid point: burn_time_scan refuses, before any
+  // work, a step that implies more points than a sweep may have rows (the same limit, 1e7).
+  const BurnTimeScan scan = burn_time_scan(window, step_s, 2.0 * constants::pi * problem_.model().time_scale_s());
   auto score = [](const AvoidanceBurn& b) {
     return b.status == AvoidanceStatus::ok || b.status == AvoidanceStatus::not_needed
                ? b.dv_norm_mps
                : std::numeric_limits<double>::infinity();
   };
-  AvoidanceBurn best = plan_at(time_at(0));
-  if (best.status == AvoidanceStatus::not_needed) return best;
-  long best_i = 0;
-  for (long i = 1; i <= count; ++i) {
-    AvoidanceBurn b = plan_at(time_at(i));
-    if (score(b) < score(best)) best = b, best_i = i;
-  }
-  if (!std::isfinite(score(best))) return best;
-  const double lo = time_at(std::max(0L, best_i - 1)), hi = time_at(std::min(count, best_i + 1));
-  MinimiseTolerance tol;
-  tol.relative_x = 1e-10;
-  const MinimiseResult m = golden_section_minimise(
-      [&](double t) {
-        const double f = score(plan_at(t));
-        return std::isfinite(f) ? f : 1e300;
-      },
-      lo, hi, tol);
-  const AvoidanceBurn refined = plan_at(m.x);
-  return score(refined) < score(best) ? refined : best;
+  return best_over_burn_times(
+      scan, [&](double t) { return plan_at(t); }, score,
+      [](const AvoidanceBurn& b) { return b.status == AvoidanceStatus::not_needed; });
 }
 
 std::vector<Vector2d> ExactAvoidancePlanner::boundary_m() const { return points_; }

@@ -16,6 +16,7 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/burn_time_search.hpp"
 #include "cavoid/numerics/roots.hpp"
 
 namespace cavoid {
@@ -386,6 +387,23 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
   }
   best.message = why.str() + "; " + best.message;
   return best;
+}
+
+PcRestitutionPlan plan_pc_best_time_by_total(const ExactAvoidancePlanner& planner, const BurnWindow& window,
+                                             double step_s, const ReturnWindow& return_window,
+                                             const ReturnSearchOptions& options) {
+  window.validate();
+  detail::require_positive("burn-time step [s]", step_s);
+  return_window.validate();
+  options.validate();
+  const auto plan_at = [&](double t) { return plan_pc_avoidance_then_return(planner, t, return_window, options); };
+  if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
+  const BurnTimeScan scan = burn_time_scan(window, step_s, planner.problem().model().orbit().period_s());
+  const auto score = [](const PcRestitutionPlan& p) {
+    return p.status == SolveStatus::failed ? infinity : p.dv_total_mps;
+  };
+  return best_over_burn_times(scan, plan_at, score,
+                              [](const PcRestitutionPlan& p) { return p.burn.status == AvoidanceStatus::not_needed; });
 }
 
 }  // namespace cavoid

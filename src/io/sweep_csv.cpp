@@ -4,6 +4,7 @@
 
 #include "cavoid/core/errors.hpp"
 #include "cavoid/io/csv_writer.hpp"
+#include "cavoid/io/restitution_csv.hpp"
 
 namespace cavoid {
 
@@ -14,11 +15,8 @@ std::vector<std::string> sweep_csv_columns(const SweepSettings& settings) {
   if (settings.uses_nlopt()) columns.insert(columns.end(), {"dv_nlopt_mps", "nlopt_rel_gap", "nlopt_status"});
   if (settings.thruster) columns.emplace_back("propellant_kg");
   if (settings.restitution) {
-    columns.insert(columns.end(), {"t_return_1_after_tca_s", "dv_return_1_radial_mps", "dv_return_1_intrack_mps",
-                                   "dv_return_1_crosstrack_mps", "t_return_2_after_tca_s", "dv_return_2_radial_mps",
-                                   "dv_return_2_intrack_mps", "dv_return_2_crosstrack_mps", "dv_return_total_mps",
-                                   "dv_total_mps", "return_status"});
-    if (settings.thruster) columns.emplace_back("propellant_total_kg");
+    const auto r = restitution_csv_columns(settings.thruster.has_value());
+    columns.insert(columns.end(), r.begin(), r.end());
   }
   return columns;
 }
@@ -36,10 +34,7 @@ class FiniteRow {
  public:
   FiniteRow(std::ostream& out, const SweepRow& row) : csv_(out), row_(row) {}
   FiniteRow& number(const char* column, double value) {
-    if (!std::isfinite(value))
-      throw io_error(std::string("refusing to write ") + column + " = " + detail::format_value(value) + " (regime " +
-                     row_.regime + ", t_before_tca_s = " + detail::format_value(row_.t_before_tca_s) +
-                     "): every number in the CSV must be finite");
+    if (!std::isfinite(value)) throw io_error(non_finite_cell_message(column, value, description()));
     csv_.field(value);
     return *this;
   }
@@ -52,6 +47,10 @@ class FiniteRow {
     return *this;
   }
   void end() { csv_.end_row(); }
+  CsvWriter& writer() { return csv_; }
+  std::string description() const {
+    return "regime " + row_.regime + ", t_before_tca_s = " + detail::format_value(row_.t_before_tca_s);
+  }
 
  private:
   CsvWriter csv_;
@@ -95,22 +94,11 @@ void write_sweep_csv_row(std::ostream& out, const SweepSettings& settings, const
     csv.number("propellant_kg", *row.propellant_kg);
   }
   if (settings.restitution) {
-    const CwReturn& r = row.restitution->return_optimum.manoeuvre;
-    csv.number("t_return_1_after_tca_s", r.t_1_after_tca_s)
-        .number("dv_return_1_radial_mps", r.dv_1_mps(0))
-        .number("dv_return_1_intrack_mps", r.dv_1_mps(1))
-        .number("dv_return_1_crosstrack_mps", r.dv_1_mps(2))
-        .number("t_return_2_after_tca_s", r.t_2_after_tca_s)
-        .number("dv_return_2_radial_mps", r.dv_2_mps(0))
-        .number("dv_return_2_intrack_mps", r.dv_2_mps(1))
-        .number("dv_return_2_crosstrack_mps", r.dv_2_mps(2))
-        .number("dv_return_total_mps", r.dv_total_mps)
-        .number("dv_total_mps", row.restitution->dv_total_mps)
-        .text(status_name(row.restitution->status));
-    if (settings.thruster) {
-      if (!row.propellant_total_kg) throw io_error("sweep row without propellant_total_kg although a thruster is set");
-      csv.number("propellant_total_kg", *row.propellant_total_kg);
-    }
+    if (settings.thruster && !row.propellant_total_kg)
+      throw io_error("sweep row without propellant_total_kg although a thruster is set");
+    write_restitution_csv_cells(
+        csv.writer(), row.restitution->return_optimum.manoeuvre, row.restitution->dv_total_mps, row.restitution->status,
+        settings.thruster ? row.propellant_total_kg : std::optional<double>(), csv.description());
   }
   csv.end();
 }

@@ -2,6 +2,8 @@
 /// @file burn_window.hpp
 /// A window of burn times, measured in seconds BEFORE the time of closest approach (TCA).
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "cavoid/core/errors.hpp"
@@ -34,5 +36,29 @@ struct BurnWindow {
                              " > t_max_before_tca_s = " + detail::format_value(t_max_before_tca_s));
   }
 };
+
+/// The burn-time grid of a best-time scan over a non-fixed window: count + 1 times from
+/// t_min to t_max in equal steps of at most min(step_s, period_s / 32) (the cost varies on
+/// the scale of an orbit).
+struct BurnTimeScan {
+  BurnWindow window;
+  long count = 1;
+  double time_s(long i) const {
+    return window.t_min_before_tca_s + window.length_s() * static_cast<double>(i) / static_cast<double>(count);
+  }
+};
+
+/// Throws cavoid::invalid_argument, before any work, when the scan would have more than 1e7
+/// points (the sweeps' row limit), naming --step-s.
+inline BurnTimeScan burn_time_scan(const BurnWindow& window, double step_s, double period_s) {
+  const double h = std::min(step_s, period_s / 32.0);
+  constexpr double max_grid_points = 1e7;
+  const double wanted = std::ceil(window.length_s() / h);
+  if (!(wanted <= max_grid_points))
+    throw invalid_argument("--step-s = " + detail::format_value(step_s) + " s over a window of " +
+                           detail::format_value(window.length_s()) + " s implies " + detail::format_value(wanted) +
+                           " burn times to scan, more than the limit of 10000000 rows");
+  return {window, std::max(1L, static_cast<long>(wanted))};
+}
 
 }  // namespace cavoid

@@ -109,4 +109,15 @@ PcRestitutionPlan plan_pc_avoidance_then_return(const ExactAvoidancePlanner& pla
 PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, double t_before_tca_s,
                                         const ReturnWindow& window, const PcRestitutionOptions& options = {});
 
+/// The burn time in `window` at which the minimum-|dv| burn plus its optimal return costs
+/// least: plan_pc_avoidance_then_return on the burn-time grid of ExactAvoidancePlanner::best_in
+/// (step_s, at most 1/32 of an orbit), then golden section around the best grid time; returns
+/// that plan. Used by cavoid-cdm plan --best --optimise-total to choose the time at which the
+/// joint optimum is then computed (scoring the joint optimum itself, about a second per time,
+/// at every grid time would take hours). Throws cavoid::invalid_argument for a bad window or
+/// step, or more than 10000000 grid times (the limit of best_in).
+PcRestitutionPlan plan_pc_best_time_by_total(const ExactAvoidancePlanner& planner, const BurnWindow& window,
+                                             double step_s, const ReturnWindow& return_window,
+                                             const ReturnSearchOptions& options = {});
+
 }  // namespace cavoid

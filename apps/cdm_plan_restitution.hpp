@@ -1,0 +1,81 @@
+#pragma once
+// cavoid-cdm plan's return to the reference (--restitution-after-h, --restitution-within-h,
+// --optimise-total; cli_restitution.hpp): the window's checks, and the plan and cells of each
+// row. Kept out of cavoid_cdm.cpp so that run_plan only calls it.
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cavoid/cavoid.hpp"
+#include "cli_restitution.hpp"
+
+namespace cavoid::cli {
+
+/// The return window of cavoid-cdm plan, checked as cavoid-sweep checks it (bad input, exit 2).
+inline ReturnWindow cdm_return_window(const RestitutionOptionInputs& in, const CircularOrbit& orbit,
+                                      const ReturnSearchOptions& search) {
+  const ReturnWindow w = checked_return_window(in);
+  check_return_grid(in, orbit, w, search);
+  return w;
+}
+
+/// The return columns of one plan row (restitution_csv.hpp), and the row's plan.
+class CdmRestitutionRows {
+ public:
+  CdmRestitutionRows(const ExactAvoidancePlanner& planner, const ReturnWindow& window, bool optimise_total,
+                     const std::optional<PropellantModel>& propellant)
+      : planner_(planner), window_(window), optimise_total_(optimise_total), propellant_(propellant) {}
+
+  static std::vector<std::string> columns(bool with_propellant) { return restitution_csv_columns(with_propellant); }
+
+  /// The plan at t: the minimum-|dv| burn and its return, or with optimise_total the joint
+  /// optimum. Throws cavoid::no_solution when a burn exists but no return does, and
+  /// cavoid::invalid_argument when the window is so short that the return needs c or more.
+  PcRestitutionPlan plan_at(double t_before_tca_s) const {
+    PcRestitutionPlan p = optimise_total_ ? plan_pc_minimum_total(planner_, t_before_tca_s, window_)
+                                          : plan_pc_avoidance_then_return(planner_, t_before_tca_s, window_);
+    return checked(std::move(p));
+  }
+  /// --best: by avoidance dv (the planner's best time), or with optimise_total the time of
+  /// least minimum-|dv| burn + return, then the joint optimum there.
+  PcRestitutionPlan best_in(const BurnWindow& window, double step_s) const {
+    if (!optimise_total_)
+      return checked(plan_pc_avoidance_then_return(planner_, planner_.best_in(window, step_s).t_before_tca_s, window_));
+    const PcRestitutionPlan by_total = plan_pc_best_time_by_total(planner_, window, step_s, window_);
+    return plan_at(by_total.burn.t_before_tca_s);
+  }
+
+  /// Appends the return cells; a plan without a burn gets empty cells and return_status failed.
+  void write_cells(CsvWriter& csv, const PcRestitutionPlan& p) const {
+    if (p.status == SolveStatus::failed) {
+      for (std::size_t k = 0; k + 1 < restitution_csv_columns(false).size(); ++k) csv.empty();
+      csv.field(std::string(status_name(SolveStatus::failed)));
+      if (propellant_) csv.empty();
+      return;
+    }
+    std::optional<double> propellant_total;
+    if (propellant_) propellant_total = propellant_->propellant_kg(p.dv_total_mps);
+    write_restitution_csv_cells(csv, p.return_optimum.manoeuvre, p.dv_total_mps, p.status, propellant_total,
+                                "t_before_tca_s = " + format_shortest(p.burn.t_before_tca_s));
+  }
+
+ private:
+  PcRestitutionPlan checked(PcRestitutionPlan p) const {
+    if (p.status == SolveStatus::failed && p.burn.status != AvoidanceStatus::failed)
+      throw no_solution("no return to the reference in the window at t = " + format_shortest(p.burn.t_before_tca_s) +
+                        " s before TCA: " + p.message);
+    if (p.status != SolveStatus::failed && !(p.dv_total_mps < speed_of_light_mps))
+      throw invalid_argument("the return window (--restitution-after-h/--restitution-within-h) is too short: at " +
+                             format_shortest(p.burn.t_before_tca_s) + " s before TCA the return needs a total of " +
+                             format_shortest(p.dv_total_mps) + " m/s, at or above the speed of light");
+    return p;
+  }
+
+  const ExactAvoidancePlanner& planner_;
+  ReturnWindow window_;
+  bool optimise_total_;
+  std::optional<PropellantModel> propellant_;
+};
+
+}  // namespace cavoid::cli
