@@ -22,4 +22,5 @@ cavoid_target_options(cavoid-bench-conjunction)
 
 add_executable(cavoid-bench-restitution bench_restitution.cpp)
 target_link_libraries(cavoid-bench-restitution PRIVATE cavoid::cavoid)
+target_compile_definitions(cavoid-bench-restitution PRIVATE CAVOID_SHARED_CDM_DIR="${CAVOID_SHARED_CDM_DIR}")
 cavoid_target_options(cavoid-bench-restitution)

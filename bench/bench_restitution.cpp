@@ -1,7 +1,10 @@
 // Timings of restitution (issue 12: a two-impulse return <= 1 us; the optimum return over
 // the windows <= 1 ms per lead time). Also times the joint avoidance + return optimum,
-// which has no target. Prints medians; checks answers so that a fast wrong result fails.
+// which has no target, for the box (memo) and the Pc criterion (a cara-pc CDM). Prints
+// medians; checks answers so that a fast wrong result fails.
 #include <cstdio>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "bench_timing.hpp"
@@ -10,7 +13,43 @@
 using cavoid::bench::median_seconds;
 using cavoid::bench::sink;
 
-int main() {
+namespace {
+
+/// The Pc criterion (1e-4) of a real CDM: avoidance-only + return and the joint optimum per
+/// lead time. Returns the number of failed checks; skips without the shared data.
+int bench_pc(const std::string& cdm_dir) {
+  using namespace cavoid;
+  const std::string path = cdm_dir + "/cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm";
+  if (!std::filesystem::exists(path)) {
+    std::printf("pc: %s not found, skipped\n", path.c_str());
+    return 0;
+  }
+  const Conjunction c = read_conjunction(path);
+  const AvoidanceProblem problem(c, resolve_hard_body_radius(c, std::nullopt).hbr_m,
+                                 AvoidanceRequirement::pc_at_most(1e-4), 1);
+  const ExactAvoidancePlanner planner(problem);
+  const ReturnWindow w = ReturnWindow::after_within(0.5 * 3600, 12 * 3600.0);
+  int failures = 0;
+  for (double lead_h : {72.0, 24.0, 6.0, 1.0}) {
+    const double t = lead_h * 3600.0;
+    PcRestitutionPlan alone, joint;
+    const double t_alone = median_seconds(5, [&] { alone = plan_pc_avoidance_then_return(planner, t, w); });
+    const double t_joint = median_seconds(3, [&] { joint = plan_pc_minimum_total(planner, t, w); });
+    if (alone.status != SolveStatus::ok || joint.status != SolveStatus::ok || joint.dv_total_mps > alone.dv_total_mps ||
+        !(joint.burn.pc_after <= 1e-4))
+      ++failures;
+    std::printf(
+        "pc (cara-pc 38771/30802, Pc <= 1e-4): lead %4.0f h, return window [0.5, 12.5] h: burn + optimum return %.2f "
+        "ms; joint optimum %.0f ms (%ld boundary candidates), total %.4f -> %.4f mm/s\n",
+        lead_h, t_alone * 1e3, t_joint * 1e3, joint.grid_candidates, alone.dv_total_mps * 1e3,
+        joint.dv_total_mps * 1e3);
+  }
+  return failures;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   using namespace cavoid;
   const std::vector<double> lead_times_h{72.0, 24.0, 6.0, 1.0};
   const std::vector<ReturnWindow> windows{ReturnWindow::after_within(0.5 * 3600, 12 * 3600.0),
@@ -52,6 +91,7 @@ int main() {
       }
     }
   }
+  failures += bench_pc(argc > 1 ? argv[1] : CAVOID_SHARED_CDM_DIR);
   if (failures) {
     std::fprintf(stderr, "bench: %d plans not ok or joint dearer than avoidance-only\n", failures);
     return 1;

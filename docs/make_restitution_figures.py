@@ -1,11 +1,15 @@
 #!/usr/bin/python3
-"""Figures and numbers for docs/restitution.md from two cavoid-sweep CSVs.
+"""Figures and numbers for docs/restitution.md from two cavoid-sweep (or cavoid-cdm plan) CSVs.
 
 Usage: make_restitution_figures.py ALONE.csv JOINT.csv OUT_DIR
+       make_restitution_figures.py --cdm ALONE.csv JOINT.csv OUT_DIR
 ALONE.csv: `cavoid-sweep --restitution-after-h A --restitution-within-h W` (the minimum-delta-v
 avoidance burn and its optimal return); JOINT.csv: the same with --optimise-total (the
 avoidance burn that minimises avoidance + return). Writes OUT_DIR/restitution-<regime>.png
-and prints a Markdown table for 72 h, 24 h and 1 h before TCA.
+and prints a Markdown table for 72 h, 24 h and 1 h before TCA. With --cdm the two CSVs are
+`cavoid-cdm plan FILE --restitution-after-h A --restitution-within-h W` without and with
+--optimise-total (the Pc criterion of one real conjunction), and the figure is
+OUT_DIR/restitution-cdm.png.
 """
 import csv
 import sys
@@ -91,7 +95,60 @@ def main(alone_path, joint_path, out_dir):
                   f"| {jtt:.4g} | {at(j, hours, 'axis')} | {100 * (1 - jtt / tt):.1f}% |")
 
 
+def load_cdm(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    bad = [r["t_before_tca_s"] for r in rows if r["status"] != "ok" or r["return_status"] != "ok"]
+    if bad:
+        raise SystemExit(f"{path}: rows not ok at t_before_tca_s = {', '.join(bad)}")
+    col = lambda name: np.array([float(r[name]) for r in rows])  # noqa: E731
+    return {
+        "t_h": col("t_before_tca_s") / 3600.0,
+        "avoid": col("dv_min_mps"),
+        "ret": col("dv_return_total_mps"),
+        "total": col("dv_total_mps"),
+        "pc": col("pc_after"),
+    }
+
+
+def main_cdm(alone_path, joint_path, out_dir):
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    a, j = load_cdm(alone_path), load_cdm(joint_path)
+    if not np.array_equal(a["t_h"], j["t_h"]):
+        raise SystemExit("the two plans have different burn times")
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.semilogy(a["t_h"], a["avoid"] * 1e3, label="avoidance only (minimum-|dv| burn to Pc = 1e-4)", lw=1.5)
+    ax.semilogy(a["t_h"], a["total"] * 1e3, label="minimum-|dv| burn + its optimal return", lw=2)
+    ax.semilogy(j["t_h"], j["total"] * 1e3, "--", label="joint optimum: avoidance + return", lw=1.5)
+    ax.semilogy(j["t_h"], j["avoid"] * 1e3, ":", label="joint optimum: its avoidance burn", lw=1.2)
+    ax.set_title("Avoidance and return delta-v, CDM 38771 / 30802 (cara-pc), Pc <= 1e-4")
+    ax.set_xlabel("avoidance burn time before TCA [h]")
+    ax.set_ylabel("delta-v [mm/s]")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.invert_xaxis()
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "restitution-cdm.png", dpi=110)
+    plt.close(fig)
+    saving = 100 * (1 - j["total"] / a["total"])
+    print(f"joint saving over {len(saving)} burn times: median {np.median(saving):.3f}%, "
+          f"max {saving.max():.3f}% at {a['t_h'][int(np.argmax(saving))]:g} h, min {saving.min():.3g}%; "
+          f"largest Pc after a joint burn {j['pc'].max():.6g}")
+    print("| lead [h] | avoidance-only dv [mm/s] | its return [mm/s] | total [mm/s] | return / avoidance "
+          "| joint: avoidance [mm/s] | joint: return [mm/s] | joint total [mm/s] | joint saves |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for hours in TABLE_HOURS:
+        av, rt, tt = (at(a, hours, key) * 1e3 for key in ("avoid", "ret", "total"))
+        jav, jrt, jtt = (at(j, hours, key) * 1e3 for key in ("avoid", "ret", "total"))
+        print(f"| {hours:g} | {av:.4g} | {rt:.4g} | {tt:.4g} | {rt / av:.3g} | {jav:.4g} | {jrt:.4g} | {jtt:.4g} "
+              f"| {100 * (1 - jtt / tt):.2f}% |")
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if len(sys.argv) == 5 and sys.argv[1] == "--cdm":
+        main_cdm(*sys.argv[2:])
+    elif len(sys.argv) == 4:
+        main(*sys.argv[1:])
+    else:
         raise SystemExit(__doc__)
-    main(*sys.argv[1:])

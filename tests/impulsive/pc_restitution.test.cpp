@@ -182,3 +182,23 @@ TEST_CASE("Pc restitution when no burn is needed, and bad input", "[impulsive][r
   few.boundary_angles = 8;
   CHECK_THROWS_AS(plan_pc_minimum_total(*real->planner, 3600.0, window, few), invalid_argument);
 }
+
+TEST_CASE("the burn time of least total is no dearer than any time of its scan", "[impulsive][restitution]") {
+  const auto real = real_conjunction();
+  if (!real) {
+    WARN("no " << cdm_name << " in " << CAVOID_SHARED_CDM_DIR << ": skipped");
+    return;
+  }
+  const BurnWindow burns{2 * 3600.0, 6 * 3600.0};  // the total swings by 2x with the orbit phase here
+  const PcRestitutionPlan best = plan_pc_best_time_by_total(*real->planner, burns, 60.0, window);
+  REQUIRE(best.status == SolveStatus::ok);
+  CHECK(burns.contains(best.burn.t_before_tca_s));
+  // The same grid, recomputed: every time's total is at least the chosen one's.
+  const BurnTimeScan scan = burn_time_scan(burns, 60.0, real->problem->model().orbit().period_s());
+  for (long i = 0; i <= scan.count; ++i) {
+    const PcRestitutionPlan p = plan_pc_avoidance_then_return(*real->planner, scan.time_s(i), window);
+    INFO("t = " << scan.time_s(i) << " s: " << p.dv_total_mps << " against " << best.dv_total_mps << " at "
+                << best.burn.t_before_tca_s << " s");
+    CHECK(best.dv_total_mps <= p.dv_total_mps);
+  }
+}
