@@ -239,3 +239,36 @@ TEST_CASE("a sweep with a return window carries the plans, and optimise_total th
   settings.restitution.reset();
   CHECK_THROWS_WITH(settings.validate(), Catch::Matchers::Contains("optimise_total needs a return window"));
 }
+
+TEST_CASE("return_grid_minima scores many states at once, as the closed form does one at a time",
+          "[impulsive][restitution]") {
+  for (const auto& preset : regime_presets()) {
+    const CircularOrbit orbit = preset.orbit();
+    const double n = orbit.mean_motion_radps();
+    const ReturnWindow& w = windows.front();
+    // Avoidance burns in several directions (with cross-track parts), one zero state.
+    std::vector<Vector6d> states;
+    for (const Vector3d& dv : {Vector3d(0.0, 1e-3, 0.0), Vector3d(1e-3, 0.0, 2e-3), Vector3d(-2e-3, 1e-3, -1e-3),
+                               Vector3d(0.0, 0.0, 1e-3), Vector3d::Zero().eval()})
+      states.push_back(cw_state_at_tca_after_impulse(n, dv, 24 * 3600.0));
+    const std::vector<ReturnGridMinimum> grid = return_grid_minima(orbit, states, w);
+    REQUIRE(grid.size() == states.size());
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      INFO(preset.name << ", state " << k << ": grid " << grid[k].cost_mps << " at " << grid[k].t_1_after_tca_s << ", "
+                       << grid[k].t_2_after_tca_s << " s");
+      REQUIRE(std::isfinite(grid[k].cost_mps));
+      // The reported times give the reported cost in closed form ...
+      CHECK_THAT(cw_return(orbit, states[k], grid[k].t_1_after_tca_s, grid[k].t_2_after_tca_s).dv_total_mps,
+                 Catch::Matchers::WithinRel(grid[k].cost_mps, test::closed_form_rel) ||
+                     Catch::Matchers::WithinAbs(grid[k].cost_mps, 0.0));
+      // ... and the refined search over the same grid cannot do worse.
+      CHECK(optimise_return(orbit, states[k], w).manoeuvre.dv_total_mps <=
+            grid[k].cost_mps * (1.0 + dense_grid_slack_rel));
+    }
+    // Alone or in company, a state gets the same grid minimum (the shared transfer maps are
+    // those of the union of active planes, and every state here has an in-plane part except
+    // the cross-track and zero ones).
+    const std::vector<ReturnGridMinimum> first = return_grid_minima(orbit, {states[1]}, w);
+    CHECK(first[0].cost_mps == grid[1].cost_mps);
+  }
+}
