@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
-#include "cdm_plan_restitution.hpp"
 #include "cli_exit.hpp"
 #include "cli_validators.hpp"
+#include "plan_restitution.hpp"
 
 namespace {
 
@@ -31,6 +31,8 @@ struct PlanInputs {
   double from_h = 24.0, to_h = 1.0, step_s = 60.0;
   int object = 1;
   std::string out = "-";
+  /// plan only: the return to the reference (plan_restitution.hpp).
+  cavoid::cli::RestitutionOptionInputs restitution;
 };
 
 void warn(const std::vector<std::string>& warnings) {
@@ -96,11 +98,7 @@ int run_pc(const std::vector<std::string>& files, const std::optional<double>& h
 }
 
 int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::optional<double> mass_kg,
-             bool with_nlopt, const cavoid::cli::RestitutionOptionInputs& restitution) {
-  if (restitution.requested() && in.files.size() > 1)
-    throw cavoid::invalid_argument(
-        "--restitution-after-h with several CDMs (one return after several conjunctions) is not supported: give one "
-        "FILE");
+             bool with_nlopt) {
   if (in.files.size() > 1)
     throw cavoid::invalid_argument(
         "plan with several CDMs (one burn for all conjunctions) is not implemented yet: give one FILE");
@@ -115,9 +113,9 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   const cavoid::ExactAvoidancePlanner planner(problem);
   const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
   std::optional<cavoid::cli::CdmRestitutionRows> returns;
-  if (restitution.requested())
-    returns.emplace(planner, cavoid::cli::cdm_return_window(restitution, problem.model().orbit(), {}),
-                    restitution.optimise_total, propellant);
+  if (in.restitution.requested())
+    returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.model().orbit(), {}),
+                    in.restitution.optimise_total, propellant);
 
   cavoid::AtomicOutputFile file(in.out);
   cavoid::CsvWriter csv(file.stream());
@@ -347,24 +345,7 @@ int main(int argc, char** argv) {
       "plane miss), status (ok | not_needed: already below, dv 0 | uncertified | failed: empty cells),\n"
       "then propellant_kg with --thruster (rocket equation at its maximum I_sp from --mass-kg), then\n"
       "dv_nlopt_mps,nlopt_status with --nlopt (NLopt multistart, 2 starts: an independent check; the\n"
-      "feasible set is not convex and it can stop in a worse local minimum).\n"
-      "With --restitution-after-h A --restitution-within-h W, the two-impulse CW return that brings the\n"
-      "manoeuvring object back to its reference (relative state zero; first burn no earlier than A h\n"
-      "after TCA, second no later than A + W h after TCA, both chosen to minimise |dv_return_1| +\n"
-      "|dv_return_2|), appended after the columns above as in cavoid-sweep: t_return_1_after_tca_s,\n"
-      "dv_return_1_radial_mps,dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,t_return_2_after_tca_s,\n"
-      "dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,dv_return_total_mps,\n"
-      "dv_total_mps (avoidance + return),return_status (ok|uncertified|failed: no burn, empty cells),\n"
-      "then with --thruster propellant_total_kg. Return impulses are in the CW (RTN) frame at each burn;\n"
-      "the requirement is the Pc (or miss) at TCA, which the return burns after TCA do not change.\n"
-      "--optimise-total makes the avoidance burn the one that minimises avoidance + return among those\n"
-      "meeting the requirement (about a second per row; see docs/restitution.md): dv_min_mps, its\n"
-      "components, pc_after, miss_after_m, status and propellant_kg then describe that burn, while\n"
-      "dv_nlopt_mps still solves the minimum-|dv| problem. With --best the burn time is the one of least\n"
-      "avoidance dv, or with --optimise-total the one of least total for the minimum-|dv| burn and its\n"
-      "return, at which the joint optimum is then computed. One FILE only. Bad input (exit 2): A < 0,\n"
-      "W <= 0, a window needing more than 3000 grid intervals (about 125 orbits), a return needing c or\n"
-      "more; exit 3 also when a return search is not certified (return_status).");
+      "feasible set is not convex and it can stop in a worse local minimum).");
   add_plan_options(*plan_cmd, plan_in);
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");
   auto* thruster_opt =
@@ -375,8 +356,8 @@ int main(int argc, char** argv) {
       ->check(finite_positive)
       ->needs(thruster_opt);
   plan_cmd->add_flag("--nlopt", with_nlopt, "Also solve each row with NLopt");
-  cavoid::cli::RestitutionOptionInputs plan_return;
-  cavoid::cli::add_restitution_options(*plan_cmd, plan_return);
+  cavoid::cli::add_restitution_options(*plan_cmd, plan_in.restitution);
+  plan_cmd->footer(cavoid::cli::plan_restitution_help());
 
   PlanInputs trade_in;
   trade_in.step_s = 600.0;
@@ -404,7 +385,8 @@ int main(int argc, char** argv) {
   }
   return cavoid::cli::run_reporting_errors(program, [&]() -> int {
     if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
-    if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt, plan_return);
+    if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
+    if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
     return run_tradespace(trade_in, dv_max_mps, dv_points);
   });
 }
