@@ -56,12 +56,14 @@ add_library(cavoid
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
   src/impulsive/pc_manoeuvre.cpp
+  src/impulsive/pc_restitution.cpp
   src/impulsive/restitution.cpp
   src/impulsive/sweep.cpp
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
   src/io/output_file.cpp
+  src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
   src/numerics/cvode_integrator.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)

@@ -10,6 +10,7 @@
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
 #include "cli_validators.hpp"
+#include "plan_restitution.hpp"
 
 namespace {
 
@@ -30,6 +31,8 @@ struct PlanInputs {
   double from_h = 24.0, to_h = 1.0, step_s = 60.0;
   int object = 1;
   std::string out = "-";
+  /// plan only: the return to the reference (plan_restitution.hpp).
+  cavoid::cli::RestitutionOptionInputs restitution;
 };
 
 void warn(const std::vector<std::string>& warnings) {
@@ -109,6 +112,10 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   const cavoid::AvoidanceProblem problem(c, hbr, req, in.object);
   const cavoid::ExactAvoidancePlanner planner(problem);
   const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
+  std::optional<cavoid::cli::CdmRestitutionRows> returns;
+  if (in.restitution.requested())
+    returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.model().orbit(), {}),
+                    in.restitution.optimise_total, propellant);
 
   cavoid::AtomicOutputFile file(in.out);
   cavoid::CsvWriter csv(file.stream());
@@ -117,10 +124,14 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
                                    "miss_after_m",      "status"};
   if (propellant) columns.emplace_back("propellant_kg");
   if (with_nlopt) columns.insert(columns.end(), {"dv_nlopt_mps", "nlopt_status"});
+  if (returns) {
+    const auto more = cavoid::cli::CdmRestitutionRows::columns(propellant.has_value());
+    columns.insert(columns.end(), more.begin(), more.end());
+  }
   for (const auto& col : columns) csv.field(col);
   csv.end_row();
   int exit_status = cavoid::cli::exit_ok;
-  auto write = [&](const cavoid::AvoidanceBurn& b, std::optional<double> prop) {
+  auto write = [&](const cavoid::AvoidanceBurn& b, std::optional<double> prop, const cavoid::PcRestitutionPlan* plan) {
     const bool has_burn = b.status != cavoid::AvoidanceStatus::failed;
     if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified) {
       exit_status = cavoid::cli::exit_uncertified;
@@ -163,16 +174,38 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
         csv.field(n.dv_norm_mps).field(std::string(cavoid::status_name(n.status)));
       }
     }
+    if (plan) {
+      returns->write_cells(csv, *plan);
+      if (plan->status != cavoid::SolveStatus::ok) {
+        exit_status = cavoid::cli::exit_uncertified;
+        std::cerr << program << ": t = " << b.t_before_tca_s << " s: return " << cavoid::status_name(plan->status)
+                  << ": " << plan->message << "\n";
+      }
+    }
     csv.end_row();
   };
-  if (best) {
+  // With a return: the row's plan, whose burn (the joint one with --optimise-total) the
+  // avoidance columns describe.
+  auto write_with_return = [&](const cavoid::PcRestitutionPlan& plan) {
+    std::optional<double> prop;
+    if (propellant && plan.burn.status != cavoid::AvoidanceStatus::failed)
+      prop = propellant->propellant_kg(plan.burn.dv_norm_mps);
+    write(plan.burn, prop, &plan);
+  };
+  if (best && returns) {
+    write_with_return(returns->best_in(w, in.step_s));
+  } else if (best) {
     const cavoid::AvoidanceBurn b = planner.best_in(w, in.step_s);
     std::optional<double> prop;
     if (propellant && b.status != cavoid::AvoidanceStatus::failed) prop = propellant->propellant_kg(b.dv_norm_mps);
-    write(b, prop);
+    write(b, prop, nullptr);
   } else {
-    cavoid::sweep_avoidance(planner, w, in.step_s, propellant,
-                            [&](const cavoid::AvoidanceSweepRow& r) { write(r.burn, r.propellant_kg); });
+    cavoid::sweep_avoidance(planner, w, in.step_s, propellant, [&](const cavoid::AvoidanceSweepRow& r) {
+      if (returns)
+        write_with_return(returns->plan_at(r.burn.t_before_tca_s));
+      else
+        write(r.burn, r.propellant_kg, nullptr);
+    });
   }
   file.commit();
   return exit_status;
@@ -323,6 +356,8 @@ int main(int argc, char** argv) {
       ->check(finite_positive)
       ->needs(thruster_opt);
   plan_cmd->add_flag("--nlopt", with_nlopt, "Also solve each row with NLopt");
+  cavoid::cli::add_restitution_options(*plan_cmd, plan_in.restitution);
+  plan_cmd->footer(cavoid::cli::plan_restitution_help());
 
   PlanInputs trade_in;
   trade_in.step_s = 600.0;
@@ -350,6 +385,7 @@ int main(int argc, char** argv) {
   }
   return cavoid::cli::run_reporting_errors(program, [&]() -> int {
     if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
+    if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
     if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
     return run_tradespace(trade_in, dv_max_mps, dv_points);
   });

@@ -6,7 +6,7 @@
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/impulsive/sweep.hpp"
-#include "cavoid/numerics/cvode_integrator.hpp"
+#include "impulsive/cw_burns_cvode.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
@@ -15,8 +15,6 @@ namespace {
 /// The issue's target: the state after the return, integrated by CVODE from the reported
 /// burns, is zero to this fraction of the drift scale (CwReturn::drift_scale_m).
 constexpr double cvode_arrival_rel = 1e-9;
-/// CVODE tolerances for that integration (Adams; a few tens of orbits at most).
-constexpr double cvode_tolerance = 1e-13;
 /// The search's optimum against a grid eight times denser: the refined continuous minimum
 /// must not be above the best dense grid point (up to the rounding of the cost, ~1e-15).
 constexpr double dense_grid_slack_rel = 1e-12;
@@ -30,36 +28,7 @@ constexpr double direction_scan_slack_rel = 1e-9;
 /// allow CVODE's error there.
 constexpr double keep_out_cvode_rel = 1e-9;
 
-struct Leg {
-  double t_s;  // time relative to TCA
-  Vector3d dv;
-};
-
-void cw_rhs(double n, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) {
-  ydot = cw_derivative<double>(y, n);
-}
-
-/// Integrates the CW equations through the burns (applied as velocity jumps) with CVODE;
-/// returns the state at TCA and after the last burn.
-std::pair<Vector6d, Vector6d> integrate_burns(double n, const std::vector<Leg>& legs) {
-  CvodeOptions options;
-  options.relative_tolerance = cvode_tolerance;
-  options.absolute_tolerance = cvode_tolerance;
-  Vector6d y = Vector6d::Zero();
-  y.tail<3>() = legs.front().dv;
-  CvodeIntegrator integrator([n](double, const auto& s, auto d) { cw_rhs(n, s, d); }, y, legs.front().t_s, options);
-  integrator.advance_to(0.0);
-  const Vector6d at_tca = integrator.state();
-  double t = 0.0;
-  for (std::size_t k = 1; k < legs.size(); ++k) {
-    if (legs[k].t_s > t) integrator.advance_to(legs[k].t_s);
-    y = integrator.state();
-    y.tail<3>() += legs[k].dv;
-    t = legs[k].t_s;
-    integrator.reinitialise(t, y);
-  }
-  return {at_tca, integrator.state()};
-}
+using test::integrate_burns;
 
 void check_plan_by_cvode(const CircularOrbit& orbit, const ProximityBox& box, const RestitutionPlan& plan) {
   const double n = orbit.mean_motion_radps();
@@ -269,4 +238,37 @@ TEST_CASE("a sweep with a return window carries the plans, and optimise_total th
   CHECK(joint.back().avoidance_dv_norm_mps() > joint.back().exact.dv_norm_mps);
   settings.restitution.reset();
   CHECK_THROWS_WITH(settings.validate(), Catch::Matchers::Contains("optimise_total needs a return window"));
+}
+
+TEST_CASE("return_grid_minima scores many states at once, as the closed form does one at a time",
+          "[impulsive][restitution]") {
+  for (const auto& preset : regime_presets()) {
+    const CircularOrbit orbit = preset.orbit();
+    const double n = orbit.mean_motion_radps();
+    const ReturnWindow& w = windows.front();
+    // Avoidance burns in several directions (with cross-track parts), one zero state.
+    std::vector<Vector6d> states;
+    for (const Vector3d& dv : {Vector3d(0.0, 1e-3, 0.0), Vector3d(1e-3, 0.0, 2e-3), Vector3d(-2e-3, 1e-3, -1e-3),
+                               Vector3d(0.0, 0.0, 1e-3), Vector3d::Zero().eval()})
+      states.push_back(cw_state_at_tca_after_impulse(n, dv, 24 * 3600.0));
+    const std::vector<ReturnGridMinimum> grid = return_grid_minima(orbit, states, w);
+    REQUIRE(grid.size() == states.size());
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      INFO(preset.name << ", state " << k << ": grid " << grid[k].cost_mps << " at " << grid[k].t_1_after_tca_s << ", "
+                       << grid[k].t_2_after_tca_s << " s");
+      REQUIRE(std::isfinite(grid[k].cost_mps));
+      // The reported times give the reported cost in closed form ...
+      CHECK_THAT(cw_return(orbit, states[k], grid[k].t_1_after_tca_s, grid[k].t_2_after_tca_s).dv_total_mps,
+                 Catch::Matchers::WithinRel(grid[k].cost_mps, test::closed_form_rel) ||
+                     Catch::Matchers::WithinAbs(grid[k].cost_mps, 0.0));
+      // ... and the refined search over the same grid cannot do worse.
+      CHECK(optimise_return(orbit, states[k], w).manoeuvre.dv_total_mps <=
+            grid[k].cost_mps * (1.0 + dense_grid_slack_rel));
+    }
+    // Alone or in company, a state gets the same grid minimum (the shared transfer maps are
+    // those of the union of active planes, and every state here has an in-plane part except
+    // the cross-track and zero ones).
+    const std::vector<ReturnGridMinimum> first = return_grid_minima(orbit, {states[1]}, w);
+    CHECK(first[0].cost_mps == grid[1].cost_mps);
+  }
 }
