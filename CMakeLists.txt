@@ -43,7 +43,9 @@ add_library(cavoid
   src/conjunction/encounter_geometry.cpp
   src/conjunction/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
+  src/conjunction/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
+  src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp
   src/electrostatic/charge_sweeps.cpp

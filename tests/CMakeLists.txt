@@ -10,6 +10,7 @@ add_executable(cavoid_tests
   conjunction/cdm.test.cpp
   conjunction/encounter_geometry.test.cpp
   conjunction/exact_avoidance.test.cpp
+  conjunction/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_validation.test.cpp
   conjunction/tca_criterion.test.cpp
