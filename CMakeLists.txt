@@ -57,6 +57,7 @@ add_library(cavoid
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
+  src/impulsive/multi_pc_manoeuvre.cpp
   src/impulsive/pc_manoeuvre.cpp
   src/impulsive/restitution.cpp
   src/impulsive/sweep.cpp

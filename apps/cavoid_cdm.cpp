@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
+#include "cdm_plan_several.hpp"
 #include "cli_exit.hpp"
 #include "cli_validators.hpp"
 
@@ -96,9 +97,13 @@ int run_pc(const std::vector<std::string>& files, const std::optional<double>& h
 
 int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::optional<double> mass_kg,
              bool with_nlopt) {
-  if (in.files.size() > 1)
-    throw cavoid::invalid_argument(
-        "plan with several CDMs (one burn for all conjunctions) is not implemented yet: give one FILE");
+  if (in.files.size() > 1) {
+    if (with_nlopt) throw cavoid::invalid_argument("--nlopt takes one FILE (plan was given several)");
+    std::optional<cavoid::PropellantModel> prop;
+    if (!thruster.empty()) prop = cavoid::PropellantModel{cavoid::find_thruster(thruster), mass_kg.value_or(1.0)};
+    return cavoid::cli::run_plan_several(
+        {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, best, prop}, program);
+  }
   const auto req = requirement(in);
   const auto w = window(in);
   cavoid::detail::require_positive("--step-s", in.step_s);
@@ -312,7 +317,8 @@ int main(int argc, char** argv) {
       "plane miss), status (ok | not_needed: already below, dv 0 | uncertified | failed: empty cells),\n"
       "then propellant_kg with --thruster (rocket equation at its maximum I_sp from --mass-kg), then\n"
       "dv_nlopt_mps,nlopt_status with --nlopt (NLopt multistart, 2 starts: an independent check; the\n"
-      "feasible set is not convex and it can stop in a worse local minimum).");
+      "feasible set is not convex and it can stop in a worse local minimum).\n" +
+          std::string(cavoid::cli::plan_several_help()));
   add_plan_options(*plan_cmd, plan_in);
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");
   auto* thruster_opt =

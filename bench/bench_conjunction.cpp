@@ -1,6 +1,7 @@
 // Timings of the conjunction code: 2-D Pc per conjunction, exact minimum-dv burn per burn time,
 // a 72 h sweep at 60 s steps, and the NLopt path. Prints; not a test.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <string>
@@ -11,6 +12,8 @@
 #include "cavoid/conjunction/collision_probability.hpp"
 #include "cavoid/conjunction/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
+#include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
+#include "cavoid/core/constants.hpp"
 #include "cavoid/impulsive/pc_manoeuvre.hpp"
 
 using namespace cavoid;
@@ -28,6 +31,25 @@ double median_cpu_seconds(int repetitions, F&& f) {
   }
   std::sort(samples.begin(), samples.end());
   return samples[samples.size() / 2];
+}
+
+/// A LEO crossing of object 1 (circular, 7000 km, at +x along +y) with object 2 offset by
+/// offset_rtn_m and its velocity turned by crossing_deg; diagonal RTN position sigmas. The
+/// geometry of tests/conjunction/synthetic_conjunction.hpp.
+Conjunction crossing(const Vector3d& offset_rtn_m, const Vector3d& s1, const Vector3d& s2, double crossing_deg) {
+  Conjunction c;
+  const double a = 7000e3, speed = std::sqrt(constants::wgs84_earth_mu_m3ps2 / a);
+  c.object1.r_m = Vector3d(a, 0, 0);
+  c.object1.v_mps = Vector3d(0, speed, 0);
+  c.object2.r_m = c.object1.r_m + offset_rtn_m;
+  const double angle = crossing_deg * constants::pi / 180.0;
+  c.object2.v_mps = Vector3d(0, speed * std::cos(angle), speed * std::sin(angle));
+  for (int i = 0; i < 3; ++i) {
+    c.object1.covariance_rtn(i, i) = s1(i) * s1(i);
+    c.object2.covariance_rtn(i, i) = s2(i) * s2(i);
+    c.object1.covariance_rtn(i + 3, i + 3) = c.object2.covariance_rtn(i + 3, i + 3) = 1e-4;
+  }
+  return c;
 }
 }  // namespace
 
@@ -83,6 +105,36 @@ int main(int argc, char** argv) {
         bench::sink = bench::sink + solve_avoidance_nlopt(problem, BurnWindow::at(hours * 3600 + i)).dv_norm_mps;
     });
     std::printf("  NLopt (default 2 starts) t = %4.0f h: %7.1f us per burn time\n", hours, 1e6 * t / reps);
+  }
+
+  // Two conjunctions, one burn: the CDM above with a copy 2.5 h later whose secondary is moved
+  // (no conflict: the lower bound is attained), and a synthetic pair whose single optima
+  // conflict (the grid search; tests/conjunction/multi_conjunction_avoidance.test.cpp).
+  std::printf("\none burn for two conjunctions (MultiConjunctionPlanner), per burn time:\n");
+  Conjunction later = c;
+  later.object2.r_m += Vector3d(30, -20, 0);
+  const AvoidanceProblem problem_later(later, hbr, AvoidanceRequirement::pc_at_most(1e-4), 1);
+  const Conjunction ca = crossing({-24.3, 0, -7.9}, {50, 286, 26}, {55, 712, 45}, 140);
+  const Conjunction cb = crossing({17.6, 0, -26.0}, {28, 472, 37}, {52, 953, 48}, 139);
+  const AvoidanceProblem pa(ca, 10.0, AvoidanceRequirement::pc_at_most(1e-4), 1);
+  const AvoidanceProblem pb(cb, 10.0, AvoidanceRequirement::pc_at_most(1e-4), 1);
+  struct Pair {
+    const char* name;
+    const AvoidanceProblem *first, *second;
+    double offset_s;
+  };
+  for (const Pair& pair : {Pair{"38771 + moved copy 2.5 h later", &problem, &problem_later, 9000.0},
+                           Pair{"conflicting synthetic pair", &pa, &pb, 3456.0}}) {
+    const MultiConjunctionPlanner multi({pair.first, pair.second}, {0.0, pair.offset_s});
+    for (double hours : {1.0, 6.0}) {
+      const MultiAvoidanceBurn probe = multi.plan_at(hours * 3600);
+      const int reps = probe.certified_global ? 100 : 5;
+      const double t = median_cpu_seconds(3, [&] {
+        for (int i = 0; i < reps; ++i) bench::sink = bench::sink + multi.plan_at(hours * 3600 + i).dv_norm_mps;
+      });
+      std::printf("  %-32s t = %3.0f h: %9.1f us per burn time (%s)\n", pair.name, hours, 1e6 * t / reps,
+                  probe.certified_global ? "no conflict, certified" : "conflict, grid search");
+    }
   }
   return 0;
 }

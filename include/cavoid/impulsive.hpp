@@ -5,6 +5,7 @@
 
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
+#include "cavoid/impulsive/multi_pc_manoeuvre.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/impulsive/pc_manoeuvre.hpp"
 #include "cavoid/impulsive/propellant.hpp"
