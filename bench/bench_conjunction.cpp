@@ -108,8 +108,8 @@ int main(int argc, char** argv) {
   }
 
   // Two conjunctions, one burn: the CDM above with a copy 2.5 h later whose secondary is moved
-  // (no conflict: the lower bound is attained), and a synthetic pair whose single optima
-  // conflict (the grid search; tests/conjunction/multi_conjunction_avoidance.test.cpp).
+  // (no conflict: the lower bound is attained at once), and a synthetic pair whose single
+  // optima conflict at 1 h (the grid search; tests/conjunction/multi_conjunction_avoidance.test.cpp).
   std::printf("\none burn for two conjunctions (MultiConjunctionPlanner), per burn time:\n");
   Conjunction later = c;
   later.object2.r_m += Vector3d(30, -20, 0);
@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < reps; ++i) bench::sink = bench::sink + multi.plan_at(hours * 3600 + i).dv_norm_mps;
       });
       std::printf("  %-32s t = %3.0f h: %9.1f us per burn time (%s)\n", pair.name, hours, 1e6 * t / reps,
-                  probe.certified_global ? "no conflict, certified" : "conflict, grid search");
+                  probe.certified_global ? "certified: the lower bound is attained" : "conflict: grid search");
     }
   }
   return 0;
