@@ -203,6 +203,8 @@ TEST_CASE("CCSDS UTC dates as seconds since 2000", "[conjunction][multi]") {
   CHECK(utc_seconds_since_2000("1999-12-31T23:59:59") == -1.0);
   CHECK(utc_seconds_since_2000("2024-061T00:00:00") == 762566400.0);  // 2024-03-01, a leap year
   CHECK_THAT(utc_seconds_since_2000(" 2024-03-01T00:00:00.25 "), WithinAbs(762566400.25, 1e-6));
+  CHECK(utc_seconds_since_2000("2024-02-29T12:00:00") == 762566400.0 - 43200.0);
+  CHECK(utc_seconds_since_2000("2024-366T00:00:00") == 788918400.0);  // 2024-12-31
   CHECK_THROWS_AS(utc_seconds_since_2000("2023-02-29T00:00:00"), invalid_argument);
   CHECK_THROWS_AS(utc_seconds_since_2000("2023-06-13 00:19:23"), invalid_argument);
   CHECK_THROWS_WITH(utc_seconds_since_2000("2023-366T00:00:00"), Catch::Contains("2023-366T00:00:00"));
