@@ -43,7 +43,9 @@ add_library(cavoid
   src/conjunction/encounter_geometry.cpp
   src/conjunction/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
+  src/conjunction/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
+  src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp
   src/electrostatic/charge_sweeps.cpp
@@ -55,6 +57,7 @@ add_library(cavoid
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp
   src/impulsive/nlopt_planner.cpp
+  src/impulsive/multi_pc_manoeuvre.cpp
   src/impulsive/pc_manoeuvre.cpp
   src/impulsive/pc_restitution.cpp
   src/impulsive/restitution.cpp

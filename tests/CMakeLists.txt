@@ -10,6 +10,7 @@ add_executable(cavoid_tests
   conjunction/cdm.test.cpp
   conjunction/encounter_geometry.test.cpp
   conjunction/exact_avoidance.test.cpp
+  conjunction/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_validation.test.cpp
   conjunction/tca_criterion.test.cpp
@@ -283,6 +284,19 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_keeps_output(bad_cdm 2 "negative variance" pc ${cdm_real} ${cdm_bad}/negative_variance.cdm --out @OUT@)
   cdm_cli_keeps_output(bad_option 2 "--max-pc" plan ${cdm_real} --max-pc 2 --out @OUT@)
   cdm_cli_keeps_output(no_hbr 2 "no hard-body radius" plan ${cdm_bad}/no_hbr.cdm --out @OUT@)
+  # plan with several CDMs of the same manoeuvring object (synthetic copies of cdm_real with
+  # another secondary and a later TCA; tests/data/cdm/several).
+  set(cdm_several ${CMAKE_CURRENT_SOURCE_DIR}/data/cdm/several)
+  set(cdm_pair ${cdm_real} ${cdm_several}/second_secondary.cdm)
+  cdm_cli_test(plan_several_columns 0 "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,certified_global,dv_lower_bound_mps,pc_after_1,pc_after_2" plan ${cdm_pair} --from-h 6 --to-h 6)
+  cdm_cli_test(plan_several_propellant_columns 0 "miss_after_m,status,propellant_kg,certified_global,dv_lower_bound_mps,pc_after_1,pc_after_2" plan ${cdm_pair} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500)
+  cdm_cli_test(plan_several_ok 0 ",ok,true," plan ${cdm_pair} --from-h 6 --to-h 5 --step-s 1800)
+  cdm_cli_test(plan_several_best 0 ",ok," plan ${cdm_pair} --from-h 1.5 --to-h 1 --best)
+  cdm_cli_test(plan_several_help 0 "pc_after_1..pc_after_N" plan --help)
+  cdm_cli_test(plan_several_other_primary 2 "has OBJECT_DESIGNATOR '000038771' but ${cdm_several}/other_primary.cdm has '000038772'" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out plan.csv)
+  cdm_cli_test(plan_several_window_at_tca 2 "--to-h" plan ${cdm_pair} --from-h 1 --to-h 0 --out plan.csv)
+  cdm_cli_test(plan_several_nlopt 2 "--nlopt takes one FILE" plan ${cdm_pair} --nlopt --out plan.csv)
+  cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
 
   charge_cli_test(help 0 "DURATIONS" --help)
   charge_cli_test(no_subcommand 2 "subcommand")
