@@ -350,7 +350,7 @@ int main(int argc, char** argv) {
       "plane miss), status (ok | not_needed: already below, dv 0 | uncertified | failed: empty cells),\n"
       "then propellant_kg with --thruster (rocket equation at its maximum I_sp from --mass-kg), then\n"
       "dv_nlopt_mps,nlopt_status with --nlopt (NLopt multistart, 2 starts: an independent check; the\n"
-      "feasible set is not convex and it can stop in a worse local minimum).\n" +
+      "feasible set is not convex and it can stop in a worse local minimum).\n\n" +
           std::string(cavoid::cli::plan_several_help()));
   add_plan_options(*plan_cmd, plan_in);
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");

@@ -24,7 +24,7 @@ inline const char* plan_restitution_help() {
          "then with --thruster propellant_total_kg. Return impulses are in the CW (RTN) frame at each burn;\n"
          "the requirement is the Pc (or miss) at TCA, which the return burns after TCA do not change.\n"
          "--optimise-total makes the avoidance burn the one that minimises avoidance + return among those\n"
-         "meeting the requirement (about a second per row; see docs/restitution.md): dv_min_mps, its\n"
+         "meeting the requirement (0.2-0.3 s per row in LEO; see docs/restitution.md): dv_min_mps, its\n"
          "components, pc_after, miss_after_m, status and propellant_kg then describe that burn, while\n"
          "dv_nlopt_mps still solves the minimum-|dv| problem. With --best the burn time is the one of least\n"
          "avoidance dv, or with --optimise-total the one of least total for the minimum-|dv| burn and its\n"
