@@ -18,7 +18,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'phase_method_name', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
+__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'phase_method_name', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -2218,6 +2218,170 @@ class RestitutionPlan:
     @property
     def t_avoid_before_tca_s(self) -> float:
         ...
+class PcRestitutionOptions:
+    """
+    Grid and refinement settings of plan_pc_minimum_total.
+    """
+    boundary_angles: int
+    max_evaluations_per_refinement: int
+    null_points: int
+    refinements: int
+    return_search: ReturnSearchOptions
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+class PcRestitutionPlan:
+    """
+    A Pc-sized avoidance burn, its optimal return and the total.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha_step_rad(self) -> float:
+        """
+        joint search: boundary-angle grid step, the resolution it is global to
+        """
+    @property
+    def burn(self) -> AvoidanceBurn:
+        """
+        the avoidance burn (RTN at the burn), Pc after it
+        """
+    @property
+    def dv_total_mps(self) -> float:
+        """
+        |dv_avoid| + |dv_return_1| + |dv_return_2|
+        """
+    @property
+    def grid_candidates(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def return_optimum(self) -> ReturnOptimum:
+        ...
+    @property
+    def status(self) -> SolveStatus:
+        ...
+    @property
+    def zeta_step_mps(self) -> float:
+        """
+        joint search: null-direction grid step
+        """
+class MultiAvoidanceOptions:
+    """
+    Settings of MultiConjunctionPlanner.
+    """
+    active_tolerance: float
+    boundary_points: int
+    certificate_gap: float
+    kkt_tolerance: float
+    lower_bound_shortcut: bool
+    margin: float
+    refinements: int
+    single: ExactAvoidanceOptions
+    def __init__(self) -> None:
+        ...
+class MultiConjunctionOutcome:
+    """
+    What the burn does to one of the conjunctions.
+    """
+    @property
+    def log_pc_after(self) -> float:
+        ...
+    @property
+    def miss_after_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (2,) [m]
+        """
+    @property
+    def miss_before_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (2,) [m]
+        """
+    @property
+    def pc_after(self) -> float:
+        ...
+    @property
+    def pc_before(self) -> float:
+        ...
+    @property
+    def t_before_tca_s(self) -> float:
+        """
+        its own lead time [s]
+        """
+    @property
+    def violation_after(self) -> float:
+        ...
+class MultiAvoidanceBurn:
+    """
+    One burn for several conjunctions.
+    """
+    def __repr__(self) -> str:
+        ...
+    def miss_after_min_m(self) -> float:
+        ...
+    def miss_before_min_m(self) -> float:
+        ...
+    def pc_after_max(self) -> float:
+        ...
+    def pc_before_max(self) -> float:
+        ...
+    @property
+    def certified_global(self) -> bool:
+        """
+        True when the burn attains lower_bound_mps (proven global); False: global to the grid
+        """
+    @property
+    def conjunctions(self) -> list[MultiConjunctionOutcome]:
+        ...
+    @property
+    def dv_norm_mps(self) -> float:
+        ...
+    @property
+    def dv_rtn_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (3,) [m/s], manoeuvring object's RTN at the burn
+        """
+    @property
+    def lower_bound_mps(self) -> float:
+        """
+        largest single-conjunction minimum: no burn avoiding all is smaller
+        """
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def status(self) -> AvoidanceStatus:
+        ...
+    @property
+    def t_before_first_tca_s(self) -> float:
+        """
+        [s before the earliest TCA]
+        """
+class MultiConjunctionPlanner:
+    """
+    Minimum-|dv| single burn keeping several conjunctions of the same manoeuvring object within their requirements, each at its own lead time.
+    """
+    def __init__(self, problems: list[AvoidanceProblem], tca_offsets_s: list[float], options: MultiAvoidanceOptions = ...) -> None:
+        """
+        problems: AvoidanceProblems of one manoeuvring object; tca_offsets_s[i] = TCA_i - earliest TCA [s].
+        """
+    def __len__(self) -> int:
+        ...
+    def best_in(self, window: BurnWindow, step_s: float) -> MultiAvoidanceBurn:
+        """
+        The burn of least |dv| over `window` [s before the earliest TCA].
+        """
+    def plan_at(self, t_before_first_tca_s: float) -> MultiAvoidanceBurn:
+        """
+        Minimum-|dv| burn t [s] before the earliest TCA (InvalidArgument unless t > 0).
+        """
+    def shortest_period_s(self) -> float:
+        ...
+    def tca_offset_s(self, i: int) -> float:
+        ...
 def avoidance_status_name(status: AvoidanceStatus) -> str:
     ...
 def axis_name(axis: Axis) -> str:
@@ -2412,6 +2576,18 @@ def plan_minimum_total(orbit: CircularOrbit, box: ProximityBox, t_avoid_before_t
     """
     The box-exit burn at t_avoid_before_tca_s that minimises avoidance + return in total (never dearer in total than plan_avoidance_then_return).
     """
+def plan_pc_avoidance_then_return(planner: ExactAvoidancePlanner, t_before_tca_s: float, window: ReturnWindow, options: ReturnSearchOptions = ...) -> PcRestitutionPlan:
+    """
+    The planner's minimum-|dv| burn t_before_tca_s [s] before TCA followed by its optimal return in `window`.
+    """
+def plan_pc_best_time_by_total(planner: ExactAvoidancePlanner, window: BurnWindow, step_s: float, return_window: ReturnWindow, options: ReturnSearchOptions = ...) -> PcRestitutionPlan:
+    """
+    The burn time in `window` where the minimum-|dv| burn plus its optimal return costs least, and that plan.
+    """
+def plan_pc_minimum_total(planner: ExactAvoidancePlanner, t_before_tca_s: float, window: ReturnWindow, options: PcRestitutionOptions = ...) -> PcRestitutionPlan:
+    """
+    The burn meeting the planner's requirement that minimises avoidance + return in total (global to the grid resolution it reports; never dearer than plan_pc_avoidance_then_return).
+    """
 def plan_three_phase(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest) -> ChargeSchedule:
     """
     Plans the three-phase schedule. InvalidArgument for bad input, NoSolution for valid input without a schedule (the message says which condition fails), ConvergenceError if the t_B search fails.
@@ -2510,6 +2686,10 @@ def thruster_names() -> str:
     ...
 def to_simulation_result(flight: ShieldedFlight) -> SimulationResult:
     ...
+def utc_seconds_since_2000(text: str) -> float:
+    """
+    Seconds from 2000-01-01T00:00:00 UTC to a CCSDS date (YYYY-MM-DDThh:mm:ss[.d] or day-of-year YYYY-DDDThh:mm:ss[.d]), leap seconds not counted: for differences between TCAs.
+    """
 def worst_debye_length(schedule: ChargeSchedule, request: RobustDebyeRequest) -> WorstDebye:
     ...
 def write_cdm_kvn(cdm: Cdm) -> str:

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "cavoid/impulsive/pc_restitution.hpp"
 #include "cavoid/impulsive/restitution.hpp"
 #include "cavoid/relative/cw_rendezvous.hpp"
 
@@ -124,11 +125,51 @@ void bind_plans(py::module_& m) {
         "total than plan_avoidance_then_return).");
 }
 
+void bind_pc_plans(py::module_& m) {
+  py::class_<PcRestitutionOptions>(m, "PcRestitutionOptions", "Grid and refinement settings of plan_pc_minimum_total.")
+      .def(py::init<>())
+      .def_readwrite("return_search", &PcRestitutionOptions::return_search)
+      .def_readwrite("boundary_angles", &PcRestitutionOptions::boundary_angles)
+      .def_readwrite("null_points", &PcRestitutionOptions::null_points)
+      .def_readwrite("refinements", &PcRestitutionOptions::refinements)
+      .def_readwrite("max_evaluations_per_refinement", &PcRestitutionOptions::max_evaluations_per_refinement)
+      .def("validate", &PcRestitutionOptions::validate);
+
+  py::class_<PcRestitutionPlan>(m, "PcRestitutionPlan", "A Pc-sized avoidance burn, its optimal return and the total.")
+      .def_readonly("status", &PcRestitutionPlan::status)
+      .def_readonly("message", &PcRestitutionPlan::message)
+      .def_readonly("burn", &PcRestitutionPlan::burn, "the avoidance burn (RTN at the burn), Pc after it")
+      .def_readonly("return_optimum", &PcRestitutionPlan::return_optimum)
+      .def_readonly("dv_total_mps", &PcRestitutionPlan::dv_total_mps, "|dv_avoid| + |dv_return_1| + |dv_return_2|")
+      .def_readonly("grid_candidates", &PcRestitutionPlan::grid_candidates)
+      .def_readonly("alpha_step_rad", &PcRestitutionPlan::alpha_step_rad,
+                    "joint search: boundary-angle grid step, the resolution it is global to")
+      .def_readonly("zeta_step_mps", &PcRestitutionPlan::zeta_step_mps, "joint search: null-direction grid step")
+      .def("__repr__", [](const PcRestitutionPlan& p) {
+        return ReprBuilder("PcRestitutionPlan")
+            .field("status", std::string(status_name(p.status)))
+            .field("dv_avoid_norm_mps", p.burn.dv_norm_mps)
+            .field("dv_total_mps", p.dv_total_mps)
+            .str();
+      });
+  m.def("plan_pc_avoidance_then_return", &plan_pc_avoidance_then_return, py::arg("planner"), py::arg("t_before_tca_s"),
+        py::arg("window"), py::arg("options") = ReturnSearchOptions{},
+        "The planner's minimum-|dv| burn t_before_tca_s [s] before TCA followed by its optimal return in `window`.");
+  m.def("plan_pc_minimum_total", &plan_pc_minimum_total, py::arg("planner"), py::arg("t_before_tca_s"),
+        py::arg("window"), py::arg("options") = PcRestitutionOptions{},
+        "The burn meeting the planner's requirement that minimises avoidance + return in total (global to the "
+        "grid resolution it reports; never dearer than plan_pc_avoidance_then_return).");
+  m.def("plan_pc_best_time_by_total", &plan_pc_best_time_by_total, py::arg("planner"), py::arg("window"),
+        py::arg("step_s"), py::arg("return_window"), py::arg("options") = ReturnSearchOptions{},
+        "The burn time in `window` where the minimum-|dv| burn plus its optimal return costs least, and that plan.");
+}
+
 }  // namespace
 
 void bind_restitution(py::module_& m) {
   bind_return(m);
   bind_plans(m);
+  bind_pc_plans(m);
 }
 
 }  // namespace cavoid::python

@@ -18,4 +18,5 @@ PYBIND11_MODULE(_cavoid, m) {
   cavoid::python::bind_cdm(m);
   cavoid::python::bind_pc(m);
   cavoid::python::bind_restitution(m);
+  cavoid::python::bind_multi(m);
 }

@@ -1,10 +1,12 @@
-"""Restitution from Python: the closed-form return brings the CW state to zero, and the
-joint optimum never costs more in total than the minimum-dv exit plus its own return."""
+"""Restitution from Python: the closed-form return brings the CW state to zero, the joint
+optimum never costs more in total than the minimum-dv burn plus its own return (box and Pc
+criteria), and the joint Pc burn still meets the threshold."""
 
 import numpy as np
 import pytest
 
 import cavoid
+from conftest import np_phi_rr, np_phi_rv, np_phi_vr, np_phi_vv
 
 ZERO_STATE_REL = 1e-9  # of the drift scale, as the C++ tests
 
@@ -14,15 +16,9 @@ def leo():
 
 
 def cw_propagate(n, state, t):
-    """Independent CW propagation (Clohessy-Wiltshire closed form, memo's x radial, y in-track)."""
-    x, y, z, vx, vy, vz = state
-    s, c = np.sin(n * t), np.cos(n * t)
-    rr = np.array([[4 - 3 * c, 0, 0], [6 * (s - n * t), 1, 0], [0, 0, c]])
-    rv = np.array([[s / n, 2 * (1 - c) / n, 0], [2 * (c - 1) / n, (4 * s - 3 * n * t) / n, 0], [0, 0, s / n]])
-    vr = np.array([[3 * n * s, 0, 0], [6 * n * (c - 1), 0, 0], [0, 0, -n * s]])
-    vv = np.array([[c, 2 * s, 0], [-2 * s, 4 * c - 3, 0], [0, 0, c]])
-    r, v = np.array([x, y, z]), np.array([vx, vy, vz])
-    return np.concatenate([rr @ r + rv @ v, vr @ r + vv @ v])
+    """CW propagation by the NumPy closed forms of conftest (independent of the C++)."""
+    r, v = state[:3], state[3:]
+    return np.concatenate([np_phi_rr(n, t) @ r + np_phi_rv(n, t) @ v, np_phi_vr(n, t) @ r + np_phi_vv(n, t) @ v])
 
 
 def test_cw_return_reaches_zero():
@@ -55,3 +51,24 @@ def test_bad_windows_are_invalid_argument():
         cavoid.ReturnWindow(-1.0, 10.0)
     with pytest.raises(cavoid.InvalidArgument):
         cavoid.ReturnWindow(10.0, 10.0)
+
+
+def test_pc_joint_optimum_meets_threshold_and_is_never_dearer():
+    import pathlib
+
+    root = pathlib.Path(__file__).resolve().parents[2]
+    xml = root / "tests" / "data" / "cdm" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
+    conj = cavoid.conjunction_from_cdm(cavoid.read_cdm_file(str(xml)))
+    hbr = cavoid.resolve_hard_body_radius(conj).hbr_m
+    problem = cavoid.AvoidanceProblem(conj, hbr, cavoid.AvoidanceRequirement.pc_at_most(1e-4), 1)
+    planner = cavoid.ExactAvoidancePlanner(problem)
+    window = cavoid.ReturnWindow.after_within(1800.0, 12 * 3600.0)
+    avoid = cavoid.plan_pc_avoidance_then_return(planner, 24 * 3600.0, window)
+    joint = cavoid.plan_pc_minimum_total(planner, 24 * 3600.0, window)
+    assert avoid.status == cavoid.SolveStatus.ok
+    assert joint.status == cavoid.SolveStatus.ok
+    assert joint.dv_total_mps <= avoid.dv_total_mps * (1 + 1e-12)
+    # The joint burn, checked independently: Pc at the miss it produces.
+    a = problem.miss_from_impulse(24 * 3600.0)
+    miss = problem.miss_before_m() + a @ joint.burn.dv_rtn_mps
+    assert problem.pc(miss).pc <= 1e-4 * (1 + 1e-9)

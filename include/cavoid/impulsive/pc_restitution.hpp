@@ -102,7 +102,7 @@ PcRestitutionPlan plan_pc_avoidance_then_return(const ExactAvoidancePlanner& pla
 /// Global to the grid's resolution (alpha_step_rad, zeta_step_mps in the result; for the
 /// cara-pc CDM of the tests about 0.002 to 0.008 rad and J_0 / 16): a basin narrower than
 /// that could be missed; the tests compare with an independent brute force over random
-/// directions on the sphere. Cost: about 0.5 to 1 s per burn time for a 12 h return window in
+/// directions on the sphere. Cost: about 0.2 to 0.3 s per burn time for a 12 h return window in
 /// LEO (bench/bench_restitution.cpp). When A(t) has rank one (burn times at whole orbits:
 /// the boundary is two planes, not a cylinder) the joint search is not done: the result is
 /// the minimum-|dv| plan, uncertified, and the message says so.
@@ -113,7 +113,7 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
 /// least: plan_pc_avoidance_then_return on the burn-time grid of ExactAvoidancePlanner::best_in
 /// (step_s, at most 1/32 of an orbit), then golden section around the best grid time; returns
 /// that plan. Used by cavoid-cdm plan --best --optimise-total to choose the time at which the
-/// joint optimum is then computed (scoring the joint optimum itself, about a second per time,
+/// joint optimum is then computed (scoring the joint optimum itself, 0.2-0.3 s per time,
 /// at every grid time would take hours). Throws cavoid::invalid_argument for a bad window or
 /// step, or more than 10000000 grid times (the limit of best_in).
 PcRestitutionPlan plan_pc_best_time_by_total(const ExactAvoidancePlanner& planner, const BurnWindow& window,
