@@ -11,6 +11,7 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/burn_time_search.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/roots.hpp"
 
@@ -617,39 +618,13 @@ MultiAvoidanceBurn MultiConjunctionPlanner::best_in(const BurnWindow& window, do
   window.validate();
   detail::require_positive("burn-time step [s]", step_s);
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
-  const double h = std::min(step_s, shortest_period_s() / 32.0);
-  constexpr double max_grid_points = 1e7;
-  const double wanted = std::ceil(window.length_s() / h);
-  if (!(wanted <= max_grid_points))
-    throw invalid_argument("--step-s = " + detail::format_value(step_s) + " s over a window of " +
-                           detail::format_value(window.length_s()) + " s implies " + detail::format_value(wanted) +
-                           " burn times to scan, more than the limit of 10000000 rows");
-  const long count = std::max(1L, static_cast<long>(wanted));
-  auto time_at = [&](long i) {
-    return window.t_min_before_tca_s + window.length_s() * static_cast<double>(i) / static_cast<double>(count);
-  };
+  const BurnTimeScan scan = burn_time_scan(window, step_s, shortest_period_s());
   auto score = [](const MultiAvoidanceBurn& b) {
     return b.status == AvoidanceStatus::ok || b.status == AvoidanceStatus::not_needed ? b.dv_norm_mps : inf;
   };
-  MultiAvoidanceBurn best = plan_at(time_at(0));
-  if (best.status == AvoidanceStatus::not_needed) return best;
-  long best_i = 0;
-  for (long i = 1; i <= count; ++i) {
-    MultiAvoidanceBurn b = plan_at(time_at(i));
-    if (score(b) < score(best)) best = std::move(b), best_i = i;
-  }
-  if (!std::isfinite(score(best))) return best;
-  const double lo = time_at(std::max(0L, best_i - 1)), hi = time_at(std::min(count, best_i + 1));
-  MinimiseTolerance tol;
-  tol.relative_x = 1e-10;
-  const MinimiseResult m = golden_section_minimise(
-      [&](double t) {
-        const double f = score(plan_at(t));
-        return std::isfinite(f) ? f : 1e300;
-      },
-      lo, hi, tol);
-  MultiAvoidanceBurn refined = plan_at(m.x);
-  return score(refined) < score(best) ? refined : best;
+  return best_over_burn_times(
+      scan, [&](double t) { return plan_at(t); }, score,
+      [](const MultiAvoidanceBurn& b) { return b.status == AvoidanceStatus::not_needed; });
 }
 
 }  // namespace cavoid

@@ -21,9 +21,8 @@ double PropellantModel::propellant_kg(double dv_mps) const {
   return propellant_from_initial_mass_kg(dv_mps, thruster.exhaust_velocity_max_mps(), mass_kg);
 }
 
-void sweep_avoidance(const ExactAvoidancePlanner& planner, const BurnWindow& window, double step_s,
-                     const std::optional<PropellantModel>& propellant,
-                     const std::function<void(const AvoidanceSweepRow&)>& row) {
+void for_each_sweep_time(const BurnWindow& window, double step_s, const std::optional<PropellantModel>& propellant,
+                         const char* reference, const std::function<void(double)>& at) {
   window.validate("--from-h/--to-h");
   detail::require_positive("burn-time step (--step-s) [s]", step_s);
   if (propellant) detail::require_positive("spacecraft mass (--mass-kg) [kg]", propellant->mass_kg);
@@ -33,22 +32,29 @@ void sweep_avoidance(const ExactAvoidancePlanner& planner, const BurnWindow& win
   const double rows = std::floor((from - to) / step_s) + 1.0;
   if (!(rows <= static_cast<double>(max_sweep_points)))
     throw invalid_argument("--step-s = " + detail::format_value(step_s) + " s over --from-h/--to-h (" +
-                           detail::format_value(from) + " s to " + detail::format_value(to) +
-                           " s before TCA) implies " + detail::format_value(rows) +
-                           " burn times, more than the limit of " + std::to_string(max_sweep_points) + " rows");
+                           detail::format_value(from) + " s to " + detail::format_value(to) + " s before " + reference +
+                           ") implies " + detail::format_value(rows) + " burn times, more than the limit of " +
+                           std::to_string(max_sweep_points) + " rows");
   if (from > to && !(from - step_s < from))
     throw invalid_argument("--step-s = " + detail::format_value(step_s) +
                            " s is below the resolution of a burn time of " + detail::format_value(from) + " s");
   for (long i = 0;; ++i) {
     const double t = std::max(to, from - static_cast<double>(i) * step_s);
-    AvoidanceSweepRow r;
-    r.burn = planner.plan_at(t);
-    if (propellant && (r.burn.status == AvoidanceStatus::ok || r.burn.status == AvoidanceStatus::uncertified ||
-                       r.burn.status == AvoidanceStatus::not_needed))
-      r.propellant_kg = propellant->propellant_kg(r.burn.dv_norm_mps);
-    row(r);
+    at(t);
     if (t <= to) break;
   }
+}
+
+void sweep_avoidance(const ExactAvoidancePlanner& planner, const BurnWindow& window, double step_s,
+                     const std::optional<PropellantModel>& propellant,
+                     const std::function<void(const AvoidanceSweepRow&)>& row) {
+  for_each_sweep_time(window, step_s, propellant, "TCA", [&](double t) {
+    AvoidanceSweepRow r;
+    r.burn = planner.plan_at(t);
+    if (propellant && r.burn.status != AvoidanceStatus::failed)
+      r.propellant_kg = propellant->propellant_kg(r.burn.dv_norm_mps);
+    row(r);
+  });
 }
 
 }  // namespace cavoid

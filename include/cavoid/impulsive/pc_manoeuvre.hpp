@@ -32,6 +32,14 @@ struct PropellantModel {
   double propellant_kg(double dv_mps) const;
 };
 
+/// The burn times of a sweep, each handed to `at`: from window.t_max_before_tca_s down to
+/// t_min in steps of step_s (the last step may be shorter; a fixed window gives one time).
+/// Throws cavoid::invalid_argument, before any work, for a bad window, step or mass, for more
+/// than max_sweep_points times, or a step below the resolution of the burn time; `reference`
+/// ("TCA", "the earliest TCA") names what the times count back from in the messages.
+void for_each_sweep_time(const BurnWindow& window, double step_s, const std::optional<PropellantModel>& propellant,
+                         const char* reference, const std::function<void(double)>& at);
+
 /// One burn time of a sweep: the exact burn, and the propellant if a model is given.
 struct AvoidanceSweepRow {
   AvoidanceBurn burn;
