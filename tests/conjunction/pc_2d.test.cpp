@@ -148,8 +148,8 @@ TEST_CASE("the periodic trapezoid and adaptive Gauss-Kronrod agree on random geo
   gauss_kronrod_only.max_trapezoid_nodes = 0;
   int trapezoid = 0, cases = 0;
   for (int i = 0; i < 3000; ++i) {
-    const double sx = std::pow(10.0, -1.0 + 5.0 * unit(rng));  // 0.1 m .. 10 km
-    const double sy = sx / std::pow(10.0, 3.0 * unit(rng));    // aspect 1 .. 1000
+    const double sx = std::pow(10.0, -1.0 + 5.0 * unit(rng));        // 0.1 m .. 10 km
+    const double sy = sx / std::pow(10.0, 3.0 * unit(rng));          // aspect 1 .. 1000
     const double hbr = sy * std::pow(10.0, -3.0 + 5.0 * unit(rng));  // 1e-3 .. 100 sigma_y
     const double angle = constants::pi * unit(rng);
     // Miss up to ~12 sigma along each axis (Pc down to ~1e-30 and below).
