@@ -2,6 +2,7 @@
 // The return-to-reference options shared by cavoid-sweep and cavoid-cdm plan
 // (--restitution-after-h, --restitution-within-h, --optimise-total) and their checks.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -54,7 +55,18 @@ inline ReturnWindow checked_return_window(const RestitutionOptionInputs& in) {
   if (!(*in.within_h > 0.0))
     throw invalid_argument("--restitution-within-h " + typed_value(in.within, *in.within_h) +
                            " gives an empty return window: both return burns must fit in it, so it must be > 0");
-  return ReturnWindow::after_within(*in.after_h * 3600.0, *in.within_h * 3600.0);
+  const ReturnWindow w = ReturnWindow::after_within(*in.after_h * 3600.0, *in.within_h * 3600.0);
+  if (!std::isfinite(w.start_after_tca_s))
+    throw invalid_argument("--restitution-after-h " + typed_value(in.after, *in.after_h) +
+                           " is too large: the return's start in seconds after TCA is not a finite number");
+  if (!std::isfinite(w.end_after_tca_s))
+    throw invalid_argument("--restitution-within-h " + typed_value(in.within, *in.within_h) +
+                           " is too large: the return's end in seconds after TCA is not a finite number");
+  if (!(w.end_after_tca_s > w.start_after_tca_s))
+    throw invalid_argument("--restitution-within-h " + typed_value(in.within, *in.within_h) +
+                           " is too short to be told apart from --restitution-after-h " +
+                           typed_value(in.after, *in.after_h) + " in double precision: the window must be longer");
+  return w;
 }
 
 /// Throws cavoid::invalid_argument naming --restitution-within-h when the window needs more

@@ -154,6 +154,12 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(restitution_negative_window 2 "--restitution-within-h -3 gives an empty return window"
     --restitution-after-h 1 --restitution-within-h -3 --out r.csv)
   cavoid_cli_test(restitution_nan 2 "'nan' is not finite" --restitution-after-h nan --restitution-within-h 1 --out r.csv)
+  cavoid_cli_test(restitution_after_overflows 2 "--restitution-after-h 1e308 is too large"
+    --restitution-after-h 1e308 --restitution-within-h 12 --out r.csv)
+  cavoid_cli_test(restitution_within_overflows 2 "--restitution-within-h 1e308 is too large"
+    --restitution-after-h 1 --restitution-within-h 1e308 --out r.csv)
+  cavoid_cli_test(restitution_within_unresolvable 2 "--restitution-within-h 1e-300 is too short"
+    --restitution-after-h 1 --restitution-within-h 1e-300 --out r.csv)
   cavoid_cli_test(restitution_after_alone 2 "--restitution-after-h requires --restitution-within-h"
     --restitution-after-h 1 --out r.csv)
   cavoid_cli_test(optimise_total_alone 2 "--optimise-total requires --restitution-after-h" --optimise-total --out r.csv)
