@@ -84,10 +84,9 @@ set_target_properties(cavoid PROPERTIES
   POSITION_INDEPENDENT_CODE ON EXPORT_NAME cavoid)
 cavoid_target_options(cavoid)
 
-# The repository is cloned beside shared/ (CI copies it there too); the tests and
-# benchmarks read its real and reference CDMs. A work tree elsewhere can point at it.
-set(CAVOID_SHARED_CDM_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cdm" CACHE PATH
-  "Directory of the shared CDM test data (alfano-2009/, cara-pc/)")
+# The CDMs the tests, benchmarks and docs use live in the repository (data/cdm/README.md
+# gives each file's source and licence).
+set(CAVOID_CDM_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cdm")
 
 if(CAVOID_BUILD_APPS)
   add_subdirectory(apps)

@@ -17,10 +17,10 @@ cavoid_target_options(cavoid-bench-quadrature)
 
 add_executable(cavoid-bench-conjunction bench_conjunction.cpp)
 target_link_libraries(cavoid-bench-conjunction PRIVATE cavoid::cavoid)
-target_compile_definitions(cavoid-bench-conjunction PRIVATE CAVOID_SHARED_CDM_DIR="${CAVOID_SHARED_CDM_DIR}")
+target_compile_definitions(cavoid-bench-conjunction PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
 cavoid_target_options(cavoid-bench-conjunction)
 
 add_executable(cavoid-bench-restitution bench_restitution.cpp)
 target_link_libraries(cavoid-bench-restitution PRIVATE cavoid::cavoid)
-target_compile_definitions(cavoid-bench-restitution PRIVATE CAVOID_SHARED_CDM_DIR="${CAVOID_SHARED_CDM_DIR}")
+target_compile_definitions(cavoid-bench-restitution PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
 cavoid_target_options(cavoid-bench-restitution)

@@ -305,7 +305,7 @@ int run_text(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dir = CAVOID_SHARED_CDM_DIR;
+  std::string dir = CAVOID_CDM_DATA_DIR;
   bool json = false, quick = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       }
     }
   }
-  failures += bench_pc(argc > 1 ? argv[1] : CAVOID_SHARED_CDM_DIR);
+  failures += bench_pc(argc > 1 ? argv[1] : CAVOID_CDM_DATA_DIR);
   if (failures) {
     std::fprintf(stderr, "bench: %d plans not ok or joint dearer than avoidance-only\n", failures);
     return 1;

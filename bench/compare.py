@@ -163,14 +163,9 @@ def duration(seconds):
     return f"{seconds * 1e3:.3g} ms" if seconds < 1 else f"{seconds:.3g} s"
 
 
-def shared_cdm_dir(build):
-    try:
-        for line in open(os.path.join(build, "CMakeCache.txt")):
-            if line.startswith("CAVOID_SHARED_CDM_DIR:"):
-                return line.split("=", 1)[1].strip()
-    except OSError:
-        pass
-    return os.path.join(BENCH_DIR, "..", "..", "shared", "data", "cdm")
+def cdm_data_dir():
+    """The repository's data/cdm."""
+    return os.path.join(BENCH_DIR, "..", "data", "cdm")
 
 
 def published_pc(cdm_dir):
@@ -236,7 +231,7 @@ def conjunction_section(build, quick, problems):
     """Runs cavoid, Orekit and scipy on the shared CDMs; returns the markdown section."""
     sys.path.insert(0, BENCH_DIR)
     from scipy_min_dv import pc_foster  # noqa: E402
-    cdm_dir = shared_cdm_dir(build)
+    cdm_dir = cdm_data_dir()
     load0 = os.getloadavg()
     flag = ["--quick"] if quick else []
     with tempfile.TemporaryDirectory() as tmp:

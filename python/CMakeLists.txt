@@ -63,9 +63,6 @@ if(CAVOID_BUILD_TESTS)
     set(skip_cmd TRUE)
   endif()
   set(test_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
-  if(CAVOID_SHARED_CDM_DIR)  # tests/CMakeLists.txt's cache entry: the shared CDMs
-    list(APPEND test_env "CAVOID_SHARED_CDM_DIR=${CAVOID_SHARED_CDM_DIR}")
-  endif()
   if(TARGET cavoid-sweep)  # the CSV cross-check against the C++ CLI
     list(APPEND test_env "CAVOID_SWEEP_EXE=$<TARGET_FILE:cavoid-sweep>")
   endif()

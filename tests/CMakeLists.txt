@@ -43,10 +43,9 @@ target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # NLopt directly too: tests check closed forms against an NLopt solution of the same problem.
 target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2 ${CAVOID_NLOPT_TARGET})
 cavoid_target_options(cavoid_tests)
-# CAVOID_SHARED_CDM_DIR (top-level CMakeLists.txt): tests that need its CDMs skip with a
-# warning if the directory is missing.
-target_compile_definitions(cavoid_tests PRIVATE CAVOID_SHARED_CDM_DIR="${CAVOID_SHARED_CDM_DIR}"
-  CAVOID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# CAVOID_CDM_DATA_DIR (top-level CMakeLists.txt): the repository's data/cdm, real CDMs and
+# fixtures alike; no test is skipped for want of data.
+target_compile_definitions(cavoid_tests PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
 catch_discover_tests(cavoid_tests)
 
 # ---- Layering: the include rule of docs/architecture.md, and a fixture that breaks it ----
@@ -183,9 +182,9 @@ if(CAVOID_BUILD_APPS)
   endif()
 
   # ---- cavoid-cdm: every failure exits non-zero, names the problem, writes nothing ----
-  set(cdm_bad ${CMAKE_CURRENT_SOURCE_DIR}/data/cdm/bad)
-  set(cdm_real ${CAVOID_SHARED_CDM_DIR}/cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm)
-  set(cdm_alfano ${CAVOID_SHARED_CDM_DIR}/alfano-2009/AlfanoTestCase01.cdm)
+  set(cdm_bad ${CAVOID_CDM_DATA_DIR}/fixtures/bad)
+  set(cdm_real ${CAVOID_CDM_DATA_DIR}/cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm)
+  set(cdm_alfano ${CAVOID_CDM_DATA_DIR}/alfano-2009/AlfanoTestCase01.cdm)
   function(cdm_cli_test name expect_exit expect_text)
     cavoid_cli_test_of(cavoid-cdm ${name} ${expect_exit} "${expect_text}" ${ARGN})
   endfunction()
@@ -291,8 +290,8 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_keeps_output(bad_option 2 "--max-pc" plan ${cdm_real} --max-pc 2 --out @OUT@)
   cdm_cli_keeps_output(no_hbr 2 "no hard-body radius" plan ${cdm_bad}/no_hbr.cdm --out @OUT@)
   # plan with several CDMs of the same manoeuvring object (synthetic copies of cdm_real with
-  # another secondary and a later TCA; tests/data/cdm/several).
-  set(cdm_several ${CMAKE_CURRENT_SOURCE_DIR}/data/cdm/several)
+  # another secondary and a later TCA; data/cdm/fixtures/several).
+  set(cdm_several ${CAVOID_CDM_DATA_DIR}/fixtures/several)
   set(cdm_pair ${cdm_real} ${cdm_several}/second_secondary.cdm)
   cdm_cli_test(plan_several_columns 0 "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,certified_global,dv_lower_bound_mps,pc_after_1,pc_after_2" plan ${cdm_pair} --from-h 6 --to-h 6)
   cdm_cli_test(plan_several_propellant_columns 0 "miss_after_m,status,propellant_kg,certified_global,dv_lower_bound_mps,pc_after_1,pc_after_2" plan ${cdm_pair} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500)

@@ -1,9 +1,8 @@
 """CDM reading and writing: the repository's XML message, a KVN round trip, SI conversion
-and the relative state checked in NumPy, errors; and every shared CDM (../shared/data/cdm,
-or CAVOID_SHARED_CDM_DIR) against CARA's expected.csv where that data is present."""
+and the relative state checked in NumPy, errors; and every CDM of the repository's data/cdm
+against CARA's expected.csv."""
 
 import csv
-import os
 import pathlib
 
 import numpy as np
@@ -12,10 +11,8 @@ import pytest
 import cavoid
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-XML = ROOT / "tests" / "data" / "cdm" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
-SHARED = pathlib.Path(os.environ.get("CAVOID_SHARED_CDM_DIR", ROOT.parent / "shared" / "data" / "cdm"))
-needs_shared = pytest.mark.skipif(not (SHARED / "cara-pc" / "expected.csv").is_file(),
-                                  reason=f"shared CDM data not at {SHARED} (set CAVOID_SHARED_CDM_DIR)")
+XML = DATA / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
+DATA = ROOT / "data" / "cdm"
 # expected.csv prints MissDist_m to 15 significant digits.
 PRINTED_REL = 1e-12
 
@@ -74,16 +71,15 @@ def test_errors():
 
 
 def cara_rows():
-    with open(SHARED / "cara-pc" / "expected.csv", newline="") as f:
+    with open(DATA / "cara-pc" / "expected.csv", newline="") as f:
         return list(csv.DictReader(f))
 
 
-@needs_shared
 def test_shared_cdms_against_cara_miss_distance():
     rows = cara_rows()
     assert len(rows) == 11
     for row in rows:
-        conj = cavoid.read_conjunction(str(SHARED / "cara-pc" / row["file"]))
+        conj = cavoid.read_conjunction(str(DATA / "cara-pc" / row["file"]))
         miss = np.linalg.norm(conj.object1.r_m - conj.object2.r_m)
         speed = np.linalg.norm(conj.object1.v_mps - conj.object2.v_mps)
         assert miss == pytest.approx(float(row["MissDist_m"]), rel=PRINTED_REL), row["file"]
@@ -91,9 +87,8 @@ def test_shared_cdms_against_cara_miss_distance():
         assert conj.hbr_comment_m == float(row["HBR_m"])
 
 
-@needs_shared
 def test_every_shared_cdm_round_trips():
-    files = sorted(SHARED.glob("*/*.cdm"))
+    files = sorted([*DATA.glob("cara-pc/*.cdm"), *DATA.glob("alfano-2009/*.cdm")])
     assert len(files) >= 20
     for path in files:
         cdm = cavoid.read_cdm_file(str(path))

@@ -11,8 +11,9 @@ import pytest
 import cavoid
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-FIRST = ROOT / "tests" / "data" / "cdm" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
-SECOND = ROOT / "tests" / "data" / "cdm" / "several" / "second_secondary.cdm"
+DATA = ROOT / "data" / "cdm"
+FIRST = DATA / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
+SECOND = DATA / "fixtures" / "several" / "second_secondary.cdm"
 MAX_PC = 1e-4
 SAME_BURN_REL = 1e-12  # one conjunction: the very same certified planner underneath
 

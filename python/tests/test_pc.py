@@ -3,7 +3,6 @@ quadrature of the Gaussian over the disk, the vectorised kernel against single c
 exact planner against NLopt on the PcCriterion, and the burn checked in NumPy."""
 
 import csv
-import os
 import pathlib
 
 import numpy as np
@@ -12,10 +11,8 @@ import pytest
 import cavoid
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-XML = ROOT / "tests" / "data" / "cdm" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
-SHARED = pathlib.Path(os.environ.get("CAVOID_SHARED_CDM_DIR", ROOT.parent / "shared" / "data" / "cdm"))
-needs_shared = pytest.mark.skipif(not (SHARED / "cara-pc" / "expected.csv").is_file(),
-                                  reason=f"shared CDM data not at {SHARED} (set CAVOID_SHARED_CDM_DIR)")
+XML = DATA / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
+DATA = ROOT / "data" / "cdm"
 # CARA: its values vary by about 1e-8 relative between MATLAB versions (cara-pc/README).
 CARA_REL = 1e-8
 # The NumPy midpoint rule below (800 x 800 polar cells over a 10 m disk in a ~100 m
@@ -69,12 +66,11 @@ def test_kernel_vectorised_equals_single_calls(conj):
         cavoid.pc_2d(g.miss_m, g.covariance_m2, -1.0)
 
 
-@needs_shared
 def test_cara_expected_pc():
-    with open(SHARED / "cara-pc" / "expected.csv", newline="") as f:
+    with open(DATA / "cara-pc" / "expected.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     for row in rows:
-        conj = cavoid.read_conjunction(str(SHARED / "cara-pc" / row["file"]))
+        conj = cavoid.read_conjunction(str(DATA / "cara-pc" / row["file"]))
         hbr = cavoid.resolve_hard_body_radius(conj).hbr_m
         noadj = cavoid.conjunction_pc(conj, hbr, cavoid.MissConvention.cara_pc_circle)
         tca = cavoid.conjunction_pc(conj, hbr, cavoid.MissConvention.projected)

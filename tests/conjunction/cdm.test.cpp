@@ -25,12 +25,14 @@ namespace {
 
 const char* const fixture_name = "fixture.cdm";
 
+/// The real and reference CDMs of data/cdm (CARA's and Alfano's; not the fixtures).
 std::vector<fs::path> shared_cdm_files() {
   std::vector<fs::path> files;
-  const fs::path root(CAVOID_SHARED_CDM_DIR);
-  if (!fs::is_directory(root)) return files;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.is_regular_file() && e.path().extension() == ".cdm") files.push_back(e.path());
+  const fs::path root(CAVOID_CDM_DATA_DIR);
+  for (const char* set : {"cara-pc", "alfano-2009"}) {
+    for (const auto& e : fs::directory_iterator(root / set)) {
+      if (e.is_regular_file() && e.path().extension() == ".cdm") files.push_back(e.path());
+    }
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -129,10 +131,7 @@ std::string at(const std::string& text, const std::string& key, int occurrence =
 
 TEST_CASE("every CDM in the shared data reads, and its states give its MISS_DISTANCE", "[cdm]") {
   const auto files = shared_cdm_files();
-  if (files.empty()) {
-    WARN("no CDMs in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
+  REQUIRE(!files.empty());
   CHECK(files.size() == 22);  // 11 Alfano + 11 CARA
   for (const auto& f : files) {
     INFO(f.string());
@@ -161,10 +160,7 @@ TEST_CASE("every CDM in the shared data reads, and its states give its MISS_DIST
 
 TEST_CASE("CARA's CDMs: the RTN relative state in the file is the states' (frames and units agree)", "[cdm]") {
   const auto files = shared_cdm_files();
-  if (files.empty()) {
-    WARN("no CDMs in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
+  REQUIRE(!files.empty());
   int checked = 0;
   for (const auto& f : files) {
     if (f.parent_path().filename() != "cara-pc") continue;
@@ -187,11 +183,8 @@ TEST_CASE("CARA's CDMs: the RTN relative state in the file is the states' (frame
 }
 
 TEST_CASE("CARA's CDMs: HBR, miss distance and relative speed are CARA's (expected.csv)", "[cdm]") {
-  const fs::path csv = fs::path(CAVOID_SHARED_CDM_DIR) / "cara-pc/expected.csv";
-  if (!fs::exists(csv)) {
-    WARN("no " << csv << ": skipped");
-    return;
-  }
+  const fs::path csv = fs::path(CAVOID_CDM_DATA_DIR) / "cara-pc/expected.csv";
+  REQUIRE(fs::exists(csv));
   std::istringstream in(slurp(csv));
   std::string row;
   std::getline(in, row);
@@ -220,11 +213,8 @@ TEST_CASE("CARA's CDMs: HBR, miss distance and relative speed are CARA's (expect
 }
 
 TEST_CASE("spot values of two real CDMs, read by eye from the files", "[cdm]") {
-  const fs::path root(CAVOID_SHARED_CDM_DIR);
-  if (!fs::is_directory(root)) {
-    WARN("no CDMs in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
+  const fs::path root(CAVOID_CDM_DATA_DIR);
+  REQUIRE(fs::is_directory(root));
   SECTION("CARA, METOP-B against FENGYUN 1C DEB") {
     const Cdm cdm =
         read_cdm_file((root / "cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm").string());
@@ -301,18 +291,14 @@ TEST_CASE("spot values of two real CDMs, read by eye from the files", "[cdm]") {
 
 TEST_CASE("the XML twin of a CARA CDM reads exactly as the KVN", "[cdm]") {
   const fs::path kvn =
-      fs::path(CAVOID_SHARED_CDM_DIR) / "cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm";
+      fs::path(CAVOID_CDM_DATA_DIR) / "cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm";
   const fs::path xml =
-      fs::path(CAVOID_TEST_DATA_DIR) / "cdm/000038771_conj_000030802_20201216_182131_20201215_171306.xml";
+      fs::path(CAVOID_CDM_DATA_DIR) / "fixtures/xml/000038771_conj_000030802_20201216_182131_20201215_171306.xml";
   const Cdm from_xml = read_cdm_file(xml.string());
   CHECK(from_xml.object1.object_name == "METOP-B");
   CHECK(from_xml.object2.covariance(5, 5) > 0);
   CHECK(*from_xml.hbr_comment_m == 10.0);
   CHECK(from_xml.warnings.empty());
-  if (!fs::exists(kvn)) {
-    WARN("no " << kvn << ": the comparison with the KVN is skipped");
-    return;
-  }
   const Cdm from_kvn = read_cdm_file(kvn.string());
   CHECK(from_xml == from_kvn);
   const Conjunction a = conjunction_from_cdm(from_xml), b = conjunction_from_cdm(from_kvn);
@@ -700,7 +686,7 @@ TEST_CASE("bad CDMs are rejected with the file, the line and the key", "[cdm]") 
   }
   SECTION("a missing file is an io_error") {
     CHECK_THROWS_AS(read_cdm_file("/nonexistent/dir/x.cdm"), cavoid::io_error);
-    CHECK_THROWS_AS(read_cdm_file(CAVOID_TEST_DATA_DIR), cavoid::io_error);
+    CHECK_THROWS_AS(read_cdm_file(CAVOID_CDM_DATA_DIR), cavoid::io_error);
   }
 }
 
@@ -804,7 +790,7 @@ class CdmMutator {
 TEST_CASE("mutated CDMs: the reader returns a finite record or throws invalid_argument", "[cdm][fuzz]") {
   std::vector<std::pair<std::string, std::string>> corpus{{"fixture.cdm", test::cdm_fixture_kvn()}};
   const fs::path xml =
-      fs::path(CAVOID_TEST_DATA_DIR) / "cdm/000038771_conj_000030802_20201216_182131_20201215_171306.xml";
+      fs::path(CAVOID_CDM_DATA_DIR) / "fixtures/xml/000038771_conj_000030802_20201216_182131_20201215_171306.xml";
   corpus.emplace_back("twin.xml", slurp(xml));
   for (const auto& f : shared_cdm_files()) corpus.emplace_back(f.filename().string(), slurp(f));
   // A few thousand cases keep this to seconds under the sanitizers too.

@@ -1,5 +1,5 @@
 // 2-D Pc on the shared CDMs against the published values: Alfano (2009) via CARA's unit test,
-// and CARA's own Pc for 11 real conjunctions (../shared/data/cdm, see its READMEs).
+// and CARA's own Pc for 11 real conjunctions (data/cdm, see its READMEs).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -25,7 +25,7 @@ constexpr double cara_rel = 1e-8;
 /// MissDist_m and Vrel_mps of expected.csv are printed to 15 significant digits.
 constexpr double cara_printed_rel = 1e-12;
 
-const fs::path data_dir(CAVOID_SHARED_CDM_DIR);
+const fs::path data_dir(CAVOID_CDM_DATA_DIR);
 
 struct CaraRow {
   std::string file;

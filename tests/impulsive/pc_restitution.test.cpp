@@ -33,7 +33,7 @@ const char* const cdm_name = "cara-pc/000038771_conj_000030802_20201216_182131_2
 constexpr double max_pc = 1e-4;
 const ReturnWindow window = ReturnWindow::after_within(0.5 * 3600, 12 * 3600.0);
 
-/// The real CDM's problem and planner, or nullptr (with a warning) without the shared data.
+/// The real CDM's problem and planner (data/cdm/cara-pc).
 struct RealConjunction {
   Conjunction conjunction;
   std::unique_ptr<AvoidanceProblem> problem;
@@ -41,8 +41,8 @@ struct RealConjunction {
 };
 
 std::unique_ptr<RealConjunction> real_conjunction(double threshold = max_pc) {
-  const std::filesystem::path path = std::filesystem::path(CAVOID_SHARED_CDM_DIR) / cdm_name;
-  if (!std::filesystem::exists(path)) return nullptr;
+  const std::filesystem::path path = std::filesystem::path(CAVOID_CDM_DATA_DIR) / cdm_name;
+  REQUIRE(std::filesystem::exists(path));
   auto r = std::make_unique<RealConjunction>();
   r->conjunction = read_conjunction(path.string());
   const double hbr = resolve_hard_body_radius(r->conjunction, std::nullopt).hbr_m;
@@ -97,10 +97,6 @@ double brute_force_total(const AvoidanceProblem& p, double t, std::uint64_t seed
 TEST_CASE("Pc restitution plans bring the state to zero under CVODE and keep Pc at TCA below the threshold",
           "[impulsive][restitution][avoidance][cvode]") {
   const auto real = real_conjunction();
-  if (!real) {
-    WARN("no " << cdm_name << " in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
   for (double lead_h : {24.0, 1.0}) {
     const PcRestitutionPlan alone = plan_pc_avoidance_then_return(*real->planner, lead_h * 3600, window);
     const PcRestitutionPlan joint = plan_pc_minimum_total(*real->planner, lead_h * 3600, window);
@@ -115,10 +111,6 @@ TEST_CASE("Pc restitution plans bring the state to zero under CVODE and keep Pc 
 TEST_CASE("the Pc joint optimum meets the threshold and never costs more than avoidance-only plus its return",
           "[impulsive][restitution][avoidance]") {
   const auto real = real_conjunction();
-  if (!real) {
-    WARN("no " << cdm_name << " in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
   for (double lead_h : {72.0, 24.0, 6.0, 1.0}) {
     const double t = lead_h * 3600;
     const PcRestitutionPlan alone = plan_pc_avoidance_then_return(*real->planner, t, window);
@@ -144,10 +136,6 @@ TEST_CASE("the Pc joint optimum meets the threshold and never costs more than av
 
 TEST_CASE("the Pc joint optimum matches an independent brute force over directions", "[impulsive][restitution]") {
   const auto real = real_conjunction();
-  if (!real) {
-    WARN("no " << cdm_name << " in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
   std::uint64_t seed = 20261214;
   for (double lead_h : {24.0, 1.0}) {
     const double t = lead_h * 3600;
@@ -162,10 +150,6 @@ TEST_CASE("the Pc joint optimum matches an independent brute force over directio
 
 TEST_CASE("Pc restitution when no burn is needed, and bad input", "[impulsive][restitution][errors]") {
   const auto real = real_conjunction(1e-2);  // Pc 1.6e-3 is already below 1e-2
-  if (!real) {
-    WARN("no " << cdm_name << " in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
   const PcRestitutionPlan p = plan_pc_minimum_total(*real->planner, 3600.0, window);
   CHECK(p.status == SolveStatus::ok);
   CHECK(p.burn.status == AvoidanceStatus::not_needed);
@@ -185,10 +169,6 @@ TEST_CASE("Pc restitution when no burn is needed, and bad input", "[impulsive][r
 
 TEST_CASE("the burn time of least total is no dearer than any time of its scan", "[impulsive][restitution]") {
   const auto real = real_conjunction();
-  if (!real) {
-    WARN("no " << cdm_name << " in " << CAVOID_SHARED_CDM_DIR << ": skipped");
-    return;
-  }
   const BurnWindow burns{2 * 3600.0, 6 * 3600.0};  // the total swings by 2x with the orbit phase here
   const PcRestitutionPlan best = plan_pc_best_time_by_total(*real->planner, burns, 60.0, window);
   REQUIRE(best.status == SolveStatus::ok);
