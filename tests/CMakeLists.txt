@@ -38,7 +38,8 @@ add_executable(cavoid_tests
   numerics/quadrature.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp
-  relative/cw_rendezvous.test.cpp)
+  relative/cw_rendezvous.test.cpp
+  relative/linear_transition_model.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # NLopt directly too: tests check closed forms against an NLopt solution of the same problem.
 target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2 ${CAVOID_NLOPT_TARGET})

@@ -195,7 +195,7 @@ class KeplerState:
         ...
 class LinearTransitionModel:
     """
-    Linear relative-motion model for a planner: r_tca = B(t) dv for one impulse dv [m/s] given t seconds before TCA. Subclass it in Python and override name, position_from_impulse, position_from_impulse_rate and time_scale_s to plan with your own dynamics.
+    Linear relative-motion model for a planner: r_tca = B(t) dv for one impulse dv [m/s] given t seconds before TCA (and v_tca = D(t) dv). Subclass it in Python and override name, position_from_impulse, position_from_impulse_rate, velocity_from_impulse and time_scale_s to plan with your own dynamics.
     """
     def __init__(self) -> None:
         ...
@@ -208,6 +208,10 @@ class LinearTransitionModel:
     def position_from_impulse_rate(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
         """
         dB/dt (dimensionless), (3, 3).
+        """
+    def velocity_from_impulse(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        D(t) (dimensionless), (3, 3): inertial velocity change at TCA [m/s] per unit impulse [m/s], on the axes of position_from_impulse.
         """
     def time_scale_s(self) -> float:
         """

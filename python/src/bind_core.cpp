@@ -246,14 +246,17 @@ void bind_models(py::module_& m) {
   py::class_<LinearTransitionModel, PyLinearTransitionModel>(
       m, "LinearTransitionModel",
       "Linear relative-motion model for a planner: r_tca = B(t) dv for one impulse dv [m/s] given t seconds before "
-      "TCA. Subclass it in Python and override name, position_from_impulse, position_from_impulse_rate and "
-      "time_scale_s to plan with your own dynamics.")
+      "TCA (and v_tca = D(t) dv). Subclass it in Python and override name, position_from_impulse, "
+      "position_from_impulse_rate, velocity_from_impulse and time_scale_s to plan with your own dynamics.")
       .def(py::init<>())
       .def("name", &LinearTransitionModel::name)
       .def("position_from_impulse", &LinearTransitionModel::position_from_impulse, py::arg("t_before_tca_s"),
            "B(t) [s], (3, 3): position at TCA [m] per unit impulse [m/s].")
       .def("position_from_impulse_rate", &LinearTransitionModel::position_from_impulse_rate, py::arg("t_before_tca_s"),
            "dB/dt (dimensionless), (3, 3).")
+      .def("velocity_from_impulse", &LinearTransitionModel::velocity_from_impulse, py::arg("t_before_tca_s"),
+           "D(t) (dimensionless), (3, 3): inertial velocity change at TCA [m/s] per unit impulse [m/s], on the "
+           "axes of position_from_impulse.")
       .def("time_scale_s", &LinearTransitionModel::time_scale_s, "Time scale of B(t) [s] (CW: 1/n).");
 
   py::class_<CwTransitionModel, LinearTransitionModel>(

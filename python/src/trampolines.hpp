@@ -124,6 +124,10 @@ class PyLinearTransitionModel : public LinearTransitionModel, public PendingErro
     return call<Matrix3d>(static_cast<const LinearTransitionModel*>(this), "position_from_impulse_rate",
                           "a 3x3 float array", nullptr, t);
   }
+  Matrix3d velocity_from_impulse(double t) const override {
+    return call<Matrix3d>(static_cast<const LinearTransitionModel*>(this), "velocity_from_impulse",
+                          "a 3x3 float array", nullptr, t);
+  }
   double time_scale_s() const override {
     return call<double>(static_cast<const LinearTransitionModel*>(this), "time_scale_s", "a float", nullptr);
   }

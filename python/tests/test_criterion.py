@@ -114,6 +114,10 @@ class PyCw(cavoid.LinearTransitionModel):
     def position_from_impulse_rate(self, t):
         return np_phi_vv(self.n, t)
 
+    def velocity_from_impulse(self, t):
+        omega = np.array([[0.0, -self.n, 0.0], [self.n, 0.0, 0.0], [0.0, 0.0, 0.0]])
+        return np_phi_vv(self.n, t) + omega @ np_phi_rv(self.n, t)
+
     def time_scale_s(self):
         return 1.0 / self.n
 
