@@ -125,8 +125,8 @@ class PyLinearTransitionModel : public LinearTransitionModel, public PendingErro
                           "a 3x3 float array", nullptr, t);
   }
   Matrix3d velocity_from_impulse(double t) const override {
-    return call<Matrix3d>(static_cast<const LinearTransitionModel*>(this), "velocity_from_impulse",
-                          "a 3x3 float array", nullptr, t);
+    return call<Matrix3d>(static_cast<const LinearTransitionModel*>(this), "velocity_from_impulse", "a 3x3 float array",
+                          nullptr, t);
   }
   double time_scale_s() const override {
     return call<double>(static_cast<const LinearTransitionModel*>(this), "time_scale_s", "a float", nullptr);
