@@ -18,8 +18,7 @@ constexpr double linearisation_rel = 1e-5;
 
 }  // namespace
 
-TEST_CASE("CW: the position and inertial velocity change at TCA match two-body motion to first order",
-          "[cw][model]") {
+TEST_CASE("CW: the position and inertial velocity change at TCA match two-body motion to first order", "[cw][model]") {
   const double mu = constants::wgs84_earth_mu_m3ps2, a = 7000e3;
   const CwTransitionModel model(CircularOrbit{a, mu});
   const double v_circ = std::sqrt(mu / a);
