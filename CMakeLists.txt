@@ -40,10 +40,12 @@ add_library(cavoid
   src/conjunction/cdm_reader.cpp
   src/conjunction/cdm_values.cpp
   src/conjunction/cdm_writer.cpp
+  src/conjunction/collision_rate.cpp
   src/conjunction/encounter_geometry.cpp
   src/conjunction/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
   src/conjunction/multi_conjunction_avoidance.cpp
+  src/conjunction/nc3d.cpp
   src/conjunction/pc_2d.cpp
   src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp

@@ -24,3 +24,8 @@ add_executable(cavoid-bench-restitution bench_restitution.cpp)
 target_link_libraries(cavoid-bench-restitution PRIVATE cavoid::cavoid)
 target_compile_definitions(cavoid-bench-restitution PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
 cavoid_target_options(cavoid-bench-restitution)
+
+add_executable(cavoid-bench-nc bench_nc.cpp)
+target_link_libraries(cavoid-bench-nc PRIVATE cavoid::cavoid)
+target_compile_definitions(cavoid-bench-nc PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
+cavoid_target_options(cavoid-bench-nc)

@@ -7,10 +7,13 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(cavoid_tests
   astro/conic.test.cpp
+  astro/equinoctial.test.cpp
   conjunction/cdm.test.cpp
+  conjunction/collision_rate.test.cpp
   conjunction/encounter_geometry.test.cpp
   conjunction/exact_avoidance.test.cpp
   conjunction/multi_conjunction_avoidance.test.cpp
+  conjunction/nc3d.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_validation.test.cpp
   conjunction/tca_criterion.test.cpp

@@ -5,3 +5,4 @@
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/astro/conic.hpp"
+#include "cavoid/astro/equinoctial.hpp"

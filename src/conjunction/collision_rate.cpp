@@ -1,0 +1,267 @@
+// Hall's collision rate: equinoctial Gaussians, the peak-overlap linearisation and the
+// unit-sphere flux integral; see collision_rate.hpp.
+#include "cavoid/conjunction/collision_rate.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cavoid/core/constants.hpp"
+#include "cavoid/numerics/quadrature.hpp"
+
+namespace cavoid {
+namespace {
+
+constexpr double two_pi = 2.0 * constants::pi;
+
+Matrix6d symmetrised(const Matrix6d& m) { return 0.5 * (m + m.transpose()); }
+
+/// Inverse and determinant of a symmetric 3x3 matrix with its eigenvalues raised to floor.
+struct ClippedInverse {
+  Matrix3d inverse;
+  double determinant;
+  double min_eigenvalue;
+};
+
+ClippedInverse clipped_inverse(const Matrix3d& a, double floor) {
+  Eigen::SelfAdjointEigenSolver<Matrix3d> es(0.5 * (a + a.transpose()));
+  Vector3d l = es.eigenvalues().cwiseMax(floor);
+  const Matrix3d& v = es.eigenvectors();
+  return {v * l.cwiseInverse().asDiagonal() * v.transpose(), l.prod(), l.minCoeff()};
+}
+
+/// Difference of two angles reduced to (-pi, pi] [rad].
+double angle_difference(double a, double b) { return std::remainder(a - b, two_pi); }
+
+double wrap_two_pi(double a) {
+  a = std::fmod(a, two_pi);
+  return a < 0.0 ? a + two_pi : a;
+}
+
+/// H(s) = exp(-s^2) - sqrt(pi) s erfc(s) >= 0 (Coppola 2012a's flux factor).
+double flux_factor(double s) {
+  const double h = std::exp(-s * s) - std::sqrt(constants::pi) * s * std::erfc(s);
+  return h > 0.0 ? h : 0.0;  // rounding for large s, where H ~ exp(-s^2) / (2 s^2)
+}
+
+}  // namespace
+
+std::optional<EquinoctialGaussian> equinoctial_gaussian(const Vector6d& state, const Matrix6d& covariance_inertial,
+                                                        double mu_m3ps2) {
+  const auto e = equinoctial_from_cartesian(state.head<3>(), state.tail<3>(), mu_m3ps2);
+  if (!e) return std::nullopt;
+  const EquinoctialPropagation p = propagate_equinoctial(*e, 0.0, mu_m3ps2);
+  const Matrix6d k = p.jacobian.inverse();
+  EquinoctialGaussian g;
+  g.mean = *e;
+  g.covariance = symmetrised(k * symmetrised(covariance_inertial) * k.transpose());
+  g.state = state;
+  return g;
+}
+
+LinearisedEncounter linearise_encounter(double t_s, const EquinoctialGaussian& object1,
+                                        const EquinoctialGaussian& object2, double hbr_m, double mu_m3ps2,
+                                        const PeakOverlapOptions& options) {
+  const EquinoctialGaussian* objects[2] = {&object1, &object2};
+  // Expansion centres: epoch elements, the state at t and dX(t)/dE0 there. First the means.
+  EquinoctialElements centre[2];
+  Vector6d xs[2];
+  Matrix6d js[2];
+  for (int i = 0; i < 2; ++i) {
+    centre[i] = objects[i]->mean;
+    const EquinoctialPropagation p = propagate_equinoctial(centre[i], t_s, mu_m3ps2);
+    xs[i] = p.state;
+    js[i] = p.jacobian;
+  }
+  const double floor = std::pow(options.clip_factor * hbr_m, 2);
+  const Matrix3d widen = hbr_m * hbr_m * Matrix3d::Identity();
+
+  // The mean state and covariance of each object at t, linearised about its centre:
+  // x_u = x_s + J_s (E_mean - E_s), P_s = J_s Q J_s^T.
+  Vector6d xu[2];
+  Matrix6d ps[2];
+  auto linearise = [&] {
+    for (int i = 0; i < 2; ++i) {
+      Vector6d de = objects[i]->mean - centre[i];
+      de(5) = angle_difference(objects[i]->mean(5), centre[i](5));
+      xu[i] = xs[i] + js[i] * de;
+      ps[i] = symmetrised(js[i] * objects[i]->covariance * js[i].transpose());
+    }
+  };
+
+  LinearisedEncounter out;
+  Vector3d previous = Vector3d::Zero(), before_previous = Vector3d::Zero();
+  for (int iteration = 0;; ++iteration) {
+    linearise();
+    ClippedInverse ai[2];
+    for (int i = 0; i < 2; ++i) ai[i] = clipped_inverse(ps[i].topLeftCorner<3, 3>(), floor);
+    // Peak of the product of the two position PDFs (H21 Sec. IV).
+    const Matrix3d overlap = (ai[0].inverse + ai[1].inverse).inverse();
+    Vector3d peak = overlap * (ai[0].inverse * xu[0].head<3>() + ai[1].inverse * xu[1].head<3>());
+    if (iteration > options.damping_after) peak = 0.5 * (peak + previous);
+    // Conditional mean velocities at the peak: v_u + B A^-1 (r_p - r_u).
+    Vector3d vp[2];
+    for (int i = 0; i < 2; ++i)
+      vp[i] = xu[i].tail<3>() + ps[i].bottomLeftCorner<3, 3>() * ai[i].inverse * (peak - xu[i].head<3>());
+    for (int i = 0; i < 2; ++i)
+      if (!(0.5 * vp[i].squaredNorm() - mu_m3ps2 / peak.norm() < 0.0)) {
+        out.failure = "unbound orbit";
+        out.iterations = iteration;
+        return out;
+      }
+    bool converged = false;
+    if (iteration > 0) {
+      const Matrix3d metric = (overlap + widen).inverse();
+      const Vector3d step = peak - previous;
+      const double md2 = step.dot(metric * step);
+      // The tolerance relaxes from md2_tolerance to 1e-3 between 25 and 35 iterations, so a
+      // slowly creeping fixed point ends with a point good to a fraction of the HBR sphere.
+      double tol = options.md2_tolerance;
+      if (iteration > 25)
+        tol = std::exp(std::log(options.md2_tolerance) +
+                       std::min(1.0, (iteration - 25) / 10.0) * (std::log(1e-3) - std::log(options.md2_tolerance)));
+      if (md2 <= tol) {
+        converged = true;
+      } else if (iteration > 15) {
+        const Vector3d cycle = peak - before_previous;  // a two-cycle: take the point
+        if (cycle.dot(metric * cycle) <= options.md2_tolerance) converged = true;
+      }
+      if (!converged && iteration >= options.max_iterations) {
+        out.failure = "no convergence";
+        out.iterations = iteration;
+        return out;
+      }
+    }
+    // New expansion centres: the peak with each object's conditional velocity, mapped to
+    // epoch elements (lambda_M moved back by n t).
+    for (int i = 0; i < 2; ++i) {
+      const auto e = equinoctial_from_cartesian(peak, vp[i], mu_m3ps2);
+      if (!e) {
+        out.failure = "unbound orbit";
+        out.iterations = iteration;
+        return out;
+      }
+      centre[i] = *e;
+      centre[i](5) = wrap_two_pi((*e)(5) - (*e)(0) * t_s);
+      xs[i] << peak, vp[i];
+      js[i] = propagate_equinoctial(centre[i], t_s, mu_m3ps2).jacobian;
+    }
+    if (converged) {
+      linearise();
+      out.converged = true;
+      out.iterations = iteration;
+      out.overlap_point_m = peak;
+      out.relative_mean = xu[1] - xu[0];
+      out.relative_covariance = ps[0] + ps[1];
+      return out;
+    }
+    before_previous = previous;
+    previous = peak;
+  }
+}
+
+CollisionRate collision_rate(const Vector6d& mean, const Matrix6d& covariance, double hbr_m,
+                             const CollisionRateOptions& options) {
+  const double r_hbr = hbr_m;
+  const Vector3d ru = mean.head<3>(), vu = mean.tail<3>();
+  const Matrix6d p = symmetrised(covariance);
+  const ClippedInverse ai = clipped_inverse(p.topLeftCorner<3, 3>(), std::pow(options.clip_factor * r_hbr, 2));
+  const Matrix3d b = p.bottomLeftCorner<3, 3>();  // cov(v, r)
+  const Matrix3d bs = b * ai.inverse;
+  Matrix3d csp = p.bottomRightCorner<3, 3>() - bs * b.transpose();
+  csp = 0.5 * (csp + csp.transpose());
+  const double log_norm = -0.5 * std::log(std::pow(two_pi, 3) * ai.determinant);
+
+  CollisionRate out;
+  out.md2 = ru.dot(ai.inverse * ru);
+  out.small_hbr_rate_per_s = constants::pi * r_hbr * r_hbr * std::exp(log_norm - 0.5 * out.md2) * vu.norm();
+  // A lower bound of the Mahalanobis distance over the sphere (triangle inequality in the
+  // metric A^-1): the exponent is referred to it so that the integrand stays O(1).
+  const double md = std::sqrt(out.md2), reach = r_hbr / std::sqrt(ai.min_eigenvalue);
+  const double md2_floor = md > reach ? (md - reach) * (md - reach) : 0.0;
+  // exp(-md2 / 2) underflows for md2 > 1491 (CARA's cut): no rate is representable.
+  if (0.5 * md2_floor - log_norm > 750.0) return out;
+
+  // The integrand has two features: a near-kink of nu where nu0 changes sign (angular width
+  // ~ sigma / |v_u - B A^-1 r_u|, about the great circle perpendicular to that vector), and
+  // the Gaussian's peak towards A^-1 r_u (angular width ~ 1 / sqrt(R |A^-1 r_u|)). The pole
+  // goes along the sharper one: the kink then lies on the equator u = 0, where the integral
+  // is split, or the peak at u = 1, where a break point is put at its width.
+  Vector3d w = vu - bs * ru;
+  const Vector3d g = ai.inverse * ru;
+  const double kappa = r_hbr * g.norm();
+  const double sigma_typical = std::sqrt(std::max(0.0, csp.trace() / 3.0));
+  const double kink_width = w.norm() > 0.0 ? sigma_typical / w.norm() : std::numeric_limits<double>::infinity();
+  const bool pole_at_peak = kappa > 1.0 && 1.0 / std::sqrt(kappa) < kink_width;
+  if (pole_at_peak) w = g;
+  if (!(w.norm() > 0.0)) w = Vector3d::UnitZ();
+  w.normalize();
+  Vector3d e1 = std::abs(w.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  e1 = (e1 - e1.dot(w) * w).normalized();
+  const Vector3d e2 = w.cross(e1);
+
+  int evaluations = 0;
+  auto integrand = [&](const Vector3d& rh) {
+    ++evaluations;
+    const Vector3d dr = r_hbr * rh - ru;
+    const double m = dr.dot(ai.inverse * dr);
+    const double sig2 = rh.dot(csp * rh);
+    const double nu0 = rh.dot(vu + bs * dr);
+    double nu;
+    if (sig2 > 0.0) {
+      const double sig = std::sqrt(sig2);
+      nu = sig / std::sqrt(two_pi) * flux_factor(nu0 / (sig * std::sqrt(2.0)));
+    } else {
+      nu = std::max(0.0, -nu0);  // the sigma -> 0 limit (Coppola 2012a Eq. 39)
+    }
+    return nu * std::exp(-0.5 * (m - md2_floor));
+  };
+  const double inner_tol = 0.1 * options.relative_tolerance;
+  bool inner_converged = true;
+  // Periodic trapezoid rule in the azimuth, doubling the nodes until two levels agree.
+  auto azimuth_integral = [&](double u) {
+    const double s = std::sqrt(std::max(0.0, 1.0 - u * u));
+    auto at = [&](double phi) { return integrand(u * w + s * (std::cos(phi) * e1 + std::sin(phi) * e2)); };
+    int n = 16;
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) sum += at(two_pi * k / n);
+    double value = two_pi * sum / n;
+    while (true) {
+      double added = 0.0;
+      for (int k = 0; k < n; ++k) added += at(two_pi * (k + 0.5) / n);
+      sum += added;
+      n *= 2;
+      const double refined = two_pi * sum / n;
+      const bool settled = std::abs(refined - value) <= inner_tol * std::abs(refined);
+      value = refined;
+      if (settled || refined == 0.0) break;
+      if (n >= 4096) {
+        inner_converged = false;
+        break;
+      }
+    }
+    return value;
+  };
+  QuadratureTolerance tol;
+  tol.relative = options.relative_tolerance;
+  tol.max_subintervals = 200;
+  // Two pieces: for the kink pole the inward half first (u < 0: r_hat against the relative
+  // velocity), then the other with an absolute tolerance from the first; for the peak pole
+  // the peak's cap first.
+  const double split = pole_at_peak ? std::max(-1.0, 1.0 - 20.0 / kappa) : 0.0;
+  const double first_lo = pole_at_peak ? split : -1.0, first_hi = pole_at_peak ? 1.0 : split;
+  const double second_lo = pole_at_peak ? -1.0 : split, second_hi = pole_at_peak ? split : 1.0;
+  const auto inward = integrate_adaptive<detail::GaussKronrod21>(azimuth_integral, first_lo, first_hi, tol);
+  tol.absolute = options.relative_tolerance * std::abs(inward.value);
+  const auto outward = second_lo < second_hi
+                           ? integrate_adaptive<detail::GaussKronrod21>(azimuth_integral, second_lo, second_hi, tol)
+                           : QuadratureResult<double>{0.0, 0.0, 0, 0, QuadratureStatus::converged};
+  out.converged = inward.converged() && outward.converged() && inner_converged;
+  out.evaluations = evaluations;
+  out.rate_per_s = r_hbr * r_hbr * (inward.value + outward.value) * std::exp(log_norm - 0.5 * md2_floor);
+  return out;
+}
+
+}  // namespace cavoid

@@ -1,0 +1,296 @@
+// Hall's 3-D collision expectation; see nc3d.hpp.
+#include "cavoid/conjunction/nc3d.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "cavoid/conjunction/encounter_geometry.hpp"
+#include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/minimise_1d.hpp"
+#include "cavoid/numerics/quadrature.hpp"
+
+namespace cavoid {
+namespace {
+
+constexpr double two_pi = 2.0 * constants::pi;
+
+/// erfc^-1(y) for y in (0, 2) by Newton on erfc (the slope -2/sqrt(pi) exp(-x^2)), from
+/// the asymptotic start sqrt(-ln y) for small y.
+double erfc_inverse(double y) {
+  double x = y < 1.0 ? std::sqrt(-std::log(y)) : 0.0;
+  if (y >= 1.0) return -erfc_inverse(2.0 - y);
+  for (int it = 0; it < 100; ++it) {
+    const double f = std::erfc(x) - y;
+    const double step = f / (-2.0 / std::sqrt(constants::pi) * std::exp(-x * x));
+    x -= step;
+    if (std::abs(step) <= 1e-15 * std::max(1.0, std::abs(x))) break;
+  }
+  return x;
+}
+
+/// 1 + h_z / |h| for the orbit of (r, v): 0 for a retrograde-equatorial orbit.
+double retrograde_measure(const Vector6d& x) {
+  const Vector3d h = x.head<3>().cross(x.tail<3>());
+  return 1.0 + h.z() / h.norm();
+}
+
+}  // namespace
+
+CoppolaBounds coppola_bounds(const Vector3d& r_m, const Vector3d& v_mps, const Matrix3d& covariance_m2, double hbr_m,
+                             double gamma) {
+  CoppolaBounds out;
+  const double speed = v_mps.norm();
+  if (!(speed > 0.0)) {
+    out.tau0_s = -std::numeric_limits<double>::infinity();
+    out.tau1_s = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  // Encounter frame: x along v, y along the miss's part perpendicular to v, z = x cross y.
+  const Vector3d x = v_mps / speed;
+  Vector3d y = r_m - x * x.dot(r_m);
+  if (!(y.norm() > 0.0)) y = (std::abs(x.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY()) - x * x.x();
+  y.normalize();
+  const Vector3d z = x.cross(y);
+  Matrix3d rot;
+  rot.row(0) = x;
+  rot.row(1) = y;
+  rot.row(2) = z;
+  const Matrix3d a = rot * covariance_m2 * rot.transpose();
+  const Vector3d re = rot * r_m;
+  // Coppola 2012b Eqs. (5)-(16): the along-track error conditioned on the cross-track one
+  // has mean b . rho and variance eta^2 - b . w; the sphere of radius R at the origin is
+  // crossed while the along-track offset is within [-R sqrt(1 + b.b), R |b|] of it.
+  const double eta2 = a(0, 0);
+  const Vector2d w = a.block<2, 1>(1, 0);
+  const Matrix2d pc = a.block<2, 2>(1, 1);
+  const Vector2d b = pc.ldlt().solve(w);
+  const double sv2 = std::sqrt(std::max(0.0, 2.0 * (eta2 - b.dot(w))));
+  const double q0 = b.dot(re.tail<2>());
+  const double dmin = -hbr_m * b.norm();
+  const double dmax = hbr_m * std::sqrt(1.0 + b.squaredNorm());
+  const double ac = erfc_inverse(gamma);
+  out.tau0_s = (-ac * sv2 + q0 - dmax) / speed;
+  out.tau1_s = (ac * sv2 + q0 - dmin) / speed;
+  return out;
+}
+
+Matrix6d covariance_rtn_to_inertial(const ConjunctionObject& object) {
+  const Matrix3d m = rtn_to_inertial(object.r_m, object.v_mps);
+  Matrix6d big = Matrix6d::Zero();
+  big.topLeftCorner<3, 3>() = m;
+  big.bottomRightCorner<3, 3>() = m;
+  const Matrix6d p = 0.5 * (object.covariance_rtn + object.covariance_rtn.transpose());
+  return big * p * big.transpose();
+}
+
+Nc3dResult nc3d(const Conjunction& conjunction, double hbr_m, const Nc3dOptions& options) {
+  Vector6d x1, x2;
+  x1 << conjunction.object1.r_m, conjunction.object1.v_mps;
+  x2 << conjunction.object2.r_m, conjunction.object2.v_mps;
+  return nc3d(x1, covariance_rtn_to_inertial(conjunction.object1), x2, covariance_rtn_to_inertial(conjunction.object2),
+              hbr_m, options);
+}
+
+Nc3dResult nc3d(const Vector6d& x1_in, const Matrix6d& p1_in, const Vector6d& x2_in, const Matrix6d& p2_in,
+                double hbr_m, const Nc3dOptions& options) {
+  for (int i = 0; i < 6; ++i) {
+    detail::require_finite("object 1 state component", x1_in(i));
+    detail::require_finite("object 2 state component", x2_in(i));
+  }
+  for (int i = 0; i < 36; ++i) {
+    detail::require_finite("object 1 covariance element", p1_in(i));
+    detail::require_finite("object 2 covariance element", p2_in(i));
+  }
+  detail::require_positive("hbr_m", hbr_m);
+  detail::require_positive("mu_m3ps2", options.mu_m3ps2);
+  if (!(options.gamma > 0.0 && options.gamma < 1.0)) detail::throw_invalid("gamma", options.gamma, "must be in (0, 1)");
+  if (options.samples < 5) detail::throw_invalid("samples", options.samples, "must be >= 5");
+  detail::require_positive("relative_tolerance", options.relative_tolerance);
+
+  Nc3dResult out;
+  Vector6d x1 = x1_in, x2 = x2_in;
+  Matrix6d p1 = p1_in, p2 = p2_in;
+  // The prograde equinoctial set is singular at i = 180 deg: turn the axes (x, y, z) ->
+  // (y, z, x) when either orbit is near it (the physics is frame-independent; the Gaussian
+  // in elements differs from the unrotated one only at second order in the angle spreads).
+  if (retrograde_measure(x1) < 1e-6 || retrograde_measure(x2) < 1e-6) {
+    Matrix3d m;
+    m << 0, 1, 0, 0, 0, 1, 1, 0, 0;
+    Matrix6d big = Matrix6d::Zero();
+    big.topLeftCorner<3, 3>() = m;
+    big.bottomRightCorner<3, 3>() = m;
+    x1 = big * x1, x2 = big * x2;
+    p1 = big * p1 * big.transpose(), p2 = big * p2 * big.transpose();
+    out.frame_rotated = true;
+  }
+  const double mu = options.mu_m3ps2;
+  const auto g1 = equinoctial_gaussian(x1, p1, mu);
+  const auto g2 = equinoctial_gaussian(x2, p2, mu);
+  if (!g1 || !g2) {
+    out.status = Nc3dStatus::unbound_orbit;
+    return out;
+  }
+
+  // 1. Coppola's linear-motion window.
+  const Vector3d r = x2.head<3>() - x1.head<3>(), v = x2.tail<3>() - x1.tail<3>();
+  const Matrix3d a = 0.5 * (p1 + p1.transpose() + p2 + p2.transpose()).topLeftCorner<3, 3>();
+  out.coppola = coppola_bounds(r, v, a, hbr_m, options.gamma);
+  const double taum = 0.5 * (out.coppola.tau0_s + out.coppola.tau1_s);
+
+  // 2. The encounter segment: maxima of the mean separation bracketing TCA.
+  const double period1 = two_pi / g1->mean(0), period2 = two_pi / g2->mean(0);
+  const double period_min = std::min(period1, period2), period_max = std::max(period1, period2);
+  auto separation2 = [&](double t) {
+    EquinoctialElements e1 = g1->mean, e2 = g2->mean;
+    e1(5) += e1(0) * t;
+    e2(5) += e2(0) * t;
+    return (cartesian_from_equinoctial<double>(e2, mu).head<3>() - cartesian_from_equinoctial<double>(e1, mu).head<3>())
+        .squaredNorm();
+  };
+  {
+    constexpr int ns = 51;
+    const double ts = std::min(1.1 * period_max, 2.2 * period_min);
+    std::vector<double> t(ns), d(ns);
+    for (int i = 0; i < ns; ++i) {
+      t[i] = -ts + 2.0 * ts * i / (ns - 1);
+      d[i] = separation2(t[i]);
+    }
+    int ia = -1, ib = -1;
+    for (int i = 1; i + 1 < ns; ++i) {
+      if (!(d[i] > d[i - 1] && d[i] >= d[i + 1])) continue;
+      if (t[i] < std::min(0.0, taum)) ia = i;
+      if (t[i] > std::max(0.0, taum) && ib < 0) ib = i;
+    }
+    out.segment_begin_s = -0.5 * period_min;
+    out.segment_end_s = 0.5 * period_min;
+    if (ia > 0 && ib > 0) {
+      MinimiseTolerance mt;
+      mt.relative_x = 0.0;
+      mt.absolute_x = 1e-3;  // [s]
+      auto neg = [&](double tt) { return -separation2(tt); };
+      out.segment_begin_s = golden_section_minimise(neg, t[ia - 1], t[ia + 1], mt).x;
+      out.segment_end_s = golden_section_minimise(neg, t[ib - 1], t[ib + 1], mt).x;
+    }
+  }
+  double lo = std::max(out.coppola.tau0_s, out.segment_begin_s);
+  double hi = std::min(out.coppola.tau1_s, out.segment_end_s);
+  if (!(lo < hi)) lo = out.segment_begin_s, hi = out.segment_end_s;
+
+  // The rate, counting failed linearisations as zero (and remembering where they were).
+  std::vector<double> failed_times;
+  double peak_rate = 0.0, peak_time = 0.0;
+  auto rate = [&](double t) {
+    ++out.rate_evaluations;
+    const LinearisedEncounter lin = linearise_encounter(t, *g1, *g2, hbr_m, mu, options.overlap);
+    if (!lin.converged) {
+      ++out.overlap_failures;
+      failed_times.push_back(t);
+      return 0.0;
+    }
+    const double value = collision_rate(lin.relative_mean, lin.relative_covariance, hbr_m, options.rate).rate_per_s;
+    if (value > peak_rate) peak_rate = value, peak_time = t;
+    return value;
+  };
+
+  // 3. Sample, and widen while an end carries a rate that is not negligible.
+  std::vector<double> ts, rs;
+  auto sample_range = [&](double a0, double a1, int n, bool include_end) {
+    std::vector<double> nt, nr;
+    for (int i = 0; i < n + (include_end ? 1 : 0); ++i) {
+      const double t = a0 + (a1 - a0) * i / n;
+      nt.push_back(t);
+      nr.push_back(rate(t));
+    }
+    return std::pair<std::vector<double>, std::vector<double>>(nt, nr);
+  };
+  {
+    auto [t0, r0] = sample_range(lo, hi, options.samples - 1, true);
+    ts = t0, rs = r0;
+  }
+  // Each widening samples its new stretch at the initial spacing, but with at most half the
+  // initial number of samples (the stretches double: a long tail is not sampled finely).
+  const double spacing0 = (hi - lo) / (options.samples - 1);
+  auto extension_samples = [&](double length) {
+    return std::clamp(static_cast<int>(std::ceil(length / spacing0)), 2, std::max(2, options.samples / 2));
+  };
+  for (int round = 0; round < 200; ++round) {
+    const double peak = *std::max_element(rs.begin(), rs.end());
+    const double cut = options.edge_fraction * peak;
+    const bool at_lo = ts.front() > out.segment_begin_s;
+    const bool at_hi = ts.back() < out.segment_end_s;
+    const bool widen_lo = at_lo && (peak == 0.0 || rs.front() > cut);
+    const bool widen_hi = at_hi && (peak == 0.0 || rs.back() > cut);
+    if (!widen_lo && !widen_hi) break;
+    const double width = ts.back() - ts.front();
+    if (widen_lo) {
+      const double new_lo = std::max(out.segment_begin_s, ts.front() - 0.5 * width);
+      auto [nt, nr] = sample_range(new_lo, ts.front(), extension_samples(ts.front() - new_lo), false);
+      ts.insert(ts.begin(), nt.begin(), nt.end());
+      rs.insert(rs.begin(), nr.begin(), nr.end());
+    }
+    if (widen_hi) {
+      const double new_hi = std::min(out.segment_end_s, ts.back() + 0.5 * width);
+      auto [nt, nr] = sample_range(ts.back(), new_hi, extension_samples(new_hi - ts.back()), true);
+      ts.insert(ts.end(), nt.begin() + 1, nt.end());
+      rs.insert(rs.end(), nr.begin() + 1, nr.end());
+    }
+  }
+  out.t_begin_s = ts.front();
+  out.t_end_s = ts.back();
+  const double peak = *std::max_element(rs.begin(), rs.end());
+  out.window_limited =
+      peak > 0.0 && (rs.front() > options.edge_fraction * peak || rs.back() > options.edge_fraction * peak);
+  // A failed linearisation next to a sample with a non-negligible rate makes the result
+  // uncertified; failures where the rate is negligible (far wings) do not matter.
+  const double cut = options.edge_fraction * peak;
+  bool failure_matters = false;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    if (std::find(failed_times.begin(), failed_times.end(), ts[i]) == failed_times.end()) continue;
+    const bool left = i > 0 && rs[i - 1] > cut, right = i + 1 < ts.size() && rs[i + 1] > cut;
+    if (peak == 0.0 || left || right) failure_matters = true;
+  }
+  if (peak == 0.0) {
+    out.nc = 0.0;
+    out.status = failure_matters ? Nc3dStatus::overlap_not_converged : Nc3dStatus::converged;
+    return out;
+  }
+
+  // 4. Integrate panels of the grid that carry rate, by adaptive Gauss-Kronrod.
+  double trapezoid = 0.0;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) trapezoid += 0.5 * (rs[i] + rs[i + 1]) * (ts[i + 1] - ts[i]);
+  constexpr std::size_t panel = 4;  // grid intervals per panel
+  std::vector<std::pair<double, double>> panels;
+  for (std::size_t i = 0; i + 1 < ts.size(); i += panel) {
+    const std::size_t j = std::min(i + panel, ts.size() - 1);
+    bool carries = false;
+    for (std::size_t k = i; k <= j; ++k) carries = carries || rs[k] > cut;
+    if (carries) panels.emplace_back(ts[i], ts[j]);
+  }
+  const std::size_t failures_before = failed_times.size();
+  QuadratureTolerance tol;
+  tol.relative = options.relative_tolerance;
+  tol.absolute = options.relative_tolerance * trapezoid / static_cast<double>(panels.size());
+  tol.max_subintervals = 100;
+  bool quadrature_ok = true;
+  for (const auto& [a0, a1] : panels) {
+    const auto q = integrate_adaptive<detail::GaussKronrod21>(rate, a0, a1, tol);
+    out.nc += q.value;
+    out.error_estimate += q.error;
+    quadrature_ok = quadrature_ok && q.converged();
+  }
+  if (failed_times.size() > failures_before) failure_matters = true;
+  out.t_peak_s = peak_time;
+  out.peak_rate_per_s = peak_rate;
+  if (failure_matters) {
+    out.status = Nc3dStatus::overlap_not_converged;
+  } else if (!quadrature_ok) {
+    out.status = Nc3dStatus::quadrature_not_converged;
+  }
+  return out;
+}
+
+}  // namespace cavoid
