@@ -199,7 +199,7 @@ void write_plan(std::ostream& out, const Inputs& in) {
 
 /// The most rows a run may write (simulate's samples, a sweep's points): a documented
 /// limit a user would not reach by accident, refused before any work.
-constexpr double row_limit = 1e7;
+constexpr double row_limit = static_cast<double>(cavoid::constants::max_rows);
 
 void check_row_limit(double rows, const std::string& option, const std::string& why) {
   if (!(rows <= row_limit))

@@ -34,12 +34,6 @@ constexpr double max_body_radius_km = 695700.0;
 /// IAU 2015 nominal solar GM [km^3/s^2], for the same reason.
 constexpr double max_mu_km3ps2 = 1.3271244e11;
 
-/// What the user typed for an option (the last occurrence), or the default marked as such.
-std::string typed(const CLI::Option* option, double value) {
-  if (option->count() > 0 && !option->results().empty()) return option->results().back();
-  return cavoid::format_shortest(value) + " (the default)";
-}
-
 /// Running summary of one regime's rows: memory independent of the number of rows.
 struct Summary {
   std::size_t points = 0;
@@ -115,20 +109,20 @@ void check_combinations(const Inputs& in, const Options& o) {
         bad(nlopt_only->get_name() + " " + nlopt_only->results().back() +
             " applies only to NLopt, but --method is closed; use --method nlopt or both, or drop it");
   if (in.to_h > in.from_h)
-    bad("--to-h " + typed(o.to, in.to_h) + " is earlier than --from-h " + typed(o.from, in.from_h) +
+    bad("--to-h " + cavoid::cli::typed_value(o.to, in.to_h) + " is earlier than --from-h " + cavoid::cli::typed_value(o.from, in.from_h) +
         ": burns run from --from-h down to --to-h hours before TCA, so --to-h must not exceed --from-h");
 }
 
 /// Physical ranges of the scalar inputs, checked before anything is derived from them.
 void check_ranges(const Inputs& in, const Options& o) {
   if (in.altitude_km && *in.altitude_km > max_altitude_km)
-    bad("--altitude-km " + typed(o.altitude, *in.altitude_km) + " is beyond the Moon's mean distance (" +
+    bad("--altitude-km " + cavoid::cli::typed_value(o.altitude, *in.altitude_km) + " is beyond the Moon's mean distance (" +
         format_shortest(max_altitude_km) + " km), where an Earth orbit is not a model of anything");
   if (in.earth_radius_km > max_body_radius_km)
-    bad("--earth-radius-km " + typed(o.earth_radius, in.earth_radius_km) + " is larger than the Sun (" +
+    bad("--earth-radius-km " + cavoid::cli::typed_value(o.earth_radius, in.earth_radius_km) + " is larger than the Sun (" +
         format_shortest(max_body_radius_km) + " km)");
   if (in.mu_km3ps2 > max_mu_km3ps2)
-    bad("--mu-km3ps2 " + typed(o.mu, in.mu_km3ps2) + " is larger than the Sun's (" + format_shortest(max_mu_km3ps2) +
+    bad("--mu-km3ps2 " + cavoid::cli::typed_value(o.mu, in.mu_km3ps2) + " is larger than the Sun's (" + format_shortest(max_mu_km3ps2) +
         " km^3/s^2)");
 }
 
@@ -145,8 +139,8 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
     const double n = c.orbit.mean_motion_radps();
     if (!(std::isfinite(n) && n > 0.0))
       bad(c.regime + ": the orbit radius a = " + format_shortest(a_km) + " km (--earth-radius-km " +
-          typed(o.earth_radius, in.earth_radius_km) + " plus the altitude) with --mu-km3ps2 " +
-          typed(o.mu, in.mu_km3ps2) + " gives a mean motion n = sqrt(mu/a^3) = " + format_shortest(n) +
+          cavoid::cli::typed_value(o.earth_radius, in.earth_radius_km) + " plus the altitude) with --mu-km3ps2 " +
+          cavoid::cli::typed_value(o.mu, in.mu_km3ps2) + " gives a mean motion n = sqrt(mu/a^3) = " + format_shortest(n) +
           " rad/s, outside double precision");
     for (int i = 0; i < 3; ++i)
       if (!(c.box.half_size_m(i) < c.orbit.semi_major_axis_m))
@@ -156,13 +150,13 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
             " km: linearised (CW) relative motion does not hold at that scale");
     const double phase = n * in.from_h * 3600.0;
     if (!(phase <= cavoid::max_burn_phase_rad))
-      bad("--from-h " + typed(o.from, in.from_h) + ": " + c.regime + " orbit phase n t = " + format_shortest(phase) +
+      bad("--from-h " + cavoid::cli::typed_value(o.from, in.from_h) + ": " + c.regime + " orbit phase n t = " + format_shortest(phase) +
           " rad at the earliest burn exceeds " + format_shortest(cavoid::max_burn_phase_rad) +
           " rad, beyond which n t loses its precision (about 1.6e8 orbits)");
     try {  // the latest burn needs the largest impulse: below the speed of light, finite
       cavoid::box_exit_min_dv(c.orbit, in.to_h * 3600.0, c.box);
     } catch (const cavoid::invalid_argument& e) {
-      bad("--to-h " + typed(o.to, in.to_h) + ": " + c.regime + ": " + e.what());
+      bad("--to-h " + cavoid::cli::typed_value(o.to, in.to_h) + ": " + c.regime + ": " + e.what());
     }
     if (in.settings.restitution)  // the return search's grid must fit its limit
       cavoid::cli::check_return_grid(in.restitution, c.orbit, *in.settings.restitution,
@@ -178,11 +172,11 @@ void check_row_limit(const Inputs& in, const Options& o, std::size_t regimes) {
   const double per_regime = std::floor(span_s / in.settings.step_s * (1.0 + 1e-12)) + 1.0;
   const double rows = per_regime * static_cast<double>(regimes);
   if (in.from_h > in.to_h && in.settings.step_s < 8.0 * std::numeric_limits<double>::epsilon() * in.from_h * 3600.0)
-    bad("--step-s " + typed(o.step, in.settings.step_s) + " is too small to separate burn times near --from-h " +
-        typed(o.from, in.from_h) + " in double precision (consecutive times would be equal)");
+    bad("--step-s " + cavoid::cli::typed_value(o.step, in.settings.step_s) + " is too small to separate burn times near --from-h " +
+        cavoid::cli::typed_value(o.from, in.from_h) + " in double precision (consecutive times would be equal)");
   if (!(rows <= static_cast<double>(cavoid::max_sweep_points)))
-    bad("--step-s " + typed(o.step, in.settings.step_s) + " from --from-h " + typed(o.from, in.from_h) + " to --to-h " +
-        typed(o.to, in.to_h) + " implies " + format_shortest(per_regime) + " burn times x " + std::to_string(regimes) +
+    bad("--step-s " + cavoid::cli::typed_value(o.step, in.settings.step_s) + " from --from-h " + cavoid::cli::typed_value(o.from, in.from_h) + " to --to-h " +
+        cavoid::cli::typed_value(o.to, in.to_h) + " implies " + format_shortest(per_regime) + " burn times x " + std::to_string(regimes) +
         " regime(s) = " + format_shortest(rows) + " rows, more than the limit of " +
         std::to_string(cavoid::max_sweep_points) + " rows; use a larger --step-s or a shorter window");
 }
@@ -230,9 +224,9 @@ int run(Inputs& in, const Options& o) {
     bool any_reachable = false;
     for (const auto& s : summaries) any_reachable = any_reachable || s.nlopt_unreachable < s.points;
     if (!any_reachable) {
-      std::string why = "no burn time from --from-h " + typed(o.from, in.from_h) + " to --to-h " +
-                        typed(o.to, in.to_h) + " can leave the box with every impulse component within --dv-max-mps " +
-                        typed(o.dv_max, settings.dv_max_mps) + " m/s";
+      std::string why = "no burn time from --from-h " + cavoid::cli::typed_value(o.from, in.from_h) + " to --to-h " +
+                        cavoid::cli::typed_value(o.to, in.to_h) + " can leave the box with every impulse component within --dv-max-mps " +
+                        cavoid::cli::typed_value(o.dv_max, settings.dv_max_mps) + " m/s";
       for (std::size_t i = 0; i < cases.size(); ++i)
         why += "; " + cases[i].regime +
                ": the cheapest exit needs dv_min = " + format_shortest(summaries[i].dv_min_seen) + " m/s (at " +
@@ -285,7 +279,7 @@ int run(Inputs& in, const Options& o) {
               << s.nlopt_not_ok + s.nlopt_unreachable << " of " << s.points << " points (see nlopt_status)";
     if (s.nlopt_unreachable > 0)
       std::cerr << "; " << s.nlopt_unreachable << " of them have no manoeuvre within --dv-max-mps "
-                << typed(o.dv_max, settings.dv_max_mps) << " m/s (dv_min is above the bound)";
+                << cavoid::cli::typed_value(o.dv_max, settings.dv_max_mps) << " m/s (dv_min is above the bound)";
     std::cerr << "\n";
   }
   return uncertified ? cavoid::cli::exit_uncertified : cavoid::cli::exit_ok;

@@ -40,12 +40,6 @@ inline void add_restitution_options(CLI::App& app, RestitutionOptionInputs& in) 
       ->needs(in.after);
 }
 
-/// What the user typed for an option (its last occurrence).
-inline std::string typed_value(const CLI::Option* option, double value) {
-  if (option->count() > 0 && !option->results().empty()) return option->results().back();
-  return format_shortest(value);
-}
-
 /// The return window after TCA, as typed; throws cavoid::invalid_argument (exit 2) for a
 /// return before TCA or an empty window. Call only when requested().
 inline ReturnWindow checked_return_window(const RestitutionOptionInputs& in) {

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "cavoid/core/format.hpp"
+
 namespace cavoid::cli {
 
 /// Why `text` is not a finite decimal number, or nothing if it is one (stored in value).
@@ -122,6 +124,13 @@ inline CLI::Option* add_vector3_option(CLI::App& app, const std::string& name, s
     option->default_str(CLI::detail::to_string(target[0]) + "," + CLI::detail::to_string(target[1]) + "," +
                         CLI::detail::to_string(target[2]));
   return option;
+}
+
+/// What the user typed for an option (its last occurrence), or the value followed by
+/// " (the default)" when the option was not given: messages quote the input as typed.
+inline std::string typed_value(const CLI::Option* option, double value) {
+  if (option->count() > 0 && !option->results().empty()) return option->results().back();
+  return format_shortest(value) + " (the default)";
 }
 
 }  // namespace cavoid::cli

@@ -353,7 +353,7 @@ if(CAVOID_BUILD_APPS)
   # Class 4: no schedule is exit 4 with the paper's condition; sweeps carry a status column.
   charge_cli_test(sweep_status_column 0 "Q_II_abs_gt_Q_I,status" sweep --kind d --points 2)
   charge_cli_test(sweep_mu_status_column 0 "J2_uC2,status" sweep --points 2)
-  charge_cli_test(sweep_beyond_range 2 "must be at most 100000 |mu_I,c|" sweep --from 1e300 --to 1e301 --out sweep.csv)
+  charge_cli_test(sweep_beyond_range 2 "must be at most 1e+05 |mu_I,c|" sweep --from 1e300 --to 1e301 --out sweep.csv)
   charge_cli_test(compensation_screened 4 "screens the Coulomb force" plan --debye-m 1e-17 --compensate-debye --out plan.csv)
   charge_cli_test(help_statuses 0 "4 valid input with no solution" --help)
   # Class 3: the t_B search converges where a fixed 1e-10 m tolerance did not.

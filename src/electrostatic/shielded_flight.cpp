@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cavoid/core/eigen_types.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/roots.hpp"
 
@@ -35,7 +36,6 @@ const char* phase_method_name(PhaseMethod method) {
 
 namespace {
 
-using Vector2d = Eigen::Vector2d;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double pi = constants::pi;
 /// The golden ratio: r e^{-r/lambda} (1 + r/lambda) peaks at r = phi lambda.

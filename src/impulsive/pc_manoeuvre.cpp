@@ -17,10 +17,6 @@ NloptResult solve_avoidance_nlopt(const AvoidanceProblem& problem, const BurnWin
   return solve_nlopt(problem.model(), criterion, ImpulsiveProblem{window, dv_max_mps}, options);
 }
 
-double PropellantModel::propellant_kg(double dv_mps) const {
-  return propellant_from_initial_mass_kg(dv_mps, thruster.exhaust_velocity_max_mps(), mass_kg);
-}
-
 void for_each_sweep_time(const BurnWindow& window, double step_s, const std::optional<PropellantModel>& propellant,
                          const char* reference, const std::function<void(double)>& at) {
   window.validate("--from-h/--to-h");

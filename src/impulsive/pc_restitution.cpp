@@ -159,17 +159,6 @@ void check_inputs(double t, const ReturnWindow& window) {
   window.validate();
 }
 
-/// |dv_1| + |dv_2| of the closed-form return at (t_1, t_2) from x_tca; +inf if none.
-double return_cost(double n, const Vector6d& x_tca, double t_1, double t_2) {
-  const double transfer = t_2 - t_1;
-  if (!(transfer > 0.0) || !(t_1 >= 0.0)) return infinity;
-  const Vector6d x = cw_propagate(x_tca, n, t_1);
-  if (detail::rendezvous_is_singular(cw_transfer_conditioning(n, transfer), x)) return infinity;
-  const auto imp = cw_rendezvous_unchecked(n, x, transfer);
-  const double cost = imp.dv_1_mps.norm() + imp.dv_2_mps.norm();
-  return std::isfinite(cost) ? cost : infinity;
-}
-
 /// BOBYQA around (alpha_0, zeta_0, t_1, t_2), each within one grid step.
 struct JointRefinement {
   const SetBoundary* boundary;
@@ -185,7 +174,7 @@ struct JointRefinement {
   double total(const double* z) const {
     const Vector3d dv = impulse(alpha_0 + z[0] * dalpha, zeta_0 + z[1] * dzeta);
     if (!dv.allFinite()) return penalty;
-    const double r = return_cost(n, cw_state_at_tca_after_impulse(n, dv, t), t_1 + z[2] * h, t_2 + z[3] * h);
+    const double r = cw_return_cost_mps(n, cw_state_at_tca_after_impulse(n, dv, t), t_1 + z[2] * h, t_2 + z[3] * h);
     return std::isfinite(r) ? dv.norm() + r : penalty;
   }
 };

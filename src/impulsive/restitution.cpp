@@ -71,13 +71,7 @@ struct ReturnCost {
 
   double operator()(double t_1, double t_2) const {
     ++evaluations;
-    const double transfer = t_2 - t_1;
-    if (!(transfer > 0.0)) return infinity;
-    const Vector6d x = cw_propagate(x_tca, n, t_1);
-    if (detail::rendezvous_is_singular(cw_transfer_conditioning(n, transfer), x)) return infinity;
-    const auto imp = cw_rendezvous_unchecked(n, x, transfer);
-    const double cost = imp.dv_1_mps.norm() + imp.dv_2_mps.norm();
-    return std::isfinite(cost) ? cost : infinity;
+    return cw_return_cost_mps(n, x_tca, t_1, t_2);
   }
 };
 

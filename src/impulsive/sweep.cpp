@@ -29,7 +29,7 @@ double step_count(const SweepSettings& settings) {
 }
 
 [[noreturn]] void throw_step(double step_s, const std::string& why) {
-  throw invalid_argument("step_s = " + detail::shortest(step_s) + " is invalid: " + why);
+  throw invalid_argument("step_s = " + format_shortest(step_s) + " is invalid: " + why);
 }
 
 }  // namespace
@@ -41,7 +41,7 @@ void SweepSettings::validate() const {
   detail::require_positive("mass_kg", mass_kg);
   if (!window.is_fixed() && step_s < min_step_ulps * std::numeric_limits<double>::epsilon() * window.t_max_before_tca_s)
     throw_step(step_s, "is too small to separate burn times near t_max_before_tca_s = " +
-                           detail::shortest(window.t_max_before_tca_s) + " s in double precision");
+                           format_shortest(window.t_max_before_tca_s) + " s in double precision");
   if (restitution) {
     restitution->validate("return window");
     restitution_options.validate();
@@ -50,8 +50,8 @@ void SweepSettings::validate() const {
     throw invalid_argument("optimise_total needs a return window (restitution): the total is avoidance + return");
   const double points = step_count(*this) + 1.0;
   if (!(points <= static_cast<double>(max_sweep_points)))
-    throw_step(step_s, "over a window of " + detail::shortest(window.length_s()) + " s gives " +
-                           detail::shortest(points) + " sweep points, more than the limit of " +
+    throw_step(step_s, "over a window of " + format_shortest(window.length_s()) + " s gives " +
+                           format_shortest(points) + " sweep points, more than the limit of " +
                            std::to_string(max_sweep_points) + " (max_sweep_points)");
 }
 
@@ -121,7 +121,7 @@ std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings
   sweep_case.validate();
   const std::size_t count = settings.point_count();
   const auto where = [&sweep_case](double t) {
-    return "sweep " + sweep_case.regime + ", burn " + detail::shortest(t) + " s before TCA: ";
+    return "sweep " + sweep_case.regime + ", burn " + format_shortest(t) + " s before TCA: ";
   };
   // Up front, before any row: the earliest burn's phase and the latest burn's impulse
   // (for t << 1/n, dv ~ p / t is largest at the latest burn).

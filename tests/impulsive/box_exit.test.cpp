@@ -177,7 +177,7 @@ TEST_CASE("box_exit rejects bad input - naming the value", "[box_exit][errors]")
   CHECK_THROWS_WITH(box_exit_min_dv(leo, std::nan(""), box), Contains("t_before_tca_s = nan"));
   CHECK_THROWS_WITH(box_exit_min_dv(leo, 60.0, ProximityBox{Vector3d(200, -1, 1000)}),
                     Contains("in-track") && Contains("-1"));
-  CHECK_THROWS_WITH(box_exit_min_dv(CircularOrbit{-7e6}, 60.0, box), Contains("semi_major_axis_m = -7000000"));
+  CHECK_THROWS_WITH(box_exit_min_dv(CircularOrbit{-7e6}, 60.0, box), Contains("semi_major_axis_m = -7e+06"));
   CHECK_THROWS_WITH(box_exit_window_optimum(leo, {7200, 3600}, box),
                     Contains("t_min_before_tca_s = 7200") && Contains("t_max_before_tca_s = 3600"));
   // The window's grid is bounded: 1e7 h of LEO at 64 points per orbit is 3.8e8 intervals.

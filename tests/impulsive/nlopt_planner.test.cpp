@@ -108,7 +108,7 @@ TEST_CASE("solve_nlopt rejects bad problems - naming the value", "[nlopt][errors
   zero_starts.starts_per_branch = 0;
   CHECK_THROWS_WITH(solve_nlopt(leo, criterion, {BurnWindow::at(60)}, zero_starts), Contains("starts_per_branch = 0"));
   CHECK_THROWS_WITH(solve_nlopt(CircularOrbit{-7e6}, criterion, {BurnWindow::at(60)}),
-                    Contains("semi_major_axis_m = -7000000"));
+                    Contains("semi_major_axis_m = -7e+06"));
 }
 
 TEST_CASE("a local solve stopped early is rejected by the certificate", "[nlopt][certificate]") {

@@ -79,7 +79,7 @@ TEST_CASE("sweep settings are validated - naming the value", "[sweep][errors]") 
   CHECK_THROWS_WITH(s.validate(), Contains("step_s = 0"));
   s = SweepSettings{};
   s.window.t_min_before_tca_s = 1e6;
-  CHECK_THROWS_WITH(s.validate(), Contains("t_min_before_tca_s = 1000000"));
+  CHECK_THROWS_WITH(s.validate(), Contains("t_min_before_tca_s = 1e+06"));
   s = SweepSettings{};
   s.mass_kg = -2;
   CHECK_THROWS_WITH(s.validate(), Contains("mass_kg = -2"));

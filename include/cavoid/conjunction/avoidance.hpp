@@ -28,7 +28,6 @@
 
 namespace cavoid {
 
-using Matrix23d = Eigen::Matrix<double, 2, 3>;
 
 /// When a conjunction counts as avoided: Pc <= max_pc, or encounter-plane miss >= min_miss_m.
 struct AvoidanceRequirement {

@@ -28,8 +28,6 @@
 
 namespace cavoid {
 
-using Vector2d = Eigen::Vector2d;
-using Matrix2d = Eigen::Matrix2d;
 
 struct Pc2dOptions {
   /// Relative accuracy requested of Pc: on the change between the last two trapezoid levels,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
 
 namespace cavoid {
@@ -52,12 +53,12 @@ struct BurnTimeScan {
 /// points (the sweeps' row limit), naming --step-s.
 inline BurnTimeScan burn_time_scan(const BurnWindow& window, double step_s, double period_s) {
   const double h = std::min(step_s, period_s / 32.0);
-  constexpr double max_grid_points = 1e7;
+  constexpr double max_grid_points = static_cast<double>(constants::max_rows);
   const double wanted = std::ceil(window.length_s() / h);
   if (!(wanted <= max_grid_points))
     throw invalid_argument("--step-s = " + detail::format_value(step_s) + " s over a window of " +
                            detail::format_value(window.length_s()) + " s implies " + detail::format_value(wanted) +
-                           " burn times to scan, more than the limit of 10000000 rows");
+                           " burn times to scan, more than the limit of " + std::to_string(constants::max_rows) + " rows");
   return {window, std::max(1L, static_cast<long>(wanted))};
 }
 

@@ -2,6 +2,8 @@
 /// @file constants.hpp
 /// Physical constants, SI units. Values that come from the Gavigan (2013) memo say so.
 
+#include <cstddef>
+
 namespace cavoid::constants {
 
 /// pi to double precision (M_PI is not standard C++).
@@ -21,5 +23,15 @@ inline constexpr double earth_equatorial_radius_m = 6378137.0;
 /// Standard gravity used by the memo to convert specific impulse to exhaust velocity,
 /// Eq. (2): v_e = I_sp g_0 with g_0 = 9.81 m/s^2 (Annex A), not the exact 9.80665.
 inline constexpr double memo_g0_mps2 = 9.81;
+
+/// Speed of light in vacuum [m/s] (SI, exact). An impulse at or above it is refused: the
+/// burn is too close to TCA for Newtonian (let alone linearised) dynamics.
+inline constexpr double speed_of_light_mps = 299792458.0;
+
+/// The one limit on how much work one call or run may ask for: at most this many rows
+/// written by a CLI run, burn times in a sweep or scan, or grid intervals of a window
+/// search. At about 200 bytes a CSV row that is 2 GB of output; a typo (--step-s 0.0026)
+/// is refused before any work instead of running for hours.
+inline constexpr std::size_t max_rows = 10'000'000;
 
 }  // namespace cavoid::constants

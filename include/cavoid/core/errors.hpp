@@ -20,6 +20,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "cavoid/core/format.hpp"
+
 namespace cavoid {
 
 /// Thrown when a caller passes a value outside a function's documented domain.
@@ -57,13 +59,8 @@ class io_error : public std::runtime_error {
 
 namespace detail {
 
-/// Formats a double with enough digits to be reproduced exactly.
-inline std::string format_value(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
+/// A double in a message: the shortest text that reads back as exactly `value` (format.hpp).
+inline std::string format_value(double value) { return format_shortest(value); }
 
 [[noreturn]] inline void throw_invalid(const std::string& name, double value, const std::string& requirement) {
   throw invalid_argument(name + " = " + format_value(value) + " is invalid: " + requirement);

@@ -22,6 +22,7 @@
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
 #include "cavoid/core/burn_window.hpp"
+#include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/numerics/roots.hpp"
 #include "cavoid/relative/cw.hpp"
@@ -49,27 +50,14 @@ struct BoxExitManoeuvre {
 /// 3e4 years in LEO, far beyond any CW propagation anyone means.
 inline constexpr double max_burn_phase_rad = 1e9;
 
-/// Speed of light in vacuum [m/s] (SI, exact). A box exit needing an impulse at or above
-/// it is refused: the burn is too close to TCA for Newtonian (let alone CW) dynamics.
-inline constexpr double speed_of_light_mps = 299792458.0;
+/// The speed of light (core/constants.hpp): a box exit needing an impulse at or above it is refused.
+inline constexpr double speed_of_light_mps = constants::speed_of_light_mps;
 
 /// Largest number of grid intervals box_exit_window_optimum scans per axis (each costs
 /// two CW matrix evaluations, about 0.1 us): 1e7 keeps one call below a few seconds.
-inline constexpr double max_window_grid_intervals = 1e7;
+inline constexpr double max_window_grid_intervals = static_cast<double>(constants::max_rows);
 
 namespace detail {
-/// The shortest decimal text (up to 17 digits) that reads back as exactly `value`: what a
-/// user typed (0.0026, not 0.0025999999999999999) appears in messages as typed.
-inline std::string shortest(double value) {
-  for (int digits = 1; digits < 17; ++digits) {
-    std::ostringstream out;
-    out.precision(digits);
-    out << value;
-    if (std::strtod(out.str().c_str(), nullptr) == value) return out.str();
-  }
-  return format_value(value);
-}
-
 /// p_i / |a_i(t)| for each axis; +inf where the face cannot be reached (a_i = 0).
 template <class Scalar>
 Vector3<Scalar> face_costs_mps(const Matrix3<Scalar>& phi_rv, const ProximityBox& box) {
@@ -85,8 +73,8 @@ inline void check_box_exit_inputs(double n_radps, double t_before_tca_s, const P
   require_positive("mean motion n [rad/s]", n_radps);
   require_positive("t_before_tca_s", t_before_tca_s);
   if (!(n_radps * t_before_tca_s <= max_burn_phase_rad))
-    throw invalid_argument("t_before_tca_s = " + shortest(t_before_tca_s) + " s is invalid: the orbit phase n t = " +
-                           shortest(n_radps * t_before_tca_s) + " rad exceeds " + shortest(max_burn_phase_rad) +
+    throw invalid_argument("t_before_tca_s = " + format_shortest(t_before_tca_s) + " s is invalid: the orbit phase n t = " +
+                           format_shortest(n_radps * t_before_tca_s) + " rad exceeds " + format_shortest(max_burn_phase_rad) +
                            " rad, beyond which n t loses its precision (see max_burn_phase_rad)");
   box.validate();
 }
@@ -96,8 +84,8 @@ inline void check_box_exit_inputs(double n_radps, double t_before_tca_s, const P
 inline void check_box_within_orbit(const CircularOrbit& orbit, const ProximityBox& box) {
   const double largest = box.half_size_m.maxCoeff();
   if (!(largest < orbit.semi_major_axis_m))
-    throw invalid_argument("box half size " + shortest(largest) +
-                           " m is not smaller than the orbit radius a = " + shortest(orbit.semi_major_axis_m) +
+    throw invalid_argument("box half size " + format_shortest(largest) +
+                           " m is not smaller than the orbit radius a = " + format_shortest(orbit.semi_major_axis_m) +
                            " m: linearised (CW) relative motion does not hold at that scale");
 }
 
@@ -106,15 +94,15 @@ inline void check_box_within_orbit(const CircularOrbit& orbit, const ProximityBo
 /// non-finite number is an input beyond what double precision can represent here.
 inline void check_box_exit_result(const BoxExitManoeuvre<double>& m, double t_before_tca_s) {
   if (!(m.dv_norm_mps < speed_of_light_mps))
-    throw invalid_argument("t_before_tca_s = " + shortest(t_before_tca_s) +
-                           " s is invalid: leaving the box needs dv = " + shortest(m.dv_norm_mps) +
-                           " m/s, at or above the speed of light (" + shortest(speed_of_light_mps) +
+    throw invalid_argument("t_before_tca_s = " + format_shortest(t_before_tca_s) +
+                           " s is invalid: leaving the box needs dv = " + format_shortest(m.dv_norm_mps) +
+                           " m/s, at or above the speed of light (" + format_shortest(speed_of_light_mps) +
                            " m/s); burn earlier");
   if (!m.dv_mps.allFinite() || !std::isfinite(m.ddv_dt_mps_per_s))
-    throw invalid_argument("t_before_tca_s = " + shortest(t_before_tca_s) +
+    throw invalid_argument("t_before_tca_s = " + format_shortest(t_before_tca_s) +
                            " s: the box-exit impulse or its time derivative overflows double precision for this "
                            "box and orbit (dv = " +
-                           shortest(m.dv_norm_mps) + " m/s, d dv/dt = " + shortest(m.ddv_dt_mps_per_s) + " m/s per s)");
+                           format_shortest(m.dv_norm_mps) + " m/s, d dv/dt = " + format_shortest(m.ddv_dt_mps_per_s) + " m/s per s)");
 }
 }  // namespace detail
 
@@ -205,7 +193,7 @@ inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, 
   const double wanted = std::ceil(window.length_s() / period * grid_points_per_period);
   if (!(wanted <= max_window_grid_intervals))
     throw invalid_argument(
-        "burn window of " + detail::shortest(window.length_s()) + " s needs " + detail::shortest(wanted) +
+        "burn window of " + format_shortest(window.length_s()) + " s needs " + format_shortest(wanted) +
         " grid intervals at " + std::to_string(grid_points_per_period) + " per orbit, more than the limit of " +
         std::to_string(static_cast<long long>(max_window_grid_intervals)) + " (max_window_grid_intervals)");
   const int intervals = std::max(1, static_cast<int>(wanted));
@@ -221,7 +209,7 @@ inline BoxExitWindowOptimum box_exit_window_optimum(const CircularOrbit& orbit, 
         const RootResult root = bisect(axis_slope, t_left, s_left, t_right, s_right);
         if (!root.converged())
           throw convergence_error("box_exit_window_optimum: bisection on the " + std::string(axis_name(Axis(axis))) +
-                                  " slope in [" + detail::shortest(t_left) + ", " + detail::shortest(t_right) +
+                                  " slope in [" + format_shortest(t_left) + ", " + format_shortest(t_right) +
                                   "] s ended with status " + root_status_name(root.status));
         candidates.push_back(root.x);
       }

@@ -14,6 +14,7 @@
 #include "cavoid/conjunction/exact_avoidance.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 
 namespace cavoid {
@@ -22,15 +23,6 @@ namespace cavoid {
 /// impulse components bounded by dv_max_mps. Never throws for a numerical failure.
 NloptResult solve_avoidance_nlopt(const AvoidanceProblem& problem, const BurnWindow& window, double dv_max_mps = 100.0,
                                   const NloptOptions& options = {});
-
-/// Thruster and spacecraft mass for propellant_kg.
-struct PropellantModel {
-  Thruster thruster;
-  /// Mass before the burn [kg].
-  double mass_kg = 1.0;
-  /// Propellant [kg] for dv_mps at the thruster's maximum I_sp.
-  double propellant_kg(double dv_mps) const;
-};
 
 /// The burn times of a sweep, each handed to `at`: from window.t_max_before_tca_s down to
 /// t_min in steps of step_s (the last step may be shorter; a fixed window gives one time).

@@ -16,6 +16,7 @@
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/proximity_box.hpp"
 #include "cavoid/core/burn_window.hpp"
+#include "cavoid/core/constants.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/impulsive/restitution.hpp"
@@ -26,7 +27,7 @@ namespace cavoid {
 /// Largest number of burn times one sweep may have. At about 200 bytes a CSV row that is
 /// 2 GB of output, and with NLopt at every point about 3 minutes: beyond what anyone asks
 /// for by intent, and a typo (--step-s 0.0026) is refused before any work.
-inline constexpr std::size_t max_sweep_points = 10'000'000;
+inline constexpr std::size_t max_sweep_points = constants::max_rows;
 
 /// closed: exact closed form only. nlopt / both: the closed form plus an NLopt multistart
 /// solve at every point, reported against it (nlopt_rel_gap); the two are the same output,

@@ -5,6 +5,8 @@
 #include <ostream>
 #include <string>
 
+#include "cavoid/core/format.hpp"
+
 namespace cavoid {
 
 class CsvWriter {
@@ -22,8 +24,5 @@ class CsvWriter {
   std::ostream& out_;
   bool row_started_ = false;
 };
-
-/// Shortest decimal text that reads back as exactly `value` ("nan", "inf", "-inf" for non-finite).
-std::string format_shortest(double value);
 
 }  // namespace cavoid

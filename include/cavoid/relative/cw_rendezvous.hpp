@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -179,6 +180,23 @@ inline std::vector<CwSingularTransfer> cw_singular_transfer_phases(double max_ph
     return a.phase_rad < b.phase_rad || (a.phase_rad == b.phase_rad && a.plane < b.plane);
   });
   return out;
+}
+
+/// The cost |dv_1| + |dv_2| [m/s] of the two-impulse CW return to the reference (relative
+/// state zero) from the state x_tca at TCA, with burns t_1 and t_2 seconds after TCA
+/// (coast to t_1, then the rendezvous of transfer t_2 - t_1). +inf, never a throw, where the
+/// return does not exist: t_1 < 0, t_2 <= t_1, a singular transfer time for a plane that is
+/// in motion, or a non-finite result. The one return cost of every restitution search.
+inline double cw_return_cost_mps(double n_radps, const Vector6d& x_tca, double t_1_after_tca_s,
+                                 double t_2_after_tca_s) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  const double transfer = t_2_after_tca_s - t_1_after_tca_s;
+  if (!(transfer > 0.0) || !(t_1_after_tca_s >= 0.0)) return infinity;
+  const Vector6d x = cw_propagate(x_tca, n_radps, t_1_after_tca_s);
+  if (detail::rendezvous_is_singular(cw_transfer_conditioning(n_radps, transfer), x)) return infinity;
+  const auto imp = cw_rendezvous_unchecked(n_radps, x, transfer);
+  const double cost = imp.dv_1_mps.norm() + imp.dv_2_mps.norm();
+  return std::isfinite(cost) ? cost : infinity;
 }
 
 }  // namespace cavoid
