@@ -34,16 +34,16 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
-  src/conjunction/avoidance.cpp
+  src/avoidance/avoidance_problem.cpp
   src/conjunction/cdm_conjunction.cpp
   src/conjunction/cdm_keywords.cpp
   src/conjunction/cdm_reader.cpp
   src/conjunction/cdm_values.cpp
   src/conjunction/cdm_writer.cpp
   src/conjunction/encounter_geometry.cpp
-  src/conjunction/exact_avoidance.cpp
+  src/avoidance/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
-  src/conjunction/multi_conjunction_avoidance.cpp
+  src/avoidance/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
   src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp
@@ -56,12 +56,12 @@ add_library(cavoid
   src/electrostatic/robust_schedule.cpp
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp
-  src/impulsive/nlopt_planner.cpp
-  src/impulsive/multi_pc_manoeuvre.cpp
-  src/impulsive/pc_manoeuvre.cpp
-  src/impulsive/pc_restitution.cpp
-  src/impulsive/restitution.cpp
-  src/impulsive/sweep.cpp
+  src/avoidance/nlopt_planner.cpp
+  src/avoidance/multi_pc_manoeuvre.cpp
+  src/avoidance/pc_manoeuvre.cpp
+  src/avoidance/pc_restitution.cpp
+  src/avoidance/restitution.cpp
+  src/avoidance/sweep.cpp
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cavoid/core/errors.hpp"
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/io/csv_writer.hpp"
 #include "cli_validators.hpp"
 

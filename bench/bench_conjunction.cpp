@@ -20,11 +20,11 @@
 #include "bench_timing.hpp"
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/collision_probability.hpp"
-#include "cavoid/conjunction/exact_avoidance.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
-#include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/core/constants.hpp"
-#include "cavoid/impulsive/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
 #include "cavoid/io/csv_writer.hpp"
 
 using namespace cavoid;

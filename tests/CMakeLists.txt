@@ -9,11 +9,11 @@ add_executable(cavoid_tests
   astro/conic.test.cpp
   conjunction/cdm.test.cpp
   conjunction/encounter_geometry.test.cpp
-  conjunction/exact_avoidance.test.cpp
-  conjunction/multi_conjunction_avoidance.test.cpp
+  avoidance/exact_avoidance.test.cpp
+  avoidance/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_validation.test.cpp
-  conjunction/tca_criterion.test.cpp
+  avoidance/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
   electrostatic/charge_schedule_property.test.cpp
@@ -24,12 +24,12 @@ add_executable(cavoid_tests
   electrostatic/robust_schedule.test.cpp
   electrostatic/shielded_flight.test.cpp
   impulsive/box_exit.test.cpp
-  impulsive/nlopt_planner.test.cpp
-  impulsive/pc_manoeuvre.test.cpp
-  impulsive/pc_restitution.test.cpp
+  avoidance/nlopt_planner.test.cpp
+  avoidance/pc_manoeuvre.test.cpp
+  avoidance/pc_restitution.test.cpp
   impulsive/propellant.test.cpp
-  impulsive/restitution.test.cpp
-  impulsive/sweep.test.cpp
+  avoidance/restitution.test.cpp
+  avoidance/sweep.test.cpp
   impulsive/thrusters.test.cpp
   io/charge_csv.test.cpp
   io/csv_writer.test.cpp
@@ -56,7 +56,7 @@ add_test(NAME architecture.include_rules COMMAND ${CMAKE_COMMAND} -DROOT=${PROJE
 add_test(NAME architecture.include_rules_reject_forbidden
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/forbidden -P ${include_rules})
 set_tests_properties(architecture.include_rules_reject_forbidden PROPERTIES
-  PASS_REGULAR_EXPRESSION "area 'core' may not include 'impulsive'.*area 'impulsive' may not include 'io'")
+  PASS_REGULAR_EXPRESSION "area 'core' may not include 'impulsive'.*area 'impulsive' may not include 'avoidance'.*area 'conjunction' may not include 'relative'.*area 'conjunction' may not include 'avoidance'.*area 'impulsive' may not include 'io'")
 
 # ---- CLI behaviour: exit codes, messages, no partial output ----------------------
 if(CAVOID_BUILD_APPS)

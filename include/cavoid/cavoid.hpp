@@ -3,6 +3,7 @@
 /// Umbrella header: everything in cavoid, one umbrella per area.
 
 #include "cavoid/astro.hpp"
+#include "cavoid/avoidance.hpp"
 #include "cavoid/conjunction.hpp"
 #include "cavoid/core.hpp"
 #include "cavoid/electrostatic.hpp"

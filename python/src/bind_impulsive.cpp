@@ -12,9 +12,9 @@
 #include "bindings.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/impulsive/propellant.hpp"
-#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 #include "trampolines.hpp"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/conjunction/utc_time.hpp"
 
 namespace cavoid::python {

@@ -11,14 +11,14 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "cavoid/conjunction/avoidance.hpp"
+#include "cavoid/avoidance/avoidance_problem.hpp"
 #include "cavoid/conjunction/collision_probability.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
-#include "cavoid/conjunction/exact_avoidance.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
-#include "cavoid/conjunction/pc_criterion.hpp"
-#include "cavoid/impulsive/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_criterion.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
 
 namespace cavoid::python {
 

@@ -5,8 +5,8 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "cavoid/impulsive/pc_restitution.hpp"
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/pc_restitution.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/relative/cw_rendezvous.hpp"
 
 namespace cavoid::python {

@@ -17,7 +17,7 @@
 #include <string>
 #include <utility>
 
-#include "cavoid/conjunction/tca_criterion.hpp"
+#include "cavoid/avoidance/tca_criterion.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"
 

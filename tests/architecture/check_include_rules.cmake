@@ -1,7 +1,9 @@
 # Checks cavoid's layering: every header under include/cavoid/<area>/ and every source
 # under src/<area>/ may include cavoid headers only from the areas its own area depends on.
 #
-#   core <- numerics <- astro <- relative <- conjunction <- impulsive
+#   core <- numerics <- astro <- relative <- impulsive   (the memo's kernels: box exit, propellant)
+#   core, numerics <- conjunction                        (conjunction data and probability only)
+#   conjunction, impulsive, relative <- avoidance        (problem, criteria, planners, sweeps)
 #   electrostatic <- astro, numerics, core
 #   io <- any area (the CLIs' CSV schemas); no other area includes io
 #
@@ -16,11 +18,12 @@ set(allowed_core core)
 set(allowed_numerics core numerics)
 set(allowed_astro core numerics astro)
 set(allowed_relative core numerics astro relative)
-set(allowed_conjunction core numerics astro relative conjunction)
-set(allowed_impulsive core numerics astro relative conjunction impulsive)
+set(allowed_conjunction core numerics conjunction)
+set(allowed_impulsive core numerics astro relative impulsive)
+set(allowed_avoidance core numerics astro relative conjunction impulsive avoidance)
 set(allowed_electrostatic core numerics astro electrostatic)
-set(allowed_io core numerics astro relative conjunction impulsive electrostatic io)
-set(areas core numerics astro relative conjunction impulsive electrostatic io)
+set(allowed_io core numerics astro relative conjunction impulsive avoidance electrostatic io)
+set(areas core numerics astro relative conjunction impulsive avoidance electrostatic io)
 
 file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/include/cavoid/*.hpp ${ROOT}/src/*.cpp ${ROOT}/src/*.hpp)
 set(violations "")

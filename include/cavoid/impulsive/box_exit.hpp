@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/eigen_types.hpp"
 

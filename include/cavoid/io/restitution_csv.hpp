@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/impulsive/nlopt_planner.hpp"
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/io/csv_writer.hpp"
 
 namespace cavoid {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 
 namespace cavoid {
 

@@ -41,8 +41,8 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/conjunction/avoidance.hpp"
-#include "cavoid/conjunction/exact_avoidance.hpp"
+#include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/core/burn_window.hpp"
 
 namespace cavoid {

@@ -1,4 +1,4 @@
-#include "cavoid/impulsive/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-#include "cavoid/conjunction/exact_avoidance.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>

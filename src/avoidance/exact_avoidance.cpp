@@ -1,5 +1,5 @@
 // Exact minimum-|dv| avoidance burn by a one-dimensional search over the boundary; see exact_avoidance.hpp.
-#include "cavoid/conjunction/exact_avoidance.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 
 #include <Eigen/SVD>
 #include <algorithm>

@@ -6,9 +6,9 @@
 #include <functional>
 #include <optional>
 
-#include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/core/burn_window.hpp"
-#include "cavoid/impulsive/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
 
 namespace cavoid {
 

@@ -1,12 +1,12 @@
 // Planning layer for Pc-sized manoeuvres; see pc_manoeuvre.hpp.
-#include "cavoid/impulsive/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
 
 #include <cmath>
 
-#include "cavoid/conjunction/pc_criterion.hpp"
+#include "cavoid/avoidance/pc_criterion.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
-#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 
 namespace cavoid {
 

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/conjunction/avoidance.hpp"
+#include "cavoid/avoidance/avoidance_problem.hpp"
 #include "cavoid/core/burn_window.hpp"
 
 namespace cavoid {

@@ -1,9 +1,9 @@
-#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 
 #include <cmath>
 #include <limits>
 
-#include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/avoidance/box_exit_criterion.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"

@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/core/eigen_types.hpp"
 #include "cavoid/core/errors.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/relative/cw_rendezvous.hpp"
 
 namespace cavoid {

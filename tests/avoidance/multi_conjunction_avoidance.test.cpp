@@ -1,4 +1,4 @@
-#include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>

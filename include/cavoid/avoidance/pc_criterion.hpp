@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <string>
 
-#include "cavoid/conjunction/avoidance.hpp"
-#include "cavoid/conjunction/tca_criterion.hpp"
+#include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/tca_criterion.hpp"
 
 namespace cavoid {
 

@@ -4,7 +4,7 @@
 // an alpha x zeta grid in one pass of the return-time grid (return_grid_minima); the best grid
 // local minima are refined by BOBYQA in (alpha, zeta, t_1, t_2) with the closed-form return at
 // fixed times, and each refined burn is finished with optimise_return (global over times).
-#include "cavoid/impulsive/pc_restitution.hpp"
+#include "cavoid/avoidance/pc_restitution.hpp"
 
 #include <Eigen/SVD>
 #include <algorithm>

@@ -14,12 +14,12 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/conjunction/proximity_box.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 
 namespace cavoid {

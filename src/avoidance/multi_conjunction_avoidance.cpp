@@ -1,5 +1,5 @@
 // One burn avoiding several conjunctions of the same object; see multi_conjunction_avoidance.hpp.
-#include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>

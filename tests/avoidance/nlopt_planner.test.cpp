@@ -1,11 +1,11 @@
-#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/avoidance/box_exit_criterion.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/relative/cw.hpp"
 #include "tolerances.hpp"
 

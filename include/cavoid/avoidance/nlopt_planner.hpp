@@ -22,7 +22,7 @@
 #include <string>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/conjunction/tca_criterion.hpp"
+#include "cavoid/avoidance/tca_criterion.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/eigen_types.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"

@@ -1,11 +1,11 @@
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 
 #include <catch2/catch.hpp>
 #include <random>
 
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "impulsive/cw_burns_cvode.hpp"
 #include "tolerances.hpp"
 

@@ -6,7 +6,7 @@
 // certificate (refine). plan_minimum_total scans avoidance directions on the same time grid
 // in one pass (direction_grid), refines the best in (phi, t_1, t_2) and finishes each
 // candidate with optimise_return.
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Burn-time sweeps of one burn for several conjunctions; see multi_pc_manoeuvre.hpp.
-#include "cavoid/impulsive/multi_pc_manoeuvre.hpp"
+#include "cavoid/avoidance/multi_pc_manoeuvre.hpp"
 
-#include "cavoid/impulsive/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
 
 namespace cavoid {
 

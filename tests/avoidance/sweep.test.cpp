@@ -1,4 +1,4 @@
-#include "cavoid/impulsive/sweep.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

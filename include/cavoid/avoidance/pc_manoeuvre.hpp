@@ -10,10 +10,10 @@
 #include <optional>
 #include <string>
 
-#include "cavoid/conjunction/avoidance.hpp"
-#include "cavoid/conjunction/exact_avoidance.hpp"
+#include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/core/burn_window.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 

@@ -1,4 +1,4 @@
-#include "cavoid/impulsive/pc_restitution.hpp"
+#include "cavoid/avoidance/pc_restitution.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>

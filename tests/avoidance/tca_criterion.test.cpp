@@ -1,9 +1,9 @@
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
-#include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/avoidance/box_exit_criterion.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/relative/cw.hpp"
 #include "tolerances.hpp"
 

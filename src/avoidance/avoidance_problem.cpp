@@ -1,5 +1,5 @@
 // The linearised avoidance problem of one conjunction; see avoidance.hpp.
-#include "cavoid/conjunction/avoidance.hpp"
+#include "cavoid/avoidance/avoidance_problem.hpp"
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 // seeded random impulses in solve_branch), the per-branch reachability test
 // (provably_unreachable), one local solve with restarts and its certificate
 // (solve_from_start, certify), and the result assembly (assemble_result).
-#include "cavoid/impulsive/nlopt_planner.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

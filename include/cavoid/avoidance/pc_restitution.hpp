@@ -32,8 +32,8 @@
 #include <limits>
 #include <string>
 
-#include "cavoid/conjunction/exact_avoidance.hpp"
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 
 namespace cavoid {
 

@@ -1,0 +1,19 @@
+#pragma once
+/// @file avoidance.hpp
+/// Umbrella header of the avoidance area: planning a collision-avoidance burn. The avoidance
+/// problem of one conjunction, the criteria at TCA (box exit, Pc), the planners (exact box
+/// exit and Pc, several conjunctions, the NLopt cross-check), sweeps over burn times, the
+/// trade space and the return to the reference (restitution).
+
+#include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/box_exit_criterion.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/multi_pc_manoeuvre.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/avoidance/pc_criterion.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_restitution.hpp"
+#include "cavoid/avoidance/restitution.hpp"
+#include "cavoid/avoidance/sweep.hpp"
+#include "cavoid/avoidance/tca_criterion.hpp"

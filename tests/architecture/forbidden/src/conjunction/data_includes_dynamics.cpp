@@ -1,0 +1,2 @@
+// Fixture for the include-rule test: conjunction/ may not include relative/ (the dynamics).
+#include "cavoid/relative/cw.hpp"
