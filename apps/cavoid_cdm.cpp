@@ -119,7 +119,7 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
   std::optional<cavoid::cli::CdmRestitutionRows> returns;
   if (in.restitution.requested())
-    returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.model().orbit(), {}),
+    returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.reference_orbit(), {}),
                     in.restitution.optimise_total, propellant);
 
   cavoid::AtomicOutputFile file(in.out);

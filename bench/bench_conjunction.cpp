@@ -181,7 +181,7 @@ int run_json(const std::string& dir, bool quick) {
       "\"s_boundary\": %s}\n",
       quoted(plan_cdm).c_str(), num(hbr).c_str(), num(max_pc).c_str(), vec(problem.miss_before_m()).c_str(),
       mat(problem.pc_kernel().covariance_m2()).c_str(), num(problem.pc(problem.miss_before_m()).pc).c_str(),
-      num(problem.model().mean_motion_radps()).c_str(), num(t_setup).c_str());
+      num(problem.reference_orbit().mean_motion_radps()).c_str(), num(t_setup).c_str());
   for (double hours : {1.0, 6.0, 24.0, 72.0}) {
     const double t_s = hours * 3600;
     const AvoidanceBurn b = planner.plan_at(t_s);

@@ -9,6 +9,7 @@ add_executable(cavoid_tests
   astro/conic.test.cpp
   conjunction/cdm.test.cpp
   conjunction/encounter_geometry.test.cpp
+  avoidance/avoidance_problem.test.cpp
   avoidance/exact_avoidance.test.cpp
   avoidance/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp

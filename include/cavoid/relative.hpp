@@ -4,4 +4,5 @@
 
 #include "cavoid/relative/cw.hpp"
 #include "cavoid/relative/cw_rendezvous.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"

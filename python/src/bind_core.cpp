@@ -23,6 +23,7 @@
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/relative/cw.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"
 #include "trampolines.hpp"
 
@@ -243,7 +244,7 @@ void bind_cw(py::module_& m) {
 }
 
 void bind_models(py::module_& m) {
-  py::class_<LinearTransitionModel, PyLinearTransitionModel>(
+  py::class_<LinearTransitionModel, PyLinearTransitionModel, std::shared_ptr<LinearTransitionModel>>(
       m, "LinearTransitionModel",
       "Linear relative-motion model for a planner: r_tca = B(t) dv for one impulse dv [m/s] given t seconds before "
       "TCA (and v_tca = D(t) dv). Subclass it in Python and override name, position_from_impulse, "
@@ -259,7 +260,7 @@ void bind_models(py::module_& m) {
            "axes of position_from_impulse.")
       .def("time_scale_s", &LinearTransitionModel::time_scale_s, "Time scale of B(t) [s] (CW: 1/n).");
 
-  py::class_<CwTransitionModel, LinearTransitionModel>(
+  py::class_<CwTransitionModel, LinearTransitionModel, std::shared_ptr<CwTransitionModel>>(
       m, "CwTransitionModel", "Clohessy-Wiltshire about a circular orbit: B(t) = Phi_rv(t), dB/dt = Phi_vv(t).")
       .def(py::init<const CircularOrbit&>(), py::arg("orbit"))
       .def("orbit", &CwTransitionModel::orbit)

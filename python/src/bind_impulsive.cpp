@@ -16,6 +16,7 @@
 #include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "trampolines.hpp"
 
 namespace cavoid::python {

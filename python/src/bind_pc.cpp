@@ -166,12 +166,24 @@ void bind_avoidance(py::module_& m) {
       .def(py::init<const Conjunction&, double, const AvoidanceRequirement&, int, const Pc2dOptions&>(),
            py::arg("conjunction"), py::arg("hbr_m"), py::arg("requirement"), py::arg("manoeuvring_object"),
            py::arg("pc_options") = Pc2dOptions{})
+      .def(py::init([](const Conjunction& c, double hbr_m, const AvoidanceRequirement& r, int object,
+                       std::shared_ptr<LinearTransitionModel> model, const Pc2dOptions& pc_options) {
+             return AvoidanceProblem(c, hbr_m, r, object, std::move(model), pc_options);
+           }),
+           py::arg("conjunction"), py::arg("hbr_m"), py::arg("requirement"), py::arg("manoeuvring_object"),
+           py::arg("model"), py::arg("pc_options") = Pc2dOptions{}, py::keep_alive<1, 6>(),
+           "The same with your own LinearTransitionModel (e.g. a Python subclass) of the manoeuvring object.")
       .def("geometry", &AvoidanceProblem::geometry)
       .def("requirement", &AvoidanceProblem::requirement)
       .def("manoeuvring_object", &AvoidanceProblem::manoeuvring_object)
-      .def("model", &AvoidanceProblem::model, py::return_value_policy::reference_internal)
+      .def("model",
+           [](const AvoidanceProblem& p) { return std::const_pointer_cast<LinearTransitionModel>(p.shared_model()); })
       .def("miss_before_m", &AvoidanceProblem::miss_before_m)
-      .def("plane_from_cw", &AvoidanceProblem::plane_from_cw, "(2, 3) P")
+      .def("plane_from_tca_rtn", &AvoidanceProblem::plane_from_tca_rtn,
+           "(2, 3) P: miss change [m] per displacement [m] at TCA on the RTN axes at TCA")
+      .def("relative_velocity_from_impulse", &AvoidanceProblem::relative_velocity_from_impulse, py::arg("t_before_tca_s"),
+           "(3, 3) relative velocity change at TCA (object 1 - object 2, inertial) [m/s] per burn [m/s]")
+      .def("reference_orbit", &AvoidanceProblem::reference_orbit)
       .def("miss_from_impulse", &AvoidanceProblem::miss_from_impulse, py::arg("t_before_tca_s"),
            "(2, 3) A(t) = P Phi_rv(t): miss change [m] per burn [m/s]")
       .def(

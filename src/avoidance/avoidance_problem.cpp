@@ -1,10 +1,11 @@
-// The linearised avoidance problem of one conjunction; see avoidance.hpp.
+// The linearised avoidance problem of one conjunction; see avoidance_problem.hpp.
 #include "cavoid/avoidance/avoidance_problem.hpp"
 
 #include <cmath>
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 
 namespace cavoid {
 
@@ -33,18 +34,33 @@ CircularOrbit vis_viva_orbit(const ConjunctionObject& o, int which) {
 AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
                                    const AvoidanceRequirement& requirement, int manoeuvring_object,
                                    const Pc2dOptions& pc_options)
+    : AvoidanceProblem(DefaultModel{}, conjunction, hbr_m, requirement, manoeuvring_object, nullptr, pc_options) {}
+
+AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
+                                   const AvoidanceRequirement& requirement, int manoeuvring_object,
+                                   std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options)
+    : AvoidanceProblem(DefaultModel{}, conjunction, hbr_m, requirement, manoeuvring_object,
+                       model ? std::move(model) : throw invalid_argument("AvoidanceProblem: model is null"),
+                       pc_options) {}
+
+AvoidanceProblem::AvoidanceProblem(DefaultModel, const Conjunction& conjunction, double hbr_m,
+                                   const AvoidanceRequirement& requirement, int manoeuvring_object,
+                                   std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options)
     : geometry_(encounter_geometry(conjunction)),
       kernel_(geometry_.covariance_m2, hbr_m, pc_options),
       requirement_(requirement),
       object_(manoeuvring_object),
-      model_(vis_viva_orbit(manoeuvring_object == 2 ? conjunction.object2 : conjunction.object1,
-                            manoeuvring_object == 2 ? 2 : 1)) {
+      reference_orbit_(vis_viva_orbit(manoeuvring_object == 2 ? conjunction.object2 : conjunction.object1,
+                                      manoeuvring_object == 2 ? 2 : 1)),
+      model_(std::move(model)) {
   if (manoeuvring_object != 1 && manoeuvring_object != 2)
     detail::throw_invalid("manoeuvring object (--manoeuvring-object)", manoeuvring_object, "must be 1 or 2");
   requirement_.validate();
+  if (!model_) model_ = std::make_shared<const CwTransitionModel>(reference_orbit_);
   const ConjunctionObject& o = object_ == 1 ? conjunction.object1 : conjunction.object2;
   const double sign = object_ == 1 ? 1.0 : -1.0;
-  plane_from_cw_ = sign * geometry_.plane_axes.transpose() * rtn_to_inertial(o.r_m, o.v_mps);
+  relative_from_tca_rtn_ = sign * rtn_to_inertial(o.r_m, o.v_mps);
+  plane_from_tca_rtn_ = geometry_.plane_axes.transpose() * relative_from_tca_rtn_;
 }
 
 double AvoidanceProblem::violation(const Vector2d& miss_m, Vector2d* grad) const {

@@ -36,7 +36,13 @@ Vector2d unit(double alpha) { return Vector2d(std::cos(alpha), std::sin(alpha));
 }  // namespace
 
 ExactAvoidancePlanner::ExactAvoidancePlanner(const AvoidanceProblem& problem, const ExactAvoidanceOptions& options)
-    : problem_(problem), options_(options) {
+    : ExactAvoidancePlanner(std::make_shared<const AvoidanceProblem>(problem), options) {}
+
+ExactAvoidancePlanner::ExactAvoidancePlanner(std::shared_ptr<const AvoidanceProblem> shared,
+                                             const ExactAvoidanceOptions& options)
+    : problem_(std::move(shared)), options_(options) {
+  if (!problem_) throw invalid_argument("ExactAvoidancePlanner: problem is null");
+  const AvoidanceProblem& problem = *problem_;
   if (options.boundary_points < 8) detail::throw_invalid("boundary_points", options.boundary_points, "must be >= 8");
   detail::require_non_negative("certificate_gap", options.certificate_gap);
   if (options.max_splits < 1) detail::throw_invalid("max_splits", options.max_splits, "must be >= 1");
@@ -95,11 +101,11 @@ double ExactAvoidancePlanner::rho_interpolated(double alpha) const {
 double ExactAvoidancePlanner::rho_exact(double alpha, double guess) const {
   const Vector2d lu = whitening_ * unit(alpha);
   const double margin = options_.margin;
-  if (problem_.requirement().kind == AvoidanceRequirement::Kind::min_miss)
-    return problem_.requirement().min_miss_m * std::exp(margin) / lu.norm();
+  if (problem_->requirement().kind == AvoidanceRequirement::Kind::min_miss)
+    return problem_->requirement().min_miss_m * std::exp(margin) / lu.norm();
   auto fd = [&](double rho) {
     Vector2d grad;
-    const double v = problem_.violation(rho * lu, &grad) + margin;
+    const double v = problem_->violation(rho * lu, &grad) + margin;
     return std::pair<double, double>(v, grad.dot(lu));
   };
   // Plain Newton from the guess first (the interpolated boundary is within ~1e-8 of the root,
@@ -132,12 +138,12 @@ AvoidanceBurn ExactAvoidancePlanner::finish(double t, const Vector2d& target, co
                                             AvoidanceBurn burn) const {
   burn.t_before_tca_s = t;
   burn.dv_norm_mps = burn.dv_rtn_mps.norm();
-  burn.miss_after_m = problem_.miss_before_m() + a * burn.dv_rtn_mps;
-  const Pc2dResult pc = problem_.pc(burn.miss_after_m);
+  burn.miss_after_m = problem_->miss_before_m() + a * burn.dv_rtn_mps;
+  const Pc2dResult pc = problem_->pc(burn.miss_after_m);
   burn.pc_after = pc.pc;
   burn.log_pc_after = pc.log_pc;
   Vector2d grad;
-  burn.violation_after = problem_.violation(burn.miss_after_m, &grad);
+  burn.violation_after = problem_->violation(burn.miss_after_m, &grad);
   (void)target;
   if (!(burn.violation_after <= 0.0)) {
     std::ostringstream why;
@@ -152,15 +158,15 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   detail::require_positive("burn time before TCA [s]", t_before_tca_s);
   AvoidanceBurn burn;
   burn.t_before_tca_s = t_before_tca_s;
-  const Vector2d m0 = problem_.miss_before_m();
+  const Vector2d m0 = problem_->miss_before_m();
   if (!needed_) {
     burn.status = AvoidanceStatus::not_needed;
     burn.message = "requirement already met";
     burn.miss_after_m = m0;
-    const Pc2dResult pc = problem_.pc(m0);
+    const Pc2dResult pc = problem_->pc(m0);
     burn.pc_after = pc.pc;
     burn.log_pc_after = pc.log_pc;
-    burn.violation_after = problem_.violation(m0);
+    burn.violation_after = problem_->violation(m0);
     return burn;
   }
   if (!boundary_failure_.empty()) {
@@ -168,7 +174,7 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
     burn.message = boundary_failure_;
     return burn;
   }
-  const Matrix23d a = problem_.miss_from_impulse(t_before_tca_s);
+  const Matrix23d a = problem_->miss_from_impulse(t_before_tca_s);
   const Eigen::JacobiSVD<Matrix23d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Vector2d s = svd.singularValues();
   const Eigen::Matrix2d u = svd.matrixU();
@@ -185,12 +191,12 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
     const double margin = options_.margin;
     auto fd = [&](double x) {
       Vector2d grad;
-      const double val = problem_.violation(m0 + x * d, &grad) + margin;
+      const double val = problem_->violation(m0 + x * d, &grad) + margin;
       return std::pair<double, double>(val, grad.dot(d));
     };
     double best_x = nan_value;
-    const double scale = std::max({m0.norm(), problem_.pc_kernel().sigma_m()(0), problem_.pc_kernel().hbr_m(),
-                                   problem_.requirement().min_miss_m});
+    const double scale = std::max({m0.norm(), problem_->pc_kernel().sigma_m()(0), problem_->pc_kernel().hbr_m(),
+                                   problem_->requirement().min_miss_m});
     for (double dir : {1.0, -1.0}) {
       double lo = 0.0, hi = dir * scale;
       for (int k = 0; k < 80 && fd(hi).first > 0.0; ++k) lo = hi, hi *= 2.0;
@@ -303,7 +309,7 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
     const Vector2d uu = unit(alpha), up(-uu(1), uu(0));
     point = boundary_point(alpha, rho);
     Vector2d grad;
-    problem_.violation(point, &grad);
+    problem_->violation(point, &grad);
     const double radial = grad.dot(whitening_ * uu);
     const double drho = radial != 0.0 ? -rho * grad.dot(whitening_ * up) / radial : 0.0;
     const Vector2d db = whitening_ * (drho * uu + rho * up);
@@ -336,7 +342,7 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   if (burn.status != AvoidanceStatus::ok) return burn;
   // First-order certificate: W (m - m0) antiparallel to grad v (grad v points into S).
   Vector2d grad;
-  problem_.violation(burn.miss_after_m, &grad);
+  problem_->violation(burn.miss_after_m, &grad);
   const Vector2d wd = reduce.transpose() * (reduce * (burn.miss_after_m - m0));
   const double cross = wd(0) * grad(1) - wd(1) * grad(0);
   const double norms = wd.norm() * grad.norm();
@@ -361,7 +367,7 @@ AvoidanceBurn ExactAvoidancePlanner::best_in(const BurnWindow& window, double st
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
   // The scan's cost is one exact plan per grid point: burn_time_scan refuses, before any
   // work, a step that implies more points than a sweep may have rows (the same limit, 1e7).
-  const BurnTimeScan scan = burn_time_scan(window, step_s, 2.0 * constants::pi * problem_.model().time_scale_s());
+  const BurnTimeScan scan = burn_time_scan(window, step_s, 2.0 * constants::pi * problem_->model().time_scale_s());
   auto score = [](const AvoidanceBurn& b) {
     return b.status == AvoidanceStatus::ok || b.status == AvoidanceStatus::not_needed
                ? b.dv_norm_mps

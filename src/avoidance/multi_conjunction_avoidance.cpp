@@ -266,7 +266,46 @@ struct MultiConjunctionPlanner::Impl {
   }
 };
 
+namespace {
+
+std::vector<std::shared_ptr<const AvoidanceProblem>> shared_copies(const std::vector<const AvoidanceProblem*>& problems) {
+  std::vector<std::shared_ptr<const AvoidanceProblem>> out;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    if (!problems[i]) throw invalid_argument("several-conjunction plan: problem " + std::to_string(i) + " is null");
+    out.push_back(std::make_shared<const AvoidanceProblem>(*problems[i]));
+  }
+  return out;
+}
+
+std::vector<std::shared_ptr<const AvoidanceProblem>> shared_values(std::vector<AvoidanceProblem> problems) {
+  std::vector<std::shared_ptr<const AvoidanceProblem>> out;
+  for (auto& p : problems) out.push_back(std::make_shared<const AvoidanceProblem>(std::move(p)));
+  return out;
+}
+
+}  // namespace
+
 MultiConjunctionPlanner::MultiConjunctionPlanner(std::vector<const AvoidanceProblem*> problems,
+                                                 std::vector<double> tca_offsets_s,
+                                                 const MultiAvoidanceOptions& options)
+    : MultiConjunctionPlanner(Shared{}, shared_copies(problems), std::move(tca_offsets_s), options) {}
+
+MultiConjunctionPlanner MultiConjunctionPlanner::shared(std::vector<std::shared_ptr<const AvoidanceProblem>> problems,
+                                                        std::vector<double> tca_offsets_s,
+                                                        const MultiAvoidanceOptions& options) {
+  return MultiConjunctionPlanner(Shared{}, std::move(problems), std::move(tca_offsets_s), options);
+}
+
+MultiConjunctionPlanner MultiConjunctionPlanner::of(std::vector<AvoidanceProblem> problems,
+                                                    std::vector<double> tca_offsets_s,
+                                                    const MultiAvoidanceOptions& options) {
+  return MultiConjunctionPlanner(Shared{}, shared_values(std::move(problems)), std::move(tca_offsets_s), options);
+}
+
+MultiConjunctionPlanner::MultiConjunctionPlanner(MultiConjunctionPlanner&&) noexcept = default;
+MultiConjunctionPlanner& MultiConjunctionPlanner::operator=(MultiConjunctionPlanner&&) noexcept = default;
+
+MultiConjunctionPlanner::MultiConjunctionPlanner(Shared, std::vector<std::shared_ptr<const AvoidanceProblem>> problems,
                                                  std::vector<double> tca_offsets_s,
                                                  const MultiAvoidanceOptions& options)
     : problems_(std::move(problems)), offsets_(std::move(tca_offsets_s)), options_(options), impl_(new Impl) {
@@ -297,7 +336,8 @@ MultiConjunctionPlanner::MultiConjunctionPlanner(std::vector<const AvoidanceProb
   Impl& im = *impl_;
   im.opt = options;
   const int n = options.boundary_points;
-  for (const AvoidanceProblem* p : problems_) {
+  for (const auto& shared : problems_) {
+    const AvoidanceProblem* p = shared.get();
     Impl::Conj c;
     c.p = p;
     c.by_pc = p->requirement().kind == AvoidanceRequirement::Kind::max_pc;
@@ -324,7 +364,7 @@ MultiConjunctionPlanner::MultiConjunctionPlanner(std::vector<const AvoidanceProb
         c.rho_max = *std::max_element(c.rho.begin(), c.rho.end());
       }
     }
-    c.single = std::make_unique<ExactAvoidancePlanner>(*p, options.single);
+    c.single = std::make_unique<ExactAvoidancePlanner>(shared, options.single);
     im.conj.push_back(std::move(c));
   }
 }
@@ -333,7 +373,7 @@ MultiConjunctionPlanner::~MultiConjunctionPlanner() = default;
 
 double MultiConjunctionPlanner::shortest_period_s() const {
   double r = inf;
-  for (const auto* p : problems_) r = std::min(r, 2.0 * constants::pi * p->model().time_scale_s());
+  for (const auto& p : problems_) r = std::min(r, 2.0 * constants::pi * p->model().time_scale_s());
   return r;
 }
 

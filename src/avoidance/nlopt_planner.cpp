@@ -16,6 +16,7 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 
 namespace cavoid {
 

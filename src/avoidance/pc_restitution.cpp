@@ -131,7 +131,7 @@ AvoidanceBurn assess(const AvoidanceProblem& problem, double t, const Vector3d& 
 /// The plan for a burn: its optimal return from the state at TCA, the total and the status.
 PcRestitutionPlan with_return(const AvoidanceProblem& problem, const AvoidanceBurn& burn, const ReturnWindow& window,
                               const ReturnSearchOptions& search) {
-  const CircularOrbit& orbit = problem.model().orbit();
+  const CircularOrbit& orbit = problem.reference_orbit();
   PcRestitutionPlan plan;
   plan.burn = burn;
   const Vector3d dv = burn.status == AvoidanceStatus::not_needed ? Vector3d::Zero() : burn.dv_rtn_mps;
@@ -253,7 +253,7 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
   options.validate();
   const double t = t_before_tca_s;
   const AvoidanceProblem& problem = planner.problem();
-  const CircularOrbit& orbit = problem.model().orbit();
+  const CircularOrbit& orbit = problem.reference_orbit();
   const double n = orbit.mean_motion_radps();
   const auto& search = options.return_search;
 
@@ -387,7 +387,7 @@ PcRestitutionPlan plan_pc_best_time_by_total(const ExactAvoidancePlanner& planne
   options.validate();
   const auto plan_at = [&](double t) { return plan_pc_avoidance_then_return(planner, t, return_window, options); };
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
-  const BurnTimeScan scan = burn_time_scan(window, step_s, planner.problem().model().orbit().period_s());
+  const BurnTimeScan scan = burn_time_scan(window, step_s, planner.problem().reference_orbit().period_s());
   const auto score = [](const PcRestitutionPlan& p) {
     return p.status == SolveStatus::failed ? infinity : p.dv_total_mps;
   };

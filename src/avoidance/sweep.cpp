@@ -6,6 +6,7 @@
 #include "cavoid/avoidance/box_exit_criterion.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"
 
 namespace cavoid {

@@ -7,6 +7,7 @@
 #include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/relative/cw.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;

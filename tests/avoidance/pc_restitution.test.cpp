@@ -53,13 +53,13 @@ std::unique_ptr<RealConjunction> real_conjunction(double threshold = max_pc) {
 
 /// CVODE through the avoidance burn and the two return burns: zero state after, Pc at TCA.
 void check_by_cvode(const AvoidanceProblem& problem, const PcRestitutionPlan& plan) {
-  const double n = problem.model().mean_motion_radps();
+  const double n = problem.reference_orbit().mean_motion_radps();
   const CwReturn& r = plan.return_optimum.manoeuvre;
   const auto [at_tca, after] = test::integrate_burns(n, {{-plan.burn.t_before_tca_s, plan.burn.dv_rtn_mps},
                                                          {r.t_1_after_tca_s, r.dv_1_mps},
                                                          {r.t_2_after_tca_s, r.dv_2_mps}});
   const double arrival = after.head<3>().norm() + after.tail<3>().norm() / n;
-  const double pc = problem.pc(problem.miss_before_m() + problem.plane_from_cw() * at_tca.head<3>()).pc;
+  const double pc = problem.pc(problem.miss_before_m() + problem.plane_from_tca_rtn() * at_tca.head<3>()).pc;
   INFO("t = " << plan.burn.t_before_tca_s << " s, dv " << plan.burn.dv_rtn_mps.transpose() << ", return at "
               << r.t_1_after_tca_s << ", " << r.t_2_after_tca_s << " s, drift scale " << r.drift_scale_m
               << " m, arrival |r| + |v|/n = " << arrival << " m, Pc at TCA by CVODE " << pc);
@@ -73,7 +73,7 @@ double brute_force_total(const AvoidanceProblem& p, double t, std::uint64_t seed
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
   const Matrix23d a = p.miss_from_impulse(t);
-  const double n = p.model().mean_motion_radps();
+  const double n = p.reference_orbit().mean_motion_radps();
   double best = std::numeric_limits<double>::infinity();
   for (int s = 0; s < brute_force_directions; ++s) {
     Vector3d u(gauss(rng), gauss(rng), gauss(rng));
@@ -87,7 +87,7 @@ double brute_force_total(const AvoidanceProblem& p, double t, std::uint64_t seed
     REQUIRE(r.converged());
     const Vector3d dv = r.hi * u;  // the bracket's feasible end (v decreases through the exit)
     REQUIRE(p.violation(p.miss_before_m() + a * dv) <= 0.0);
-    const ReturnOptimum ret = optimise_return(p.model().orbit(), cw_state_at_tca_after_impulse(n, dv, t), window);
+    const ReturnOptimum ret = optimise_return(p.reference_orbit(), cw_state_at_tca_after_impulse(n, dv, t), window);
     best = std::min(best, dv.norm() + ret.manoeuvre.dv_total_mps);
   }
   return best;
@@ -174,7 +174,7 @@ TEST_CASE("the burn time of least total is no dearer than any time of its scan",
   REQUIRE(best.status == SolveStatus::ok);
   CHECK(burns.contains(best.burn.t_before_tca_s));
   // The same grid, recomputed: every time's total is at least the chosen one's.
-  const BurnTimeScan scan = burn_time_scan(burns, 60.0, real->problem->model().orbit().period_s());
+  const BurnTimeScan scan = burn_time_scan(burns, 60.0, real->problem->reference_orbit().period_s());
   for (long i = 0; i <= scan.count; ++i) {
     const PcRestitutionPlan p = plan_pc_avoidance_then_return(*real->planner, scan.time_s(i), window);
     INFO("t = " << scan.time_s(i) << " s: " << p.dv_total_mps << " against " << best.dv_total_mps << " at "

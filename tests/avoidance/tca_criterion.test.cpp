@@ -5,6 +5,7 @@
 #include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/relative/cw.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;

@@ -1,3 +1,4 @@
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"
 
 #include <catch2/catch.hpp>

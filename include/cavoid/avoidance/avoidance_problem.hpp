@@ -1,15 +1,17 @@
 #pragma once
-/// @file avoidance.hpp
+/// @file avoidance_problem.hpp
 /// The linearised avoidance problem of one conjunction: what a burn of the manoeuvring object
 /// does to the encounter-plane miss vector, and when the conjunction counts as avoided.
 ///
 /// Model (docs/conjunction.md): a burn dv [m/s] in the manoeuvring object's RTN frame at the
-/// burn (= the CW frame of a circular orbit with that object's vis-viva semi-major axis),
-/// t seconds before TCA, displaces it at TCA by Phi_rv(t) dv in its RTN frame at TCA; the
-/// encounter plane, relative velocity and covariance stay those of the original conjunction
-/// (the short-term-encounter linearisation). The miss vector becomes m0 + P Phi_rv(t) dv with
-/// P = s E^T M_k (E the encounter-plane axes, M_k the object's RTN-to-inertial rotation,
-/// s = +1 for object 1, -1 for object 2, the relative position being r1 - r2).
+/// burn, t seconds before TCA, displaces it at TCA by B(t) dv on its RTN axes at TCA, B(t)
+/// the problem's LinearTransitionModel (relative/linear_transition_model.hpp; by default the
+/// Clohessy-Wiltshire model of a circular orbit with the object's vis-viva semi-major axis,
+/// B = Phi_rv). The encounter plane, relative velocity and covariance stay those of the
+/// original conjunction (the short-term-encounter linearisation). The miss vector becomes
+/// m0 + P B(t) dv with P = s E^T M_k (E the encounter-plane axes, M_k the object's
+/// RTN-to-inertial rotation at TCA, s = +1 for object 1, -1 for object 2, the relative
+/// position being r1 - r2).
 ///
 /// "Violation" v(m) = ln(Pc(m) / max_pc), or ln(min_miss / |m|): the conjunction is avoided
 /// when v <= 0. Both sets {v > 0} are convex: Pc(m) is the convolution of a Gaussian with a
@@ -17,9 +19,11 @@
 /// symmetric with its maximum at m = 0.
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
@@ -43,27 +47,50 @@ struct AvoidanceRequirement {
   void validate() const;
 };
 
-/// One conjunction's linearised avoidance problem (see the file comment).
+/// One conjunction's linearised avoidance problem (see the file comment). A value: it owns
+/// (shares) its model, and copies are independent.
 class AvoidanceProblem {
  public:
   /// manoeuvring_object is 1 or 2. Throws cavoid::invalid_argument for a bad conjunction,
   /// HBR, requirement or object, or an unbound (non-elliptic) orbit of the manoeuvring object.
+  /// The model is the default: CW about the circular orbit of the manoeuvring object's
+  /// vis-viva semi-major axis (reference_orbit()).
   AvoidanceProblem(const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
                    int manoeuvring_object, const Pc2dOptions& pc_options = {});
+  /// The same with the caller's model of the manoeuvring object's motion (any
+  /// LinearTransitionModel; its TCA frame must be the object's RTN axes at TCA). Throws
+  /// cavoid::invalid_argument for a null model, and as above.
+  AvoidanceProblem(const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
+                   int manoeuvring_object, std::shared_ptr<const LinearTransitionModel> model,
+                   const Pc2dOptions& pc_options = {});
 
   const EncounterGeometry& geometry() const { return geometry_; }
   const Pc2dKernel& pc_kernel() const { return kernel_; }
   const AvoidanceRequirement& requirement() const { return requirement_; }
   int manoeuvring_object() const { return object_; }
-  /// The manoeuvring object's CW model (circular orbit of its vis-viva semi-major axis).
-  const CwTransitionModel& model() const { return model_; }
+  /// The model of the manoeuvring object's motion: impulse at the burn -> state change at TCA.
+  const LinearTransitionModel& model() const { return *model_; }
+  const std::shared_ptr<const LinearTransitionModel>& shared_model() const { return model_; }
+  /// The circular orbit of the manoeuvring object's vis-viva semi-major axis (mu = WGS-84):
+  /// the default model's orbit, and the reference of the CW return (restitution).
+  const CircularOrbit& reference_orbit() const { return reference_orbit_; }
   /// Miss vector before any burn [m].
   const Vector2d& miss_before_m() const { return geometry_.miss_m; }
-  /// P: encounter-plane miss change [m] per CW displacement at TCA [m] of the manoeuvring object.
-  const Matrix23d& plane_from_cw() const { return plane_from_cw_; }
-  /// A(t) = P Phi_rv(t): miss change [m] per burn [m/s] t seconds before TCA.
+  /// P: encounter-plane miss change [m] per displacement [m] of the manoeuvring object at TCA
+  /// on its RTN axes at TCA (the model's TCA frame).
+  const Matrix23d& plane_from_tca_rtn() const { return plane_from_tca_rtn_; }
+  /// s M_k: change of the relative position or velocity (object 1 - object 2, inertial) per
+  /// change of the manoeuvring object's on its RTN axes at TCA.
+  const Matrix3d& relative_from_tca_rtn() const { return relative_from_tca_rtn_; }
+  /// A(t) = P B(t): miss change [m] per burn [m/s] t seconds before TCA.
   Matrix23d miss_from_impulse(double t_before_tca_s) const {
-    return plane_from_cw_ * model_.position_from_impulse(t_before_tca_s);
+    return plane_from_tca_rtn_ * model_->position_from_impulse(t_before_tca_s);
+  }
+  /// s M_k D(t) (dimensionless): change of the relative velocity at TCA (object 1 - object 2,
+  /// inertial frame) [m/s] per burn [m/s] t seconds before TCA; for a Pc that follows the
+  /// encounter's velocity (3-D Pc).
+  Matrix3d relative_velocity_from_impulse(double t_before_tca_s) const {
+    return relative_from_tca_rtn_ * model_->velocity_from_impulse(t_before_tca_s);
   }
 
   /// v(m) (see the file comment) and, if grad is non-null, dv/dm [1/m].
@@ -74,12 +101,20 @@ class AvoidanceProblem {
   bool burn_needed() const { return violation(miss_before_m()) > 0.0; }
 
  private:
+  struct DefaultModel {};
+  /// The constructor both public ones use: a null model means the default CW model.
+  AvoidanceProblem(DefaultModel, const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
+                   int manoeuvring_object, std::shared_ptr<const LinearTransitionModel> model,
+                   const Pc2dOptions& pc_options);
+
   EncounterGeometry geometry_;
   Pc2dKernel kernel_;
   AvoidanceRequirement requirement_;
   int object_;
-  CwTransitionModel model_;
-  Matrix23d plane_from_cw_;
+  CircularOrbit reference_orbit_;
+  std::shared_ptr<const LinearTransitionModel> model_;
+  Matrix3d relative_from_tca_rtn_;
+  Matrix23d plane_from_tca_rtn_;
 };
 
 }  // namespace cavoid

@@ -24,6 +24,7 @@
 /// When A has rank 1 (burn times at whole orbital periods) the reachable set is a line and
 /// the minimum is the nearer of its two crossings of the boundary.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -75,9 +76,14 @@ struct ExactAvoidanceOptions {
 
 class ExactAvoidancePlanner {
  public:
+  /// Holds a copy of `problem` (a value: nothing must outlive the planner).
   explicit ExactAvoidancePlanner(const AvoidanceProblem& problem, const ExactAvoidanceOptions& options = {});
+  /// Shares `problem`; throws cavoid::invalid_argument when it is null.
+  explicit ExactAvoidancePlanner(std::shared_ptr<const AvoidanceProblem> problem,
+                                 const ExactAvoidanceOptions& options = {});
 
-  const AvoidanceProblem& problem() const { return problem_; }
+  const AvoidanceProblem& problem() const { return *problem_; }
+  const std::shared_ptr<const AvoidanceProblem>& shared_problem() const { return problem_; }
 
   /// Minimum-|dv| burn t seconds before TCA (t > 0). Never throws for a numerical failure.
   AvoidanceBurn plan_at(double t_before_tca_s) const;
@@ -97,7 +103,7 @@ class ExactAvoidancePlanner {
   double rho_exact(double alpha, double guess) const;
   AvoidanceBurn finish(double t, const Vector2d& target, const Matrix23d& a, AvoidanceBurn burn) const;
 
-  const AvoidanceProblem& problem_;
+  std::shared_ptr<const AvoidanceProblem> problem_;
   ExactAvoidanceOptions options_;
   Eigen::Matrix2d whitening_;  // L: m = L w
   std::vector<double> rho_, drho_;

@@ -4,11 +4,11 @@
 /// minimum-|dv| impulse at one burn epoch such that every conjunction meets its requirement,
 /// each conjunction at its own lead time (its TCA minus the burn epoch).
 ///
-/// Model: each conjunction is an AvoidanceProblem (avoidance.hpp) of the same object, all with
+/// Model: each conjunction is an AvoidanceProblem (avoidance_problem.hpp) of the same object, all with
 /// the same burn: dv in the object's RTN frame at the burn, miss_i = m_i0 + A_i(t_i) dv,
 /// t_i = t + offset_i, t the burn time before the EARLIEST TCA and offset_i = TCA_i - earliest
-/// TCA >= 0. (Each problem uses the CW model of its own CDM's state; for one object the
-/// vis-viva orbits agree to the accuracy of the CW model itself.)
+/// TCA >= 0. (Each problem uses its own model, by default the CW model of its own CDM's
+/// state; for one object the vis-viva orbits agree to the accuracy of the CW model itself.)
 ///
 /// Reduction (docs/conjunction.md, "Several conjunctions, one burn"): C_i = {dv : m_i0 + A_i dv
 /// in S_i} (S_i = {v_i > 0}, convex) is an open convex cylinder whose axis is the null vector
@@ -111,12 +111,21 @@ struct MultiAvoidanceBurn {
 
 class MultiConjunctionPlanner {
  public:
-  /// problems[i] (not owned, must outlive the planner) are conjunctions of the same
-  /// manoeuvring object; tca_offsets_s[i] = TCA_i - earliest TCA [s] (finite, >= 0, one of
-  /// them 0). Throws cavoid::invalid_argument for an empty list, mismatched sizes, bad
-  /// offsets, problems of different manoeuvring objects, or bad options.
+  /// problems[i] are conjunctions of the same manoeuvring object; the planner holds copies
+  /// of *problems[i] (nothing must outlive it); tca_offsets_s[i] = TCA_i - earliest TCA [s]
+  /// (finite, >= 0, one of them 0). Throws cavoid::invalid_argument for an empty list, a null
+  /// problem, mismatched sizes, bad offsets, problems of different manoeuvring objects, or
+  /// bad options.
   MultiConjunctionPlanner(std::vector<const AvoidanceProblem*> problems, std::vector<double> tca_offsets_s,
                           const MultiAvoidanceOptions& options = {});
+  /// The same, sharing the problems.
+  static MultiConjunctionPlanner shared(std::vector<std::shared_ptr<const AvoidanceProblem>> problems,
+                                        std::vector<double> tca_offsets_s, const MultiAvoidanceOptions& options = {});
+  /// The same, holding the problems given by value.
+  static MultiConjunctionPlanner of(std::vector<AvoidanceProblem> problems, std::vector<double> tca_offsets_s,
+                                    const MultiAvoidanceOptions& options = {});
+  MultiConjunctionPlanner(MultiConjunctionPlanner&&) noexcept;
+  MultiConjunctionPlanner& operator=(MultiConjunctionPlanner&&) noexcept;
   ~MultiConjunctionPlanner();
   MultiConjunctionPlanner(const MultiConjunctionPlanner&) = delete;
   MultiConjunctionPlanner& operator=(const MultiConjunctionPlanner&) = delete;
@@ -138,7 +147,10 @@ class MultiConjunctionPlanner {
 
  private:
   struct Impl;
-  std::vector<const AvoidanceProblem*> problems_;
+  struct Shared {};
+  MultiConjunctionPlanner(Shared, std::vector<std::shared_ptr<const AvoidanceProblem>> problems,
+                          std::vector<double> tca_offsets_s, const MultiAvoidanceOptions& options);
+  std::vector<std::shared_ptr<const AvoidanceProblem>> problems_;
   std::vector<double> offsets_;
   MultiAvoidanceOptions options_;
   std::unique_ptr<Impl> impl_;

@@ -4,10 +4,11 @@
 /// burn of conjunction/exact_avoidance.hpp followed by its optimal two-impulse return
 /// (restitution.hpp), and the avoidance burn that minimises avoidance + return in total.
 ///
-/// Model: the AvoidanceProblem's (avoidance.hpp): Clohessy-Wiltshire about the manoeuvring
-/// object's circular orbit (AvoidanceProblem::model().orbit()), the avoidance impulse dv
-/// [m/s] in its RTN (= CW) frame t seconds before TCA from rest at its reference, the
-/// encounter-plane miss m = m0 + A(t) dv with A = plane_from_cw() Phi_rv(t), the return
+/// Model: the encounter-plane miss m = m0 + A(t) dv of the AvoidanceProblem
+/// (avoidance_problem.hpp, A = P B(t) with the problem's model), the avoidance impulse dv
+/// [m/s] in the object's RTN frame t seconds before TCA from rest at its reference; the state
+/// at TCA and the return are Clohessy-Wiltshire about the problem's reference orbit
+/// (AvoidanceProblem::reference_orbit(), the CW return of restitution.hpp), the return
 /// burns t_1 >= 0 and t_2 > t_1 seconds after TCA (a ReturnWindow), after which the CW
 /// state relative to the reference is zero.
 ///
