@@ -168,8 +168,8 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
 
 /// Refuses up front a request beyond cavoid::max_sweep_points rows in all (issue 8, class 2).
 void check_row_limit(const Inputs& in, const Options& o, std::size_t regimes) {
-  const double span_s = (in.from_h - in.to_h) * 3600.0;
-  const double per_regime = std::floor(span_s / in.settings.step_s * (1.0 + 1e-12)) + 1.0;
+  const double per_regime =
+      cavoid::BurnTimeGrid::count({in.to_h * 3600.0, in.from_h * 3600.0}, in.settings.step_s);
   const double rows = per_regime * static_cast<double>(regimes);
   if (in.from_h > in.to_h && in.settings.step_s < 8.0 * std::numeric_limits<double>::epsilon() * in.from_h * 3600.0)
     bad("--step-s " + cavoid::cli::typed_value(o.step, in.settings.step_s) + " is too small to separate burn times near --from-h " +

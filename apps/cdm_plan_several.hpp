@@ -114,10 +114,10 @@ inline int run_plan_several(const SeveralPlanInputs& in, const char* program) {
     const bool has_burn = b.status != AvoidanceStatus::failed;
     if (b.status == AvoidanceStatus::failed || b.status == AvoidanceStatus::uncertified) {
       exit_status = exit_uncertified;
-      std::cerr << program << ": t = " << b.t_before_first_tca_s << " s: " << avoidance_status_name(b.status) << ": "
+      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << avoidance_status_name(b.status) << ": "
                 << b.message << "\n";
     }
-    csv.field(b.t_before_first_tca_s);
+    csv.field(b.t_before_tca_s);
     if (has_burn) {
       csv.field(b.dv_norm_mps).field(b.dv_rtn_mps(0)).field(b.dv_rtn_mps(1)).field(b.dv_rtn_mps(2));
     } else {

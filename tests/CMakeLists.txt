@@ -95,7 +95,7 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(step_trailing_junk 2 "'60s' is not a number" --step-s 60s)
   cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
   # Issue 8, class 2: a request beyond the documented row limit is refused before any work.
-  cavoid_cli_test(row_limit 2 "implies 99623077 burn times x 1 regime(s) = 99623077 rows, more than the limit of 10000000"
+  cavoid_cli_test(row_limit 2 "implies 99623078 burn times x 1 regime(s) = 99623078 rows, more than the limit of 10000000"
     --step-s 0.0026 --method closed --regime leo)
   cavoid_cli_test(row_limit_counts_regimes 2 "implies 5180401 burn times x 2 regime(s) = 10360802 rows" --step-s 0.05
     --method closed)

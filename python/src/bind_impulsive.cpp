@@ -201,12 +201,18 @@ void bind_planner(py::module_& m) {
       .def_readwrite("kkt_tolerance", &NloptOptions::kkt_tolerance)
       .def("validate", &NloptOptions::validate);
 
-  py::enum_<SolveStatus>(m, "SolveStatus",
-                         "ok: certified; uncertified: feasible but failed KKT; failed: none feasible.")
-      .value("ok", SolveStatus::ok)
-      .value("uncertified", SolveStatus::uncertified)
-      .value("failed", SolveStatus::failed);
-  m.def("status_name", &status_name, py::arg("status"));
+  py::enum_<PlanStatus>(m, "PlanStatus",
+                        "Every planner's outcome. ok: certified; not_needed: the requirement already holds (dv 0); "
+                        "uncertified: feasible but a check failed; failed: no burn. str() is the CSV spelling.")
+      .value("ok", PlanStatus::ok)
+      .value("not_needed", PlanStatus::not_needed)
+      .value("uncertified", PlanStatus::uncertified)
+      .value("failed", PlanStatus::failed)
+      .def("__str__", [](PlanStatus s) { return std::string(plan_status_name(s)); });
+  // The names of the two enums it replaces.
+  m.attr("SolveStatus") = m.attr("PlanStatus");
+  m.attr("AvoidanceStatus") = m.attr("PlanStatus");
+  m.def("status_name", &plan_status_name, py::arg("status"));
 
   py::class_<NloptResult>(m, "NloptResult", "Outcome of solve_nlopt.")
       .def_readonly("status", &NloptResult::status)

@@ -42,7 +42,7 @@ void bind_multi(py::module_& m) {
   py::class_<MultiAvoidanceBurn>(m, "MultiAvoidanceBurn", "One burn for several conjunctions.")
       .def_readonly("status", &MultiAvoidanceBurn::status)
       .def_readonly("message", &MultiAvoidanceBurn::message)
-      .def_readonly("t_before_first_tca_s", &MultiAvoidanceBurn::t_before_first_tca_s, "[s before the earliest TCA]")
+      .def_readonly("t_before_first_tca_s", &MultiAvoidanceBurn::t_before_tca_s, "[s before the earliest TCA]")
       .def_readonly("dv_rtn_mps", &MultiAvoidanceBurn::dv_rtn_mps, "(3,) [m/s], manoeuvring object's RTN at the burn")
       .def_readonly("dv_norm_mps", &MultiAvoidanceBurn::dv_norm_mps)
       .def_readonly("lower_bound_mps", &MultiAvoidanceBurn::lower_bound_mps,

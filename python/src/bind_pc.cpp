@@ -197,12 +197,7 @@ void bind_avoidance(py::module_& m) {
       .def("pc", &AvoidanceProblem::pc, py::arg("miss_m"))
       .def("burn_needed", &AvoidanceProblem::burn_needed);
 
-  py::enum_<AvoidanceStatus>(m, "AvoidanceStatus")
-      .value("ok", AvoidanceStatus::ok)
-      .value("not_needed", AvoidanceStatus::not_needed)
-      .value("uncertified", AvoidanceStatus::uncertified)
-      .value("failed", AvoidanceStatus::failed);
-  m.def("avoidance_status_name", &avoidance_status_name, py::arg("status"));
+  m.def("avoidance_status_name", &plan_status_name, py::arg("status"));
 
   py::class_<AvoidanceBurn>(m, "AvoidanceBurn", "A minimum-|dv| avoidance burn.")
       .def_readonly("status", &AvoidanceBurn::status)

@@ -9,25 +9,10 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
-#include "cavoid/numerics/burn_time_search.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/roots.hpp"
 
 namespace cavoid {
-
-const char* avoidance_status_name(AvoidanceStatus status) {
-  switch (status) {
-    case AvoidanceStatus::ok:
-      return "ok";
-    case AvoidanceStatus::not_needed:
-      return "not_needed";
-    case AvoidanceStatus::uncertified:
-      return "uncertified";
-    case AvoidanceStatus::failed:
-      return "failed";
-  }
-  return "unknown";
-}
 
 namespace {
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
@@ -362,20 +347,9 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
 }
 
 AvoidanceBurn ExactAvoidancePlanner::best_in(const BurnWindow& window, double step_s) const {
-  window.validate();
-  detail::require_positive("burn-time step [s]", step_s);
-  if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
   // The scan's cost is one exact plan per grid point: burn_time_scan refuses, before any
-  // work, a step that implies more points than a sweep may have rows (the same limit, 1e7).
-  const BurnTimeScan scan = burn_time_scan(window, step_s, 2.0 * constants::pi * problem_->model().time_scale_s());
-  auto score = [](const AvoidanceBurn& b) {
-    return b.status == AvoidanceStatus::ok || b.status == AvoidanceStatus::not_needed
-               ? b.dv_norm_mps
-               : std::numeric_limits<double>::infinity();
-  };
-  return best_over_burn_times(
-      scan, [&](double t) { return plan_at(t); }, score,
-      [](const AvoidanceBurn& b) { return b.status == AvoidanceStatus::not_needed; });
+  // work, a step that implies more points than a sweep may have rows (constants::max_rows).
+  return best_burn_in(*this, window, step_s, 2.0 * constants::pi * problem_->model().time_scale_s());
 }
 
 std::vector<Vector2d> ExactAvoidancePlanner::boundary_m() const { return points_; }

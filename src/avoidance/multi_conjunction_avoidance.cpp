@@ -11,7 +11,6 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
-#include "cavoid/numerics/burn_time_search.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/roots.hpp"
 
@@ -385,7 +384,7 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
   const std::size_t count = problems_.size();
   const double t0 = t_before_first_tca_s;
   MultiAvoidanceBurn burn;
-  burn.t_before_first_tca_s = t0;
+  burn.t_before_tca_s = t0;
   burn.conjunctions.resize(count);
   std::vector<BurnMap> maps(count);
   bool any_needed = false;
@@ -655,16 +654,7 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
 }
 
 MultiAvoidanceBurn MultiConjunctionPlanner::best_in(const BurnWindow& window, double step_s) const {
-  window.validate();
-  detail::require_positive("burn-time step [s]", step_s);
-  if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
-  const BurnTimeScan scan = burn_time_scan(window, step_s, shortest_period_s());
-  auto score = [](const MultiAvoidanceBurn& b) {
-    return b.status == AvoidanceStatus::ok || b.status == AvoidanceStatus::not_needed ? b.dv_norm_mps : inf;
-  };
-  return best_over_burn_times(
-      scan, [&](double t) { return plan_at(t); }, score,
-      [](const MultiAvoidanceBurn& b) { return b.status == AvoidanceStatus::not_needed; });
+  return best_burn_in(*this, window, step_s, shortest_period_s());
 }
 
 }  // namespace cavoid

@@ -20,18 +20,6 @@
 
 namespace cavoid {
 
-const char* status_name(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::ok:
-      return "ok";
-    case SolveStatus::uncertified:
-      return "uncertified";
-    case SolveStatus::failed:
-      return "failed";
-  }
-  return "unknown";
-}
-
 void ImpulsiveProblem::validate() const {
   window.validate();
   detail::require_positive("dv_max_mps", dv_max_mps);

@@ -50,8 +50,6 @@ constexpr int max_recentrings = 50;
 /// 1e-4 rad).
 constexpr int max_boundary_angles = 65536;
 
-int rank(SolveStatus s) { return s == SolveStatus::ok ? 0 : s == SolveStatus::uncertified ? 1 : 2; }
-SolveStatus worst(SolveStatus a, SolveStatus b) { return rank(a) >= rank(b) ? a : b; }
 
 /// The boundary of S = {v > 0} at the planner's angle alpha: b = L s u(alpha), L the whitening
 /// (covariance axes times standard deviations for Pc, identity for a miss distance), s the
@@ -141,7 +139,7 @@ PcRestitutionPlan with_return(const AvoidanceProblem& problem, const AvoidanceBu
   plan.status = plan.return_optimum.status;
   plan.message = "return: " + plan.return_optimum.message;
   if (burn.status == AvoidanceStatus::uncertified) {
-    plan.status = worst(plan.status, SolveStatus::uncertified);
+    plan.status = worse_status(plan.status, PlanStatus::uncertified);
     plan.message = "avoidance burn uncertified: " + burn.message + "; " + plan.message;
   }
   // The keep-out: the requirement at TCA, which the return burns (after TCA) cannot change.
@@ -261,7 +259,7 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
   if (best.burn.status == AvoidanceStatus::not_needed || best.status == SolveStatus::failed) return best;
   const BurnGeometry geometry(problem.miss_from_impulse(t));
   if (geometry.rank_one) {
-    best.status = worst(best.status, SolveStatus::uncertified);
+    best.status = worse_status(best.status, PlanStatus::uncertified);
     best.message =
         "rank-1 miss map at this burn time (a whole number of orbits): joint search not done, the "
         "minimum-|dv| burn and its return; " +
@@ -370,7 +368,7 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
   why << "joint search: " << states.size() << " boundary candidates (angles of " << dalpha << " rad x " << nulls
       << " null offsets of " << dzeta << " m/s), " << minima.size() << " grid minima, " << refined << " refined";
   if (best_on_edge) {
-    best.status = worst(best.status, SolveStatus::uncertified);
+    best.status = worse_status(best.status, PlanStatus::uncertified);
     why << "; the chosen refinement is still on its neighbourhood's edge after " << max_recentrings
         << " re-centrings: raise boundary_angles or null_points";
   }

@@ -17,55 +17,33 @@ void SweepCase::validate() const {
   detail::check_box_within_orbit(orbit, box);
 }
 
-namespace {
-
-/// Consecutive burn times must differ by several ulps of the earliest one, or the sweep
-/// writes the same time (and row) over and over.
-constexpr double min_step_ulps = 8.0;
-
-/// Number of steps after the first burn time; validate() has bounded it.
-double step_count(const SweepSettings& settings) {
-  // Tolerate round-off so that a step dividing the span exactly reaches t_min_before_tca_s.
-  return std::floor(settings.window.length_s() / settings.step_s * (1.0 + 1e-12));
-}
-
-[[noreturn]] void throw_step(double step_s, const std::string& why) {
-  throw invalid_argument("step_s = " + format_shortest(step_s) + " is invalid: " + why);
-}
-
-}  // namespace
-
 void SweepSettings::validate() const {
   window.validate("sweep window");
   detail::require_positive("step_s", step_s);
   detail::require_positive("dv_max_mps", dv_max_mps);
   detail::require_positive("mass_kg", mass_kg);
-  if (!window.is_fixed() && step_s < min_step_ulps * std::numeric_limits<double>::epsilon() * window.t_max_before_tca_s)
-    throw_step(step_s, "is too small to separate burn times near t_max_before_tca_s = " +
-                           format_shortest(window.t_max_before_tca_s) + " s in double precision");
   if (restitution) {
     restitution->validate("return window");
     restitution_options.validate();
   }
   if (optimise_total && !restitution)
     throw invalid_argument("optimise_total needs a return window (restitution): the total is avoidance + return");
-  const double points = step_count(*this) + 1.0;
-  if (!(points <= static_cast<double>(max_sweep_points)))
-    throw_step(step_s, "over a window of " + format_shortest(window.length_s()) + " s gives " +
-                           format_shortest(points) + " sweep points, more than the limit of " +
-                           std::to_string(max_sweep_points) + " (max_sweep_points)");
+  (void)grid();
 }
+
+BurnTimeGrid SweepSettings::grid() const { return BurnTimeGrid(window, step_s); }
 
 std::size_t SweepSettings::point_count() const {
   validate();
-  return static_cast<std::size_t>(step_count(*this)) + 1;
+  return grid().size();
 }
 
 std::vector<double> sweep_burn_times_s(const SweepSettings& settings) {
   const std::size_t count = settings.point_count();
   std::vector<double> times;
   times.reserve(count);
-  for (std::size_t k = 0; k < count; ++k) times.push_back(settings.burn_time_s(k));
+  const BurnTimeGrid grid = settings.grid();
+  for (std::size_t k = 0; k < count; ++k) times.push_back(grid.time_s(k));
   return times;
 }
 
@@ -121,6 +99,7 @@ std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings
                       const SweepProgress& progress) {
   sweep_case.validate();
   const std::size_t count = settings.point_count();
+  const BurnTimeGrid grid = settings.grid();
   const auto where = [&sweep_case](double t) {
     return "sweep " + sweep_case.regime + ", burn " + format_shortest(t) + " s before TCA: ";
   };
@@ -143,7 +122,7 @@ std::size_t run_sweep(const SweepCase& sweep_case, const SweepSettings& settings
   const BoxExitCriterion criterion(sweep_case.box);
   const CwTransitionModel model(sweep_case.orbit);
   for (std::size_t k = 0; k < count; ++k) {
-    const double t = settings.burn_time_s(k);
+    const double t = grid.time_s(k);
     SweepRow row;
     try {
       row = compute_row(sweep_case, settings, model, criterion, t);

@@ -350,8 +350,8 @@ TEST_CASE("several conjunctions: the best burn time of a window", "[conjunction]
   const MultiAvoidanceBurn best = planner.best_in(window, 600.0);
   INFO(best.message);
   REQUIRE(best.status == AvoidanceStatus::ok);
-  CHECK(window.contains(best.t_before_first_tca_s));
-  require_feasible(cs, best.t_before_first_tca_s, best);
+  CHECK(window.contains(best.t_before_tca_s));
+  require_feasible(cs, best.t_before_tca_s, best);
   // No grid time of the window is better (the scan's own grid is 1/32 orbit, ~180 s).
   for (double t = 1800.0; t <= 5400.0; t += 450.0) CHECK(best.dv_norm_mps <= planner.plan_at(t).dv_norm_mps);
 }

@@ -113,10 +113,10 @@ TEST_CASE("run_sweep streams - each row reaches the sink before the next is comp
 TEST_CASE("a sweep beyond max_sweep_points is refused up front - with the count and the limit",
           "[sweep][errors][limits]") {
   SweepSettings s;
-  s.step_s = 0.0026;  // issue 8: 72 h in 2.6 ms steps, 99.6 million rows per regime
+  s.step_s = 0.0026;  // 72 h in 2.6 ms steps, 99.6 million rows per regime (t_min included)
   CHECK_THROWS_AS(s.validate(), cavoid::invalid_argument);
   CHECK_THROWS_WITH(s.validate(),
-                    Contains("step_s = 0.0026") && Contains("99623077") && Contains("more than the limit of 10000000"));
+                    Contains("step_s = 0.0026") && Contains("99623078") && Contains("more than the limit of 10000000"));
   // Exactly at the limit is allowed: 1e7 points, the first and the last included.
   s.window = {1.0, 1.0 + (static_cast<double>(max_sweep_points) - 1.0)};
   s.step_s = 1.0;

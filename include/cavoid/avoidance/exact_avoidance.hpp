@@ -29,27 +29,15 @@
 #include <vector>
 
 #include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/burn.hpp"
+#include "cavoid/avoidance/plan_status.hpp"
 #include "cavoid/core/burn_window.hpp"
 
 namespace cavoid {
 
-enum class AvoidanceStatus {
-  ok,           ///< minimum found and certified (feasible, first-order optimal)
-  not_needed,   ///< the requirement already holds: dv = 0
-  uncertified,  ///< a feasible burn, but the optimality check failed
-  failed,       ///< no burn found (e.g. the burn cannot move the miss vector at this time)
-};
-
-/// "ok", "not_needed", "uncertified", "failed": the CSV spelling.
-const char* avoidance_status_name(AvoidanceStatus status);
-
-struct AvoidanceBurn {
-  AvoidanceStatus status = AvoidanceStatus::failed;
-  std::string message;
-  double t_before_tca_s = 0.0;
-  /// Burn in the manoeuvring object's RTN frame at the burn (radial, in-track, cross-track) [m/s].
-  Vector3d dv_rtn_mps = Vector3d::Zero();
-  double dv_norm_mps = 0.0;
+/// A burn for one conjunction (burn.hpp's fields: status, message, t_before_tca_s, dv_rtn_mps,
+/// dv_norm_mps), with what it does to the conjunction.
+struct AvoidanceBurn : Burn {
   /// Encounter-plane miss vector after the burn [m], its Pc and violation v.
   Vector2d miss_after_m = Vector2d::Zero();
   double pc_after = 0.0;

@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/burn.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/core/burn_window.hpp"
 
@@ -83,17 +84,12 @@ struct MultiConjunctionOutcome {
   double violation_after = 0.0;
 };
 
-struct MultiAvoidanceBurn {
-  /// ok: feasible for every conjunction and first-order optimal (certified_global says
-  /// whether also proven global); not_needed: every conjunction already meets its
-  /// requirement, dv = 0; uncertified: feasible, a check failed; failed: no burn found.
-  AvoidanceStatus status = AvoidanceStatus::failed;
-  std::string message;
-  /// Burn time before the earliest TCA [s].
-  double t_before_first_tca_s = 0.0;
-  /// Burn in the manoeuvring object's RTN frame at the burn [m/s] and its norm.
-  Vector3d dv_rtn_mps = Vector3d::Zero();
-  double dv_norm_mps = 0.0;
+/// One burn for several conjunctions (burn.hpp's fields; t_before_tca_s is the burn time
+/// before the EARLIEST TCA). status ok: feasible for every conjunction and first-order
+/// optimal (certified_global says whether also proven global); not_needed: every conjunction
+/// already meets its requirement, dv = 0; uncertified: feasible, a check failed; failed: no
+/// burn found.
+struct MultiAvoidanceBurn : Burn {
   /// max_i of the single-conjunction minima [m/s]: no burn avoiding all can be smaller
   /// (when every single planner certified its minimum).
   double lower_bound_mps = 0.0;

@@ -13,10 +13,7 @@
 namespace cavoid {
 
 /// One burn time of a several-conjunction sweep.
-struct MultiAvoidanceSweepRow {
-  MultiAvoidanceBurn burn;
-  std::optional<double> propellant_kg;
-};
+using MultiAvoidanceSweepRow = PlanSweepRow<MultiAvoidanceBurn>;
 
 /// Burn times (seconds before the EARLIEST TCA) from window.t_max_before_tca_s down to t_min
 /// in steps of step_s (the last step may be shorter; a fixed window gives one row), each

@@ -22,6 +22,7 @@
 #include <string>
 
 #include "cavoid/astro/circular_orbit.hpp"
+#include "cavoid/avoidance/plan_status.hpp"
 #include "cavoid/avoidance/tca_criterion.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/eigen_types.hpp"
@@ -72,15 +73,9 @@ struct NloptOptions {
   void validate() const;
 };
 
-/// Outcome of a solve.
-enum class SolveStatus {
-  ok,           ///< best point feasible and KKT-certified for its branch
-  uncertified,  ///< best feasible point failed the KKT check: do not trust it as a minimum
-  failed,       ///< no start produced a feasible point
-};
-
-/// "ok", "uncertified" or "failed": the spelling used in CSV output.
-const char* status_name(SolveStatus status);
+/// Outcome of a solve: PlanStatus (plan_status.hpp; never not_needed here): ok, the best
+/// point feasible and KKT-certified for its branch; uncertified, the best feasible point failed
+/// the KKT check; failed, no start produced a feasible point.
 
 struct NloptResult {
   SolveStatus status = SolveStatus::failed;

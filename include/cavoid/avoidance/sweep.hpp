@@ -15,6 +15,7 @@
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/impulsive/proximity_box.hpp"
+#include "cavoid/core/burn_time_grid.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
@@ -47,7 +48,8 @@ struct SweepCase {
 
 struct SweepSettings {
   /// Burn times [s before TCA] from window.t_max_before_tca_s (the earliest burn) down to
-  /// window.t_min_before_tca_s in steps of step_s [s]: 72 h to 3 min by default.
+  /// window.t_min_before_tca_s in steps of step_s [s], t_min always included (grid()): 72 h
+  /// to 3 min by default.
   BurnWindow window{180.0, 72.0 * 3600.0};
   double step_s = 60.0;
   SweepMethod method = SweepMethod::closed;
@@ -72,10 +74,13 @@ struct SweepSettings {
   /// precision, or more than max_sweep_points burn times (the message gives the count), a
   /// bad return window or restitution options, optimise_total without a return window.
   void validate() const;
+  /// The burn times: window and step_s as a BurnTimeGrid (core/burn_time_grid.hpp: from
+  /// t_max down in steps of step_s, t_min always last). Throws as BurnTimeGrid.
+  BurnTimeGrid grid() const;
   /// Number of burn times (validates first).
   std::size_t point_count() const;
   /// Burn time k [s before TCA], k = 0 (the earliest) .. point_count() - 1.
-  double burn_time_s(std::size_t k) const { return window.t_max_before_tca_s - static_cast<double>(k) * step_s; }
+  double burn_time_s(std::size_t k) const { return grid().time_s(k); }
 };
 
 struct SweepRow {
