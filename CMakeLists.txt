@@ -34,6 +34,7 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/avoidance/avoidance_boundary.cpp
   src/avoidance/avoidance_problem.cpp
   src/conjunction/cdm_conjunction.cpp
   src/conjunction/cdm_keywords.cpp

@@ -5,8 +5,10 @@
 /// exit and Pc, several conjunctions, the NLopt cross-check), sweeps over burn times, the
 /// trade space and the return to the reference (restitution).
 
+#include "cavoid/avoidance/avoidance_boundary.hpp"
 #include "cavoid/avoidance/avoidance_problem.hpp"
 #include "cavoid/avoidance/box_exit_criterion.hpp"
+#include "cavoid/avoidance/burn.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/avoidance/multi_pc_manoeuvre.hpp"
@@ -14,6 +16,7 @@
 #include "cavoid/avoidance/pc_criterion.hpp"
 #include "cavoid/avoidance/pc_manoeuvre.hpp"
 #include "cavoid/avoidance/pc_restitution.hpp"
+#include "cavoid/avoidance/plan_status.hpp"
 #include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/avoidance/tca_criterion.hpp"

@@ -21,9 +21,7 @@ void bind_multi(py::module_& m) {
 
   py::class_<MultiAvoidanceOptions>(m, "MultiAvoidanceOptions", "Settings of MultiConjunctionPlanner.")
       .def(py::init<>())
-      .def_readwrite("boundary_points", &MultiAvoidanceOptions::boundary_points)
       .def_readwrite("refinements", &MultiAvoidanceOptions::refinements)
-      .def_readwrite("margin", &MultiAvoidanceOptions::margin)
       .def_readwrite("certificate_gap", &MultiAvoidanceOptions::certificate_gap)
       .def_readwrite("active_tolerance", &MultiAvoidanceOptions::active_tolerance)
       .def_readwrite("kkt_tolerance", &MultiAvoidanceOptions::kkt_tolerance)

@@ -221,10 +221,8 @@ void bind_avoidance(py::module_& m) {
 
   py::class_<ExactAvoidanceOptions>(m, "ExactAvoidanceOptions")
       .def(py::init<>())
-      .def_readwrite("boundary_points", &ExactAvoidanceOptions::boundary_points)
       .def_readwrite("certificate_gap", &ExactAvoidanceOptions::certificate_gap)
       .def_readwrite("max_splits", &ExactAvoidanceOptions::max_splits)
-      .def_readwrite("margin", &ExactAvoidanceOptions::margin)
       .def_readwrite("kkt_tolerance", &ExactAvoidanceOptions::kkt_tolerance);
 
   py::class_<ExactAvoidancePlanner>(m, "ExactAvoidancePlanner",

@@ -33,19 +33,22 @@ CircularOrbit vis_viva_orbit(const ConjunctionObject& o, int which) {
 
 AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
                                    const AvoidanceRequirement& requirement, int manoeuvring_object,
-                                   const Pc2dOptions& pc_options)
-    : AvoidanceProblem(DefaultModel{}, conjunction, hbr_m, requirement, manoeuvring_object, nullptr, pc_options) {}
+                                   const Pc2dOptions& pc_options, const AvoidanceBoundaryOptions& boundary_options)
+    : AvoidanceProblem(DefaultModel{}, conjunction, hbr_m, requirement, manoeuvring_object, nullptr, pc_options,
+                       boundary_options) {}
 
 AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
                                    const AvoidanceRequirement& requirement, int manoeuvring_object,
-                                   std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options)
+                                   std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options,
+                                   const AvoidanceBoundaryOptions& boundary_options)
     : AvoidanceProblem(DefaultModel{}, conjunction, hbr_m, requirement, manoeuvring_object,
                        model ? std::move(model) : throw invalid_argument("AvoidanceProblem: model is null"),
-                       pc_options) {}
+                       pc_options, boundary_options) {}
 
 AvoidanceProblem::AvoidanceProblem(DefaultModel, const Conjunction& conjunction, double hbr_m,
                                    const AvoidanceRequirement& requirement, int manoeuvring_object,
-                                   std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options)
+                                   std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options,
+                                   const AvoidanceBoundaryOptions& boundary_options)
     : geometry_(encounter_geometry(conjunction)),
       kernel_(geometry_.covariance_m2, hbr_m, pc_options),
       requirement_(requirement),
@@ -61,6 +64,7 @@ AvoidanceProblem::AvoidanceProblem(DefaultModel, const Conjunction& conjunction,
   const double sign = object_ == 1 ? 1.0 : -1.0;
   relative_from_tca_rtn_ = sign * rtn_to_inertial(o.r_m, o.v_mps);
   plane_from_tca_rtn_ = geometry_.plane_axes.transpose() * relative_from_tca_rtn_;
+  boundary_ = AvoidanceBoundary(*this, boundary_options);
 }
 
 double AvoidanceProblem::violation(const Vector2d& miss_m, Vector2d* grad) const {

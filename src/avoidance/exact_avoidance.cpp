@@ -27,96 +27,10 @@ ExactAvoidancePlanner::ExactAvoidancePlanner(std::shared_ptr<const AvoidanceProb
                                              const ExactAvoidanceOptions& options)
     : problem_(std::move(shared)), options_(options) {
   if (!problem_) throw invalid_argument("ExactAvoidancePlanner: problem is null");
-  const AvoidanceProblem& problem = *problem_;
-  if (options.boundary_points < 8) detail::throw_invalid("boundary_points", options.boundary_points, "must be >= 8");
   detail::require_non_negative("certificate_gap", options.certificate_gap);
   if (options.max_splits < 1) detail::throw_invalid("max_splits", options.max_splits, "must be >= 1");
-  detail::require_non_negative("margin", options.margin);
   detail::require_positive("kkt_tolerance", options.kkt_tolerance);
-  const bool by_pc = problem.requirement().kind == AvoidanceRequirement::Kind::max_pc;
-  whitening_ = by_pc ? Eigen::Matrix2d(problem.pc_kernel().axes() * problem.pc_kernel().sigma_m().asDiagonal())
-                     : Eigen::Matrix2d::Identity();
-  needed_ = problem.burn_needed();
-  if (!needed_) return;
-  const int n = options.boundary_points;
-  rho_.assign(n, nan_value);
-  drho_.assign(n, 0.0);
-  // First guess: for HBR << sigma, Pc(L w) ~ Pc(0) exp(-|w|^2 / 2).
-  double guess = by_pc ? std::sqrt(2.0 * std::max(problem.violation(Vector2d::Zero()), 1e-3)) : 1.0;
-  for (int j = 0; j < n; ++j) {
-    const double alpha = constants::pi * j / n;
-    const double rho = rho_exact(alpha, guess);
-    if (!std::isfinite(rho)) {
-      std::ostringstream why;
-      why << "boundary root find failed at angle " << alpha << " rad";
-      boundary_failure_ = why.str();
-      return;
-    }
-    rho_[j] = rho;
-    guess = rho;
-    // rho' from v(L rho(alpha) u(alpha)) = 0: grad v . L (rho' u + rho u_perp) = 0.
-    Vector2d grad;
-    problem.violation(whitening_ * (rho * unit(alpha)), &grad);
-    const Vector2d u = unit(alpha), u_perp(-u(1), u(0));
-    const double radial = grad.dot(whitening_ * u);
-    drho_[j] = radial != 0.0 ? -rho * grad.dot(whitening_ * u_perp) / radial : 0.0;
-  }
-  points_.resize(2 * static_cast<std::size_t>(n));
-  for (int j = 0; j < 2 * n; ++j) points_[j] = boundary_point(constants::pi * j / n, rho_[j % n]);
-}
-
-Vector2d ExactAvoidancePlanner::boundary_point(double alpha, double rho) const {
-  return whitening_ * (rho * unit(alpha));
-}
-
-double ExactAvoidancePlanner::rho_interpolated(double alpha) const {
-  const int n = static_cast<int>(rho_.size());
-  const double h = constants::pi / n;
-  double x = std::fmod(alpha, constants::pi);
-  if (x < 0) x += constants::pi;
-  int i = static_cast<int>(x / h);
-  if (i >= n) i = n - 1;
-  const double t = x / h - i;
-  const int k = (i + 1) % n;
-  const double t2 = t * t, t3 = t2 * t;
-  return (2 * t3 - 3 * t2 + 1) * rho_[i] + (t3 - 2 * t2 + t) * h * drho_[i] + (-2 * t3 + 3 * t2) * rho_[k] +
-         (t3 - t2) * h * drho_[k];
-}
-
-double ExactAvoidancePlanner::rho_exact(double alpha, double guess) const {
-  const Vector2d lu = whitening_ * unit(alpha);
-  const double margin = options_.margin;
-  if (problem_->requirement().kind == AvoidanceRequirement::Kind::min_miss)
-    return problem_->requirement().min_miss_m * std::exp(margin) / lu.norm();
-  auto fd = [&](double rho) {
-    Vector2d grad;
-    const double v = problem_->violation(rho * lu, &grad) + margin;
-    return std::pair<double, double>(v, grad.dot(lu));
-  };
-  // Plain Newton from the guess first (the interpolated boundary is within ~1e-8 of the root,
-  // so it converges in one or two steps); the bracketed search below if it does not.
-  if (guess > 0.0) {
-    double x = guess;
-    for (int k = 0; k < 6; ++k) {
-      const auto [f, df] = fd(x);
-      if (!std::isfinite(f) || !(df < 0.0)) break;
-      const double next = x - f / df;
-      if (!(next > 0.5 * x && next < 2.0 * x)) break;
-      if (std::abs(next - x) <= 1e-14 * x) return next;
-      x = next;
-    }
-  }
-  // Bracket [lo, hi] around the guess: v + margin > 0 at lo, < 0 at hi (v decreases along the ray).
-  double lo = 0.0, hi = std::max(guess, 1e-3) * 1.01;
-  if (guess > 0.0) {
-    const double probe = guess * 0.99;
-    if (fd(probe).first > 0.0) lo = probe;
-  }
-  for (int k = 0; k < 80 && fd(hi).first > 0.0; ++k) lo = hi, hi *= 2.0;
-  RootTolerance tol;
-  tol.relative_x = 1e-14;
-  const RootResult r = safeguarded_newton(fd, lo, hi, std::clamp(guess, lo, hi), tol);
-  return r.converged() ? r.x : nan_value;
+  needed_ = problem_->burn_needed();
 }
 
 AvoidanceBurn ExactAvoidancePlanner::finish(double t, const Vector2d& target, const Matrix23d& a,
@@ -154,9 +68,10 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
     burn.violation_after = problem_->violation(m0);
     return burn;
   }
-  if (!boundary_failure_.empty()) {
+  const AvoidanceBoundary& boundary = problem_->boundary();
+  if (!boundary.failure().empty()) {
     burn.status = AvoidanceStatus::failed;
-    burn.message = boundary_failure_;
+    burn.message = boundary.failure();
     return burn;
   }
   const Matrix23d a = problem_->miss_from_impulse(t_before_tca_s);
@@ -173,7 +88,7 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   if (s(1) <= 1e-10 * s(0)) {
     // Rank 1: the reachable set is the line m0 + sigma d; take the nearer boundary crossing.
     const Vector2d d = u.col(0);
-    const double margin = options_.margin;
+    const double margin = boundary.margin();
     auto fd = [&](double x) {
       Vector2d grad;
       const double val = problem_->violation(m0 + x * d, &grad) + margin;
@@ -221,23 +136,25 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
     const double tau = len2 > 0.0 ? std::clamp(-p.dot(d) / len2, 0.0, 1.0) : 0.0;
     return (p + tau * d).norm();
   };
-  const int n = static_cast<int>(rho_.size());
+  const std::vector<double>& rho_table = boundary.radii();
+  const std::vector<Vector2d>& table_points = boundary.points_m();
+  const int n = static_cast<int>(rho_table.size());
   const int total = 2 * n;
   const double h = constants::pi / n;
   std::vector<Vector2d> zs(total);
   double best_cost = std::numeric_limits<double>::infinity();
-  Vector2d best_point = points_[0];
+  Vector2d best_point = table_points[0];
   double best_alpha = 0.0;
   for (int j = 0; j < total; ++j) {
-    zs[j] = to_z(points_[j]);
+    zs[j] = to_z(table_points[j]);
     const double c = zs[j].norm();
-    if (c < best_cost) best_cost = c, best_point = points_[j], best_alpha = h * j;
+    if (c < best_cost) best_cost = c, best_point = table_points[j], best_alpha = h * j;
   }
   std::vector<Arc> heap;
   heap.reserve(static_cast<std::size_t>(total) + 2 * static_cast<std::size_t>(options_.max_splits) + 4);
   for (int j = 0; j < total; ++j) {
     const int k = (j + 1) % total;
-    const Arc arc{h * j, h * (j + 1), rho_[j % n], rho_[k % n], zs[j], zs[k], chord_distance(zs[j], zs[k])};
+    const Arc arc{h * j, h * (j + 1), rho_table[j % n], rho_table[k % n], zs[j], zs[k], chord_distance(zs[j], zs[k])};
     if (arc.lower < best_cost) heap.push_back(arc);
   }
   std::make_heap(heap.begin(), heap.end());
@@ -245,7 +162,7 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   bool certified = false;
   // First split of an arc: at the minimum of the cubic-Hermite boundary's cost (near the true
   // minimum when the arc holds it); later splits: midpoints (each cuts the bound gap by ~4).
-  auto interp_cost = [&](double alpha) { return to_z(boundary_point(alpha, rho_interpolated(alpha))).norm(); };
+  auto interp_cost = [&](double alpha) { return to_z(boundary.point(alpha, boundary.radius_interpolated(alpha))).norm(); };
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end());
     const Arc arc = heap.back();
@@ -267,13 +184,13 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
       const MinimiseResult m = golden_section_minimise(interp_cost, arc.a0, arc.a1, tol);
       split = std::clamp(m.x, arc.a0 + 1e-3 * h, arc.a1 - 1e-3 * h);
     }
-    const double rho = rho_exact(split, rho_interpolated(split));
+    const double rho = boundary.radius(*problem_, split, boundary.radius_interpolated(split));
     if (!std::isfinite(rho)) {
       burn.status = AvoidanceStatus::failed;
       burn.message = "boundary root find failed during refinement";
       return burn;
     }
-    const Vector2d b = boundary_point(split, rho);
+    const Vector2d b = boundary.point(split, rho);
     const Vector2d z = to_z(b);
     if (z.norm() < best_cost) best_cost = z.norm(), best_point = b, best_alpha = split;
     for (const Arc& child : {Arc{arc.a0, split, arc.rho0, rho, arc.z0, z, chord_distance(arc.z0, z)},
@@ -289,15 +206,12 @@ AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   // differentiation), kept only while they lower the cost. The bound above certifies the
   // basin; this settles the point to rounding within it.
   auto exact_slope = [&](double alpha, Vector2d& point) {
-    const double rho = rho_exact(alpha, rho_interpolated(alpha));
+    const double rho = boundary.radius(*problem_, alpha, boundary.radius_interpolated(alpha));
     if (!std::isfinite(rho)) return nan_value;
     const Vector2d uu = unit(alpha), up(-uu(1), uu(0));
-    point = boundary_point(alpha, rho);
-    Vector2d grad;
-    problem_->violation(point, &grad);
-    const double radial = grad.dot(whitening_ * uu);
-    const double drho = radial != 0.0 ? -rho * grad.dot(whitening_ * up) / radial : 0.0;
-    const Vector2d db = whitening_ * (drho * uu + rho * up);
+    point = boundary.point(alpha, rho);
+    const double drho = boundary.radius_slope(*problem_, alpha, rho);
+    const Vector2d db = boundary.whitening() * (drho * uu + rho * up);
     return 2.0 * to_z(point).dot(reduce * db);
   };
   {
@@ -352,6 +266,6 @@ AvoidanceBurn ExactAvoidancePlanner::best_in(const BurnWindow& window, double st
   return best_burn_in(*this, window, step_s, 2.0 * constants::pi * problem_->model().time_scale_s());
 }
 
-std::vector<Vector2d> ExactAvoidancePlanner::boundary_m() const { return points_; }
+std::vector<Vector2d> ExactAvoidancePlanner::boundary_m() const { return problem_->boundary().points_m(); }
 
 }  // namespace cavoid

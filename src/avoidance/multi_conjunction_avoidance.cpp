@@ -76,7 +76,8 @@ struct MultiConjunctionPlanner::Impl {
     bool by_pc = true;
     bool empty = false;  // S_i empty: Pc can never exceed the threshold
     Eigen::Matrix2d l, l_inv;
-    std::vector<double> rho;        // over [0, pi), K angles
+    double margin = 0.0;            // the problem's boundary margin
+    std::vector<double> rho;        // over [0, pi), K angles (the problem's AvoidanceBoundary)
     std::vector<Vector2d> polygon;  // whitened boundary points over [0, 2 pi)
     double rho_max = 0.0;
     // Upper bound on ln Pc at whitened distance d from 0 (see covered_interval).
@@ -87,7 +88,7 @@ struct MultiConjunctionPlanner::Impl {
   MultiAvoidanceOptions opt;
 
   /// v_i + margin: > 0 where the conjunction is violated (C_i / S_i).
-  double phi(const Conj& c, const Vector2d& m, Vector2d* grad) const { return c.p->violation(m, grad) + opt.margin; }
+  double phi(const Conj& c, const Vector2d& m, Vector2d* grad) const { return c.p->violation(m, grad) + c.margin; }
 
   /// A converged root x of f (f > 0 inside S) moved outward (direction `dir`) by a few ulps
   /// at a time until f(x) <= 0, so the point is feasible despite rounding.
@@ -98,33 +99,13 @@ struct MultiConjunctionPlanner::Impl {
     return x;
   }
 
-  /// Whitened radius of the boundary of S at angle alpha (v = -margin); NaN on failure.
-  double rho_exact(const Conj& c, double alpha, double guess) const {
-    const Vector2d lu = c.l * unit(alpha);
-    if (!c.by_pc) return c.p->requirement().min_miss_m * std::exp(opt.margin) / lu.norm();
-    auto fd = [&](double rho) {
-      Vector2d g;
-      const double f = phi(c, rho * lu, &g);
-      return std::pair<double, double>(f, g.dot(lu));
-    };
-    double lo = 0.0, hi = std::max(guess, 1e-3) * 1.01;
-    if (guess > 0.0 && fd(0.99 * guess).first > 0.0) lo = 0.99 * guess;
-    for (int k = 0; k < 200 && fd(hi).first > 0.0; ++k) lo = hi, hi *= 2.0;
-    RootTolerance tol;
-    tol.relative_x = 1e-14;
-    const RootResult r = safeguarded_newton(fd, lo, hi, std::clamp(guess, lo, hi), tol);
-    return r.converged() ? to_feasible_side(fd, r.x, 1.0) : nan_value;
+  /// Whitened radius of the boundary of S at angle alpha (v = -margin); NaN on failure: the
+  /// problem's AvoidanceBoundary, the one boundary root find.
+  static double rho_exact(const Conj& c, double alpha, double guess) {
+    return c.p->boundary().radius(*c.p, alpha, guess);
   }
 
-  double rho_guess(const Conj& c, double alpha) const {
-    const int n = static_cast<int>(c.rho.size());
-    const double h = constants::pi / n;
-    double x = std::fmod(alpha, constants::pi);
-    if (x < 0) x += constants::pi;
-    int i = std::min(n - 1, static_cast<int>(x / h));
-    const double t = x / h - i;
-    return (1 - t) * c.rho[i] + t * c.rho[(i + 1) % n];
-  }
+  static double rho_guess(const Conj& c, double alpha) { return c.p->boundary().radius_guess(alpha); }
 
   enum class Polygon { done, exact };
 
@@ -204,7 +185,7 @@ struct MultiConjunctionPlanner::Impl {
       return false;
     }
     if (!c.by_pc) {
-      const double r = c.p->requirement().min_miss_m * std::exp(opt.margin);
+      const double r = c.p->requirement().min_miss_m * std::exp(c.margin);
       const double zc = -q.dot(d) / d2;
       const double dist2 = (q + zc * d).squaredNorm();
       if (!(dist2 < r * r)) return false;
@@ -223,7 +204,7 @@ struct MultiConjunctionPlanner::Impl {
     const double dist_w = (qw + zc * dw).norm();
     const double gap = std::max(0.0, dist_w - c.hbr_whitened);
     const double log_max_pc = std::min(0.0, c.log_area_term) - 0.5 * gap * gap;
-    if (log_max_pc - std::log(c.p->requirement().max_pc) + opt.margin <= 0.0) return false;
+    if (log_max_pc - std::log(c.p->requirement().max_pc) + c.margin <= 0.0) return false;
     auto fd = [&](double z) {
       Vector2d g;
       const double f = phi(c, q + z * d, &g);
@@ -312,9 +293,7 @@ MultiConjunctionPlanner::MultiConjunctionPlanner(Shared, std::vector<std::shared
   if (problems_.size() != offsets_.size())
     throw invalid_argument("several-conjunction plan: " + std::to_string(problems_.size()) + " problems but " +
                            std::to_string(offsets_.size()) + " TCA offsets");
-  if (options.boundary_points < 8) detail::throw_invalid("boundary_points", options.boundary_points, "must be >= 8");
   if (options.refinements < 0) detail::throw_invalid("refinements", options.refinements, "must be >= 0");
-  detail::require_non_negative("margin", options.margin);
   detail::require_non_negative("certificate_gap", options.certificate_gap);
   detail::require_positive("active_tolerance", options.active_tolerance);
   detail::require_positive("kkt_tolerance", options.kkt_tolerance);
@@ -334,31 +313,26 @@ MultiConjunctionPlanner::MultiConjunctionPlanner(Shared, std::vector<std::shared
     detail::throw_invalid("smallest TCA offset [s]", first, "must be 0 (offsets are from the earliest TCA)");
   Impl& im = *impl_;
   im.opt = options;
-  const int n = options.boundary_points;
   for (const auto& shared : problems_) {
     const AvoidanceProblem* p = shared.get();
+    const AvoidanceBoundary& boundary = p->boundary();
     Impl::Conj c;
     c.p = p;
     c.by_pc = p->requirement().kind == AvoidanceRequirement::Kind::max_pc;
-    c.l = c.by_pc ? Eigen::Matrix2d(p->pc_kernel().axes() * p->pc_kernel().sigma_m().asDiagonal())
-                  : Eigen::Matrix2d::Identity();
+    c.margin = boundary.margin();
+    c.l = boundary.whitening();
     c.l_inv = c.l.inverse();
     if (c.by_pc) {
       const Vector2d sig = p->pc_kernel().sigma_m();
       const double r = p->pc_kernel().hbr_m();
       c.log_area_term = std::log(r * r / (2.0 * sig(0) * sig(1)));
       c.hbr_whitened = r / sig(1);
-      c.empty = !(im.phi(c, Vector2d::Zero(), nullptr) > 0.0);
     }
+    c.empty = boundary.empty();
     if (!c.empty) {
-      c.rho.assign(n, nan_value);
-      double guess = c.by_pc ? std::sqrt(2.0 * std::max(p->violation(Vector2d::Zero()), 1e-3)) : 1.0;
-      for (int j = 0; j < n; ++j) {
-        c.rho[j] = im.rho_exact(c, constants::pi * j / n, guess);
-        if (std::isfinite(c.rho[j])) guess = c.rho[j];
-      }
-      const bool complete = std::all_of(c.rho.begin(), c.rho.end(), [](double r) { return std::isfinite(r); });
-      if (complete && c.by_pc) {
+      c.rho = boundary.radii();
+      const int n = static_cast<int>(c.rho.size());
+      if (boundary.complete() && c.by_pc) {
         for (int j = 0; j < 2 * n; ++j) c.polygon.push_back(c.rho[j % n] * unit(constants::pi * j / n));
         c.rho_max = *std::max_element(c.rho.begin(), c.rho.end());
       }
@@ -504,12 +478,12 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
       dir = std::cos(param) * mp.v.col(1) + std::sin(param) * mp.v.col(2);
       return true;
     };
-    const int n = options_.boundary_points;
     std::vector<double> f;
     for (std::size_t i = 0; i < count; ++i) {
       const Impl::Conj& c = im.conj[i];
       const BurnMap& mp = maps[i];
       if (c.empty || !mp.moves) continue;
+      const int n = static_cast<int>(c.rho.size());
       if (!mp.rank1) {
         const int total = 2 * n;
         const double h = constants::pi / n;

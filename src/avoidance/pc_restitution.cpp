@@ -36,9 +36,6 @@ namespace {
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
-/// Boundary points land at v = -margin, as the exact planner's do (ExactAvoidanceOptions::margin),
-/// so that the rounding of dv -> m0 + A dv never leaves them above the threshold.
-constexpr double boundary_margin = 1e-12;
 /// A rank-1 miss map A(t): the second singular value below this fraction of the first (as the
 /// exact planner's rank-1 branch).
 constexpr double rank_one_ratio = 1e-10;
@@ -51,42 +48,24 @@ constexpr int max_recentrings = 50;
 constexpr int max_boundary_angles = 65536;
 
 
-/// The boundary of S = {v > 0} at the planner's angle alpha: b = L s u(alpha), L the whitening
-/// (covariance axes times standard deviations for Pc, identity for a miss distance), s the
-/// root of v(L s u) = -margin (S is star-shaped about 0, so the root is unique).
+/// The boundary of S = {v > 0} at the planner's angle alpha: the problem's AvoidanceBoundary
+/// (avoidance_boundary.hpp; points at v = -margin, the one boundary root find).
 class SetBoundary {
  public:
-  explicit SetBoundary(const AvoidanceProblem& problem) : problem_(problem) {
-    by_pc_ = problem.requirement().kind == AvoidanceRequirement::Kind::max_pc;
-    whitening_ = by_pc_ ? Eigen::Matrix2d(problem.pc_kernel().axes() * problem.pc_kernel().sigma_m().asDiagonal())
-                        : Eigen::Matrix2d::Identity();
-  }
+  explicit SetBoundary(const AvoidanceProblem& problem) : problem_(problem) {}
 
   /// The boundary point [m]; NaN when the root find fails. `guess` (whitened radius, <= 0 for
   /// none) is updated with the root.
   Vector2d point(double alpha, double& guess) const {
-    const Vector2d lu = whitening_ * Vector2d(std::cos(alpha), std::sin(alpha));
-    if (!by_pc_) return lu * (problem_.requirement().min_miss_m * std::exp(boundary_margin) / lu.norm());
-    auto fd = [&](double s) {
-      Vector2d grad;
-      const double v = problem_.violation(s * lu, &grad) + boundary_margin;
-      return std::pair<double, double>(v, grad.dot(lu));
-    };
-    // v > -margin at s = 0 (Pc is largest at m = 0 and above the threshold at m0); expand.
-    double lo = 0.0, hi = guess > 0.0 ? 1.25 * guess : 1.0;
-    for (int k = 0; k < 80 && fd(hi).first > 0.0; ++k) lo = hi, hi *= 2.0;
-    RootTolerance tol;
-    tol.relative_x = 1e-14;
-    const RootResult r = safeguarded_newton(fd, lo, hi, guess > 0.0 ? std::clamp(guess, lo, hi) : 0.5 * hi, tol);
-    if (!r.converged()) return Vector2d::Constant(nan_value);
-    guess = r.x;
-    return r.x * lu;
+    const AvoidanceBoundary& boundary = problem_.boundary();
+    const double rho = boundary.radius(problem_, alpha, guess);
+    if (!std::isfinite(rho)) return Vector2d::Constant(nan_value);
+    guess = rho;
+    return boundary.point(alpha, rho);
   }
 
  private:
   const AvoidanceProblem& problem_;
-  bool by_pc_ = true;
-  Eigen::Matrix2d whitening_;
 };
 
 /// The avoidance impulse that reaches boundary point b, plus zeta along the null direction.

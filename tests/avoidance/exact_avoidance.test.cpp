@@ -117,9 +117,10 @@ TEST_CASE("the boundary grid resolves a very anisotropic covariance", "[conjunct
   const Conjunction c = test::synthetic_conjunction(Vector3d(5, 0, 5), Vector3d(1, 8000, 1), Vector3d(1, 9000, 1));
   const AvoidanceProblem p(c, 5.0, AvoidanceRequirement::pc_at_most(1e-4), 1);
   REQUIRE(p.burn_needed());
-  ExactAvoidanceOptions fine;
-  fine.boundary_points = 384;
-  const ExactAvoidancePlanner coarse_planner(p), fine_planner(p, fine);
+  AvoidanceBoundaryOptions fine;
+  fine.points = 384;
+  const AvoidanceProblem p_fine(c, 5.0, AvoidanceRequirement::pc_at_most(1e-4), 1, Pc2dOptions{}, fine);
+  const ExactAvoidancePlanner coarse_planner(p), fine_planner(p_fine);
   for (double t : {900.0, 20000.0}) {
     const AvoidanceBurn a = coarse_planner.plan_at(t), b = fine_planner.plan_at(t);
     INFO(a.message << " / " << b.message);

@@ -24,6 +24,7 @@
 #include <string>
 
 #include "cavoid/astro/circular_orbit.hpp"
+#include "cavoid/avoidance/avoidance_boundary.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
@@ -56,13 +57,14 @@ class AvoidanceProblem {
   /// The model is the default: CW about the circular orbit of the manoeuvring object's
   /// vis-viva semi-major axis (reference_orbit()).
   AvoidanceProblem(const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
-                   int manoeuvring_object, const Pc2dOptions& pc_options = {});
+                   int manoeuvring_object, const Pc2dOptions& pc_options = {},
+                   const AvoidanceBoundaryOptions& boundary_options = {});
   /// The same with the caller's model of the manoeuvring object's motion (any
   /// LinearTransitionModel; its TCA frame must be the object's RTN axes at TCA). Throws
   /// cavoid::invalid_argument for a null model, and as above.
   AvoidanceProblem(const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
                    int manoeuvring_object, std::shared_ptr<const LinearTransitionModel> model,
-                   const Pc2dOptions& pc_options = {});
+                   const Pc2dOptions& pc_options = {}, const AvoidanceBoundaryOptions& boundary_options = {});
 
   const EncounterGeometry& geometry() const { return geometry_; }
   const Pc2dKernel& pc_kernel() const { return kernel_; }
@@ -99,13 +101,16 @@ class AvoidanceProblem {
   Pc2dResult pc(const Vector2d& miss_m) const { return kernel_(miss_m); }
   /// True when the conjunction as given violates the requirement (a burn is needed).
   bool burn_needed() const { return violation(miss_before_m()) > 0.0; }
+  /// The boundary of the violating set {v > 0}, built once by the constructor
+  /// (avoidance_boundary.hpp): what every planner searches.
+  const AvoidanceBoundary& boundary() const { return boundary_; }
 
  private:
   struct DefaultModel {};
   /// The constructor both public ones use: a null model means the default CW model.
   AvoidanceProblem(DefaultModel, const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
                    int manoeuvring_object, std::shared_ptr<const LinearTransitionModel> model,
-                   const Pc2dOptions& pc_options);
+                   const Pc2dOptions& pc_options, const AvoidanceBoundaryOptions& boundary_options);
 
   EncounterGeometry geometry_;
   Pc2dKernel kernel_;
@@ -115,6 +120,7 @@ class AvoidanceProblem {
   std::shared_ptr<const LinearTransitionModel> model_;
   Matrix3d relative_from_tca_rtn_;
   Matrix23d plane_from_tca_rtn_;
+  AvoidanceBoundary boundary_;
 };
 
 }  // namespace cavoid

@@ -8,7 +8,7 @@
 /// (A = U Sigma V^T, full rank), reached by dv = V Sigma^-1 U^T (m - m0). If m0 is in S, the
 /// W-norm (W = U Sigma^-2 U^T) from m0 to any point outside S is at least that to the point
 /// where the segment crosses the boundary of S (S convex), so the minimum is over the
-/// boundary curve alone. S is star-shaped about 0 (log-concave and centrally symmetric, its
+/// boundary curve alone (the problem's AvoidanceBoundary, avoidance_boundary.hpp). S is star-shaped about 0 (log-concave and centrally symmetric, its
 /// maximum at 0), so in whitened coordinates w = L^-1 m (L L^T the covariance) the boundary
 /// is w = rho(alpha) (cos alpha, sin alpha) with rho the unique root of v along each ray, and
 /// rho(alpha + pi) = rho(alpha). The minimum |dv| is min over alpha of
@@ -46,16 +46,13 @@ struct AvoidanceBurn : Burn {
 };
 
 struct ExactAvoidanceOptions {
-  /// Boundary angles over [0, pi) (mirrored to [pi, 2 pi)). 96 resolves boundaries whose
-  /// whitened radius varies by 1e3 around the curve (checked against 4x in the tests).
-  int boundary_points = 96;
+  // The boundary's angles and margin are the problem's (AvoidanceBoundaryOptions,
+  // avoidance_boundary.hpp): the boundary is built once per problem.
   /// Branch and bound stops when no arc of the boundary can hold a burn cheaper than the best
   /// found by more than this fraction (the certificate of the global minimum), ...
   double certificate_gap = 1e-7;
   /// ... or, uncertified, after this many arc splits (each one root find on the boundary).
   int max_splits = 400;
-  /// The burn lands at v = -margin (Pc = max_pc e^-margin), so rounding never leaves it above.
-  double margin = 1e-12;
   /// First-order sanity check: largest sine of the angle between W (m - m0) and grad v. The
   /// proof of optimality is the branch-and-bound gap; the cost is second order in this angle
   /// (and W can stretch it by the singular-value ratio of A), so the check is loose.
@@ -84,20 +81,11 @@ class ExactAvoidancePlanner {
   std::vector<Vector2d> boundary_m() const;
 
  private:
-  Vector2d boundary_point(double alpha, double rho) const;
-  /// rho and d rho / d alpha from the interpolant.
-  double rho_interpolated(double alpha) const;
-  /// Exact rho at alpha (root find from a guess); NaN on failure.
-  double rho_exact(double alpha, double guess) const;
   AvoidanceBurn finish(double t, const Vector2d& target, const Matrix23d& a, AvoidanceBurn burn) const;
 
   std::shared_ptr<const AvoidanceProblem> problem_;
   ExactAvoidanceOptions options_;
-  Eigen::Matrix2d whitening_;  // L: m = L w
-  std::vector<double> rho_, drho_;
-  std::vector<Vector2d> points_;  // boundary points over [0, 2 pi) [m]
   bool needed_ = false;
-  std::string boundary_failure_;
 };
 
 }  // namespace cavoid

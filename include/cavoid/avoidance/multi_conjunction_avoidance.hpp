@@ -49,14 +49,11 @@
 namespace cavoid {
 
 struct MultiAvoidanceOptions {
-  /// Boundary angles per conjunction over [0, pi) (mirrored to [pi, 2 pi)); on a rank-1
-  /// conjunction, line directions per boundary plane. The grid's resolution is what the
-  /// conflicting case's globality rests on.
-  int boundary_points = 96;
+  // Boundary angles per conjunction over [0, pi) (on a rank-1 conjunction, line directions
+  // per boundary plane) and the margin are each problem's AvoidanceBoundaryOptions: the
+  // grid's resolution is what the conflicting case's globality rests on.
   /// Grid local minima (over all conjunctions, the lowest first) refined by golden section.
   int refinements = 4;
-  /// Burns land at v_i <= -margin on their active conjunctions (as ExactAvoidanceOptions).
-  double margin = 1e-12;
   /// The lower bound certifies the result when they agree to this fraction.
   double certificate_gap = 1e-7;
   /// A conjunction is active at the burn when v_i >= -active_tolerance.
