@@ -62,13 +62,17 @@ add_library(cavoid
   src/avoidance/pc_manoeuvre.cpp
   src/avoidance/pc_restitution.cpp
   src/avoidance/restitution.cpp
+  src/avoidance/several_conjunctions.cpp
   src/avoidance/sweep.cpp
+  src/avoidance/trade_space.cpp
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
   src/io/output_file.cpp
+  src/io/plan_csv.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
+  src/io/trade_space_csv.cpp
   src/numerics/cvode_integrator.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)
 target_compile_features(cavoid PUBLIC cxx_std_17)

@@ -124,66 +124,28 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
 
   cavoid::AtomicOutputFile file(in.out);
   cavoid::CsvWriter csv(file.stream());
-  std::vector<std::string> columns{"t_before_tca_s",    "dv_min_mps", "dv_radial_mps", "dv_intrack_mps",
-                                   "dv_crosstrack_mps", "pc_before",  "pc_after",      "miss_before_m",
-                                   "miss_after_m",      "status"};
-  if (propellant) columns.emplace_back("propellant_kg");
-  if (with_nlopt) columns.insert(columns.end(), {"dv_nlopt_mps", "nlopt_status"});
-  if (returns) {
-    const auto more = cavoid::cli::CdmRestitutionRows::columns(propellant.has_value());
-    columns.insert(columns.end(), more.begin(), more.end());
-  }
-  for (const auto& col : columns) csv.field(col);
+  cavoid::PlanCsvLayout layout;
+  layout.propellant = propellant.has_value();
+  layout.nlopt = with_nlopt;
+  layout.restitution = returns.has_value();
+  for (const auto& col : cavoid::plan_csv_columns(layout)) csv.field(col);
   csv.end_row();
   int exit_status = cavoid::cli::exit_ok;
   auto write = [&](const cavoid::AvoidanceBurn& b, std::optional<double> prop, const cavoid::PcRestitutionPlan* plan) {
-    const bool has_burn = b.status != cavoid::AvoidanceStatus::failed;
     if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified) {
       exit_status = cavoid::cli::exit_uncertified;
-      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::avoidance_status_name(b.status) << ": "
+      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::plan_status_name(b.status) << ": "
                 << b.message << "\n";
     }
-    csv.field(b.t_before_tca_s);
-    if (has_burn) {
-      csv.field(b.dv_norm_mps).field(b.dv_rtn_mps(0)).field(b.dv_rtn_mps(1)).field(b.dv_rtn_mps(2));
-    } else {
-      csv.empty().empty().empty().empty();
-    }
-    csv.field(before.pc);
-    if (has_burn) {
-      csv.field(b.pc_after);
-    } else {
-      csv.empty();
-    }
-    csv.field(problem.miss_before_m().norm());
-    if (has_burn) {
-      csv.field(b.miss_after_m.norm());
-    } else {
-      csv.empty();
-    }
-    csv.field(std::string(cavoid::avoidance_status_name(b.status)));
-    if (propellant) {
-      if (prop) {
-        csv.field(*prop);
-      } else {
-        csv.empty();
-      }
-    }
-    if (with_nlopt) {
-      const auto n = cavoid::solve_avoidance_nlopt(problem, cavoid::BurnWindow::at(b.t_before_tca_s));
-      if (b.status == cavoid::AvoidanceStatus::not_needed) {
-        csv.field(0.0).field(std::string("not_needed"));
-      } else if (n.status == cavoid::SolveStatus::failed) {
-        csv.empty().field(std::string("failed"));
-      } else {
-        csv.field(n.dv_norm_mps).field(std::string(cavoid::status_name(n.status)));
-      }
-    }
+    cavoid::write_plan_csv_cells(csv, layout, b, before.pc, problem.miss_before_m().norm(), prop);
+    if (with_nlopt)
+      cavoid::write_plan_csv_nlopt_cells(
+          csv, b, cavoid::solve_avoidance_nlopt(problem, cavoid::BurnWindow::at(b.t_before_tca_s)));
     if (plan) {
       returns->write_cells(csv, *plan);
       if (plan->status != cavoid::SolveStatus::ok) {
         exit_status = cavoid::cli::exit_uncertified;
-        std::cerr << program << ": t = " << b.t_before_tca_s << " s: return " << cavoid::status_name(plan->status)
+        std::cerr << program << ": t = " << b.t_before_tca_s << " s: return " << cavoid::plan_status_name(plan->status)
                   << ": " << plan->message << "\n";
       }
     }
@@ -222,53 +184,17 @@ int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int d
   const auto w = window(in);
   cavoid::detail::require_positive("--step-s", in.step_s);
   const cavoid::Conjunction c = read(in.files[0]);
-  const double hbr = resolve_hbr(c, in.hbr_m);
-  const cavoid::AvoidanceProblem problem(c, hbr, req, in.object);
-  const cavoid::ExactAvoidancePlanner planner(problem);
-  const cavoid::Vector2d m0 = problem.miss_before_m();
-
+  const cavoid::ExactAvoidancePlanner planner(cavoid::AvoidanceProblem(c, resolve_hbr(c, in.hbr_m), req, in.object));
   // The dv axis: up to --dv-max-mps, or twice the largest minimum dv over the window.
-  double dv_max = dv_max_mps.value_or(0.0);
-  if (!dv_max_mps) {
-    cavoid::sweep_avoidance(planner, w, in.step_s, std::nullopt, [&](const cavoid::AvoidanceSweepRow& r) {
-      if (r.burn.status == cavoid::AvoidanceStatus::ok) dv_max = std::max(dv_max, 2.0 * r.burn.dv_norm_mps);
-    });
-    if (!(dv_max > 0.0)) dv_max = 1.0;
-  }
+  const double dv_max = dv_max_mps ? *dv_max_mps : cavoid::trade_space_dv_max(planner, w, in.step_s);
   cavoid::AtomicOutputFile file(in.out);
   cavoid::CsvWriter csv(file.stream());
-  for (const char* col : {"t_before_tca_s", "dv_mps", "pc_optimal_direction", "pc_radial", "pc_intrack",
-                          "pc_crosstrack", "dv_min_mps", "threshold_pc", "status"})
-    csv.field(std::string(col));
+  for (const auto& col : cavoid::trade_space_csv_columns()) csv.field(col);
   csv.end_row();
-  auto pc_along = [&](const cavoid::Matrix23d& a, const cavoid::Vector3d& dv) { return problem.pc(m0 + a * dv).pc; };
   int exit_status = cavoid::cli::exit_ok;
-  cavoid::sweep_avoidance(planner, w, in.step_s, std::nullopt, [&](const cavoid::AvoidanceSweepRow& r) {
-    const cavoid::AvoidanceBurn& b = r.burn;
-    const double t = b.t_before_tca_s;
-    const cavoid::Matrix23d a = problem.miss_from_impulse(t);
-    if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified)
-      exit_status = cavoid::cli::exit_uncertified;
-    // Direction of the minimum burn at this time (radial if none is needed).
-    const cavoid::Vector3d dir =
-        b.dv_norm_mps > 0.0 ? cavoid::Vector3d(b.dv_rtn_mps / b.dv_norm_mps) : cavoid::Vector3d(1.0, 0.0, 0.0);
-    for (int k = 0; k < dv_points; ++k) {
-      const double dv = dv_max * k / (dv_points - 1);
-      csv.field(t).field(dv).field(pc_along(a, dv * dir));
-      for (int axis = 0; axis < 3; ++axis) {
-        cavoid::Vector3d e = cavoid::Vector3d::Zero();
-        e(axis) = dv;
-        csv.field(std::min(pc_along(a, e), pc_along(a, -e)));  // the better sign
-      }
-      if (b.status == cavoid::AvoidanceStatus::failed) {
-        csv.empty();
-      } else {
-        csv.field(b.dv_norm_mps);
-      }
-      csv.field(req.kind == cavoid::AvoidanceRequirement::Kind::max_pc ? req.max_pc : 0.0);
-      csv.field(std::string(cavoid::avoidance_status_name(b.status)));
-      csv.end_row();
-    }
+  cavoid::trade_space(planner, w, in.step_s, dv_max, dv_points, [&](const cavoid::TradeSpacePoint& p) {
+    if (!p.minimum->usable()) exit_status = cavoid::cli::exit_uncertified;
+    cavoid::write_trade_space_csv_row(csv, p);
   });
   file.commit();
   return exit_status;

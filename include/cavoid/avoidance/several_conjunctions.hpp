@@ -1,0 +1,34 @@
+#pragma once
+/// @file several_conjunctions.hpp
+/// Several conjunctions of one manoeuvring object on one time line: the problems and TCA
+/// offsets a MultiConjunctionPlanner needs, from the conjunctions themselves (e.g. several
+/// CDMs of one primary against different secondaries).
+
+#include <string>
+#include <vector>
+
+#include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/conjunction/conjunction.hpp"
+
+namespace cavoid {
+
+struct SeveralConjunctions {
+  /// One problem per conjunction, in the order given.
+  std::vector<AvoidanceProblem> problems;
+  /// TCA_i - earliest TCA [s] (>= 0, one of them 0), from the conjunctions' tca_utc strings
+  /// on one UTC time line (utc_seconds_since_2000, no leap seconds).
+  std::vector<double> tca_offsets_s;
+  /// E.g. that the manoeuvring object has no designator, so sameness could not be checked.
+  std::vector<std::string> warnings;
+};
+
+/// The problems of `conjunctions` (hbr_m[i] for conjunction i) for a burn of
+/// `manoeuvring_object` (1 or 2), and their TCA offsets. Throws cavoid::invalid_argument,
+/// naming the conjunction by its `source` (else its position): an empty list, mismatched
+/// sizes, a TCA that does not parse, a bad problem (AvoidanceProblem), or a manoeuvring
+/// object whose designator differs between conjunctions (the burn must be of one object).
+SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunctions,
+                                         const std::vector<double>& hbr_m, const AvoidanceRequirement& requirement,
+                                         int manoeuvring_object);
+
+}  // namespace cavoid

@@ -1,0 +1,50 @@
+#pragma once
+/// @file plan_csv.hpp
+/// The CSV schema of cavoid-cdm plan, one writer for one conjunction and for several:
+/// t_before_tca_s, dv_min_mps, dv_radial_mps, dv_intrack_mps, dv_crosstrack_mps, pc_before,
+/// pc_after, miss_before_m, miss_after_m, status, then propellant_kg (with a propellant
+/// model); with several conjunctions certified_global, dv_lower_bound_mps, pc_after_1..N;
+/// with one, dv_nlopt_mps, nlopt_status (with the NLopt check) and the return columns
+/// (restitution_csv.hpp). A failed burn has empty dv, pc_after and miss_after cells.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cavoid/avoidance/exact_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/io/csv_writer.hpp"
+
+namespace cavoid {
+
+/// Which columns a plan CSV has.
+struct PlanCsvLayout {
+  /// Number of conjunctions planned for at once (>= 1).
+  std::size_t conjunctions = 1;
+  bool propellant = false;
+  /// One conjunction only: the NLopt cross-check columns.
+  bool nlopt = false;
+  /// One conjunction only: the return columns.
+  bool restitution = false;
+};
+
+std::vector<std::string> plan_csv_columns(const PlanCsvLayout& layout);
+
+/// The cells of one conjunction's burn up to propellant_kg; pc_before and miss_before_m are
+/// the conjunction's before any burn.
+void write_plan_csv_cells(CsvWriter& csv, const PlanCsvLayout& layout, const AvoidanceBurn& burn, double pc_before,
+                          double miss_before_m, const std::optional<double>& propellant_kg);
+
+/// The cells of a several-conjunction burn up to pc_after_N (the row is then complete):
+/// pc_before / pc_after the largest, miss_before_m / miss_after_m the smallest over the
+/// conjunctions.
+void write_plan_csv_cells(CsvWriter& csv, const PlanCsvLayout& layout, const MultiAvoidanceBurn& burn,
+                          const std::optional<double>& propellant_kg);
+
+/// dv_nlopt_mps, nlopt_status of the NLopt cross-check of `burn` (0 and not_needed when no
+/// burn is needed, an empty cell and failed when NLopt failed).
+void write_plan_csv_nlopt_cells(CsvWriter& csv, const AvoidanceBurn& burn, const NloptResult& nlopt);
+
+}  // namespace cavoid
