@@ -68,7 +68,6 @@ add_library(cavoid
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
-  src/io/output_file.cpp
   src/io/plan_csv.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
@@ -92,6 +91,15 @@ cavoid_target_options(cavoid)
 # The CDMs the tests, benchmarks and docs use live in the repository (data/cdm/README.md
 # gives each file's source and licence).
 set(CAVOID_CDM_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cdm")
+
+# The CLIs' private support library: complete-or-nothing output files and the signal handling
+# that removes their temporaries (apps/cli_support). Not part of the library, not installed.
+if(CAVOID_BUILD_APPS OR CAVOID_BUILD_TESTS)
+  add_library(cavoid_cli STATIC apps/cli_support/output_file.cpp)
+  target_include_directories(cavoid_cli PUBLIC ${PROJECT_SOURCE_DIR}/apps/cli_support)
+  target_link_libraries(cavoid_cli PUBLIC cavoid::cavoid)
+  cavoid_target_options(cavoid_cli)
+endif()
 
 if(CAVOID_BUILD_APPS)
   add_subdirectory(apps)

@@ -10,6 +10,7 @@
 #include "cavoid/cavoid.hpp"
 #include "cdm_plan_several.hpp"
 #include "cli_exit.hpp"
+#include "output_file.hpp"
 #include "cli_validators.hpp"
 #include "plan_restitution.hpp"
 

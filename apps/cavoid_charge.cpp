@@ -11,6 +11,7 @@
 
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
+#include "output_file.hpp"
 #include "cli_validators.hpp"
 
 namespace {

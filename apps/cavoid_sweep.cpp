@@ -15,6 +15,7 @@
 
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
+#include "output_file.hpp"
 #include "cli_restitution.hpp"
 #include "cli_validators.hpp"
 

@@ -9,6 +9,7 @@
 
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
+#include "output_file.hpp"
 
 namespace cavoid::cli {
 

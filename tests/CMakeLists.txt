@@ -43,7 +43,7 @@ add_executable(cavoid_tests
   relative/linear_transition_model.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # NLopt directly too: tests check closed forms against an NLopt solution of the same problem.
-target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2 ${CAVOID_NLOPT_TARGET})
+target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_cli cavoid_catch_main Catch2::Catch2 ${CAVOID_NLOPT_TARGET})
 cavoid_target_options(cavoid_tests)
 # CAVOID_CDM_DATA_DIR (top-level CMakeLists.txt): the repository's data/cdm, real CDMs and
 # fixtures alike; no test is skipped for want of data.

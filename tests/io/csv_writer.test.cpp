@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "cavoid/core/errors.hpp"
-#include "cavoid/io/output_file.hpp"
+#include "output_file.hpp"
 
 using namespace cavoid;
 namespace fs = std::filesystem;

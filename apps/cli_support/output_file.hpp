@@ -1,6 +1,8 @@
 #pragma once
 /// @file output_file.hpp
-/// An output that appears only when complete, whatever kind of thing the path names.
+/// An output that appears only when complete, whatever kind of thing the path names. Private
+/// to the CLIs (the cavoid_cli support library, not installed): it installs process-wide
+/// signal handlers, which a library must not do behind its caller.
 ///
 /// | target (after following symlinks)            | while writing                                  | on commit() |
 /// |----------------------------------------------|------------------------------------------------|----------------------------------------------|
