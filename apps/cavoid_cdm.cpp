@@ -20,6 +20,13 @@ using cavoid::cli::finite_positive;
 
 const char* const program = "cavoid-cdm";
 
+/// The library's parameter names in messages, and the options that set them.
+const cavoid::cli::OptionNames option_names{
+    {"step_s", "--step-s"},       {"max_pc", "--max-pc"},         {"min_miss_m", "--min-miss-m"},
+    {"manoeuvring_object", "--manoeuvring-object"}, {"mass_kg", "--mass-kg"}, {"hbr_m", "--hbr-m"},
+    {"dv_max_mps", "--dv-max-mps"}, {"dv_points", "--dv-points"},
+    {"the return window (restitution)", "the return window (--restitution-after-h/--restitution-within-h)"}};
+
 /// A probability strictly inside (0, 1), as a decimal number (no hex, nan, inf or junk).
 const CLI::Validator open_probability =
     cavoid::cli::number_validator([](double v) { return v > 0.0 && v < 1.0; }, "in the open interval (0, 1)", "PC");
@@ -321,5 +328,5 @@ int main(int argc, char** argv) {
     if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
     if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
     return run_tradespace(trade_in, dv_max_mps, dv_points);
-  });
+  }, option_names);
 }

@@ -390,5 +390,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? cavoid::cli::exit_ok : cavoid::cli::exit_bad_input;  // CLI11 printed the message
   }
-  return cavoid::cli::run_reporting_errors("cavoid-sweep", [&] { return run(in, o); });
+  // The library's parameter names in messages, and the options that set them.
+  const cavoid::cli::OptionNames option_names{
+      {"step_s", "--step-s"}, {"dv_max_mps", "--dv-max-mps"}, {"mass_kg", "--mass-kg"},
+      {"the return window (restitution)", "the return window (--restitution-after-h/--restitution-within-h)"}};
+  return cavoid::cli::run_reporting_errors("cavoid-sweep", [&] { return run(in, o); }, option_names);
 }

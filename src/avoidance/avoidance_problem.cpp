@@ -12,9 +12,9 @@ namespace cavoid {
 void AvoidanceRequirement::validate() const {
   if (kind == Kind::max_pc) {
     if (!std::isfinite(max_pc) || !(max_pc > 0.0) || !(max_pc < 1.0))
-      detail::throw_invalid("maximum Pc (--max-pc)", max_pc, "must be in (0, 1)");
+      detail::throw_invalid("maximum Pc max_pc", max_pc, "must be in (0, 1)");
   } else {
-    detail::require_positive("minimum miss distance (--min-miss-m) [m]", min_miss_m);
+    detail::require_positive("minimum miss distance min_miss_m [m]", min_miss_m);
   }
 }
 
@@ -57,7 +57,7 @@ AvoidanceProblem::AvoidanceProblem(DefaultModel, const Conjunction& conjunction,
                                       manoeuvring_object == 2 ? 2 : 1)),
       model_(std::move(model)) {
   if (manoeuvring_object != 1 && manoeuvring_object != 2)
-    detail::throw_invalid("manoeuvring object (--manoeuvring-object)", manoeuvring_object, "must be 1 or 2");
+    detail::throw_invalid("manoeuvring object manoeuvring_object", manoeuvring_object, "must be 1 or 2");
   requirement_.validate();
   if (!model_) model_ = std::make_shared<const CwTransitionModel>(reference_orbit_);
   const ConjunctionObject& o = object_ == 1 ? conjunction.object1 : conjunction.object2;

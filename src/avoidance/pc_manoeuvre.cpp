@@ -20,7 +20,7 @@ NloptResult solve_avoidance_nlopt(const AvoidanceProblem& problem, const BurnWin
 
 void for_each_sweep_time(const BurnWindow& window, double step_s, const std::optional<PropellantModel>& propellant,
                          const char* reference, const std::function<void(double)>& at) {
-  if (propellant) detail::require_positive("spacecraft mass (--mass-kg) [kg]", propellant->mass_kg);
+  if (propellant) detail::require_positive("spacecraft mass mass_kg [kg]", propellant->mass_kg);
   const BurnTimeGrid grid = [&] {
     try {
       return BurnTimeGrid(window, step_s);

@@ -9,7 +9,7 @@ HardBodyRadius resolve_hard_body_radius(const Conjunction& c, std::optional<doub
   const std::string where = c.source.empty() ? std::string("conjunction") : c.source;
   HardBodyRadius out;
   if (user_hbr_m) {
-    detail::require_positive("hard-body radius (--hbr-m) [m]", *user_hbr_m);
+    detail::require_positive("hard-body radius hbr_m [m]", *user_hbr_m);
     out.hbr_m = *user_hbr_m;
     out.source = "user";
     return out;
@@ -38,7 +38,7 @@ HardBodyRadius resolve_hard_body_radius(const Conjunction& c, std::optional<doub
   }
   throw invalid_argument(where +
                          ": no hard-body radius: the message has no HBR keyword and no `COMMENT HBR` line; "
-                         "give one with --hbr-m");
+                         "give one (hbr_m)");
 }
 
 }  // namespace cavoid

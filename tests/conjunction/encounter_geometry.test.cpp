@@ -72,5 +72,5 @@ TEST_CASE("hard-body radius: user, then CDM 2.0 HBRs summed, then COMMENT HBR, e
   CHECK(resolve_hard_body_radius(c).hbr_m == 5.5);
   CHECK(resolve_hard_body_radius(c).warnings.empty());
   CHECK(resolve_hard_body_radius(c, 7.0).hbr_m == 7.0);
-  CHECK_THROWS_WITH(resolve_hard_body_radius(c, -1.0), Catch::Contains("--hbr-m"));
+  CHECK_THROWS_WITH(resolve_hard_body_radius(c, -1.0), Catch::Contains("hbr_m"));
 }
