@@ -82,6 +82,11 @@ class ExactAvoidancePlanner {
 
  private:
   AvoidanceBurn finish(double t, const Vector2d& target, const Matrix23d& a, AvoidanceBurn burn) const;
+  /// The burn when the requirement already holds: dv = 0.
+  AvoidanceBurn not_needed(double t_before_tca_s) const;
+  /// The first-order check of a rank-2 minimum and the certificate's message.
+  void certify(AvoidanceBurn& burn, const Matrix2d& reduce, bool certified, int splits, double best_cost,
+               double lower_bound) const;
 
   std::shared_ptr<const AvoidanceProblem> problem_;
   ExactAvoidanceOptions options_;
