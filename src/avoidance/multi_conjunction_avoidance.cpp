@@ -244,6 +244,204 @@ struct MultiConjunctionPlanner::Impl {
     }
     return true;
   }
+
+  /// A point of the boundary of C_i of each conjunction: the several-conjunction candidates
+  /// of one burn time (see the file comment), on lines outside every other C_j.
+  struct Candidate {
+    double f;
+    std::size_t i;
+    int plane;  // -1: rank-2 boundary angle; 0/1: rank-1 boundary plane
+    double param, h;
+  };
+
+  /// The search at one burn time: the conjunctions' miss maps and outcomes.
+  struct Search {
+    const Impl& im;
+    const std::vector<BurnMap>& maps;
+    std::vector<MultiConjunctionOutcome>& outcomes;
+    std::size_t count;
+    int refinements;
+    int lines = 0;
+
+    /// The largest v_j after dv, filling the outcomes' after-burn fields.
+    double evaluate(const Vector3d& dv) {
+      double worst = -inf;
+      for (std::size_t j = 0; j < count; ++j) {
+        auto& o = outcomes[j];
+        const AvoidanceProblem& p = *im.conj[j].p;
+        o.miss_after_m = o.miss_before_m + maps[j].a * dv;
+        const Pc2dResult pc = p.pc(o.miss_after_m);
+        o.pc_after = pc.pc;
+        o.log_pc_after = pc.log_pc;
+        o.violation_after = p.violation(o.miss_after_m);
+        worst = std::max(worst, o.violation_after);
+      }
+      return worst;
+    }
+    bool feasible(const Vector3d& dv) const {
+      for (std::size_t j = 0; j < count; ++j)
+        if (!(im.conj[j].p->violation(outcomes[j].miss_before_m + maps[j].a * dv) <= 0.0)) return false;
+      return true;
+    }
+    /// |dv|^2 of the best point on the line base + zeta dir (dir unit, base orthogonal to it)
+    /// outside every C_j, j != i; zeta_out receives zeta. inf if the line is covered.
+    double best_on_line(std::size_t i, const Vector3d& base, const Vector3d& dir, double& zeta_out) {
+      ++lines;
+      double los[8], his[8];
+      std::vector<double> lo_v, hi_v;
+      double* lo = los;
+      double* hi = his;
+      if (count > 9) {
+        lo_v.resize(count), hi_v.resize(count);
+        lo = lo_v.data(), hi = hi_v.data();
+      }
+      int k = 0;
+      for (std::size_t j = 0; j < count; ++j) {
+        if (j == i) continue;
+        const Vector2d q = outcomes[j].miss_before_m + maps[j].a * base;
+        const Vector2d d = maps[j].a * dir;
+        if (im.covered_interval(im.conj[j], q, d, lo[k], hi[k])) ++k;
+      }
+      auto uncovered = [&](double z) {
+        for (int m = 0; m < k; ++m)
+          if (lo[m] < z && z < hi[m]) return false;
+        return true;
+      };
+      double zeta = uncovered(0.0) ? 0.0 : inf;
+      for (int m = 0; m < k; ++m)
+        for (double z : {lo[m], hi[m]})
+          if (std::isfinite(z) && std::abs(z) < std::abs(zeta) && uncovered(z)) zeta = z;
+      zeta_out = zeta;
+      return std::isfinite(zeta) ? base.squaredNorm() + zeta * zeta : inf;
+    }
+    /// A point of the boundary of C_i as a line: rank-2 angle alpha (exact rho), or rank-1
+    /// plane `plane` and direction theta.
+    bool line_of(std::size_t i, int plane, double param, double rho_hint, Vector3d& base, Vector3d& dir,
+                 bool exact) const {
+      const Conj& c = im.conj[i];
+      const BurnMap& mp = maps[i];
+      const Vector2d m0 = outcomes[i].miss_before_m;
+      if (plane < 0) {
+        const double rho = exact ? im.rho_exact(c, param, rho_hint) : rho_hint;
+        if (!std::isfinite(rho)) return false;
+        const Vector2d b = c.l * (rho * unit(param));
+        const Vector2d z = mp.s.cwiseInverse().asDiagonal() * (mp.u.transpose() * (b - m0));
+        base = mp.v.leftCols<2>() * z;
+        dir = mp.v.col(2);
+        return true;
+      }
+      // Rank 1: plane end x (passed as rho_hint) along V col 0; lines through it.
+      base = mp.v.col(0) * (rho_hint / mp.s(0));
+      dir = std::cos(param) * mp.v.col(1) + std::sin(param) * mp.v.col(2);
+      return true;
+    }
+    /// The grid over the boundary of every C_i: its local minima, the candidates.
+    std::vector<Candidate> boundary_candidates() {
+      std::vector<Candidate> candidates;
+      std::vector<double> f;
+      for (std::size_t i = 0; i < count; ++i) {
+        const Conj& c = im.conj[i];
+        const BurnMap& mp = maps[i];
+        if (c.empty || !mp.moves) continue;
+        const int n = static_cast<int>(c.rho.size());
+        if (!mp.rank1) {
+          const int total = 2 * n;
+          const double h = constants::pi / n;
+          f.assign(total, inf);
+          for (int j = 0; j < total; ++j) {
+            Vector3d base, dir;
+            double zeta = 0.0;
+            if (line_of(i, -1, h * j, c.rho[j % n], base, dir, false)) f[j] = best_on_line(i, base, dir, zeta);
+          }
+          for (int j = 0; j < total; ++j)
+            if (std::isfinite(f[j]) && f[j] <= f[(j + total - 1) % total] && f[j] <= f[(j + 1) % total])
+              candidates.push_back({f[j], i, -1, h * j, h});
+        } else {
+          double x_lo = 0.0, x_hi = 0.0;
+          if (!im.covered_interval(c, outcomes[i].miss_before_m, mp.u.col(0), x_lo, x_hi)) continue;
+          const double h = constants::pi / n;
+          int plane = 0;
+          for (double x : {x_lo, x_hi}) {
+            if (std::isfinite(x)) {
+              f.assign(n, inf);
+              for (int j = 0; j < n; ++j) {
+                Vector3d base, dir;
+                double zeta = 0.0;
+                line_of(i, plane, h * j, x, base, dir, false);
+                f[j] = best_on_line(i, base, dir, zeta);
+              }
+              for (int j = 0; j < n; ++j)
+                if (std::isfinite(f[j]) && f[j] <= f[(j + n - 1) % n] && f[j] <= f[(j + 1) % n])
+                  candidates.push_back({f[j], i, plane, h * j, h});
+            }
+            ++plane;
+          }
+        }
+      }
+      return candidates;
+    }
+    /// The candidates refined (the best `refinements` by golden section) into the best
+    /// feasible burn, starting from `best` (|dv|) and best_dv.
+    void refine(std::vector<Candidate>& candidates, double& best, Vector3d& best_dv) {
+      std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.f < b.f; });
+      const std::size_t refine = std::min(candidates.size(), static_cast<std::size_t>(refinements));
+      for (std::size_t r = 0; r < candidates.size(); ++r) {
+        const Candidate& cd = candidates[r];
+        std::size_t i = cd.i;
+        double x_end = 0.0;
+        if (cd.plane >= 0) {
+          double x_lo = 0.0, x_hi = 0.0;
+          im.covered_interval(im.conj[i], outcomes[i].miss_before_m, maps[i].u.col(0), x_lo, x_hi);
+          x_end = cd.plane == 0 ? x_lo : x_hi;
+        }
+        auto point_at = [&](double param, Vector3d& dv) {
+          Vector3d base, dir;
+          const double hint = cd.plane < 0 ? im.rho_guess(im.conj[i], param) : x_end;
+          if (!line_of(i, cd.plane, param, hint, base, dir, cd.plane < 0)) return inf;
+          double zeta = 0.0;
+          const double val = best_on_line(i, base, dir, zeta);
+          if (std::isfinite(val)) dv = base + zeta * dir;
+          return val;
+        };
+        // Points to try: the grid point, or the golden-section minimum of f_i over the two grid
+        // cells around it and, because f_i need not be unimodal there (another conjunction can
+        // cover part of the cell), that of |dv_p|^2 alone (where no other conjunction binds).
+        double params[2] = {cd.param, nan_value};
+        if (r < refine) {
+          MinimiseTolerance tol;
+          tol.relative_x = 0.0;
+          tol.absolute_x = 1e-8 * cd.h;
+          Vector3d scratch;
+          const MinimiseResult m = golden_section_minimise(
+              [&](double a) {
+                const double val = point_at(a, scratch);
+                return std::isfinite(val) ? val : 1e300;
+              },
+              cd.param - cd.h, cd.param + cd.h, tol);
+          if (m.f < cd.f) params[0] = m.x;
+          if (cd.plane < 0) {
+            const MinimiseResult mc = golden_section_minimise(
+                [&](double a) {
+                  Vector3d base, dir;
+                  if (!line_of(i, -1, a, im.rho_guess(im.conj[i], a), base, dir, true)) return 1e300;
+                  return base.squaredNorm();
+                },
+                cd.param - cd.h, cd.param + cd.h, tol);
+            params[1] = mc.x;
+          }
+        } else if (cd.f >= best * best) {
+          break;  // sorted: no later grid point beats the best
+        }
+        for (double param : params) {
+          if (!std::isfinite(param)) continue;
+          Vector3d dv;
+          const double val = point_at(param, dv);
+          if (std::isfinite(val) && std::sqrt(val) < best && feasible(dv)) best = std::sqrt(val), best_dv = dv;
+        }
+      }
+    }
+  };
+
 };
 
 namespace {
@@ -350,255 +548,23 @@ double MultiConjunctionPlanner::shortest_period_s() const {
   return r;
 }
 
-MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s) const {
-  if (!std::isfinite(t_before_first_tca_s) || !(t_before_first_tca_s > 0.0))
-    detail::throw_invalid("burn time before the earliest TCA [s]", t_before_first_tca_s,
-                          "must be > 0: a burn at or after the earliest TCA would come after that conjunction");
-  const Impl& im = *impl_;
-  const std::size_t count = problems_.size();
-  const double t0 = t_before_first_tca_s;
-  MultiAvoidanceBurn burn;
-  burn.t_before_tca_s = t0;
-  burn.conjunctions.resize(count);
-  std::vector<BurnMap> maps(count);
-  bool any_needed = false;
-  for (std::size_t i = 0; i < count; ++i) {
-    const AvoidanceProblem& p = *problems_[i];
-    auto& o = burn.conjunctions[i];
-    o.t_before_tca_s = t0 + offsets_[i];
-    o.miss_before_m = p.miss_before_m();
-    o.pc_before = p.pc(o.miss_before_m).pc;
-    maps[i] = burn_map(p, o.t_before_tca_s);
-    any_needed = any_needed || p.burn_needed();
-  }
-  auto evaluate = [&](const Vector3d& dv) {
-    double worst = -inf;
-    for (std::size_t j = 0; j < count; ++j) {
-      auto& o = burn.conjunctions[j];
-      o.miss_after_m = o.miss_before_m + maps[j].a * dv;
-      const Pc2dResult pc = problems_[j]->pc(o.miss_after_m);
-      o.pc_after = pc.pc;
-      o.log_pc_after = pc.log_pc;
-      o.violation_after = problems_[j]->violation(o.miss_after_m);
-      worst = std::max(worst, o.violation_after);
-    }
-    return worst;
-  };
-  auto feasible = [&](const Vector3d& dv) {
-    for (std::size_t j = 0; j < count; ++j)
-      if (!(problems_[j]->violation(burn.conjunctions[j].miss_before_m + maps[j].a * dv) <= 0.0)) return false;
-    return true;
-  };
-  if (!any_needed) {
-    evaluate(Vector3d::Zero());
-    burn.status = AvoidanceStatus::not_needed;
-    burn.certified_global = true;
-    burn.message = "every conjunction already meets the requirement";
-    return burn;
-  }
+namespace {
 
-  // Lower bound and first candidates: the single-conjunction minima.
-  double lower = 0.0;
-  bool lower_certified = true;
-  double best = inf;
-  Vector3d best_dv = Vector3d::Zero();
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!problems_[i]->burn_needed()) continue;
-    const AvoidanceBurn b = im.conj[i].single->plan_at(t0 + offsets_[i]);
-    if (b.status != AvoidanceStatus::ok) {
-      lower_certified = false;
-      if (b.status == AvoidanceStatus::failed) continue;
-    }
-    lower = std::max(lower, b.dv_norm_mps);
-    if (options_.lower_bound_shortcut && b.dv_norm_mps < best && feasible(b.dv_rtn_mps))
-      best = b.dv_norm_mps, best_dv = b.dv_rtn_mps;
-  }
-  burn.lower_bound_mps = lower;
-  const bool attained =
-      options_.lower_bound_shortcut && lower_certified && best <= lower * (1.0 + options_.certificate_gap);
-  int lines = 0;
-  if (!attained) {
-    // Grid search over the boundary of every C_i (see the file comment).
-    struct Candidate {
-      double f;
-      std::size_t i;
-      int plane;  // -1: rank-2 boundary angle; 0/1: rank-1 boundary plane
-      double param, h;
-    };
-    std::vector<Candidate> candidates;
-    // |dv|^2 of the best point on the line base + zeta dir (dir unit, base orthogonal to it)
-    // outside every C_j, j != i; zeta_out receives zeta. inf if the line is covered.
-    auto best_on_line = [&](std::size_t i, const Vector3d& base, const Vector3d& dir, double& zeta_out) {
-      ++lines;
-      double los[8], his[8];
-      std::vector<double> lo_v, hi_v;
-      double* lo = los;
-      double* hi = his;
-      if (count > 9) {
-        lo_v.resize(count), hi_v.resize(count);
-        lo = lo_v.data(), hi = hi_v.data();
-      }
-      int k = 0;
-      for (std::size_t j = 0; j < count; ++j) {
-        if (j == i) continue;
-        const Vector2d q = burn.conjunctions[j].miss_before_m + maps[j].a * base;
-        const Vector2d d = maps[j].a * dir;
-        if (im.covered_interval(im.conj[j], q, d, lo[k], hi[k])) ++k;
-      }
-      auto uncovered = [&](double z) {
-        for (int m = 0; m < k; ++m)
-          if (lo[m] < z && z < hi[m]) return false;
-        return true;
-      };
-      double zeta = uncovered(0.0) ? 0.0 : inf;
-      for (int m = 0; m < k; ++m)
-        for (double z : {lo[m], hi[m]})
-          if (std::isfinite(z) && std::abs(z) < std::abs(zeta) && uncovered(z)) zeta = z;
-      zeta_out = zeta;
-      return std::isfinite(zeta) ? base.squaredNorm() + zeta * zeta : inf;
-    };
-    // A point of the boundary of C_i as a line: rank-2 angle alpha (exact rho), or rank-1
-    // plane `plane` and direction theta.
-    auto line_of = [&](std::size_t i, int plane, double param, double rho_hint, Vector3d& base, Vector3d& dir,
-                       bool exact) {
-      const Impl::Conj& c = im.conj[i];
-      const BurnMap& mp = maps[i];
-      const Vector2d m0 = burn.conjunctions[i].miss_before_m;
-      if (plane < 0) {
-        const double rho = exact ? im.rho_exact(c, param, rho_hint) : rho_hint;
-        if (!std::isfinite(rho)) return false;
-        const Vector2d b = c.l * (rho * unit(param));
-        const Vector2d z = mp.s.cwiseInverse().asDiagonal() * (mp.u.transpose() * (b - m0));
-        base = mp.v.leftCols<2>() * z;
-        dir = mp.v.col(2);
-        return true;
-      }
-      // Rank 1: plane end x (passed as rho_hint) along V col 0; lines through it.
-      base = mp.v.col(0) * (rho_hint / mp.s(0));
-      dir = std::cos(param) * mp.v.col(1) + std::sin(param) * mp.v.col(2);
-      return true;
-    };
-    std::vector<double> f;
-    for (std::size_t i = 0; i < count; ++i) {
-      const Impl::Conj& c = im.conj[i];
-      const BurnMap& mp = maps[i];
-      if (c.empty || !mp.moves) continue;
-      const int n = static_cast<int>(c.rho.size());
-      if (!mp.rank1) {
-        const int total = 2 * n;
-        const double h = constants::pi / n;
-        f.assign(total, inf);
-        for (int j = 0; j < total; ++j) {
-          Vector3d base, dir;
-          double zeta = 0.0;
-          if (line_of(i, -1, h * j, c.rho[j % n], base, dir, false)) f[j] = best_on_line(i, base, dir, zeta);
-        }
-        for (int j = 0; j < total; ++j)
-          if (std::isfinite(f[j]) && f[j] <= f[(j + total - 1) % total] && f[j] <= f[(j + 1) % total])
-            candidates.push_back({f[j], i, -1, h * j, h});
-      } else {
-        double x_lo = 0.0, x_hi = 0.0;
-        if (!im.covered_interval(c, burn.conjunctions[i].miss_before_m, mp.u.col(0), x_lo, x_hi)) continue;
-        const double h = constants::pi / n;
-        int plane = 0;
-        for (double x : {x_lo, x_hi}) {
-          if (std::isfinite(x)) {
-            f.assign(n, inf);
-            for (int j = 0; j < n; ++j) {
-              Vector3d base, dir;
-              double zeta = 0.0;
-              line_of(i, plane, h * j, x, base, dir, false);
-              f[j] = best_on_line(i, base, dir, zeta);
-            }
-            for (int j = 0; j < n; ++j)
-              if (std::isfinite(f[j]) && f[j] <= f[(j + n - 1) % n] && f[j] <= f[(j + 1) % n])
-                candidates.push_back({f[j], i, plane, h * j, h});
-          }
-          ++plane;
-        }
-      }
-    }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.f < b.f; });
-    const std::size_t refine = std::min(candidates.size(), static_cast<std::size_t>(options_.refinements));
-    for (std::size_t r = 0; r < candidates.size(); ++r) {
-      const Candidate& cd = candidates[r];
-      std::size_t i = cd.i;
-      double x_end = 0.0;
-      if (cd.plane >= 0) {
-        double x_lo = 0.0, x_hi = 0.0;
-        im.covered_interval(im.conj[i], burn.conjunctions[i].miss_before_m, maps[i].u.col(0), x_lo, x_hi);
-        x_end = cd.plane == 0 ? x_lo : x_hi;
-      }
-      auto point_at = [&](double param, Vector3d& dv) {
-        Vector3d base, dir;
-        const double hint = cd.plane < 0 ? im.rho_guess(im.conj[i], param) : x_end;
-        if (!line_of(i, cd.plane, param, hint, base, dir, cd.plane < 0)) return inf;
-        double zeta = 0.0;
-        const double val = best_on_line(i, base, dir, zeta);
-        if (std::isfinite(val)) dv = base + zeta * dir;
-        return val;
-      };
-      // Points to try: the grid point, or the golden-section minimum of f_i over the two grid
-      // cells around it and, because f_i need not be unimodal there (another conjunction can
-      // cover part of the cell), that of |dv_p|^2 alone (where no other conjunction binds).
-      double params[2] = {cd.param, nan_value};
-      if (r < refine) {
-        MinimiseTolerance tol;
-        tol.relative_x = 0.0;
-        tol.absolute_x = 1e-8 * cd.h;
-        Vector3d scratch;
-        const MinimiseResult m = golden_section_minimise(
-            [&](double a) {
-              const double val = point_at(a, scratch);
-              return std::isfinite(val) ? val : 1e300;
-            },
-            cd.param - cd.h, cd.param + cd.h, tol);
-        if (m.f < cd.f) params[0] = m.x;
-        if (cd.plane < 0) {
-          const MinimiseResult mc = golden_section_minimise(
-              [&](double a) {
-                Vector3d base, dir;
-                if (!line_of(i, -1, a, im.rho_guess(im.conj[i], a), base, dir, true)) return 1e300;
-                return base.squaredNorm();
-              },
-              cd.param - cd.h, cd.param + cd.h, tol);
-          params[1] = mc.x;
-        }
-      } else if (cd.f >= best * best) {
-        break;  // sorted: no later grid point beats the best
-      }
-      for (double param : params) {
-        if (!std::isfinite(param)) continue;
-        Vector3d dv;
-        const double val = point_at(param, dv);
-        if (std::isfinite(val) && std::sqrt(val) < best && feasible(dv)) best = std::sqrt(val), best_dv = dv;
-      }
-    }
-  }
-  if (!std::isfinite(best)) {
-    burn.status = AvoidanceStatus::failed;
-    burn.message = "no burn at this time keeps every conjunction within its requirement";
-    evaluate(Vector3d::Zero());
-    return burn;
-  }
-  burn.dv_rtn_mps = best_dv;
-  burn.dv_norm_mps = best_dv.norm();
-  const double worst = evaluate(best_dv);
-  burn.certified_global = lower_certified && burn.dv_norm_mps <= lower * (1.0 + options_.certificate_gap);
+/// The first-order (KKT) check of a feasible several-conjunction burn and its message:
+/// dv = -sum lambda_j grad_dv v_j with lambda_j >= 0 over the active conjunctions.
+void certify(MultiAvoidanceBurn& burn, const std::vector<BurnMap>& maps,
+             const std::vector<std::shared_ptr<const AvoidanceProblem>>& problems, const MultiAvoidanceOptions& options,
+             double lower, int lines) {
+  const std::size_t count = problems.size();
+  const Vector3d best_dv = burn.dv_rtn_mps;
   std::ostringstream msg;
-  if (!(worst <= 0.0)) {
-    msg << "the burn leaves a requirement violated (v = " << worst << ")";
-    burn.status = AvoidanceStatus::uncertified;
-    burn.message = msg.str();
-    return burn;
-  }
   // First-order check: dv = -sum lambda_j grad_dv v_j, lambda_j >= 0, over the active ones.
   std::vector<Vector3d> grads;
   for (std::size_t j = 0; j < count; ++j) {
     const auto& o = burn.conjunctions[j];
-    if (!(o.violation_after >= -options_.active_tolerance)) continue;
+    if (!(o.violation_after >= -options.active_tolerance)) continue;
     Vector2d g;
-    problems_[j]->violation(o.miss_after_m, &g);
+    problems[j]->violation(o.miss_after_m, &g);
     grads.emplace_back(maps[j].a.transpose() * g);
   }
   double best_residual = inf;
@@ -620,10 +586,84 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
       << " lines searched";
   burn.message = msg.str();
   burn.status = AvoidanceStatus::ok;
-  if (!(best_residual <= options_.kkt_tolerance)) {
+  if (!(best_residual <= options.kkt_tolerance)) {
     burn.status = AvoidanceStatus::uncertified;
     burn.message = "first-order check failed: " + burn.message;
   }
+}
+
+}  // namespace
+
+MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s) const {
+  if (!std::isfinite(t_before_first_tca_s) || !(t_before_first_tca_s > 0.0))
+    detail::throw_invalid("burn time before the earliest TCA [s]", t_before_first_tca_s,
+                          "must be > 0: a burn at or after the earliest TCA would come after that conjunction");
+  const Impl& im = *impl_;
+  const std::size_t count = problems_.size();
+  const double t0 = t_before_first_tca_s;
+  MultiAvoidanceBurn burn;
+  burn.t_before_tca_s = t0;
+  burn.conjunctions.resize(count);
+  std::vector<BurnMap> maps(count);
+  bool any_needed = false;
+  for (std::size_t i = 0; i < count; ++i) {
+    const AvoidanceProblem& p = *problems_[i];
+    auto& o = burn.conjunctions[i];
+    o.t_before_tca_s = t0 + offsets_[i];
+    o.miss_before_m = p.miss_before_m();
+    o.pc_before = p.pc(o.miss_before_m).pc;
+    maps[i] = burn_map(p, o.t_before_tca_s);
+    any_needed = any_needed || p.burn_needed();
+  }
+  Impl::Search search{im, maps, burn.conjunctions, count, options_.refinements};
+  if (!any_needed) {
+    search.evaluate(Vector3d::Zero());
+    burn.status = AvoidanceStatus::not_needed;
+    burn.certified_global = true;
+    burn.message = "every conjunction already meets the requirement";
+    return burn;
+  }
+  // Lower bound and first candidates: the single-conjunction minima.
+  double lower = 0.0;
+  bool lower_certified = true;
+  double best = inf;
+  Vector3d best_dv = Vector3d::Zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!problems_[i]->burn_needed()) continue;
+    const AvoidanceBurn b = im.conj[i].single->plan_at(t0 + offsets_[i]);
+    if (b.status != AvoidanceStatus::ok) {
+      lower_certified = false;
+      if (b.status == AvoidanceStatus::failed) continue;
+    }
+    lower = std::max(lower, b.dv_norm_mps);
+    if (options_.lower_bound_shortcut && b.dv_norm_mps < best && search.feasible(b.dv_rtn_mps))
+      best = b.dv_norm_mps, best_dv = b.dv_rtn_mps;
+  }
+  burn.lower_bound_mps = lower;
+  const bool attained =
+      options_.lower_bound_shortcut && lower_certified && best <= lower * (1.0 + options_.certificate_gap);
+  if (!attained) {
+    std::vector<Impl::Candidate> candidates = search.boundary_candidates();
+    search.refine(candidates, best, best_dv);
+  }
+  if (!std::isfinite(best)) {
+    burn.status = AvoidanceStatus::failed;
+    burn.message = "no burn at this time keeps every conjunction within its requirement";
+    search.evaluate(Vector3d::Zero());
+    return burn;
+  }
+  burn.dv_rtn_mps = best_dv;
+  burn.dv_norm_mps = best_dv.norm();
+  const double worst = search.evaluate(best_dv);
+  burn.certified_global = lower_certified && burn.dv_norm_mps <= lower * (1.0 + options_.certificate_gap);
+  if (!(worst <= 0.0)) {
+    std::ostringstream msg;
+    msg << "the burn leaves a requirement violated (v = " << worst << ")";
+    burn.status = AvoidanceStatus::uncertified;
+    burn.message = msg.str();
+    return burn;
+  }
+  certify(burn, maps, problems_, options_, lower, search.lines);
   return burn;
 }
 

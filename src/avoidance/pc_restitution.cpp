@@ -224,6 +224,110 @@ PcRestitutionPlan plan_pc_avoidance_then_return(const ExactAvoidancePlanner& pla
   return with_return(planner.problem(), burn, window, options);
 }
 
+namespace {
+
+/// The boundary points of the joint search: a uniform circle of angles, doubled until at least
+/// `wanted` of them have |dv_p(alpha)| < J_0 (only those can beat J_0; the rest of the circle
+/// is skipped), so the arc that matters is resolved however narrow it is.
+struct BoundaryCircle {
+  std::vector<Vector2d> points;
+  std::vector<double> radii;
+  int angles = 0;
+};
+
+BoundaryCircle boundary_circle(const SetBoundary& boundary, const BurnGeometry& geometry, const Vector2d& m0,
+                               double j_0, int wanted) {
+  BoundaryCircle c;
+  c.angles = wanted;
+  for (;;) {
+    // After a doubling the even angles are the previous grid's: only the odd ones are new.
+    std::vector<Vector2d> previous_points = std::move(c.points);
+    std::vector<double> previous_radii = std::move(c.radii);
+    c.points.assign(static_cast<std::size_t>(c.angles), Vector2d::Constant(nan_value));
+    c.radii.assign(static_cast<std::size_t>(c.angles), -1.0);
+    double guess = -1.0;
+    int useful = 0;
+    for (int k = 0; k < c.angles; ++k) {
+      if (!previous_points.empty() && k % 2 == 0) {
+        c.points[k] = previous_points[k / 2];
+        guess = c.radii[k] = previous_radii[k / 2];
+      } else {
+        c.points[k] = boundary.point(2.0 * constants::pi * k / c.angles, guess);
+        c.radii[k] = guess;
+      }
+      if (c.points[k].allFinite() && geometry.impulse(c.points[k], m0, 0.0).norm() < j_0) ++useful;
+    }
+    if (useful >= wanted || c.angles >= max_boundary_angles) return c;
+    c.angles *= 2;
+  }
+}
+
+/// The totals |dv| + return cost on the alpha x zeta grid (+inf where |dv| >= J_0 cannot beat
+/// J_0), scored in one pass of the return-time grid, with each point's return times.
+struct JointGrid {
+  int nulls = 0;
+  double dzeta = 0.0;
+  std::vector<double> totals;
+  std::vector<std::pair<double, double>> times;
+  long candidates = 0;
+  double zeta_of(int l) const { return (l - (nulls - 1) / 2) * dzeta; }
+};
+
+JointGrid joint_grid(const BoundaryCircle& circle, const BurnGeometry& geometry, const Vector2d& m0, double n,
+                     double t, double j_0, double dv_min, const CircularOrbit& orbit, const ReturnWindow& window,
+                     const PcRestitutionOptions& options) {
+  JointGrid g;
+  g.nulls = options.null_points;
+  // |zeta| <= |dv| <= J and |dv_p(alpha)| >= |dv_min| bound zeta by zeta_max = sqrt(J_0^2 - |dv_min|^2).
+  const double zeta_max = std::sqrt(std::max(0.0, j_0 * j_0 - dv_min * dv_min));
+  g.dzeta = 2.0 * zeta_max / (g.nulls - 1);
+  std::vector<Vector6d> states;
+  std::vector<int> index_of_state;
+  g.totals.assign(static_cast<std::size_t>(circle.angles) * g.nulls, infinity);
+  for (int k = 0; k < circle.angles; ++k) {
+    if (!circle.points[k].allFinite()) continue;
+    for (int l = 0; l < g.nulls; ++l) {
+      const Vector3d dv = geometry.impulse(circle.points[k], m0, g.zeta_of(l));
+      if (!(dv.norm() < j_0)) continue;  // J >= |dv|: cannot beat J_0
+      states.push_back(cw_state_at_tca_after_impulse(n, dv, t));
+      index_of_state.push_back(k * g.nulls + l);
+      g.totals[static_cast<std::size_t>(k) * g.nulls + l] = dv.norm();
+    }
+  }
+  const std::vector<ReturnGridMinimum> grid = return_grid_minima(orbit, states, window, options.return_search);
+  g.times.assign(g.totals.size(), {nan_value, nan_value});
+  for (std::size_t s = 0; s < grid.size(); ++s) {
+    const auto idx = static_cast<std::size_t>(index_of_state[s]);
+    g.totals[idx] += grid[s].cost_mps;
+    g.times[idx] = {grid[s].t_1_after_tca_s, grid[s].t_2_after_tca_s};
+  }
+  g.candidates = static_cast<long>(states.size());
+  return g;
+}
+
+/// Local minima of the grid: no lower 8-neighbour (alpha cyclic, zeta bounded), lowest first.
+std::vector<std::pair<double, int>> grid_minima(const JointGrid& g, int angles) {
+  std::vector<std::pair<double, int>> minima;
+  const int nulls = g.nulls;
+  for (int k = 0; k < angles; ++k)
+    for (int l = 0; l < nulls; ++l) {
+      const double c = g.totals[static_cast<std::size_t>(k) * nulls + l];
+      if (!std::isfinite(c)) continue;
+      bool is_min = true;
+      for (int dk = -1; dk <= 1 && is_min; ++dk)
+        for (int dl = -1; dl <= 1 && is_min; ++dl) {
+          const int kk = (k + dk + angles) % angles, ll = l + dl;
+          if ((dk != 0 || dl != 0) && ll >= 0 && ll < nulls && g.totals[static_cast<std::size_t>(kk) * nulls + ll] < c)
+            is_min = false;
+        }
+      if (is_min) minima.push_back({c, k * nulls + l});
+    }
+  std::sort(minima.begin(), minima.end());
+  return minima;
+}
+
+}  // namespace
+
 PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, double t_before_tca_s,
                                         const ReturnWindow& window, const PcRestitutionOptions& options) {
   check_inputs(t_before_tca_s, window);
@@ -248,88 +352,23 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
   const double j_0 = best.dv_total_mps;
   const Vector2d m0 = problem.miss_before_m();
   const SetBoundary boundary(problem);
+  const BoundaryCircle circle = boundary_circle(boundary, geometry, m0, j_0, options.boundary_angles);
+  const double dalpha = 2.0 * constants::pi / circle.angles;
+  const JointGrid grid = joint_grid(circle, geometry, m0, n, t, j_0, best.burn.dv_norm_mps, orbit, window, options);
+  const std::vector<std::pair<double, int>> minima = grid_minima(grid, circle.angles);
 
-  // The grid. |zeta| <= |dv| <= J and |dv_p(alpha)| >= |dv_min| bound zeta by
-  // zeta_max = sqrt(J_0^2 - |dv_min|^2). Angles: a uniform circle of M angles, doubled until at
-  // least boundary_angles of them have |dv_p(alpha)| < J_0 (only those can beat J_0; the rest
-  // of the circle is skipped), so the arc that matters is resolved however narrow it is.
-  const int nulls = options.null_points;
-  const double dv_min = best.burn.dv_norm_mps;
-  const double zeta_max = std::sqrt(std::max(0.0, j_0 * j_0 - dv_min * dv_min));
-  const double dzeta = 2.0 * zeta_max / (nulls - 1);
-  int angles = options.boundary_angles;
-  std::vector<Vector2d> points;
-  std::vector<double> radii;
-  for (;;) {
-    // After a doubling the even angles are the previous grid's: only the odd ones are new.
-    std::vector<Vector2d> previous_points = std::move(points);
-    std::vector<double> previous_radii = std::move(radii);
-    points.assign(static_cast<std::size_t>(angles), Vector2d::Constant(nan_value));
-    radii.assign(static_cast<std::size_t>(angles), -1.0);
-    double guess = -1.0;
-    int useful = 0;
-    for (int k = 0; k < angles; ++k) {
-      if (!previous_points.empty() && k % 2 == 0) {
-        points[k] = previous_points[k / 2];
-        guess = radii[k] = previous_radii[k / 2];
-      } else {
-        points[k] = boundary.point(2.0 * constants::pi * k / angles, guess);
-        radii[k] = guess;
-      }
-      if (points[k].allFinite() && geometry.impulse(points[k], m0, 0.0).norm() < j_0) ++useful;
-    }
-    if (useful >= options.boundary_angles || angles >= max_boundary_angles) break;
-    angles *= 2;
-  }
-  const double dalpha = 2.0 * constants::pi / angles;
-  const auto zeta_of = [&](int l) { return (l - (nulls - 1) / 2) * dzeta; };
-  std::vector<Vector6d> states;
-  std::vector<int> index_of_state;
-  std::vector<double> totals(static_cast<std::size_t>(angles) * nulls, infinity);
-  for (int k = 0; k < angles; ++k) {
-    if (!points[k].allFinite()) continue;
-    for (int l = 0; l < nulls; ++l) {
-      const Vector3d dv = geometry.impulse(points[k], m0, zeta_of(l));
-      if (!(dv.norm() < j_0)) continue;  // J >= |dv|: cannot beat J_0
-      states.push_back(cw_state_at_tca_after_impulse(n, dv, t));
-      index_of_state.push_back(k * nulls + l);
-      totals[static_cast<std::size_t>(k) * nulls + l] = dv.norm();
-    }
-  }
-  const std::vector<ReturnGridMinimum> grid = return_grid_minima(orbit, states, window, search);
-  std::vector<std::pair<double, double>> times(totals.size(), {nan_value, nan_value});
-  for (std::size_t s = 0; s < grid.size(); ++s) {
-    const auto idx = static_cast<std::size_t>(index_of_state[s]);
-    totals[idx] += grid[s].cost_mps;
-    times[idx] = {grid[s].t_1_after_tca_s, grid[s].t_2_after_tca_s};
-  }
-  // Local minima of the grid: no lower 8-neighbour (alpha cyclic, zeta bounded).
-  std::vector<std::pair<double, int>> minima;
-  for (int k = 0; k < angles; ++k)
-    for (int l = 0; l < nulls; ++l) {
-      const double c = totals[static_cast<std::size_t>(k) * nulls + l];
-      if (!std::isfinite(c)) continue;
-      bool is_min = true;
-      for (int dk = -1; dk <= 1 && is_min; ++dk)
-        for (int dl = -1; dl <= 1 && is_min; ++dl) {
-          const int kk = (k + dk + angles) % angles, ll = l + dl;
-          if ((dk != 0 || dl != 0) && ll >= 0 && ll < nulls && totals[static_cast<std::size_t>(kk) * nulls + ll] < c)
-            is_min = false;
-        }
-      if (is_min) minima.push_back({c, k * nulls + l});
-    }
-  std::sort(minima.begin(), minima.end());
-
+  // Refine the best grid minima; each refined burn is re-checked and finished with its full return.
   const int intervals = return_grid_intervals(orbit, window, search);
   const double h = window.length_s() / intervals;
+  const int nulls = grid.nulls;
   bool best_on_edge = false;
   int refined = 0;
   for (std::size_t c = 0; c < minima.size() && c < static_cast<std::size_t>(options.refinements); ++c, ++refined) {
     const int k = minima[c].second / nulls, l = minima[c].second % nulls;
-    const auto [t_1, t_2] = times[static_cast<std::size_t>(minima[c].second)];
-    const JointRefinement ctx{
-        &boundary, &geometry, m0, n, t, k * dalpha, dalpha, zeta_of(l), dzeta, t_1, t_2, h, 1e6 * minima[c].first + 1.0,
-        radii[k]};
+    const auto [t_1, t_2] = grid.times[static_cast<std::size_t>(minima[c].second)];
+    const JointRefinement ctx{&boundary,        &geometry, m0, n, t, k * dalpha, dalpha, grid.zeta_of(l), grid.dzeta,
+                              t_1,              t_2,       h,  1e6 * minima[c].first + 1.0,
+                              circle.radii[k]};
     const RefinedBurn r = refine(ctx, window, options.max_evaluations_per_refinement);
     if (!r.dv.allFinite()) continue;
     const AvoidanceBurn burn = assess(problem, t, r.dv);
@@ -340,12 +379,12 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
       best_on_edge = r.on_edge;
     }
   }
-  best.grid_candidates = static_cast<long>(states.size());
+  best.grid_candidates = grid.candidates;
   best.alpha_step_rad = dalpha;
-  best.zeta_step_mps = dzeta;
+  best.zeta_step_mps = grid.dzeta;
   std::ostringstream why;
-  why << "joint search: " << states.size() << " boundary candidates (angles of " << dalpha << " rad x " << nulls
-      << " null offsets of " << dzeta << " m/s), " << minima.size() << " grid minima, " << refined << " refined";
+  why << "joint search: " << grid.candidates << " boundary candidates (angles of " << dalpha << " rad x " << nulls
+      << " null offsets of " << grid.dzeta << " m/s), " << minima.size() << " grid minima, " << refined << " refined";
   if (best_on_edge) {
     best.status = worse_status(best.status, PlanStatus::uncertified);
     why << "; the chosen refinement is still on its neighbourhood's edge after " << max_recentrings
