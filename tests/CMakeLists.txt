@@ -383,6 +383,43 @@ add_test(NAME docs.readme_example_in_sync
           -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/readme_example.cpp
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_example.cmake)
 
+# ---- docs/cli.md's --help blocks and the shell examples of README.md and docs/cli.md ------
+# scripts/update-cli-docs.py --check compares each verbatim --help block with the built CLI's
+# --help (and wants a block for every subcommand); run the script without --check to
+# regenerate them. run_shell_examples.py runs every build/apps/ line of the sh blocks from the
+# repository root, outputs in a temporary directory. Each has a fixture it must reject.
+if(CAVOID_BUILD_APPS)
+  find_package(Python3 COMPONENTS Interpreter)
+  set(cli_exes --exe cavoid-sweep=$<TARGET_FILE:cavoid-sweep> --exe cavoid-charge=$<TARGET_FILE:cavoid-charge>
+               --exe cavoid-cdm=$<TARGET_FILE:cavoid-cdm>)
+  set(docs_tests docs.cli_help_in_sync docs.cli_help_check_rejects_stale docs.shell_examples
+                 docs.shell_examples_reject_failure)
+  if(Python3_Interpreter_FOUND)
+    set(update_cli_docs ${PROJECT_SOURCE_DIR}/scripts/update-cli-docs.py)
+    set(shell_examples ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_shell_examples.py)
+    add_test(NAME docs.cli_help_in_sync COMMAND Python3::Interpreter ${update_cli_docs} --check ${cli_exes})
+    add_test(NAME docs.cli_help_check_rejects_stale
+      COMMAND Python3::Interpreter ${update_cli_docs} --check --no-coverage ${cli_exes}
+              --doc ${CMAKE_CURRENT_SOURCE_DIR}/docs/stale_cli.md)
+    set_tests_properties(docs.cli_help_check_rejects_stale PROPERTIES
+      PASS_REGULAR_EXPRESSION "an option that cavoid-cdm pc does not have.*Regenerate them with: python3 scripts/update-cli-docs.py")
+    add_test(NAME docs.shell_examples
+      COMMAND Python3::Interpreter ${shell_examples} --root ${PROJECT_SOURCE_DIR}
+              --tmp ${CMAKE_CURRENT_BINARY_DIR}/docs/shell_examples ${cli_exes} README.md docs/cli.md)
+    add_test(NAME docs.shell_examples_reject_failure
+      COMMAND Python3::Interpreter ${shell_examples} --root ${PROJECT_SOURCE_DIR}
+              --tmp ${CMAKE_CURRENT_BINARY_DIR}/docs/shell_examples_reject ${cli_exes} tests/docs/broken_example.md)
+    set_tests_properties(docs.shell_examples_reject_failure PROPERTIES
+      PASS_REGULAR_EXPRESSION "no-such-file.cdm --out pc.csv` exited 2")
+  else()
+    # Not skipped: without python3 these checks fail, saying what is missing.
+    foreach(t IN LISTS docs_tests)
+      add_test(NAME ${t} COMMAND ${CMAKE_COMMAND} "-DMESSAGE=${t} needs python3 (scripts/install-deps.sh installs it)"
+                                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/fail.cmake)
+    endforeach()
+  endif()
+endif()
+
 # ---- The installed package works for a consumer project -------------------------
 # Skipped under sanitizers: the consumer is built without them and cannot link an
 # instrumented static libcavoid.

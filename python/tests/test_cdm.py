@@ -11,8 +11,8 @@ import pytest
 import cavoid
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-XML = DATA / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
 DATA = ROOT / "data" / "cdm"
+XML = DATA / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
 # expected.csv prints MissDist_m to 15 significant digits.
 PRINTED_REL = 1e-12
 

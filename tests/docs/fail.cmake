@@ -1,0 +1,2 @@
+# Fails with MESSAGE (a check that cannot run is a failure, not a skip).
+message(FATAL_ERROR "${MESSAGE}")
