@@ -11,8 +11,8 @@ import pytest
 import cavoid
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-XML = DATA / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
 DATA = ROOT / "data" / "cdm"
+XML = DATA / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
 # CARA: its values vary by about 1e-8 relative between MATLAB versions (cara-pc/README).
 CARA_REL = 1e-8
 # The NumPy midpoint rule below (800 x 800 polar cells over a 10 m disk in a ~100 m

@@ -57,7 +57,7 @@ def test_pc_joint_optimum_meets_threshold_and_is_never_dearer():
     import pathlib
 
     root = pathlib.Path(__file__).resolve().parents[2]
-    xml = root / "tests" / "data" / "cdm" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
+    xml = root / "data" / "cdm" / "fixtures" / "xml" / "000038771_conj_000030802_20201216_182131_20201215_171306.xml"
     conj = cavoid.conjunction_from_cdm(cavoid.read_cdm_file(str(xml)))
     hbr = cavoid.resolve_hard_body_radius(conj).hbr_m
     problem = cavoid.AvoidanceProblem(conj, hbr, cavoid.AvoidanceRequirement.pc_at_most(1e-4), 1)
