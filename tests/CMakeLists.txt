@@ -125,11 +125,11 @@ if(CAVOID_BUILD_APPS)
               "-DARGS=${ARGN};--out;sweep.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_complete.cmake)
   endfunction()
   # LEO is partly reachable within 0.1 m/s, GEO not at all: both regimes warn (once only the first did).
-  cavoid_cli_complete_test(warning_for_every_regime_leo 3 "leo: NLopt was not certified at" 24
+  cavoid_cli_complete_test(warning_for_every_regime_leo 3 "leo: NLopt was not certified at" 26
     --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
-  cavoid_cli_complete_test(warning_for_every_regime_geo 3 "geo: NLopt was not certified at 12 of 12 points" 24
+  cavoid_cli_complete_test(warning_for_every_regime_geo 3 "geo: NLopt was not certified at 13 of 13 points" 26
     --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
-  cavoid_cli_complete_test(no_gap_without_certified_point 3 "0/12 certified (no certified point, so no gap to report)" 24
+  cavoid_cli_complete_test(no_gap_without_certified_point 3 "0/13 certified (no certified point, so no gap to report)" 26
     --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
   # Class 9: options that would be silently ignored are errors.
   cavoid_cli_test(mass_without_thruster 2 "--mass-kg requires --thruster" --mass-kg 5)

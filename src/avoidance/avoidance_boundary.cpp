@@ -36,15 +36,6 @@ double newton_from_guess(FD&& fd, double guess) {
   return nan_value;
 }
 
-/// A converged root x of f (f > 0 inside S) moved outward by a few ulps at a time until
-/// f(x) <= 0, so the point is feasible despite rounding.
-template <class FD>
-double to_feasible_side(FD&& fd, double x) {
-  for (int k = 0; k < 60 && fd(x).first > 0.0; ++k)
-    x += 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), 1e-300) * (1 << (k / 6));
-  return x;
-}
-
 }  // namespace
 
 void AvoidanceBoundaryOptions::validate() const {
@@ -129,7 +120,7 @@ double AvoidanceBoundary::radius(const AvoidanceProblem& problem, double alpha, 
   };
   if (guess > 0.0) {
     const double x = newton_from_guess(fd, guess);
-    if (std::isfinite(x)) return to_feasible_side(fd, x);
+    if (std::isfinite(x)) return x;
   }
   // Bracket [lo, hi] around the guess: v + margin > 0 at lo, < 0 at hi (v decreases along the ray).
   double lo = 0.0, hi = std::max(guess, 1e-3) * 1.01;
@@ -141,7 +132,7 @@ double AvoidanceBoundary::radius(const AvoidanceProblem& problem, double alpha, 
   RootTolerance tol;
   tol.relative_x = 1e-14;
   const RootResult r = safeguarded_newton(fd, lo, hi, std::clamp(guess, lo, hi), tol);
-  return r.converged() ? to_feasible_side(fd, r.x) : nan_value;
+  return r.converged() ? r.x : nan_value;
 }
 
 }  // namespace cavoid

@@ -1,4 +1,11 @@
 // Exact minimum-|dv| avoidance burn by a one-dimensional search over the boundary; see exact_avoidance.hpp.
+// GCC 12 at -O3 flags the singular values of Eigen's fixed-size JacobiSVD as maybe used
+// uninitialised (JacobiSVD::compute leaves them unset on its early exit for non-finite input;
+// the miss maps here are finite). The warning is emitted inside Eigen's headers, so it is
+// silenced for this file, before they are included.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "cavoid/avoidance/exact_avoidance.hpp"
 
 #include <Eigen/SVD>
@@ -62,12 +69,10 @@ struct MissMap {
   Matrix2d u;
   Matrix3d v;
 
-  explicit MissMap(const Matrix23d& a_in) : a(a_in) {
-    const Eigen::JacobiSVD<Matrix23d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    s = svd.singularValues();
-    u = svd.matrixU();
-    v = svd.matrixV();
-  }
+  explicit MissMap(const Matrix23d& a_in)
+      : MissMap(a_in, Eigen::JacobiSVD<Matrix23d>(a_in, Eigen::ComputeFullU | Eigen::ComputeFullV)) {}
+  MissMap(const Matrix23d& a_in, const Eigen::JacobiSVD<Matrix23d>& svd)
+      : a(a_in), s(svd.singularValues()), u(svd.matrixU()), v(svd.matrixV()) {}
   bool moves() const { return s(0) > 0.0; }
   bool rank_one() const { return s(1) <= 1e-10 * s(0); }
 };

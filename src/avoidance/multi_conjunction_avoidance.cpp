@@ -1,4 +1,11 @@
 // One burn avoiding several conjunctions of the same object; see multi_conjunction_avoidance.hpp.
+// GCC 12 at -O3 flags the singular values of Eigen's fixed-size JacobiSVD as maybe used
+// uninitialised (JacobiSVD::compute leaves them unset on its early exit for non-finite input;
+// the miss maps here are finite). The warning is emitted inside Eigen's headers, so it is
+// silenced for this file, before they are included.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 
 #include <Eigen/LU>

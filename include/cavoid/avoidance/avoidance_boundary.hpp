@@ -66,9 +66,10 @@ class AvoidanceBoundary {
   double radius_interpolated(double alpha) const;
   /// rho(alpha) from the table's linear interpolant: a guess for radius().
   double radius_guess(double alpha) const;
-  /// The exact rho(alpha): v(L rho u(alpha)) = -margin, from `guess` (whitened radius; <= 0
-  /// for none), then moved outward by ulps until v <= 0 at the point. NaN on failure. The one
-  /// boundary root find.
+  /// The exact rho(alpha): v(L rho u(alpha)) = -margin to 1e-14 relative in rho, from `guess`
+  /// (whitened radius; <= 0 for none): Newton from the guess, else a bracket grown by doubling
+  /// and safeguarded Newton. NaN on failure. The one boundary root find; the margin keeps its
+  /// points at v <= 0 despite the rounding of v.
   double radius(const AvoidanceProblem& problem, double alpha, double guess) const;
   /// d rho / d alpha at (alpha, rho) by implicit differentiation of v(L rho u) = -margin.
   double radius_slope(const AvoidanceProblem& problem, double alpha, double rho) const;
