@@ -34,7 +34,8 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
-  src/conjunction/avoidance.cpp
+  src/avoidance/avoidance_boundary.cpp
+  src/avoidance/avoidance_problem.cpp
   src/conjunction/cdm_conjunction.cpp
   src/conjunction/cdm_keywords.cpp
   src/conjunction/cdm_reader.cpp
@@ -42,10 +43,10 @@ add_library(cavoid
   src/conjunction/cdm_writer.cpp
   src/conjunction/collision_rate.cpp
   src/conjunction/encounter_geometry.cpp
-  src/conjunction/exact_avoidance.cpp
+  src/avoidance/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
-  src/conjunction/multi_conjunction_avoidance.cpp
   src/conjunction/nc3d.cpp
+  src/avoidance/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
   src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp
@@ -58,18 +59,21 @@ add_library(cavoid
   src/electrostatic/robust_schedule.cpp
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp
-  src/impulsive/nlopt_planner.cpp
-  src/impulsive/multi_pc_manoeuvre.cpp
-  src/impulsive/pc_manoeuvre.cpp
-  src/impulsive/pc_restitution.cpp
-  src/impulsive/restitution.cpp
-  src/impulsive/sweep.cpp
+  src/avoidance/nlopt_planner.cpp
+  src/avoidance/multi_pc_manoeuvre.cpp
+  src/avoidance/pc_manoeuvre.cpp
+  src/avoidance/pc_restitution.cpp
+  src/avoidance/restitution.cpp
+  src/avoidance/several_conjunctions.cpp
+  src/avoidance/sweep.cpp
+  src/avoidance/trade_space.cpp
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
-  src/io/output_file.cpp
+  src/io/plan_csv.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
+  src/io/trade_space_csv.cpp
   src/numerics/cvode_integrator.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)
 target_compile_features(cavoid PUBLIC cxx_std_17)
@@ -89,6 +93,15 @@ cavoid_target_options(cavoid)
 # The CDMs the tests, benchmarks and docs use live in the repository (data/cdm/README.md
 # gives each file's source and licence).
 set(CAVOID_CDM_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cdm")
+
+# The CLIs' private support library: complete-or-nothing output files and the signal handling
+# that removes their temporaries (apps/cli_support). Not part of the library, not installed.
+if(CAVOID_BUILD_APPS OR CAVOID_BUILD_TESTS)
+  add_library(cavoid_cli STATIC apps/cli_support/output_file.cpp)
+  target_include_directories(cavoid_cli PUBLIC ${PROJECT_SOURCE_DIR}/apps/cli_support)
+  target_link_libraries(cavoid_cli PUBLIC cavoid::cavoid)
+  cavoid_target_options(cavoid_cli)
+endif()
 
 if(CAVOID_BUILD_APPS)
   add_subdirectory(apps)
