@@ -7,11 +7,14 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(cavoid_tests
   astro/conic.test.cpp
+  astro/equinoctial.test.cpp
   conjunction/cdm.test.cpp
+  conjunction/collision_rate.test.cpp
   conjunction/encounter_geometry.test.cpp
   avoidance/avoidance_problem.test.cpp
   avoidance/exact_avoidance.test.cpp
   avoidance/multi_conjunction_avoidance.test.cpp
+  conjunction/nc3d.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_validation.test.cpp
   avoidance/tca_criterion.test.cpp
