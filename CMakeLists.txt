@@ -40,11 +40,13 @@ add_library(cavoid
   src/conjunction/cdm_reader.cpp
   src/conjunction/cdm_values.cpp
   src/conjunction/cdm_writer.cpp
+  src/conjunction/encounter_duration.cpp
   src/conjunction/encounter_geometry.cpp
   src/conjunction/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
   src/conjunction/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
+  src/conjunction/pc_monte_carlo.cpp
   src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp
@@ -68,6 +70,7 @@ add_library(cavoid
   src/io/output_file.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
+  src/numerics/binomial_interval.cpp
   src/numerics/cvode_integrator.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)
 target_compile_features(cavoid PUBLIC cxx_std_17)

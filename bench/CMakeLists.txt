@@ -24,3 +24,8 @@ add_executable(cavoid-bench-restitution bench_restitution.cpp)
 target_link_libraries(cavoid-bench-restitution PRIVATE cavoid::cavoid)
 target_compile_definitions(cavoid-bench-restitution PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
 cavoid_target_options(cavoid-bench-restitution)
+
+add_executable(cavoid-bench-pc-monte-carlo bench_pc_monte_carlo.cpp)
+target_link_libraries(cavoid-bench-pc-monte-carlo PRIVATE cavoid::cavoid)
+target_compile_definitions(cavoid-bench-pc-monte-carlo PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
+cavoid_target_options(cavoid-bench-pc-monte-carlo)

@@ -7,11 +7,13 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(cavoid_tests
   astro/conic.test.cpp
+  astro/universal_kepler.test.cpp
   conjunction/cdm.test.cpp
   conjunction/encounter_geometry.test.cpp
   conjunction/exact_avoidance.test.cpp
   conjunction/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
+  conjunction/pc_monte_carlo.test.cpp
   conjunction/pc_validation.test.cpp
   conjunction/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
@@ -34,6 +36,7 @@ add_executable(cavoid_tests
   io/charge_csv.test.cpp
   io/csv_writer.test.cpp
   io/output_file.test.cpp
+  numerics/binomial_interval.test.cpp
   numerics/cvode_integrator.test.cpp
   numerics/quadrature.test.cpp
   numerics/roots.test.cpp
