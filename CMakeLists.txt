@@ -47,6 +47,7 @@ add_library(cavoid
   src/conjunction/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
   src/conjunction/pc_monte_carlo.cpp
+  src/conjunction/pc_usage.cpp
   src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp

@@ -14,6 +14,7 @@ add_executable(cavoid_tests
   conjunction/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_monte_carlo.test.cpp
+  conjunction/pc_usage.test.cpp
   conjunction/pc_validation.test.cpp
   conjunction/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp

@@ -137,21 +137,7 @@ ObjectSampler make_sampler(const ConjunctionObject& o, double mu, bool equinocti
   }
   s.fr = o.r_m.cross(o.v_mps).z() >= 0.0 ? 1.0 : -1.0;
   s.element_mean = equinoctial_from_cartesian(o.r_m, o.v_mps, mu, s.fr);
-  // Jacobian d elements / d state by central differences (steps 1e-6 of |r| and |v|; the
-  // elements are smooth there, truncation ~1e-12 relative), the mean longitude's difference
-  // wrapped to (-pi, pi].
-  Matrix6d jac;
-  for (int j = 0; j < 6; ++j) {
-    const double step = 1e-6 * (j < 3 ? o.r_m.norm() : o.v_mps.norm());
-    Vector6d plus = s.mean, minus = s.mean;
-    plus(j) += step;
-    minus(j) -= step;
-    const Vector6d ep = equinoctial_from_cartesian(plus.head<3>(), plus.tail<3>(), mu, s.fr);
-    const Vector6d em = equinoctial_from_cartesian(minus.head<3>(), minus.tail<3>(), mu, s.fr);
-    Vector6d diff = ep - em;
-    diff(5) = std::remainder(diff(5), 2.0 * constants::pi);
-    jac.col(j) = diff / (2.0 * step);
-  }
+  const Matrix6d jac = equinoctial_jacobian(o.r_m, o.v_mps, mu, s.fr);
   s.factor = symmetric_factor(jac * c * jac.transpose());
   return s;
 }

@@ -87,3 +87,44 @@ inline bool cartesian_from_equinoctial(const Vector6d& el, double mu, double fr,
 }
 
 }  // namespace cavoid
+
+namespace cavoid {
+
+/// d(elements) / d(state) at (r, v) by central differences (steps 1e-6 of |r| and |v|; the
+/// elements are smooth there, truncation ~1e-12 relative), the mean longitude's difference
+/// wrapped to (-pi, pi]. Columns: x, y, z, vx, vy, vz.
+inline Matrix6d equinoctial_jacobian(const Vector3d& r, const Vector3d& v, double mu, double fr) {
+  Vector6d x;
+  x << r, v;
+  Matrix6d jac;
+  for (int j = 0; j < 6; ++j) {
+    const double step = 1e-6 * (j < 3 ? r.norm() : v.norm());
+    Vector6d plus = x, minus = x;
+    plus(j) += step;
+    minus(j) -= step;
+    Vector6d diff = equinoctial_from_cartesian(plus.head<3>(), plus.tail<3>(), mu, fr) -
+                    equinoctial_from_cartesian(minus.head<3>(), minus.tail<3>(), mu, fr);
+    diff(5) = std::remainder(diff(5), 2.0 * 3.14159265358979323846);
+    jac.col(j) = diff / (2.0 * step);
+  }
+  return jac;
+}
+
+/// d(position) / d(elements) at the elements el (central differences, steps 1e-7 of a for a,
+/// 1e-7 for the others).
+inline Eigen::Matrix<double, 3, 6> position_jacobian_equinoctial(const Vector6d& el, double mu, double fr) {
+  Eigen::Matrix<double, 3, 6> jac;
+  for (int j = 0; j < 6; ++j) {
+    const double step = j == 0 ? 1e-7 * el(0) : 1e-7;
+    Vector6d plus = el, minus = el;
+    plus(j) += step;
+    minus(j) -= step;
+    Vector3d rp = Vector3d::Zero(), rm = Vector3d::Zero(), v = Vector3d::Zero();
+    cartesian_from_equinoctial(plus, mu, fr, rp, v);
+    cartesian_from_equinoctial(minus, mu, fr, rm, v);
+    jac.col(j) = (rp - rm) / (2.0 * step);
+  }
+  return jac;
+}
+
+}  // namespace cavoid
