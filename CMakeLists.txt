@@ -46,6 +46,8 @@ add_library(cavoid
   src/conjunction/hard_body_radius.cpp
   src/conjunction/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
+  src/conjunction/pc_dilution.cpp
+  src/conjunction/pc_method.cpp
   src/conjunction/pc_monte_carlo.cpp
   src/conjunction/pc_usage.cpp
   src/conjunction/utc_time.cpp

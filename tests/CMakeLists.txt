@@ -13,6 +13,8 @@ add_executable(cavoid_tests
   conjunction/exact_avoidance.test.cpp
   conjunction/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
+  conjunction/pc_dilution.test.cpp
+  conjunction/pc_method.test.cpp
   conjunction/pc_monte_carlo.test.cpp
   conjunction/pc_usage.test.cpp
   conjunction/pc_validation.test.cpp
