@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "cavoid/astro/equinoctial.hpp"
+#include "cavoid/astro/equinoctial_state.hpp"
 #include "cavoid/astro/universal_kepler.hpp"
 #include "cavoid/conjunction/encounter_duration.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"

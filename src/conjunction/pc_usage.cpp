@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cavoid/astro/equinoctial.hpp"
+#include "cavoid/astro/equinoctial_state.hpp"
 #include "cavoid/conjunction/encounter_duration.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/errors.hpp"

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "cavoid/astro/conic.hpp"
-#include "cavoid/astro/equinoctial.hpp"
+#include "cavoid/astro/equinoctial_state.hpp"
 #include "cavoid/core/constants.hpp"
 #include "tolerances.hpp"
 

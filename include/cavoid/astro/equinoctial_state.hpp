@@ -1,5 +1,5 @@
 #pragma once
-/// @file equinoctial.hpp
+/// @file equinoctial_state.hpp
 /// Equinoctial orbital elements (Broucke & Cefola 1972; Vallado, "Fundamentals of
 /// Astrodynamics", Sec. 2.4 and Alg. 9-10 re-derived) for bound two-body orbits, SI units:
 /// (a [m], af, ag, chi, psi, lambda [rad]) with the retrograde factor fr = +1 for prograde
