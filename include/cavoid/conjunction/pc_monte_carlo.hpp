@@ -74,7 +74,7 @@ struct PcMonteCarloOptions {
   /// Use the conservative rejection test (false: every trial takes the exact two-body step;
   /// for tests: with the same seed the hits must be identical).
   bool rejection_test = true;
-  /// Draw each bound orbit's state as Gaussian in equinoctial elements (astro/equinoctial.hpp),
+  /// Draw each bound orbit's state as Gaussian in equinoctial elements (astro/equinoctial_state.hpp),
   /// the covariance mapped by the Jacobian at the mean (the curvilinear uncertainty Hall's Nc2D
   /// and Nc3D assume; it differs from a Cartesian Gaussian when the in-track spread is a
   /// noticeable arc of the orbit). false, or an unbound orbit: Gaussian in Cartesian coordinates.

@@ -14,7 +14,7 @@
 /// sigma_T exp(-Q(T) / 2). For rectilinear motion (rho = r0 + v t, A = A0: the 2-D Pc's model)
 /// T_RL = -r0^T A0^-1 v / (v^T A0^-1 v) and sigma_RL^2 = 1 / (v^T A0^-1 v). For curvilinear
 /// motion, rho(t) follows both objects' two-body orbits and A(t) = G1 P1 G1^T + G2 P2 G2^T with
-/// P_i each object's covariance in equinoctial elements (astro/equinoctial.hpp) and G_i(t) =
+/// P_i each object's covariance in equinoctial elements (astro/equinoctial_state.hpp) and G_i(t) =
 /// d r_i(t) / d elements_i(0) (the elements are constant but the mean longitude, which advances
 /// by n t, n depending on a). The ratio of the two Nc gives the log correction factor
 ///   L = ln(sigma_CL / sigma_RL) + ln(v_CL / v_RL) + (Q_RL(T_RL) - Q_CL(T_CL)) / 2,
