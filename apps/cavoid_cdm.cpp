@@ -2,6 +2,7 @@
 // brings it below a threshold. Parses, calls the library, streams CSV.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -70,8 +71,17 @@ cavoid::BurnWindow window(const PlanInputs& in) {
   return w;
 }
 
+/// --monte-carlo and its options (cavoid-cdm pc).
+struct MonteCarloInputs {
+  bool enabled = false;
+  double accuracy = 0.1;
+  std::uint64_t max_trials = 10'000'000'000ULL;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+};
+
 int run_pc(const std::vector<std::string>& files, const std::optional<double>& hbr_m, const std::string& miss,
-           const std::string& out) {
+           const std::string& out, const MonteCarloInputs& mc) {
   const auto convention = miss == "cara" ? cavoid::MissConvention::cara_pc_circle : cavoid::MissConvention::projected;
   cavoid::AtomicOutputFile file(out);
   cavoid::CsvWriter csv(file.stream());
@@ -79,6 +89,7 @@ int run_pc(const std::vector<std::string>& files, const std::optional<double>& h
        {"file", "message_id", "tca_utc", "object1", "object2", "ref_frame", "miss_m", "relative_speed_mps", "hbr_m",
         "pc", "covariance_remediated", "log10_pc", "encounter_miss_m", "hbr_source"})
     csv.field(std::string(c));
+  cavoid::write_pc_methods_header(csv, mc.enabled);
   csv.end_row();
   for (const auto& path : files) {
     const cavoid::Conjunction c = read(path);
@@ -92,6 +103,24 @@ int run_pc(const std::vector<std::string>& files, const std::optional<double>& h
     csv.field(c.ref_frame).field(r.geometry.miss_distance_m).field(r.geometry.relative_speed_mps).field(hbr.hbr_m);
     csv.field(r.pc.pc).field(std::string(r.pc.covariance_remediated ? "true" : "false"));
     csv.field(r.pc.log_pc / std::log(10.0)).field(r.miss_used_m.norm()).field(hbr.source);
+    cavoid::PcMethodsRow m;
+    m.usage = cavoid::pc_2d_usage(c, hbr.hbr_m);
+    m.recommendation = cavoid::recommend_pc(r.pc.pc, m.usage, m.nc2d, m.nc3d);
+    m.dilution = cavoid::pc_dilution(r.miss_used_m, r.geometry.covariance_m2, hbr.hbr_m);
+    if (mc.enabled) {
+      cavoid::PcMonteCarloOptions o;
+      o.relative_accuracy = mc.accuracy;
+      o.max_trials = mc.max_trials;
+      o.seed = mc.seed;
+      o.threads = mc.threads;
+      m.monte_carlo = cavoid::pc_monte_carlo(c, hbr.hbr_m, o);
+    }
+    if (m.usage.any())
+      std::cerr << program << ": warning: " << path << ": the 2-D Pc's assumptions fail (" << m.usage.flag_list()
+                << "): pc = " << cavoid::format_shortest(r.pc.pc) << " (2d), recommended "
+                << cavoid::format_shortest(m.recommendation.pc) << " ("
+                << cavoid::pc_method_name(m.recommendation.method) << ")\n";
+    cavoid::write_pc_methods_fields(csv, m, mc.enabled);
     csv.end_row();
   }
   file.commit();
@@ -324,7 +353,10 @@ int main(int argc, char** argv) {
       "file (as given), message_id, tca_utc, object1, object2 (designators), ref_frame, miss_m (|r1 - r2| at\n"
       "TCA), relative_speed_mps, hbr_m, pc, covariance_remediated (true|false), log10_pc, encounter_miss_m\n"
       "(the miss integrated over: projected on the encounter plane, or |r| with --miss cara), hbr_source\n"
-      "(user|cdm|comment).");
+      "(user|cdm|comment); then pc_method (2d|nc2d|nc3d), pc_recommended, nc2d, nc3d (empty when not\n"
+      "computed), usage_violations (';'-separated 2-D usage flags, empty when none), pc_max_dilution,\n"
+      "dilution_scale_at_max, diluted (true|false). The pc column stays the 2-D value; when the 2-D\n"
+      "assumptions fail a warning on standard error names the file, the flags and both values.");
   pc_cmd->add_option("FILE", pc_files, "CDM file(s)")->required()->check(CLI::ExistingFile);
   pc_cmd->add_option("--hbr-m", pc_hbr, "Combined hard-body radius [m] (default: from the CDM)")
       ->check(finite_positive);
@@ -335,6 +367,22 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"projected", "cara"}))
       ->capture_default_str();
   pc_cmd->add_option("--out", pc_out, "Output CSV ('-' for standard output)")->capture_default_str();
+  MonteCarloInputs mc_in;
+  pc_cmd->add_flag("--monte-carlo", mc_in.enabled,
+                   "Also the two-body Monte Carlo Pc from TCA: columns pc_mc, pc_mc_lo95, pc_mc_hi95\n"
+                   "(Clopper-Pearson 95 %), mc_hits, mc_trials");
+  auto* mc_acc = pc_cmd
+                     ->add_option("--mc-accuracy", mc_in.accuracy,
+                                  "Monte Carlo: stop when the 95 % half-width is this fraction of the estimate")
+                     ->check(finite_positive)
+                     ->capture_default_str();
+  auto* mc_max = pc_cmd->add_option("--mc-max-trials", mc_in.max_trials, "Monte Carlo: at most this many trials")
+                     ->check(CLI::PositiveNumber)
+                     ->capture_default_str();
+  auto* mc_seed = pc_cmd->add_option("--seed", mc_in.seed, "Monte Carlo: generator seed")->capture_default_str();
+  auto* mc_threads = pc_cmd->add_option("--threads", mc_in.threads, "Monte Carlo: worker threads (0: all cores)")
+                         ->capture_default_str();
+  for (auto* o : {mc_acc, mc_max, mc_seed, mc_threads}) o->needs("--monte-carlo");
 
   PlanInputs plan_in;
   bool best = false, with_nlopt = false;
@@ -390,7 +438,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? cavoid::cli::exit_ok : cavoid::cli::exit_bad_input;
   }
   return cavoid::cli::run_reporting_errors(program, [&]() -> int {
-    if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
+    if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out, mc_in);
     if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
     if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
     return run_tradespace(trade_in, dv_max_mps, dv_points);

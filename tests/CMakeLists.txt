@@ -208,6 +208,17 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(no_subcommand 2 "subcommand")
   cdm_cli_test(pc_columns 0 "file,message_id,tca_utc,object1,object2,ref_frame,miss_m,relative_speed_mps,hbr_m,pc,covariance_remediated" pc ${cdm_real})
   cdm_cli_test(pc_value 0 ",10,0.0015591439922" pc ${cdm_real})
+  # Issue 19: the appended method, usage, dilution and Monte Carlo columns; the warning.
+  cdm_cli_test(pc_method_columns 0
+    "hbr_source,pc_method,pc_recommended,nc2d,nc3d,usage_violations,pc_max_dilution,dilution_scale_at_max,diluted\n"
+    pc ${cdm_real})
+  cdm_cli_test(pc_method_2d_row 0 ",comment,2d,0.0015591439922" pc ${cdm_real})
+  cdm_cli_test(pc_usage_warning 0 "000048901_conj_000048903_20211220_012535_20211215_145954.cdm: the 2-D Pc's assumptions fail (extended;offset;inaccurate)"
+    pc ${CAVOID_CDM_DATA_DIR}/cara-pc/000048901_conj_000048903_20211220_012535_20211215_145954.cdm)
+  cdm_cli_test(pc_monte_carlo_columns 0 "diluted,pc_mc,pc_mc_lo95,pc_mc_hi95,mc_hits,mc_trials\n"
+    pc ${cdm_real} --monte-carlo --mc-accuracy 0.5 --threads 1)
+  cdm_cli_test(pc_monte_carlo_needs_flag 2 "--seed requires --monte-carlo" pc ${cdm_real} --seed 3)
+  cdm_cli_test(pc_monte_carlo_bad_accuracy 2 "--mc-accuracy" pc ${cdm_real} --monte-carlo --mc-accuracy -1)
   cdm_cli_test(pc_cara_miss 0 ",0.00155914034873" pc --miss cara ${cdm_real})
   cdm_cli_test(pc_user_hbr 0 ",user" pc --hbr-m 15 ${cdm_alfano})
   cdm_cli_test(plan_columns 0 "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,propellant_kg" plan ${cdm_real} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500)

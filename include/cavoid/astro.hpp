@@ -5,3 +5,5 @@
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/astro/conic.hpp"
+#include "cavoid/astro/equinoctial_state.hpp"
+#include "cavoid/astro/universal_kepler.hpp"
