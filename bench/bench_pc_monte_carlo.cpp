@@ -1,10 +1,13 @@
 // Monte Carlo Pc (conjunction/pc_monte_carlo.hpp): the validation table on CARA's 11 real CDMs
 // and Alfano's 11 cases against CARA's own Monte Carlo intervals, and the trials/s/core line.
 // Prints; not a test (the low-Pc cases need 1e9+ trials).
-//   cavoid-bench-pc-monte-carlo [--accuracy A] [--threads T] [--max-trials N] [--only SUBSTRING] [DIR]
+//   cavoid-bench-pc-monte-carlo [--accuracy A] [--threads T] [--max-trials N] [--only SUBSTRING]
+//                               [--no-rejection] [DIR]
+//   cavoid-bench-pc-monte-carlo --usage [DIR]     cost of the usage checks and the dilution analysis
 // DIR defaults to the repository's data/cdm. Columns: case, HBR, cavoid's estimate and 95 %
 // interval, CARA's value and interval, whether the intervals overlap, trials, hits, the share of
 // trials sent to the exact two-body step, wall time and trials per second per thread.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +17,9 @@
 #include <vector>
 
 #include "cavoid/conjunction/cdm.hpp"
+#include "cavoid/conjunction/pc_dilution.hpp"
 #include "cavoid/conjunction/pc_monte_carlo.hpp"
+#include "cavoid/conjunction/pc_usage.hpp"
 
 using namespace cavoid;
 
@@ -63,6 +68,7 @@ std::vector<Case> load_cases(const std::string& dir) {
 int main(int argc, char** argv) {
   PcMonteCarloOptions options;
   std::string dir = CAVOID_CDM_DATA_DIR, only;
+  bool usage_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--accuracy" && i + 1 < argc) {
@@ -71,6 +77,8 @@ int main(int argc, char** argv) {
       options.threads = static_cast<unsigned>(std::atoi(argv[++i]));
     } else if (a == "--max-trials" && i + 1 < argc) {
       options.max_trials = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--usage") {
+      usage_only = true;
     } else if (a == "--no-rejection") {
       options.rejection_test = false;
     } else if (a == "--only" && i + 1 < argc) {
@@ -78,6 +86,27 @@ int main(int argc, char** argv) {
     } else {
       dir = a;
     }
+  }
+  if (usage_only) {
+    // Cost of the usage checks and of the dilution analysis per conjunction (median of 21 runs).
+    std::printf("| case | pc_2d_usage [ms] | pc_dilution [ms] |\n|---|---|---|\n");
+    for (const Case& k : load_cases(dir)) {
+      const Conjunction c = read_conjunction(k.path);
+      auto median_ms = [](auto&& f) {
+        std::vector<double> t;
+        for (int r = 0; r < 21; ++r) {
+          const auto t0 = std::chrono::steady_clock::now();
+          f();
+          t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::sort(t.begin(), t.end());
+        return t[10];
+      };
+      const double u = median_ms([&] { (void)pc_2d_usage(c, k.hbr_m); });
+      const double d = median_ms([&] { (void)pc_dilution(c, k.hbr_m); });
+      std::printf("| %s | %.3f | %.3f |\n", k.name.c_str(), u, d);
+    }
+    return 0;
   }
   std::printf(
       "| case | HBR [m] | cavoid Pc_MC | cavoid 95 %% interval | CARA Pc_MC | CARA 95 %% interval | overlap | "

@@ -29,6 +29,7 @@ pybind11_add_module(_cavoid MODULE
   src/bind_cdm.cpp
   src/bind_shielded.cpp
   src/bind_pc.cpp
+  src/bind_pc_methods.cpp
   src/bind_restitution.cpp
   src/bind_multi.cpp)
 target_link_libraries(_cavoid PRIVATE cavoid::cavoid)
