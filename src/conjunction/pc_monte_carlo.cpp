@@ -456,21 +456,21 @@ PcMonteCarloResult pc_monte_carlo(const Conjunction& c, double hbr_m, const PcMo
   const double h = std::min(options.bracket_step_s, period / 32.0);
   s.grid_intervals = std::max(1, static_cast<int>(std::ceil((s.tb - s.ta) / h)));
 
-  // Rejection constants (pc_monte_carlo.hpp): the periapsis floor 1 % below the lower of the
+  // Rejection constants (pc_monte_carlo.hpp): the periapsis floor 5 % below the lower of the
   // nominal periapses (a trial below it is decided exactly); the ceiling R on |rho| over the
   // core window from the nominal relative state with a 2x + 100 km margin; the ceiling on
-  // each object's deviation from its nominal path (100 km); k from the chord bound for the
+  // each object's deviation from its nominal path (1000 km); k from the chord bound for the
   // longer of the two chords.
   {
     const double t_core = s.has_core ? std::max(std::abs(s.core_a), std::abs(s.core_b)) : 0.0;
     const double rp = std::min(periapsis_radius(c.object1.r_m, c.object1.v_mps, s.mu),
                                periapsis_radius(c.object2.r_m, c.object2.v_mps, s.mu));
-    s.periapsis_floor = 0.99 * rp;
+    s.periapsis_floor = 0.95 * rp;
     const double rho0 = (c.object1.r_m - c.object2.r_m).norm(), rhodot0 = (c.object1.v_mps - c.object2.v_mps).norm();
     const double k0 = std::sqrt(2.0 * s.mu / std::pow(s.periapsis_floor, 3));
     const double u0 = rho0 * std::cosh(k0 * t_core) + rhodot0 * std::sinh(k0 * t_core) / k0;
     s.rho_ceiling = s.has_core ? 2.0 * u0 + 1e5 : 0.0;
-    s.dev_ceiling = 1e5;
+    s.dev_ceiling = 1e6;
     const double longest = std::max(s.rho_ceiling, s.dev_ceiling);
     const double chord = s.periapsis_floor * s.periapsis_floor - 0.25 * longest * longest;
     if (chord > 0.0 && std::isfinite(chord)) {
