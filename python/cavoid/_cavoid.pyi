@@ -18,7 +18,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'phase_method_name', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
+__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'Pc2dUsage', 'PcCriterion', 'PcDilution', 'PcMonteCarloResult', 'PcRecommendation', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'pc_2d_usage', 'pc_dilution', 'pc_monte_carlo', 'phase_method_name', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recommend_pc', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -1719,6 +1719,147 @@ class HardBodyRadius:
     @property
     def warnings(self) -> list[str]:
         ...
+class Pc2dUsage:
+    """
+    Usage checks of the 2-D Pc: indicators, flags (see docs/conjunction.md) and the curvilinear peak of the collision rate.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def npd_object1(self) -> bool:
+        ...
+    @property
+    def npd_object2(self) -> bool:
+        ...
+    @property
+    def npd_relative(self) -> bool:
+        ...
+    @property
+    def extended(self) -> float:
+        """
+        duration / shorter period
+        """
+    @property
+    def offset(self) -> float:
+        """
+        max |encounter bound| / shorter period
+        """
+    @property
+    def inaccurate(self) -> float:
+        """
+        1 - exp(-|ln(Nc2D / Pc2D)|), small-HBR estimate
+        """
+    @property
+    def log_correction(self) -> float:
+        """
+        ln(Nc2D / Pc2D) estimate
+        """
+    @property
+    def curvilinear_converged(self) -> bool:
+        ...
+    @property
+    def t_curvilinear_s(self) -> float:
+        ...
+    @property
+    def sigma_curvilinear_s(self) -> float:
+        ...
+    @property
+    def t_start_s(self) -> float:
+        ...
+    @property
+    def t_end_s(self) -> float:
+        ...
+    @property
+    def period_min_s(self) -> float:
+        ...
+    @property
+    def flags(self) -> list[str]:
+        """
+        names of the violated checks
+        """
+    @property
+    def flag_list(self) -> str:
+        """
+        flags joined by ';' ('' when none)
+        """
+class PcDilution:
+    """
+    2-D Pc over a covariance scale factor: its maximum and the dilution region.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def pc_at_one(self) -> float:
+        ...
+    @property
+    def pc_max(self) -> float:
+        ...
+    @property
+    def scale_at_max(self) -> float:
+        """
+        factor on the covariance
+        """
+    @property
+    def diluted(self) -> bool:
+        """
+        scale_at_max < 1
+        """
+    @property
+    def at_range_end(self) -> bool:
+        ...
+class PcMonteCarloResult:
+    """
+    Monte Carlo Pc with its Clopper-Pearson 95 % interval.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def pc(self) -> float:
+        ...
+    @property
+    def lower95(self) -> float:
+        ...
+    @property
+    def upper95(self) -> float:
+        ...
+    @property
+    def hits(self) -> int:
+        ...
+    @property
+    def trials(self) -> int:
+        ...
+    @property
+    def accuracy_reached(self) -> bool:
+        ...
+    @property
+    def window_start_s(self) -> float:
+        ...
+    @property
+    def window_end_s(self) -> float:
+        ...
+    @property
+    def exact_trials(self) -> int:
+        ...
+    @property
+    def unconverged_trials(self) -> int:
+        ...
+class PcRecommendation:
+    """
+    The recommended Pc, its method and why 2-D was not used.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def method(self) -> str:
+        """
+        '2d', 'nc2d' or 'nc3d'
+        """
+    @property
+    def pc(self) -> float:
+        ...
+    @property
+    def reason(self) -> str:
+        ...
 class Pc2dOptions:
     """
     Accuracy of pc_2d.
@@ -2623,6 +2764,22 @@ def recompute_relative_state(cdm: Cdm) -> None:
 def regime_presets() -> list[RegimePreset]:
     """
     LEO (800 km, box 0.2/1/1 km) and GEO (35 786 km, 10/10/10 km).
+    """
+def pc_2d_usage(conjunction: Conjunction, hbr_m: float) -> Pc2dUsage:
+    """
+    Usage checks of the 2-D Pc for a conjunction and combined HBR [m].
+    """
+def pc_dilution(conjunction: Conjunction, hbr_m: float) -> PcDilution:
+    """
+    Dilution analysis of the conjunction's 2-D Pc (scales 1e-6 to 1e6).
+    """
+def pc_monte_carlo(conjunction: Conjunction, hbr_m: float, relative_accuracy: float = 0.1, max_trials: int = 10000000000, seed: int = 1, threads: int = 0) -> PcMonteCarloResult:
+    """
+    Two-body Monte Carlo Pc from TCA; the same result for any number of threads.
+    """
+def recommend_pc(pc_2d: float, usage: Pc2dUsage, nc2d: float | None = None, nc3d: float | None = None) -> PcRecommendation:
+    """
+    CARA's multi-step choice among 2-D Pc, Nc2D and Nc3D.
     """
 def resolve_hard_body_radius(conjunction: Conjunction, user_hbr_m: float | None = None) -> HardBodyRadius:
     """
