@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cavoid/core/errors.hpp"
-#include "cavoid/impulsive/restitution.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/io/csv_writer.hpp"
 #include "cli_validators.hpp"
 
@@ -38,12 +38,6 @@ inline void add_restitution_options(CLI::App& app, RestitutionOptionInputs& in) 
                "Make the avoidance burn the one that minimises avoidance + return delta-v (needs the "
                "--restitution options)")
       ->needs(in.after);
-}
-
-/// What the user typed for an option (its last occurrence).
-inline std::string typed_value(const CLI::Option* option, double value) {
-  if (option->count() > 0 && !option->results().empty()) return option->results().back();
-  return format_shortest(value);
 }
 
 /// The return window after TCA, as typed; throws cavoid::invalid_argument (exit 2) for a

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/conjunction/utc_time.hpp"
 
 namespace cavoid::python {
@@ -21,9 +21,7 @@ void bind_multi(py::module_& m) {
 
   py::class_<MultiAvoidanceOptions>(m, "MultiAvoidanceOptions", "Settings of MultiConjunctionPlanner.")
       .def(py::init<>())
-      .def_readwrite("boundary_points", &MultiAvoidanceOptions::boundary_points)
       .def_readwrite("refinements", &MultiAvoidanceOptions::refinements)
-      .def_readwrite("margin", &MultiAvoidanceOptions::margin)
       .def_readwrite("certificate_gap", &MultiAvoidanceOptions::certificate_gap)
       .def_readwrite("active_tolerance", &MultiAvoidanceOptions::active_tolerance)
       .def_readwrite("kkt_tolerance", &MultiAvoidanceOptions::kkt_tolerance)
@@ -42,7 +40,7 @@ void bind_multi(py::module_& m) {
   py::class_<MultiAvoidanceBurn>(m, "MultiAvoidanceBurn", "One burn for several conjunctions.")
       .def_readonly("status", &MultiAvoidanceBurn::status)
       .def_readonly("message", &MultiAvoidanceBurn::message)
-      .def_readonly("t_before_first_tca_s", &MultiAvoidanceBurn::t_before_first_tca_s, "[s before the earliest TCA]")
+      .def_readonly("t_before_first_tca_s", &MultiAvoidanceBurn::t_before_tca_s, "[s before the earliest TCA]")
       .def_readonly("dv_rtn_mps", &MultiAvoidanceBurn::dv_rtn_mps, "(3,) [m/s], manoeuvring object's RTN at the burn")
       .def_readonly("dv_norm_mps", &MultiAvoidanceBurn::dv_norm_mps)
       .def_readonly("lower_bound_mps", &MultiAvoidanceBurn::lower_bound_mps,
