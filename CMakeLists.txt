@@ -42,12 +42,17 @@ add_library(cavoid
   src/conjunction/cdm_values.cpp
   src/conjunction/cdm_writer.cpp
   src/conjunction/collision_rate.cpp
+  src/conjunction/encounter_duration.cpp
   src/conjunction/encounter_geometry.cpp
   src/avoidance/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
   src/conjunction/nc3d.cpp
   src/avoidance/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
+  src/conjunction/pc_dilution.cpp
+  src/conjunction/pc_method.cpp
+  src/conjunction/pc_monte_carlo.cpp
+  src/conjunction/pc_usage.cpp
   src/conjunction/utc_time.cpp
   src/electrostatic/charge_cost.cpp
   src/electrostatic/charge_schedule.cpp
@@ -70,10 +75,12 @@ add_library(cavoid
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
+  src/io/pc_methods_csv.cpp
   src/io/plan_csv.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
   src/io/trade_space_csv.cpp
+  src/numerics/binomial_interval.cpp
   src/numerics/cvode_integrator.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)
 target_compile_features(cavoid PUBLIC cxx_std_17)

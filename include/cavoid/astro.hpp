@@ -6,3 +6,5 @@
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/astro/conic.hpp"
 #include "cavoid/astro/equinoctial.hpp"
+#include "cavoid/astro/equinoctial_state.hpp"
+#include "cavoid/astro/universal_kepler.hpp"
