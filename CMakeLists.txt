@@ -34,12 +34,16 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/astro/gravity.cpp
+  src/astro/kepler_stm.cpp
   src/conjunction/avoidance.cpp
+  src/conjunction/burn_verification.cpp
   src/conjunction/cdm_conjunction.cpp
   src/conjunction/cdm_keywords.cpp
   src/conjunction/cdm_reader.cpp
   src/conjunction/cdm_values.cpp
   src/conjunction/cdm_writer.cpp
+  src/conjunction/dynamics.cpp
   src/conjunction/encounter_geometry.cpp
   src/conjunction/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
@@ -68,7 +72,9 @@ add_library(cavoid
   src/io/output_file.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
-  src/numerics/cvode_integrator.cpp)
+  src/numerics/cvode_integrator.cpp
+  src/relative/j2_transition_model.cpp
+  src/relative/kepler_transition_model.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)
 target_compile_features(cavoid PUBLIC cxx_std_17)
 target_include_directories(cavoid PUBLIC

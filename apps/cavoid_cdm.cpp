@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,7 +35,28 @@ struct PlanInputs {
   std::string out = "-";
   /// plan only: the return to the reference (plan_restitution.hpp).
   cavoid::cli::RestitutionOptionInputs restitution;
+  /// --dynamics as given ("" = the default: j2, or cw where only cw is implemented).
+  std::string dynamics;
 };
+
+/// The dynamics of a plan or trade space: --dynamics, else j2; cw where the other models are
+/// not implemented (the return leg, several CDMs), which an explicit kepler or j2 refuses.
+cavoid::Dynamics plan_dynamics(const PlanInputs& in, bool cw_only, const char* why) {
+  if (in.dynamics.empty()) return cw_only ? cavoid::Dynamics::cw : cavoid::Dynamics::j2;
+  const cavoid::Dynamics d = cavoid::parse_dynamics(in.dynamics);
+  if (cw_only && d != cavoid::Dynamics::cw)
+    throw cavoid::invalid_argument("--dynamics " + in.dynamics + " with " + why +
+                                   " is not implemented (CW only): use --dynamics cw");
+  return d;
+}
+
+/// The problem of one conjunction with the chosen dynamics (cw: today's problem exactly).
+cavoid::AvoidanceProblem make_problem(const cavoid::Conjunction& c, double hbr, const cavoid::AvoidanceRequirement& req,
+                                      int object, cavoid::Dynamics d, const cavoid::BurnWindow& w) {
+  if (d == cavoid::Dynamics::cw) return cavoid::AvoidanceProblem(c, hbr, req, object);
+  return cavoid::AvoidanceProblem(c, hbr, req, object,
+                                  cavoid::make_transition_model(d, c, object, w.t_max_before_tca_s));
+}
 
 void warn(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << program << ": warning: " << w << "\n";
@@ -104,6 +126,7 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
     if (with_nlopt) throw cavoid::invalid_argument("--nlopt takes one FILE (plan was given several)");
     std::optional<cavoid::PropellantModel> prop;
     if (!thruster.empty()) prop = cavoid::PropellantModel{cavoid::find_thruster(thruster), mass_kg.value_or(1.0)};
+    plan_dynamics(in, true, "several FILEs");
     return cavoid::cli::run_plan_several(
         {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, best, prop}, program);
   }
@@ -114,9 +137,14 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   if (!thruster.empty()) propellant = cavoid::PropellantModel{cavoid::find_thruster(thruster), mass_kg.value_or(1.0)};
   const cavoid::Conjunction c = read(in.files[0]);
   const double hbr = resolve_hbr(c, in.hbr_m);
-  const cavoid::AvoidanceProblem problem(c, hbr, req, in.object);
+  const cavoid::Dynamics dynamics = plan_dynamics(in, in.restitution.requested(), "a return (--restitution-*)");
+  const cavoid::AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
   const cavoid::ExactAvoidancePlanner planner(problem);
   const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
+  std::unique_ptr<cavoid::BurnVerifier> verifier;
+  if (dynamics != cavoid::Dynamics::cw)
+    verifier =
+        cavoid::make_verifier(dynamics, c, hbr, req, in.object, w.t_max_before_tca_s, problem.linear_model_ptr());
   std::optional<cavoid::cli::CdmRestitutionRows> returns;
   if (in.restitution.requested())
     returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.model().orbit(), {}),
@@ -133,11 +161,27 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
     const auto more = cavoid::cli::CdmRestitutionRows::columns(propellant.has_value());
     columns.insert(columns.end(), more.begin(), more.end());
   }
+  if (verifier)
+    columns.insert(columns.end(),
+                   {"dynamics", "pc_after_verified", "miss_after_verified_m", "tca_shift_s", "verify_iterations"});
   for (const auto& col : columns) csv.field(col);
   csv.end_row();
   int exit_status = cavoid::cli::exit_ok;
-  auto write = [&](const cavoid::AvoidanceBurn& b, std::optional<double> prop, const cavoid::PcRestitutionPlan* plan) {
+  auto write = [&](cavoid::AvoidanceBurn b, std::optional<double> prop, const cavoid::PcRestitutionPlan* plan) {
     const bool has_burn = b.status != cavoid::AvoidanceStatus::failed;
+    // kepler, j2: the burn verified by nonlinear propagation and refined (dv_* is the refined burn).
+    std::optional<cavoid::RefinedBurn> refined;
+    if (verifier && has_burn) {
+      refined = verifier->refine(b.t_before_tca_s, b.dv_rtn_mps,
+                                 cavoid::linear_violation_slope(problem, b.t_before_tca_s, b.dv_rtn_mps));
+      if (!refined->converged) {
+        exit_status = cavoid::cli::exit_uncertified;
+        std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << refined->message << "\n";
+      }
+      b.dv_rtn_mps = refined->dv_rtn_mps;
+      b.dv_norm_mps = refined->dv_rtn_mps.norm();
+      if (propellant) prop = propellant->propellant_kg(b.dv_norm_mps);
+    }
     if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified) {
       exit_status = cavoid::cli::exit_uncertified;
       std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::avoidance_status_name(b.status) << ": "
@@ -187,6 +231,15 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
                   << ": " << plan->message << "\n";
       }
     }
+    if (verifier) {
+      csv.field(std::string(cavoid::dynamics_name(dynamics)));
+      if (refined && refined->encounter.found) {
+        csv.field(refined->encounter.pc).field(refined->encounter.miss_m.norm()).field(refined->encounter.tca_shift_s);
+        csv.field(static_cast<double>(refined->iterations));
+      } else {
+        csv.empty().empty().empty().empty();
+      }
+    }
     csv.end_row();
   };
   // With a return: the row's plan, whose burn (the joint one with --optimise-total) the
@@ -223,7 +276,7 @@ int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int d
   cavoid::detail::require_positive("--step-s", in.step_s);
   const cavoid::Conjunction c = read(in.files[0]);
   const double hbr = resolve_hbr(c, in.hbr_m);
-  const cavoid::AvoidanceProblem problem(c, hbr, req, in.object);
+  const cavoid::AvoidanceProblem problem = make_problem(c, hbr, req, in.object, plan_dynamics(in, false, ""), w);
   const cavoid::ExactAvoidancePlanner planner(problem);
   const cavoid::Vector2d m0 = problem.miss_before_m();
 
@@ -291,6 +344,11 @@ void add_plan_options(CLI::App& cmd, PlanInputs& in) {
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
   cmd.add_option("--out", in.out, "Output CSV ('-' for standard output)")->capture_default_str();
+  cmd.add_option("--dynamics", in.dynamics,
+                 "Linear model of the burn: cw (Clohessy-Wiltshire about the vis-viva circle, today's answer),\n"
+                 "kepler (exact linearised two-body map about the actual orbit, any e < 1) or j2 (linearised\n"
+                 "point mass + J2, integrated). Default j2; cw with a return or several FILEs (CW only there)")
+      ->check(CLI::IsMember({"cw", "kepler", "j2"}));
 }
 
 }  // namespace
@@ -306,10 +364,11 @@ int main(int argc, char** argv) {
       "does ((1e-4 HBR)^2) and covariance_remediated says so. HBR: --hbr-m, else the CDM 2.0 HBR\n"
       "keywords summed, else a `COMMENT HBR = ...` line, else an error.\n\n"
       "Burns (plan, tradespace): dv in the manoeuvring object's RTN frame at the burn (radial,\n"
-      "in-track, cross-track), Clohessy-Wiltshire about a circular orbit of its vis-viva semi-major\n"
-      "axis (mu = 3.986004418e14 m^3/s^2); encounter plane and covariance held fixed. Valid for\n"
-      "high relative speed (short encounters), lead times of hours to a few days, near-circular orbits.\n"
-      "See docs/conjunction.md.\n\n" +
+      "in-track, cross-track), linearised with --dynamics: j2 (default; point mass + J2 about the\n"
+      "object's actual trajectory), kepler (exact two-body map, any e < 1) or cw (Clohessy-Wiltshire\n"
+      "about the circle of its vis-viva semi-major axis); mu = 3.986004418e14 m^3/s^2, J2 =\n"
+      "1.08262668e-3, R = 6378137 m. plan verifies kepler and j2 burns nonlinearly (see plan --help).\n"
+      "See docs/conjunction.md and docs/dynamics.md.\n\n" +
           std::string(cavoid::cli::exit_status_help()),
       program};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
@@ -350,7 +409,14 @@ int main(int argc, char** argv) {
       "plane miss), status (ok | not_needed: already below, dv 0 | uncertified | failed: empty cells),\n"
       "then propellant_kg with --thruster (rocket equation at its maximum I_sp from --mass-kg), then\n"
       "dv_nlopt_mps,nlopt_status with --nlopt (NLopt multistart, 2 starts: an independent check; the\n"
-      "feasible set is not convex and it can stop in a worse local minimum).\n\n" +
+      "feasible set is not convex and it can stop in a worse local minimum).\n"
+      "--dynamics kepler|j2 (j2 is the default): each burn is verified by propagating both objects\n"
+      "(two-body, or two-body + J2), finding the new TCA and recomputing Pc there, and refined along\n"
+      "its direction until the verified Pc (or miss) is within 1e-3 of the requirement; the row then\n"
+      "ends with dynamics, pc_after_verified, miss_after_verified_m (encounter-plane miss at the new\n"
+      "TCA), tca_shift_s (new TCA - CDM TCA), verify_iterations, and dv_min_mps, dv_* (and\n"
+      "propellant_kg) are the refined burn; pc_after and miss_after_m stay the linear model's\n"
+      "prediction for its own burn. --dynamics cw: today's columns and values.\n\n" +
           std::string(cavoid::cli::plan_several_help()));
   add_plan_options(*plan_cmd, plan_in);
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");

@@ -24,3 +24,13 @@ add_executable(cavoid-bench-restitution bench_restitution.cpp)
 target_link_libraries(cavoid-bench-restitution PRIVATE cavoid::cavoid)
 target_compile_definitions(cavoid-bench-restitution PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
 cavoid_target_options(cavoid-bench-restitution)
+
+add_executable(cavoid-validate-dynamics validate_dynamics.cpp)
+target_link_libraries(cavoid-validate-dynamics PRIVATE cavoid::cavoid)
+target_compile_definitions(cavoid-validate-dynamics PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
+cavoid_target_options(cavoid-validate-dynamics)
+
+add_executable(cavoid-bench-dynamics bench_dynamics.cpp)
+target_link_libraries(cavoid-bench-dynamics PRIVATE cavoid::cavoid)
+target_compile_definitions(cavoid-bench-dynamics PRIVATE CAVOID_CDM_DATA_DIR="${CAVOID_CDM_DATA_DIR}")
+cavoid_target_options(cavoid-bench-dynamics)

@@ -7,6 +7,9 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(cavoid_tests
   astro/conic.test.cpp
+  astro/gravity.test.cpp
+  astro/kepler_stm.test.cpp
+  conjunction/burn_verification.test.cpp
   conjunction/cdm.test.cpp
   conjunction/encounter_geometry.test.cpp
   conjunction/exact_avoidance.test.cpp
@@ -39,6 +42,8 @@ add_executable(cavoid_tests
   numerics/roots.test.cpp
   relative/cw.test.cpp
   relative/cw_rendezvous.test.cpp
+  relative/j2_transition_model.test.cpp
+  relative/kepler_transition_model.test.cpp
   relative/linear_transition_model.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # NLopt directly too: tests check closed forms against an NLopt solution of the same problem.
@@ -268,7 +273,16 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_csv_test(plan_restitution_not_needed "dv_total_mps" status not_needed
     plan ${cdm_real} --max-pc 0.01 --from-h 2 --to-h 2 ${cdm_return})
   # Without the options the output is what it was (no return columns).
-  cdm_cli_test(plan_without_restitution 0 "miss_before_m,miss_after_m,status\n21600," plan ${cdm_real} --from-h 6 --to-h 6)
+  cdm_cli_test(plan_without_restitution 0 "miss_before_m,miss_after_m,status\n21600," plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw)
+  # ---- --dynamics (issue 20): j2 by default, its verification columns appended ----
+  set(dynamics_columns "status,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations\n21600,")
+  cdm_cli_test(plan_dynamics_default_j2 0 "${dynamics_columns}" plan ${cdm_real} --from-h 6 --to-h 6)
+  cdm_cli_test(plan_dynamics_j2_row 0 ",ok,j2,9.99" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics j2)
+  cdm_cli_test(plan_dynamics_kepler_row 0 ",ok,kepler,9.99" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics kepler)
+  cdm_cli_test(plan_dynamics_unknown 2 "--dynamics" plan ${cdm_real} --dynamics sgp4 --out plan.csv)
+  cdm_cli_test(plan_dynamics_with_return 2 "--dynamics j2 with a return"
+    plan ${cdm_real} --dynamics j2 --restitution-after-h 1 --restitution-within-h 6 --out plan.csv)
+  cdm_cli_test(tradespace_dynamics_kepler 0 "dv_min_mps,threshold_pc,status" tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics kepler)
   cdm_cli_test(plan_restitution_before_tca 2 "--restitution-after-h -1 is before TCA"
     plan ${cdm_real} --restitution-after-h -1 --restitution-within-h 12 --out plan.csv)
   cdm_cli_test(plan_restitution_empty_window 2 "--restitution-within-h 0 gives an empty return window"

@@ -5,3 +5,5 @@
 
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/astro/conic.hpp"
+#include "cavoid/astro/gravity.hpp"
+#include "cavoid/astro/kepler_stm.hpp"

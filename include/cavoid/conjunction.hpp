@@ -5,9 +5,11 @@
 
 #include "cavoid/conjunction/avoidance.hpp"
 #include "cavoid/conjunction/box_exit_criterion.hpp"
+#include "cavoid/conjunction/burn_verification.hpp"
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/collision_probability.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
+#include "cavoid/conjunction/dynamics.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"

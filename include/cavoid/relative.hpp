@@ -4,4 +4,6 @@
 
 #include "cavoid/relative/cw.hpp"
 #include "cavoid/relative/cw_rendezvous.hpp"
+#include "cavoid/relative/j2_transition_model.hpp"
+#include "cavoid/relative/kepler_transition_model.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"

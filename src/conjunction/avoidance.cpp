@@ -2,6 +2,8 @@
 #include "cavoid/conjunction/avoidance.hpp"
 
 #include <cmath>
+#include <memory>
+#include <utility>
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
@@ -42,9 +44,18 @@ AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
   if (manoeuvring_object != 1 && manoeuvring_object != 2)
     detail::throw_invalid("manoeuvring object (--manoeuvring-object)", manoeuvring_object, "must be 1 or 2");
   requirement_.validate();
+  linear_ = std::make_shared<const CwTransitionModel>(model_);
   const ConjunctionObject& o = object_ == 1 ? conjunction.object1 : conjunction.object2;
   const double sign = object_ == 1 ? 1.0 : -1.0;
   plane_from_cw_ = sign * geometry_.plane_axes.transpose() * rtn_to_inertial(o.r_m, o.v_mps);
+}
+
+AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
+                                   const AvoidanceRequirement& requirement, int manoeuvring_object,
+                                   std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options)
+    : AvoidanceProblem(conjunction, hbr_m, requirement, manoeuvring_object, pc_options) {
+  if (!model) throw invalid_argument("AvoidanceProblem: the transition model is null");
+  linear_ = std::move(model);
 }
 
 double AvoidanceProblem::violation(const Vector2d& miss_m, Vector2d* grad) const {

@@ -361,7 +361,8 @@ AvoidanceBurn ExactAvoidancePlanner::best_in(const BurnWindow& window, double st
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);
   // The scan's cost is one exact plan per grid point: burn_time_scan refuses, before any
   // work, a step that implies more points than a sweep may have rows (the same limit, 1e7).
-  const BurnTimeScan scan = burn_time_scan(window, step_s, 2.0 * constants::pi * problem_.model().time_scale_s());
+  const BurnTimeScan scan =
+      burn_time_scan(window, step_s, 2.0 * constants::pi * problem_.linear_model().time_scale_s());
   auto score = [](const AvoidanceBurn& b) {
     return b.status == AvoidanceStatus::ok || b.status == AvoidanceStatus::not_needed
                ? b.dv_norm_mps

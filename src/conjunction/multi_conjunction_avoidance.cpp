@@ -333,7 +333,7 @@ MultiConjunctionPlanner::~MultiConjunctionPlanner() = default;
 
 double MultiConjunctionPlanner::shortest_period_s() const {
   double r = inf;
-  for (const auto* p : problems_) r = std::min(r, 2.0 * constants::pi * p->model().time_scale_s());
+  for (const auto* p : problems_) r = std::min(r, 2.0 * constants::pi * p->linear_model().time_scale_s());
   return r;
 }
 

@@ -14,7 +14,7 @@ NloptResult solve_avoidance_nlopt(const AvoidanceProblem& problem, const BurnWin
                                   const NloptOptions& options) {
   window.validate();
   const PcCriterion criterion(problem);
-  return solve_nlopt(problem.model(), criterion, ImpulsiveProblem{window, dv_max_mps}, options);
+  return solve_nlopt(problem.linear_model(), criterion, ImpulsiveProblem{window, dv_max_mps}, options);
 }
 
 double PropellantModel::propellant_kg(double dv_mps) const {

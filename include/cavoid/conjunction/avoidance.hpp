@@ -17,6 +17,7 @@
 /// symmetric with its maximum at m = 0.
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -51,6 +52,12 @@ class AvoidanceProblem {
   /// HBR, requirement or object, or an unbound (non-elliptic) orbit of the manoeuvring object.
   AvoidanceProblem(const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
                    int manoeuvring_object, const Pc2dOptions& pc_options = {});
+  /// The same with another linear model of the burn (Kepler, J2: conjunction/dynamics.hpp),
+  /// built for the manoeuvring object's state at TCA; model() stays the CW circle (the return
+  /// leg of restitution and NLopt use it), miss_from_impulse() and linear_model() use `model`.
+  AvoidanceProblem(const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
+                   int manoeuvring_object, std::shared_ptr<const LinearTransitionModel> model,
+                   const Pc2dOptions& pc_options = {});
 
   const EncounterGeometry& geometry() const { return geometry_; }
   const Pc2dKernel& pc_kernel() const { return kernel_; }
@@ -58,13 +65,16 @@ class AvoidanceProblem {
   int manoeuvring_object() const { return object_; }
   /// The manoeuvring object's CW model (circular orbit of its vis-viva semi-major axis).
   const CwTransitionModel& model() const { return model_; }
+  /// The model of miss_from_impulse(): model() unless another was given.
+  const LinearTransitionModel& linear_model() const { return *linear_; }
+  const std::shared_ptr<const LinearTransitionModel>& linear_model_ptr() const { return linear_; }
   /// Miss vector before any burn [m].
   const Vector2d& miss_before_m() const { return geometry_.miss_m; }
   /// P: encounter-plane miss change [m] per CW displacement at TCA [m] of the manoeuvring object.
   const Matrix23d& plane_from_cw() const { return plane_from_cw_; }
-  /// A(t) = P Phi_rv(t): miss change [m] per burn [m/s] t seconds before TCA.
+  /// A(t) = P B(t): miss change [m] per burn [m/s] t seconds before TCA.
   Matrix23d miss_from_impulse(double t_before_tca_s) const {
-    return plane_from_cw_ * model_.position_from_impulse(t_before_tca_s);
+    return plane_from_cw_ * linear_->position_from_impulse(t_before_tca_s);
   }
 
   /// v(m) (see the file comment) and, if grad is non-null, dv/dm [1/m].
@@ -80,6 +90,7 @@ class AvoidanceProblem {
   AvoidanceRequirement requirement_;
   int object_;
   CwTransitionModel model_;
+  std::shared_ptr<const LinearTransitionModel> linear_;
   Matrix23d plane_from_cw_;
 };
 
