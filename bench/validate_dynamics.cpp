@@ -147,7 +147,9 @@ struct Truth {
 /// k with Pc_truth(k dv) = threshold: secant on ln Pc from k = 1 and 1.02.
 double solve_k(const Truth& t, const Eigen::Vector3d& dv, double thr) {
   auto f = [&](double k) { return std::log(t.pc(k * dv)) - std::log(thr); };
-  double k0 = 1.0, f0 = f(k0), k1 = 1.02, f1 = f(k1);
+  double k0 = 1.0, f0 = f(k0);
+  if (std::abs(f0) <= 1e-7) return k0;  // already at the threshold (and the secant needs a slope)
+  double k1 = 1.02, f1 = f(k1);
   for (int it = 0; it < 30 && std::abs(f1) > 1e-7; ++it) {
     double k2 = k1 - f1 * (k1 - k0) / (f1 - f0);
     k2 = std::clamp(k2, 0.2 * k1, 5.0 * k1);

@@ -61,26 +61,26 @@ VerifiedEncounter BurnVerifier::evaluate(double t, const Vector3d& dv_rtn) const
   if (t > 0.0 && dv_rtn.squaredNorm() > 0.0) {
     const KeplerState burn = reference_->interpolated_state(-t);
     const Matrix3d m_b = rtn_to_inertial(burn.r_m, burn.v_mps);
-    // (x_ref, d) together: the reference integrated alongside keeps the right-hand side
-    // smooth (an interpolated reference has a kink in its second derivative at every node,
-    // which costs a multistep method its order).
-    Eigen::VectorXd y0(12);
-    y0 << burn.r_m, burn.v_mps, Vector3d::Zero(), m_b * dv_rtn;
+    // d alone, the reference interpolated from the stored trajectory (Hermite between 30 s
+    // nodes, ~2 cm in LEO): integrating the reference alongside at the deviation's tolerance
+    // would let its along-track error grow to metres in 3 days and bias d through the gravity
+    // gradient (seen: 2 m at 72 h at rtol 1e-9).
+    Eigen::VectorXd d0(6);
+    d0 << Vector3d::Zero(), m_b * dv_rtn;
+    const ReferenceTrajectory* ref = reference_.get();
     const GravityModel g = options_.gravity;
     CvodeOptions co;
     co.relative_tolerance = options_.deviation_relative_tolerance;
     co.absolute_tolerance = options_.deviation_absolute_tolerance_m;
     CvodeIntegrator ode(
-        [g](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dy) {
-          const Vector3d a_ref = gravity_acceleration(g, y.head<3>());
-          dy.head<3>() = y.segment<3>(3);
-          dy.segment<3>(3) = a_ref;
-          dy.segment<3>(6) = y.tail<3>();
-          dy.tail<3>() = gravity_acceleration(g, y.head<3>() + y.segment<3>(6)) - a_ref;
+        [ref, g](double tau, const Eigen::Ref<const Eigen::VectorXd>& d, Eigen::Ref<Eigen::VectorXd> dd) {
+          const Vector3d r = ref->interpolated_state(tau).r_m;
+          dd.head<3>() = d.tail<3>();
+          dd.tail<3>() = gravity_acceleration(g, r + d.head<3>()) - gravity_acceleration(g, r);
         },
-        y0, -t, co);
+        d0, -t, co);
     ode.advance_to(0.0);
-    const Vector6d d = ode.state().tail<6>();
+    const Vector6d d = ode.state();
     at_tca.r_m += d.head<3>();
     at_tca.v_mps += d.tail<3>();
   }
@@ -169,7 +169,7 @@ RefinedBurn BurnVerifier::refine(double t, const Vector3d& dv_plan, double linea
     } else {
       next = v > 0.0 ? 1.1 * s : 0.9 * s;  // no usable slope: step and take the secant next time
     }
-    next = std::clamp(next, 0.25 * s, 4.0 * s);
+    next = std::clamp(next, s / options_.max_step_factor, s * options_.max_step_factor);
     s_prev = s, v_prev = v;
     s = next;
     ++out.iterations;

@@ -35,7 +35,11 @@ struct VerificationOptions {
   double deviation_absolute_tolerance_m = 1e-9;
   /// |Pc / max_pc - 1| (or |miss / min_miss - 1|) accepted without refinement.
   double relative_tolerance = 1e-3;
-  int max_iterations = 12;
+  /// Verified propagations allowed beyond the first; each step changes s by at most a factor
+  /// max_step_factor (a slow encounter whose plane turns can need a burn several times the
+  /// linear one: CARA's 40376 at 48 h needs 8x).
+  int max_iterations = 25;
+  double max_step_factor = 10.0;
   /// The new TCA is searched within this many seconds of the CDM's TCA.
   double max_tca_shift_s = 1800.0;
 };
