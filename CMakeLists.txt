@@ -47,6 +47,7 @@ add_library(cavoid
   src/conjunction/encounter_geometry.cpp
   src/conjunction/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
+  src/conjunction/manoeuvred_ephemeris.cpp
   src/conjunction/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
   src/conjunction/utc_time.cpp
@@ -69,6 +70,7 @@ add_library(cavoid
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
+  src/io/oem.cpp
   src/io/output_file.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp

@@ -37,7 +37,12 @@ struct PlanInputs {
   cavoid::cli::RestitutionOptionInputs restitution;
   /// --dynamics as given ("" = the default: j2, or cw where only cw is implemented).
   std::string dynamics;
+  /// plan only: --oem FILE, the manoeuvred trajectory of the one planned burn.
+  std::string oem;
 };
+
+/// Step of the --oem ephemeris [s].
+constexpr double oem_step_s = 60.0;
 
 /// The dynamics of a plan or trade space: --dynamics, else j2; cw where the other models are
 /// not implemented (the return leg, several CDMs), which an explicit kepler or j2 refuses.
@@ -145,6 +150,12 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   if (dynamics != cavoid::Dynamics::cw)
     verifier =
         cavoid::make_verifier(dynamics, c, hbr, req, in.object, w.t_max_before_tca_s, problem.linear_model_ptr());
+  if (!in.oem.empty()) {
+    if (!verifier) throw cavoid::invalid_argument("--oem needs --dynamics kepler or j2 (the ephemeris is propagated)");
+    if (!best && w.t_min_before_tca_s != w.t_max_before_tca_s)
+      throw cavoid::invalid_argument("--oem writes one burn: give --best or --from-h equal to --to-h");
+  }
+  std::optional<cavoid::AvoidanceBurn> oem_burn;  // the row's refined burn, for --oem
   std::optional<cavoid::cli::CdmRestitutionRows> returns;
   if (in.restitution.requested())
     returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.model().orbit(), {}),
@@ -182,6 +193,7 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
       b.dv_norm_mps = refined->dv_rtn_mps.norm();
       if (propellant) prop = propellant->propellant_kg(b.dv_norm_mps);
     }
+    if (has_burn) oem_burn = b;
     if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified) {
       exit_status = cavoid::cli::exit_uncertified;
       std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::avoidance_status_name(b.status) << ": "
@@ -266,6 +278,39 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
     });
   }
   file.commit();
+  if (!in.oem.empty()) {
+    if (!oem_burn) throw cavoid::no_solution("--oem: no burn was found, so there is no manoeuvred trajectory to write");
+    const cavoid::ConjunctionObject& o = in.object == 1 ? c.object1 : c.object2;
+    const double period_s = 2.0 * cavoid::constants::pi * problem.linear_model().time_scale_s();
+    const auto points =
+        cavoid::manoeuvred_ephemeris(*verifier, oem_burn->t_before_tca_s, oem_burn->dv_rtn_mps, oem_step_s, period_s);
+    cavoid::OemHeader header;
+    header.object_name = o.name;
+    header.object_id = o.designator;
+    header.ref_frame = c.ref_frame;
+    header.tca_utc = c.tca_utc;
+    const double tca_s = cavoid::utc_seconds_since_2000(c.tca_utc);
+    header.creation_date = cavoid::format_utc_since_2000(tca_s);
+    const auto& dv = oem_burn->dv_rtn_mps;
+    header.comments = {
+        "Manoeuvred trajectory of OBJECT" + std::to_string(in.object) + " planned by cavoid-cdm plan --dynamics " +
+            cavoid::dynamics_name(dynamics) + " for CDM " + c.message_id + " (TCA " + c.tca_utc + ")",
+        "CREATION_DATE is the CDM's TCA (the writer does not read the clock)",
+        "IMPULSIVE BURN at " + cavoid::format_utc_since_2000(tca_s - oem_burn->t_before_tca_s) + " UTC (" +
+            cavoid::format_shortest(oem_burn->t_before_tca_s) + " s before TCA): dv RTN = (" +
+            cavoid::format_shortest(dv(0)) + ", " + cavoid::format_shortest(dv(1)) + ", " +
+            cavoid::format_shortest(dv(2)) + ") m/s, |dv| = " + cavoid::format_shortest(dv.norm()) +
+            " m/s, in the object's RTN frame at the burn; the first state is just after it",
+        std::string("Propagation: ") +
+            (dynamics == cavoid::Dynamics::j2
+                 ? "point mass + J2 (mu 3.986004418e14 m^3/s^2, J2 1.08262668e-3, R 6378137 m, pole = frame z)"
+                 : "point mass (mu 3.986004418e14 m^3/s^2)") +
+            ", no drag; step " + cavoid::format_shortest(oem_step_s) + " s from the burn to TCA + one orbit (" +
+            cavoid::format_shortest(period_s) + " s)"};
+    cavoid::AtomicOutputFile oem_file(in.oem);
+    cavoid::write_oem_kvn(oem_file.stream(), header, points);
+    oem_file.commit();
+  }
   return exit_status;
 }
 
@@ -428,6 +473,10 @@ int main(int argc, char** argv) {
       ->check(finite_positive)
       ->needs(thruster_opt);
   plan_cmd->add_flag("--nlopt", with_nlopt, "Also solve each row with NLopt");
+  plan_cmd->add_option("--oem", plan_in.oem,
+                       "Also write the manoeuvred trajectory of the one planned burn (--best, or --from-h = --to-h)\n"
+                       "as a CCSDS OEM 2.0 (KVN, the CDM's frame, UTC): from the burn to TCA + one orbit every 60 s,\n"
+                       "the burn in a COMMENT. Needs --dynamics kepler or j2");
   cavoid::cli::add_restitution_options(*plan_cmd, plan_in.restitution);
   plan_cmd->footer(cavoid::cli::plan_restitution_help());
 

@@ -36,6 +36,7 @@ add_executable(cavoid_tests
   impulsive/thrusters.test.cpp
   io/charge_csv.test.cpp
   io/csv_writer.test.cpp
+  io/oem.test.cpp
   io/output_file.test.cpp
   numerics/cvode_integrator.test.cpp
   numerics/quadrature.test.cpp
@@ -282,6 +283,9 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_dynamics_unknown 2 "--dynamics" plan ${cdm_real} --dynamics sgp4 --out plan.csv)
   cdm_cli_test(plan_dynamics_with_return 2 "--dynamics j2 with a return"
     plan ${cdm_real} --dynamics j2 --restitution-after-h 1 --restitution-within-h 6 --out plan.csv)
+  cdm_cli_test(plan_oem_one_burn 0 ",ok,j2," plan ${cdm_real} --from-h 2 --to-h 2 --oem plan.oem)
+  cdm_cli_test(plan_oem_needs_dynamics 2 "--oem needs --dynamics kepler or j2" plan ${cdm_real} --from-h 2 --to-h 2 --dynamics cw --oem plan.oem)
+  cdm_cli_test(plan_oem_one_row 2 "--oem writes one burn" plan ${cdm_real} --from-h 3 --to-h 2 --oem plan.oem)
   cdm_cli_test(tradespace_dynamics_kepler 0 "dv_min_mps,threshold_pc,status" tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics kepler)
   cdm_cli_test(plan_restitution_before_tca 2 "--restitution-after-h -1 is before TCA"
     plan ${cdm_real} --restitution-after-h -1 --restitution-within-h 12 --out plan.csv)

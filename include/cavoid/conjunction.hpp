@@ -13,6 +13,7 @@
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
+#include "cavoid/conjunction/manoeuvred_ephemeris.hpp"
 #include "cavoid/conjunction/multi_conjunction_avoidance.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
 #include "cavoid/conjunction/pc_criterion.hpp"

@@ -4,6 +4,7 @@
 
 #include "cavoid/io/charge_csv.hpp"
 #include "cavoid/io/csv_writer.hpp"
+#include "cavoid/io/oem.hpp"
 #include "cavoid/io/output_file.hpp"
 #include "cavoid/io/restitution_csv.hpp"
 #include "cavoid/io/sweep_csv.hpp"
