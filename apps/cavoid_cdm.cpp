@@ -12,6 +12,7 @@
 #include "cdm_plan_several.hpp"
 #include "cli_exit.hpp"
 #include "cli_validators.hpp"
+#include "output_file.hpp"
 #include "plan_restitution.hpp"
 
 namespace {
@@ -19,6 +20,18 @@ namespace {
 using cavoid::cli::finite_positive;
 
 const char* const program = "cavoid-cdm";
+
+/// The library's parameter names in messages, and the options that set them.
+const cavoid::cli::OptionNames option_names{
+    {"step_s", "--step-s"},
+    {"max_pc", "--max-pc"},
+    {"min_miss_m", "--min-miss-m"},
+    {"manoeuvring_object", "--manoeuvring-object"},
+    {"mass_kg", "--mass-kg"},
+    {"hbr_m", "--hbr-m"},
+    {"dv_max_mps", "--dv-max-mps"},
+    {"dv_points", "--dv-points"},
+    {"the return window (restitution)", "the return window (--restitution-after-h/--restitution-within-h)"}};
 
 /// A probability strictly inside (0, 1), as a decimal number (no hex, nan, inf or junk).
 const CLI::Validator open_probability =
@@ -33,35 +46,13 @@ struct PlanInputs {
   double from_h = 24.0, to_h = 1.0, step_s = 60.0;
   int object = 1;
   std::string out = "-";
-  /// plan only: the return to the reference (plan_restitution.hpp).
-  cavoid::cli::RestitutionOptionInputs restitution;
   /// --dynamics as given ("" = the default: j2, or cw where only cw is implemented).
   std::string dynamics;
   /// plan only: --oem FILE, the manoeuvred trajectory of the one planned burn.
   std::string oem;
+  /// plan only: the return to the reference (plan_restitution.hpp).
+  cavoid::cli::RestitutionOptionInputs restitution;
 };
-
-/// Step of the --oem ephemeris [s].
-constexpr double oem_step_s = 60.0;
-
-/// The dynamics of a plan or trade space: --dynamics, else j2; cw where the other models are
-/// not implemented (the return leg, several CDMs), which an explicit kepler or j2 refuses.
-cavoid::Dynamics plan_dynamics(const PlanInputs& in, bool cw_only, const char* why) {
-  if (in.dynamics.empty()) return cw_only ? cavoid::Dynamics::cw : cavoid::Dynamics::j2;
-  const cavoid::Dynamics d = cavoid::parse_dynamics(in.dynamics);
-  if (cw_only && d != cavoid::Dynamics::cw)
-    throw cavoid::invalid_argument("--dynamics " + in.dynamics + " with " + why +
-                                   " is not implemented (CW only): use --dynamics cw");
-  return d;
-}
-
-/// The problem of one conjunction with the chosen dynamics (cw: today's problem exactly).
-cavoid::AvoidanceProblem make_problem(const cavoid::Conjunction& c, double hbr, const cavoid::AvoidanceRequirement& req,
-                                      int object, cavoid::Dynamics d, const cavoid::BurnWindow& w) {
-  if (d == cavoid::Dynamics::cw) return cavoid::AvoidanceProblem(c, hbr, req, object);
-  return cavoid::AvoidanceProblem(c, hbr, req, object,
-                                  cavoid::make_transition_model(d, c, object, w.t_max_before_tca_s));
-}
 
 void warn(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << program << ": warning: " << w << "\n";
@@ -125,6 +116,64 @@ int run_pc(const std::vector<std::string>& files, const std::optional<double>& h
   return cavoid::cli::exit_ok;
 }
 
+/// Step of the --oem ephemeris [s].
+constexpr double oem_step_s = 60.0;
+
+/// The dynamics of a plan or trade space: --dynamics, else j2; cw where the other models are
+/// not implemented (the return leg, several CDMs), which an explicit kepler or j2 refuses.
+cavoid::Dynamics plan_dynamics(const PlanInputs& in, bool cw_only, const char* why) {
+  if (in.dynamics.empty()) return cw_only ? cavoid::Dynamics::cw : cavoid::Dynamics::j2;
+  const cavoid::Dynamics d = cavoid::parse_dynamics(in.dynamics);
+  if (cw_only && d != cavoid::Dynamics::cw)
+    throw cavoid::invalid_argument("--dynamics " + in.dynamics + " with " + why +
+                                   " is not implemented (CW only): use --dynamics cw");
+  return d;
+}
+
+/// The problem of one conjunction with the chosen dynamics (cw: the default model exactly).
+cavoid::AvoidanceProblem make_problem(const cavoid::Conjunction& c, double hbr, const cavoid::AvoidanceRequirement& req,
+                                      int object, cavoid::Dynamics d, const cavoid::BurnWindow& w) {
+  if (d == cavoid::Dynamics::cw) return cavoid::AvoidanceProblem(c, hbr, req, object);
+  return cavoid::AvoidanceProblem(c, hbr, req, object,
+                                  cavoid::make_transition_model(d, c, object, w.t_max_before_tca_s));
+}
+
+/// --oem: the manoeuvred trajectory of `burn`, from the burn to TCA + one orbit.
+void write_oem(const std::string& path, const cavoid::Conjunction& c, int object, cavoid::Dynamics dynamics,
+               const cavoid::AvoidanceProblem& problem, const cavoid::BurnVerifier& verifier,
+               const cavoid::AvoidanceBurn& burn) {
+  const cavoid::ConjunctionObject& o = object == 1 ? c.object1 : c.object2;
+  const double period_s = 2.0 * cavoid::constants::pi * problem.model().time_scale_s();
+  const auto points =
+      cavoid::manoeuvred_ephemeris(verifier, burn.t_before_tca_s, burn.dv_rtn_mps, oem_step_s, period_s);
+  cavoid::OemHeader header;
+  header.object_name = o.name;
+  header.object_id = o.designator;
+  header.ref_frame = c.ref_frame;
+  header.tca_utc = c.tca_utc;
+  const double tca_s = cavoid::utc_seconds_since_2000(c.tca_utc);
+  header.creation_date = cavoid::format_utc_since_2000(tca_s);
+  const auto& dv = burn.dv_rtn_mps;
+  header.comments = {
+      "Manoeuvred trajectory of OBJECT" + std::to_string(object) + " planned by cavoid-cdm plan --dynamics " +
+          cavoid::dynamics_name(dynamics) + " for CDM " + c.message_id + " (TCA " + c.tca_utc + ")",
+      "CREATION_DATE is the CDM's TCA (the writer does not read the clock)",
+      "IMPULSIVE BURN at " + cavoid::format_utc_since_2000(tca_s - burn.t_before_tca_s) + " UTC (" +
+          cavoid::format_shortest(burn.t_before_tca_s) + " s before TCA): dv RTN = (" + cavoid::format_shortest(dv(0)) +
+          ", " + cavoid::format_shortest(dv(1)) + ", " + cavoid::format_shortest(dv(2)) +
+          ") m/s, |dv| = " + cavoid::format_shortest(dv.norm()) +
+          " m/s, in the object's RTN frame at the burn; the first state is just after it",
+      std::string("Propagation: ") +
+          (dynamics == cavoid::Dynamics::j2
+               ? "point mass + J2 (mu 3.986004418e14 m^3/s^2, J2 1.08262668e-3, R 6378137 m, pole = frame z)"
+               : "point mass (mu 3.986004418e14 m^3/s^2)") +
+          ", no drag; step " + cavoid::format_shortest(oem_step_s) + " s from the burn to TCA + one orbit (" +
+          cavoid::format_shortest(period_s) + " s)"};
+  cavoid::AtomicOutputFile oem_file(path);
+  cavoid::write_oem_kvn(oem_file.stream(), header, points);
+  oem_file.commit();
+}
+
 int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::optional<double> mass_kg,
              bool with_nlopt) {
   if (in.files.size() > 1) {
@@ -132,6 +181,7 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
     std::optional<cavoid::PropellantModel> prop;
     if (!thruster.empty()) prop = cavoid::PropellantModel{cavoid::find_thruster(thruster), mass_kg.value_or(1.0)};
     plan_dynamics(in, true, "several FILEs");
+    if (!in.oem.empty()) throw cavoid::invalid_argument("--oem takes one FILE (plan was given several)");
     return cavoid::cli::run_plan_several(
         {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, best, prop}, program);
   }
@@ -146,10 +196,10 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   const cavoid::AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
   const cavoid::ExactAvoidancePlanner planner(problem);
   const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
+  // kepler, j2: every burn verified by nonlinear propagation and refined (docs/dynamics.md).
   std::unique_ptr<cavoid::BurnVerifier> verifier;
   if (dynamics != cavoid::Dynamics::cw)
-    verifier =
-        cavoid::make_verifier(dynamics, c, hbr, req, in.object, w.t_max_before_tca_s, problem.linear_model_ptr());
+    verifier = cavoid::make_verifier(dynamics, c, hbr, req, in.object, w.t_max_before_tca_s, problem.shared_model());
   if (!in.oem.empty()) {
     if (!verifier) throw cavoid::invalid_argument("--oem needs --dynamics kepler or j2 (the ephemeris is propagated)");
     if (!best && w.t_min_before_tca_s != w.t_max_before_tca_s)
@@ -158,31 +208,23 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   std::optional<cavoid::AvoidanceBurn> oem_burn;  // the row's refined burn, for --oem
   std::optional<cavoid::cli::CdmRestitutionRows> returns;
   if (in.restitution.requested())
-    returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.model().orbit(), {}),
+    returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.reference_orbit(), {}),
                     in.restitution.optimise_total, propellant);
 
   cavoid::AtomicOutputFile file(in.out);
   cavoid::CsvWriter csv(file.stream());
-  std::vector<std::string> columns{"t_before_tca_s",    "dv_min_mps", "dv_radial_mps", "dv_intrack_mps",
-                                   "dv_crosstrack_mps", "pc_before",  "pc_after",      "miss_before_m",
-                                   "miss_after_m",      "status"};
-  if (propellant) columns.emplace_back("propellant_kg");
-  if (with_nlopt) columns.insert(columns.end(), {"dv_nlopt_mps", "nlopt_status"});
-  if (returns) {
-    const auto more = cavoid::cli::CdmRestitutionRows::columns(propellant.has_value());
-    columns.insert(columns.end(), more.begin(), more.end());
-  }
-  if (verifier)
-    columns.insert(columns.end(),
-                   {"dynamics", "pc_after_verified", "miss_after_verified_m", "tca_shift_s", "verify_iterations"});
-  for (const auto& col : columns) csv.field(col);
+  cavoid::PlanCsvLayout layout;
+  layout.propellant = propellant.has_value();
+  layout.nlopt = with_nlopt;
+  layout.restitution = returns.has_value();
+  layout.verification = verifier != nullptr;
+  for (const auto& col : cavoid::plan_csv_columns(layout)) csv.field(col);
   csv.end_row();
   int exit_status = cavoid::cli::exit_ok;
   auto write = [&](cavoid::AvoidanceBurn b, std::optional<double> prop, const cavoid::PcRestitutionPlan* plan) {
-    const bool has_burn = b.status != cavoid::AvoidanceStatus::failed;
-    // kepler, j2: the burn verified by nonlinear propagation and refined (dv_* is the refined burn).
+    // kepler, j2: dv_* become the refined burn; pc_after and miss_after_m stay the linear model's.
     std::optional<cavoid::RefinedBurn> refined;
-    if (verifier && has_burn) {
+    if (verifier && b.status != cavoid::AvoidanceStatus::failed) {
       refined = verifier->refine(b.t_before_tca_s, b.dv_rtn_mps,
                                  cavoid::linear_violation_slope(problem, b.t_before_tca_s, b.dv_rtn_mps));
       if (!refined->converged) {
@@ -193,65 +235,26 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
       b.dv_norm_mps = refined->dv_rtn_mps.norm();
       if (propellant) prop = propellant->propellant_kg(b.dv_norm_mps);
     }
-    if (has_burn) oem_burn = b;
+    if (b.status != cavoid::AvoidanceStatus::failed) oem_burn = b;
     if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified) {
       exit_status = cavoid::cli::exit_uncertified;
-      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::avoidance_status_name(b.status) << ": "
+      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::plan_status_name(b.status) << ": "
                 << b.message << "\n";
     }
-    csv.field(b.t_before_tca_s);
-    if (has_burn) {
-      csv.field(b.dv_norm_mps).field(b.dv_rtn_mps(0)).field(b.dv_rtn_mps(1)).field(b.dv_rtn_mps(2));
-    } else {
-      csv.empty().empty().empty().empty();
-    }
-    csv.field(before.pc);
-    if (has_burn) {
-      csv.field(b.pc_after);
-    } else {
-      csv.empty();
-    }
-    csv.field(problem.miss_before_m().norm());
-    if (has_burn) {
-      csv.field(b.miss_after_m.norm());
-    } else {
-      csv.empty();
-    }
-    csv.field(std::string(cavoid::avoidance_status_name(b.status)));
-    if (propellant) {
-      if (prop) {
-        csv.field(*prop);
-      } else {
-        csv.empty();
-      }
-    }
-    if (with_nlopt) {
-      const auto n = cavoid::solve_avoidance_nlopt(problem, cavoid::BurnWindow::at(b.t_before_tca_s));
-      if (b.status == cavoid::AvoidanceStatus::not_needed) {
-        csv.field(0.0).field(std::string("not_needed"));
-      } else if (n.status == cavoid::SolveStatus::failed) {
-        csv.empty().field(std::string("failed"));
-      } else {
-        csv.field(n.dv_norm_mps).field(std::string(cavoid::status_name(n.status)));
-      }
-    }
+    cavoid::write_plan_csv_cells(csv, layout, b, before.pc, problem.miss_before_m().norm(), prop);
+    if (with_nlopt)
+      cavoid::write_plan_csv_nlopt_cells(
+          csv, b, cavoid::solve_avoidance_nlopt(problem, cavoid::BurnWindow::at(b.t_before_tca_s)));
     if (plan) {
       returns->write_cells(csv, *plan);
       if (plan->status != cavoid::SolveStatus::ok) {
         exit_status = cavoid::cli::exit_uncertified;
-        std::cerr << program << ": t = " << b.t_before_tca_s << " s: return " << cavoid::status_name(plan->status)
+        std::cerr << program << ": t = " << b.t_before_tca_s << " s: return " << cavoid::plan_status_name(plan->status)
                   << ": " << plan->message << "\n";
       }
     }
-    if (verifier) {
-      csv.field(std::string(cavoid::dynamics_name(dynamics)));
-      if (refined && refined->encounter.found) {
-        csv.field(refined->encounter.pc).field(refined->encounter.miss_m.norm()).field(refined->encounter.tca_shift_s);
-        csv.field(static_cast<double>(refined->iterations));
-      } else {
-        csv.empty().empty().empty().empty();
-      }
-    }
+    if (verifier)
+      cavoid::write_plan_csv_verification_cells(csv, cavoid::dynamics_name(dynamics), refined ? &*refined : nullptr);
     csv.end_row();
   };
   // With a return: the row's plan, whose burn (the joint one with --optimise-total) the
@@ -280,36 +283,7 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   file.commit();
   if (!in.oem.empty()) {
     if (!oem_burn) throw cavoid::no_solution("--oem: no burn was found, so there is no manoeuvred trajectory to write");
-    const cavoid::ConjunctionObject& o = in.object == 1 ? c.object1 : c.object2;
-    const double period_s = 2.0 * cavoid::constants::pi * problem.linear_model().time_scale_s();
-    const auto points =
-        cavoid::manoeuvred_ephemeris(*verifier, oem_burn->t_before_tca_s, oem_burn->dv_rtn_mps, oem_step_s, period_s);
-    cavoid::OemHeader header;
-    header.object_name = o.name;
-    header.object_id = o.designator;
-    header.ref_frame = c.ref_frame;
-    header.tca_utc = c.tca_utc;
-    const double tca_s = cavoid::utc_seconds_since_2000(c.tca_utc);
-    header.creation_date = cavoid::format_utc_since_2000(tca_s);
-    const auto& dv = oem_burn->dv_rtn_mps;
-    header.comments = {
-        "Manoeuvred trajectory of OBJECT" + std::to_string(in.object) + " planned by cavoid-cdm plan --dynamics " +
-            cavoid::dynamics_name(dynamics) + " for CDM " + c.message_id + " (TCA " + c.tca_utc + ")",
-        "CREATION_DATE is the CDM's TCA (the writer does not read the clock)",
-        "IMPULSIVE BURN at " + cavoid::format_utc_since_2000(tca_s - oem_burn->t_before_tca_s) + " UTC (" +
-            cavoid::format_shortest(oem_burn->t_before_tca_s) + " s before TCA): dv RTN = (" +
-            cavoid::format_shortest(dv(0)) + ", " + cavoid::format_shortest(dv(1)) + ", " +
-            cavoid::format_shortest(dv(2)) + ") m/s, |dv| = " + cavoid::format_shortest(dv.norm()) +
-            " m/s, in the object's RTN frame at the burn; the first state is just after it",
-        std::string("Propagation: ") +
-            (dynamics == cavoid::Dynamics::j2
-                 ? "point mass + J2 (mu 3.986004418e14 m^3/s^2, J2 1.08262668e-3, R 6378137 m, pole = frame z)"
-                 : "point mass (mu 3.986004418e14 m^3/s^2)") +
-            ", no drag; step " + cavoid::format_shortest(oem_step_s) + " s from the burn to TCA + one orbit (" +
-            cavoid::format_shortest(period_s) + " s)"};
-    cavoid::AtomicOutputFile oem_file(in.oem);
-    cavoid::write_oem_kvn(oem_file.stream(), header, points);
-    oem_file.commit();
+    write_oem(in.oem, c, in.object, dynamics, problem, *verifier, *oem_burn);
   }
   return exit_status;
 }
@@ -320,53 +294,18 @@ int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int d
   const auto w = window(in);
   cavoid::detail::require_positive("--step-s", in.step_s);
   const cavoid::Conjunction c = read(in.files[0]);
-  const double hbr = resolve_hbr(c, in.hbr_m);
-  const cavoid::AvoidanceProblem problem = make_problem(c, hbr, req, in.object, plan_dynamics(in, false, ""), w);
-  const cavoid::ExactAvoidancePlanner planner(problem);
-  const cavoid::Vector2d m0 = problem.miss_before_m();
-
+  const cavoid::ExactAvoidancePlanner planner(
+      make_problem(c, resolve_hbr(c, in.hbr_m), req, in.object, plan_dynamics(in, false, ""), w));
   // The dv axis: up to --dv-max-mps, or twice the largest minimum dv over the window.
-  double dv_max = dv_max_mps.value_or(0.0);
-  if (!dv_max_mps) {
-    cavoid::sweep_avoidance(planner, w, in.step_s, std::nullopt, [&](const cavoid::AvoidanceSweepRow& r) {
-      if (r.burn.status == cavoid::AvoidanceStatus::ok) dv_max = std::max(dv_max, 2.0 * r.burn.dv_norm_mps);
-    });
-    if (!(dv_max > 0.0)) dv_max = 1.0;
-  }
+  const double dv_max = dv_max_mps ? *dv_max_mps : cavoid::trade_space_dv_max(planner, w, in.step_s);
   cavoid::AtomicOutputFile file(in.out);
   cavoid::CsvWriter csv(file.stream());
-  for (const char* col : {"t_before_tca_s", "dv_mps", "pc_optimal_direction", "pc_radial", "pc_intrack",
-                          "pc_crosstrack", "dv_min_mps", "threshold_pc", "status"})
-    csv.field(std::string(col));
+  for (const auto& col : cavoid::trade_space_csv_columns()) csv.field(col);
   csv.end_row();
-  auto pc_along = [&](const cavoid::Matrix23d& a, const cavoid::Vector3d& dv) { return problem.pc(m0 + a * dv).pc; };
   int exit_status = cavoid::cli::exit_ok;
-  cavoid::sweep_avoidance(planner, w, in.step_s, std::nullopt, [&](const cavoid::AvoidanceSweepRow& r) {
-    const cavoid::AvoidanceBurn& b = r.burn;
-    const double t = b.t_before_tca_s;
-    const cavoid::Matrix23d a = problem.miss_from_impulse(t);
-    if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified)
-      exit_status = cavoid::cli::exit_uncertified;
-    // Direction of the minimum burn at this time (radial if none is needed).
-    const cavoid::Vector3d dir =
-        b.dv_norm_mps > 0.0 ? cavoid::Vector3d(b.dv_rtn_mps / b.dv_norm_mps) : cavoid::Vector3d(1.0, 0.0, 0.0);
-    for (int k = 0; k < dv_points; ++k) {
-      const double dv = dv_max * k / (dv_points - 1);
-      csv.field(t).field(dv).field(pc_along(a, dv * dir));
-      for (int axis = 0; axis < 3; ++axis) {
-        cavoid::Vector3d e = cavoid::Vector3d::Zero();
-        e(axis) = dv;
-        csv.field(std::min(pc_along(a, e), pc_along(a, -e)));  // the better sign
-      }
-      if (b.status == cavoid::AvoidanceStatus::failed) {
-        csv.empty();
-      } else {
-        csv.field(b.dv_norm_mps);
-      }
-      csv.field(req.kind == cavoid::AvoidanceRequirement::Kind::max_pc ? req.max_pc : 0.0);
-      csv.field(std::string(cavoid::avoidance_status_name(b.status)));
-      csv.end_row();
-    }
+  cavoid::trade_space(planner, w, in.step_s, dv_max, dv_points, [&](const cavoid::TradeSpacePoint& p) {
+    if (!p.minimum->usable()) exit_status = cavoid::cli::exit_uncertified;
+    cavoid::write_trade_space_csv_row(csv, p);
   });
   file.commit();
   return exit_status;
@@ -390,7 +329,7 @@ void add_plan_options(CLI::App& cmd, PlanInputs& in) {
       ->capture_default_str();
   cmd.add_option("--out", in.out, "Output CSV ('-' for standard output)")->capture_default_str();
   cmd.add_option("--dynamics", in.dynamics,
-                 "Linear model of the burn: cw (Clohessy-Wiltshire about the vis-viva circle, today's answer),\n"
+                 "Linear model of the burn: cw (Clohessy-Wiltshire about the vis-viva circle, the earlier answer),\n"
                  "kepler (exact linearised two-body map about the actual orbit, any e < 1) or j2 (linearised\n"
                  "point mass + J2, integrated). Default j2; cw with a return or several FILEs (CW only there)")
       ->check(CLI::IsMember({"cw", "kepler", "j2"}));
@@ -461,7 +400,7 @@ int main(int argc, char** argv) {
       "ends with dynamics, pc_after_verified, miss_after_verified_m (encounter-plane miss at the new\n"
       "TCA), tca_shift_s (new TCA - CDM TCA), verify_iterations, and dv_min_mps, dv_* (and\n"
       "propellant_kg) are the refined burn; pc_after and miss_after_m stay the linear model's\n"
-      "prediction for its own burn. --dynamics cw: today's columns and values.\n\n" +
+      "prediction for its own burn. --dynamics cw: the earlier columns and values.\n\n" +
           std::string(cavoid::cli::plan_several_help()));
   add_plan_options(*plan_cmd, plan_in);
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");
@@ -504,10 +443,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? cavoid::cli::exit_ok : cavoid::cli::exit_bad_input;
   }
-  return cavoid::cli::run_reporting_errors(program, [&]() -> int {
-    if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
-    if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
-    if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
-    return run_tradespace(trade_in, dv_max_mps, dv_points);
-  });
+  return cavoid::cli::run_reporting_errors(
+      program,
+      [&]() -> int {
+        if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
+        if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
+        if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
+        return run_tradespace(trade_in, dv_max_mps, dv_points);
+      },
+      option_names);
 }

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "bench_timing.hpp"
-#include "cavoid/conjunction/burn_verification.hpp"
+#include "cavoid/avoidance/burn_verification.hpp"
+#include "cavoid/avoidance/dynamics.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/conjunction/cdm.hpp"
-#include "cavoid/conjunction/dynamics.hpp"
-#include "cavoid/conjunction/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
 #include "cavoid/relative/j2_transition_model.hpp"
 #include "cavoid/relative/kepler_transition_model.hpp"

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/conjunction/burn_verification.hpp"
+#include "cavoid/avoidance/burn_verification.hpp"
+#include "cavoid/avoidance/dynamics.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/conjunction/cdm.hpp"
-#include "cavoid/conjunction/dynamics.hpp"
-#include "cavoid/conjunction/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
 
 using namespace cavoid;

@@ -4,9 +4,9 @@
 #include <sstream>
 #include <string>
 
+#include "cavoid/avoidance/dynamics.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/conjunction/cdm.hpp"
-#include "cavoid/conjunction/dynamics.hpp"
-#include "cavoid/conjunction/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
 #include "cavoid/conjunction/utc_time.hpp"
 

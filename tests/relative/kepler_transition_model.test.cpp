@@ -4,6 +4,7 @@
 #include <random>
 
 #include "cavoid/astro/conic.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cavoid/conjunction/manoeuvred_ephemeris.hpp"
+#include "cavoid/avoidance/manoeuvred_ephemeris.hpp"
 
 namespace cavoid {
 
