@@ -206,6 +206,13 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
       throw cavoid::invalid_argument("--oem writes one burn: give --best or --from-h equal to --to-h");
   }
   std::optional<cavoid::AvoidanceBurn> oem_burn;  // the row's refined burn, for --oem
+  // The dynamics are verified to 72 h (docs/dynamics.md); beyond, the CDM's covariance, carried
+  // and not propagated, is the larger error of any plan.
+  constexpr double covariance_dominates_h = 72.0;
+  if (verifier && in.from_h > covariance_dominates_h)
+    std::cerr << program << ": warning: --from-h " << in.from_h << ": burns more than " << covariance_dominates_h
+              << " h before TCA are verified against the dynamics only; the CDM covariance (not propagated) dominates "
+                 "the error there (docs/dynamics.md, Limits)\n";
   std::optional<cavoid::cli::CdmRestitutionRows> returns;
   if (in.restitution.requested())
     returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.reference_orbit(), {}),

@@ -7,7 +7,7 @@
 ///  * kepler: the exact linearised two-body map about the object's actual orbit
 ///    (relative/kepler_transition_model.hpp), verified by nonlinear two-body propagation;
 ///  * j2: the linearised point-mass + J2 map (relative/j2_transition_model.hpp), verified by
-///    nonlinear point-mass + J2 propagation (conjunction/burn_verification.hpp).
+///    nonlinear point-mass + J2 propagation (avoidance/burn_verification.hpp).
 /// Constants: mu = 3.986004418e14 m^3/s^2, J2 = 1.08262668e-3, R = 6378137 m, pole = the
 /// frame's z axis (EME2000).
 
