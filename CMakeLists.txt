@@ -34,8 +34,23 @@ endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/cavoid/version.hpp @ONLY)
 
 add_library(cavoid
+  src/astro/gravity.cpp
+  src/astro/kepler_stm.cpp
   src/avoidance/avoidance_boundary.cpp
   src/avoidance/avoidance_problem.cpp
+  src/avoidance/burn_verification.cpp
+  src/avoidance/dynamics.cpp
+  src/avoidance/exact_avoidance.cpp
+  src/avoidance/manoeuvred_ephemeris.cpp
+  src/avoidance/multi_conjunction_avoidance.cpp
+  src/avoidance/multi_pc_manoeuvre.cpp
+  src/avoidance/nlopt_planner.cpp
+  src/avoidance/pc_manoeuvre.cpp
+  src/avoidance/pc_restitution.cpp
+  src/avoidance/restitution.cpp
+  src/avoidance/several_conjunctions.cpp
+  src/avoidance/sweep.cpp
+  src/avoidance/trade_space.cpp
   src/conjunction/cdm_conjunction.cpp
   src/conjunction/cdm_keywords.cpp
   src/conjunction/cdm_reader.cpp
@@ -44,10 +59,8 @@ add_library(cavoid
   src/conjunction/collision_rate.cpp
   src/conjunction/encounter_duration.cpp
   src/conjunction/encounter_geometry.cpp
-  src/avoidance/exact_avoidance.cpp
   src/conjunction/hard_body_radius.cpp
   src/conjunction/nc3d.cpp
-  src/avoidance/multi_conjunction_avoidance.cpp
   src/conjunction/pc_2d.cpp
   src/conjunction/pc_dilution.cpp
   src/conjunction/pc_method.cpp
@@ -64,17 +77,10 @@ add_library(cavoid
   src/electrostatic/robust_schedule.cpp
   src/electrostatic/shielded_flight.cpp
   src/impulsive/gavigan_cases.cpp
-  src/avoidance/nlopt_planner.cpp
-  src/avoidance/multi_pc_manoeuvre.cpp
-  src/avoidance/pc_manoeuvre.cpp
-  src/avoidance/pc_restitution.cpp
-  src/avoidance/restitution.cpp
-  src/avoidance/several_conjunctions.cpp
-  src/avoidance/sweep.cpp
-  src/avoidance/trade_space.cpp
   src/impulsive/thrusters.cpp
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
+  src/io/oem.cpp
   src/io/pc_methods_csv.cpp
   src/io/plan_csv.cpp
   src/io/restitution_csv.cpp
@@ -82,6 +88,9 @@ add_library(cavoid
   src/io/trade_space_csv.cpp
   src/numerics/binomial_interval.cpp
   src/numerics/cvode_integrator.cpp)
+  src/numerics/cvode_integrator.cpp
+  src/relative/j2_transition_model.cpp
+  src/relative/kepler_transition_model.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)
 target_compile_features(cavoid PUBLIC cxx_std_17)
 target_include_directories(cavoid PUBLIC

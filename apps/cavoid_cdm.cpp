@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,8 +12,8 @@
 #include "cavoid/cavoid.hpp"
 #include "cdm_plan_several.hpp"
 #include "cli_exit.hpp"
-#include "output_file.hpp"
 #include "cli_validators.hpp"
+#include "output_file.hpp"
 #include "plan_restitution.hpp"
 
 namespace {
@@ -23,9 +24,14 @@ const char* const program = "cavoid-cdm";
 
 /// The library's parameter names in messages, and the options that set them.
 const cavoid::cli::OptionNames option_names{
-    {"step_s", "--step-s"},       {"max_pc", "--max-pc"},         {"min_miss_m", "--min-miss-m"},
-    {"manoeuvring_object", "--manoeuvring-object"}, {"mass_kg", "--mass-kg"}, {"hbr_m", "--hbr-m"},
-    {"dv_max_mps", "--dv-max-mps"}, {"dv_points", "--dv-points"},
+    {"step_s", "--step-s"},
+    {"max_pc", "--max-pc"},
+    {"min_miss_m", "--min-miss-m"},
+    {"manoeuvring_object", "--manoeuvring-object"},
+    {"mass_kg", "--mass-kg"},
+    {"hbr_m", "--hbr-m"},
+    {"dv_max_mps", "--dv-max-mps"},
+    {"dv_points", "--dv-points"},
     {"the return window (restitution)", "the return window (--restitution-after-h/--restitution-within-h)"}};
 
 /// A probability strictly inside (0, 1), as a decimal number (no hex, nan, inf or junk).
@@ -41,6 +47,10 @@ struct PlanInputs {
   double from_h = 24.0, to_h = 1.0, step_s = 60.0;
   int object = 1;
   std::string out = "-";
+  /// --dynamics as given ("" = the default: j2, or cw where only cw is implemented).
+  std::string dynamics;
+  /// plan only: --oem FILE, the manoeuvred trajectory of the one planned burn.
+  std::string oem;
   /// plan only: the return to the reference (plan_restitution.hpp).
   cavoid::cli::RestitutionOptionInputs restitution;
 };
@@ -135,12 +145,72 @@ int run_pc(const std::vector<std::string>& files, const std::optional<double>& h
   return cavoid::cli::exit_ok;
 }
 
+/// Step of the --oem ephemeris [s].
+constexpr double oem_step_s = 60.0;
+
+/// The dynamics of a plan or trade space: --dynamics, else j2; cw where the other models are
+/// not implemented (the return leg, several CDMs), which an explicit kepler or j2 refuses.
+cavoid::Dynamics plan_dynamics(const PlanInputs& in, bool cw_only, const char* why) {
+  if (in.dynamics.empty()) return cw_only ? cavoid::Dynamics::cw : cavoid::Dynamics::j2;
+  const cavoid::Dynamics d = cavoid::parse_dynamics(in.dynamics);
+  if (cw_only && d != cavoid::Dynamics::cw)
+    throw cavoid::invalid_argument("--dynamics " + in.dynamics + " with " + why +
+                                   " is not implemented (CW only): use --dynamics cw");
+  return d;
+}
+
+/// The problem of one conjunction with the chosen dynamics (cw: the default model exactly).
+cavoid::AvoidanceProblem make_problem(const cavoid::Conjunction& c, double hbr, const cavoid::AvoidanceRequirement& req,
+                                      int object, cavoid::Dynamics d, const cavoid::BurnWindow& w) {
+  if (d == cavoid::Dynamics::cw) return cavoid::AvoidanceProblem(c, hbr, req, object);
+  return cavoid::AvoidanceProblem(c, hbr, req, object,
+                                  cavoid::make_transition_model(d, c, object, w.t_max_before_tca_s));
+}
+
+/// --oem: the manoeuvred trajectory of `burn`, from the burn to TCA + one orbit.
+void write_oem(const std::string& path, const cavoid::Conjunction& c, int object, cavoid::Dynamics dynamics,
+               const cavoid::AvoidanceProblem& problem, const cavoid::BurnVerifier& verifier,
+               const cavoid::AvoidanceBurn& burn) {
+  const cavoid::ConjunctionObject& o = object == 1 ? c.object1 : c.object2;
+  const double period_s = 2.0 * cavoid::constants::pi * problem.model().time_scale_s();
+  const auto points =
+      cavoid::manoeuvred_ephemeris(verifier, burn.t_before_tca_s, burn.dv_rtn_mps, oem_step_s, period_s);
+  cavoid::OemHeader header;
+  header.object_name = o.name;
+  header.object_id = o.designator;
+  header.ref_frame = c.ref_frame;
+  header.tca_utc = c.tca_utc;
+  const double tca_s = cavoid::utc_seconds_since_2000(c.tca_utc);
+  header.creation_date = cavoid::format_utc_since_2000(tca_s);
+  const auto& dv = burn.dv_rtn_mps;
+  header.comments = {
+      "Manoeuvred trajectory of OBJECT" + std::to_string(object) + " planned by cavoid-cdm plan --dynamics " +
+          cavoid::dynamics_name(dynamics) + " for CDM " + c.message_id + " (TCA " + c.tca_utc + ")",
+      "CREATION_DATE is the CDM's TCA (the writer does not read the clock)",
+      "IMPULSIVE BURN at " + cavoid::format_utc_since_2000(tca_s - burn.t_before_tca_s) + " UTC (" +
+          cavoid::format_shortest(burn.t_before_tca_s) + " s before TCA): dv RTN = (" + cavoid::format_shortest(dv(0)) +
+          ", " + cavoid::format_shortest(dv(1)) + ", " + cavoid::format_shortest(dv(2)) +
+          ") m/s, |dv| = " + cavoid::format_shortest(dv.norm()) +
+          " m/s, in the object's RTN frame at the burn; the first state is just after it",
+      std::string("Propagation: ") +
+          (dynamics == cavoid::Dynamics::j2
+               ? "point mass + J2 (mu 3.986004418e14 m^3/s^2, J2 1.08262668e-3, R 6378137 m, pole = frame z)"
+               : "point mass (mu 3.986004418e14 m^3/s^2)") +
+          ", no drag; step " + cavoid::format_shortest(oem_step_s) + " s from the burn to TCA + one orbit (" +
+          cavoid::format_shortest(period_s) + " s)"};
+  cavoid::AtomicOutputFile oem_file(path);
+  cavoid::write_oem_kvn(oem_file.stream(), header, points);
+  oem_file.commit();
+}
+
 int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::optional<double> mass_kg,
              bool with_nlopt) {
   if (in.files.size() > 1) {
     if (with_nlopt) throw cavoid::invalid_argument("--nlopt takes one FILE (plan was given several)");
     std::optional<cavoid::PropellantModel> prop;
     if (!thruster.empty()) prop = cavoid::PropellantModel{cavoid::find_thruster(thruster), mass_kg.value_or(1.0)};
+    plan_dynamics(in, true, "several FILEs");
+    if (!in.oem.empty()) throw cavoid::invalid_argument("--oem takes one FILE (plan was given several)");
     return cavoid::cli::run_plan_several(
         {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, best, prop}, program);
   }
@@ -151,9 +221,27 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   if (!thruster.empty()) propellant = cavoid::PropellantModel{cavoid::find_thruster(thruster), mass_kg.value_or(1.0)};
   const cavoid::Conjunction c = read(in.files[0]);
   const double hbr = resolve_hbr(c, in.hbr_m);
-  const cavoid::AvoidanceProblem problem(c, hbr, req, in.object);
+  const cavoid::Dynamics dynamics = plan_dynamics(in, in.restitution.requested(), "a return (--restitution-*)");
+  const cavoid::AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
   const cavoid::ExactAvoidancePlanner planner(problem);
   const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
+  // kepler, j2: every burn verified by nonlinear propagation and refined (docs/dynamics.md).
+  std::unique_ptr<cavoid::BurnVerifier> verifier;
+  if (dynamics != cavoid::Dynamics::cw)
+    verifier = cavoid::make_verifier(dynamics, c, hbr, req, in.object, w.t_max_before_tca_s, problem.shared_model());
+  if (!in.oem.empty()) {
+    if (!verifier) throw cavoid::invalid_argument("--oem needs --dynamics kepler or j2 (the ephemeris is propagated)");
+    if (!best && w.t_min_before_tca_s != w.t_max_before_tca_s)
+      throw cavoid::invalid_argument("--oem writes one burn: give --best or --from-h equal to --to-h");
+  }
+  std::optional<cavoid::AvoidanceBurn> oem_burn;  // the row's refined burn, for --oem
+  // The dynamics are verified to 72 h (docs/dynamics.md); beyond, the CDM's covariance, carried
+  // and not propagated, is the larger error of any plan.
+  constexpr double covariance_dominates_h = 72.0;
+  if (verifier && in.from_h > covariance_dominates_h)
+    std::cerr << program << ": warning: --from-h " << in.from_h << ": burns more than " << covariance_dominates_h
+              << " h before TCA are verified against the dynamics only; the CDM covariance (not propagated) dominates "
+                 "the error there (docs/dynamics.md, Limits)\n";
   std::optional<cavoid::cli::CdmRestitutionRows> returns;
   if (in.restitution.requested())
     returns.emplace(planner, cavoid::cli::cdm_return_window(in.restitution, problem.reference_orbit(), {}),
@@ -165,10 +253,25 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   layout.propellant = propellant.has_value();
   layout.nlopt = with_nlopt;
   layout.restitution = returns.has_value();
+  layout.verification = verifier != nullptr;
   for (const auto& col : cavoid::plan_csv_columns(layout)) csv.field(col);
   csv.end_row();
   int exit_status = cavoid::cli::exit_ok;
-  auto write = [&](const cavoid::AvoidanceBurn& b, std::optional<double> prop, const cavoid::PcRestitutionPlan* plan) {
+  auto write = [&](cavoid::AvoidanceBurn b, std::optional<double> prop, const cavoid::PcRestitutionPlan* plan) {
+    // kepler, j2: dv_* become the refined burn; pc_after and miss_after_m stay the linear model's.
+    std::optional<cavoid::RefinedBurn> refined;
+    if (verifier && b.status != cavoid::AvoidanceStatus::failed) {
+      refined = verifier->refine(b.t_before_tca_s, b.dv_rtn_mps,
+                                 cavoid::linear_violation_slope(problem, b.t_before_tca_s, b.dv_rtn_mps));
+      if (!refined->converged) {
+        exit_status = cavoid::cli::exit_uncertified;
+        std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << refined->message << "\n";
+      }
+      b.dv_rtn_mps = refined->dv_rtn_mps;
+      b.dv_norm_mps = refined->dv_rtn_mps.norm();
+      if (propellant) prop = propellant->propellant_kg(b.dv_norm_mps);
+    }
+    if (b.status != cavoid::AvoidanceStatus::failed) oem_burn = b;
     if (b.status == cavoid::AvoidanceStatus::failed || b.status == cavoid::AvoidanceStatus::uncertified) {
       exit_status = cavoid::cli::exit_uncertified;
       std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << cavoid::plan_status_name(b.status) << ": "
@@ -186,6 +289,8 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
                   << ": " << plan->message << "\n";
       }
     }
+    if (verifier)
+      cavoid::write_plan_csv_verification_cells(csv, cavoid::dynamics_name(dynamics), refined ? &*refined : nullptr);
     csv.end_row();
   };
   // With a return: the row's plan, whose burn (the joint one with --optimise-total) the
@@ -212,6 +317,10 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
     });
   }
   file.commit();
+  if (!in.oem.empty()) {
+    if (!oem_burn) throw cavoid::no_solution("--oem: no burn was found, so there is no manoeuvred trajectory to write");
+    write_oem(in.oem, c, in.object, dynamics, problem, *verifier, *oem_burn);
+  }
   return exit_status;
 }
 
@@ -221,7 +330,8 @@ int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int d
   const auto w = window(in);
   cavoid::detail::require_positive("--step-s", in.step_s);
   const cavoid::Conjunction c = read(in.files[0]);
-  const cavoid::ExactAvoidancePlanner planner(cavoid::AvoidanceProblem(c, resolve_hbr(c, in.hbr_m), req, in.object));
+  const cavoid::ExactAvoidancePlanner planner(
+      make_problem(c, resolve_hbr(c, in.hbr_m), req, in.object, plan_dynamics(in, false, ""), w));
   // The dv axis: up to --dv-max-mps, or twice the largest minimum dv over the window.
   const double dv_max = dv_max_mps ? *dv_max_mps : cavoid::trade_space_dv_max(planner, w, in.step_s);
   cavoid::AtomicOutputFile file(in.out);
@@ -254,6 +364,11 @@ void add_plan_options(CLI::App& cmd, PlanInputs& in) {
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
   cmd.add_option("--out", in.out, "Output CSV ('-' for standard output)")->capture_default_str();
+  cmd.add_option("--dynamics", in.dynamics,
+                 "Linear model of the burn: cw (Clohessy-Wiltshire about the vis-viva circle, the earlier answer),\n"
+                 "kepler (exact linearised two-body map about the actual orbit, any e < 1) or j2 (linearised\n"
+                 "point mass + J2, integrated). Default j2; cw with a return or several FILEs (CW only there)")
+      ->check(CLI::IsMember({"cw", "kepler", "j2"}));
 }
 
 }  // namespace
@@ -269,10 +384,11 @@ int main(int argc, char** argv) {
       "does ((1e-4 HBR)^2) and covariance_remediated says so. HBR: --hbr-m, else the CDM 2.0 HBR\n"
       "keywords summed, else a `COMMENT HBR = ...` line, else an error.\n\n"
       "Burns (plan, tradespace): dv in the manoeuvring object's RTN frame at the burn (radial,\n"
-      "in-track, cross-track), Clohessy-Wiltshire about a circular orbit of its vis-viva semi-major\n"
-      "axis (mu = 3.986004418e14 m^3/s^2); encounter plane and covariance held fixed. Valid for\n"
-      "high relative speed (short encounters), lead times of hours to a few days, near-circular orbits.\n"
-      "See docs/conjunction.md.\n\n" +
+      "in-track, cross-track), linearised with --dynamics: j2 (default; point mass + J2 about the\n"
+      "object's actual trajectory), kepler (exact two-body map, any e < 1) or cw (Clohessy-Wiltshire\n"
+      "about the circle of its vis-viva semi-major axis); mu = 3.986004418e14 m^3/s^2, J2 =\n"
+      "1.08262668e-3, R = 6378137 m. plan verifies kepler and j2 burns nonlinearly (see plan --help).\n"
+      "See docs/conjunction.md and docs/dynamics.md.\n\n" +
           std::string(cavoid::cli::exit_status_help()),
       program};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
@@ -332,7 +448,14 @@ int main(int argc, char** argv) {
       "plane miss), status (ok | not_needed: already below, dv 0 | uncertified | failed: empty cells),\n"
       "then propellant_kg with --thruster (rocket equation at its maximum I_sp from --mass-kg), then\n"
       "dv_nlopt_mps,nlopt_status with --nlopt (NLopt multistart, 2 starts: an independent check; the\n"
-      "feasible set is not convex and it can stop in a worse local minimum).\n\n" +
+      "feasible set is not convex and it can stop in a worse local minimum).\n"
+      "--dynamics kepler|j2 (j2 is the default): each burn is verified by propagating both objects\n"
+      "(two-body, or two-body + J2), finding the new TCA and recomputing Pc there, and refined along\n"
+      "its direction until the verified Pc (or miss) is within 1e-3 of the requirement; the row then\n"
+      "ends with dynamics, pc_after_verified, miss_after_verified_m (encounter-plane miss at the new\n"
+      "TCA), tca_shift_s (new TCA - CDM TCA), verify_iterations, and dv_min_mps, dv_* (and\n"
+      "propellant_kg) are the refined burn; pc_after and miss_after_m stay the linear model's\n"
+      "prediction for its own burn. --dynamics cw: the earlier columns and values.\n\n" +
           std::string(cavoid::cli::plan_several_help()));
   add_plan_options(*plan_cmd, plan_in);
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");
@@ -344,6 +467,10 @@ int main(int argc, char** argv) {
       ->check(finite_positive)
       ->needs(thruster_opt);
   plan_cmd->add_flag("--nlopt", with_nlopt, "Also solve each row with NLopt");
+  plan_cmd->add_option("--oem", plan_in.oem,
+                       "Also write the manoeuvred trajectory of the one planned burn (--best, or --from-h = --to-h)\n"
+                       "as a CCSDS OEM 2.0 (KVN, the CDM's frame, UTC): from the burn to TCA + one orbit every 60 s,\n"
+                       "the burn in a COMMENT. Needs --dynamics kepler or j2");
   cavoid::cli::add_restitution_options(*plan_cmd, plan_in.restitution);
   plan_cmd->footer(cavoid::cli::plan_restitution_help());
 

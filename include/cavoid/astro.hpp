@@ -8,3 +8,5 @@
 #include "cavoid/astro/equinoctial.hpp"
 #include "cavoid/astro/equinoctial_state.hpp"
 #include "cavoid/astro/universal_kepler.hpp"
+#include "cavoid/astro/gravity.hpp"
+#include "cavoid/astro/kepler_stm.hpp"

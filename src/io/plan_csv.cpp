@@ -52,7 +52,20 @@ std::vector<std::string> plan_csv_columns(const PlanCsvLayout& layout) {
     const auto more = restitution_csv_columns(layout.propellant);
     columns.insert(columns.end(), more.begin(), more.end());
   }
+  if (layout.verification)
+    columns.insert(columns.end(),
+                   {"dynamics", "pc_after_verified", "miss_after_verified_m", "tca_shift_s", "verify_iterations"});
   return columns;
+}
+
+void write_plan_csv_verification_cells(CsvWriter& csv, const std::string& dynamics, const RefinedBurn* refined) {
+  csv.field(dynamics);
+  if (refined && refined->encounter.found) {
+    csv.field(refined->encounter.pc).field(refined->encounter.miss_m.norm()).field(refined->encounter.tca_shift_s);
+    csv.field(static_cast<double>(refined->iterations));
+  } else {
+    csv.empty().empty().empty().empty();
+  }
 }
 
 void write_plan_csv_cells(CsvWriter& csv, const PlanCsvLayout& layout, const AvoidanceBurn& burn, double pc_before,

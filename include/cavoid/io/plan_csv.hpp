@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cavoid/avoidance/burn_verification.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
@@ -28,6 +29,9 @@ struct PlanCsvLayout {
   bool nlopt = false;
   /// One conjunction only: the return columns.
   bool restitution = false;
+  /// One conjunction only, last: dynamics, pc_after_verified, miss_after_verified_m,
+  /// tca_shift_s, verify_iterations (the nonlinear verification, docs/dynamics.md).
+  bool verification = false;
 };
 
 std::vector<std::string> plan_csv_columns(const PlanCsvLayout& layout);
@@ -46,5 +50,9 @@ void write_plan_csv_cells(CsvWriter& csv, const PlanCsvLayout& layout, const Mul
 /// dv_nlopt_mps, nlopt_status of the NLopt cross-check of `burn` (0 and not_needed when no
 /// burn is needed, an empty cell and failed when NLopt failed).
 void write_plan_csv_nlopt_cells(CsvWriter& csv, const AvoidanceBurn& burn, const NloptResult& nlopt);
+
+/// dynamics, pc_after_verified, miss_after_verified_m, tca_shift_s, verify_iterations (empty
+/// cells but the first when there is no verified encounter: no burn, or no TCA found).
+void write_plan_csv_verification_cells(CsvWriter& csv, const std::string& dynamics, const RefinedBurn* refined);
 
 }  // namespace cavoid
