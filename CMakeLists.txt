@@ -87,7 +87,6 @@ add_library(cavoid
   src/io/sweep_csv.cpp
   src/io/trade_space_csv.cpp
   src/numerics/binomial_interval.cpp
-  src/numerics/cvode_integrator.cpp)
   src/numerics/cvode_integrator.cpp
   src/relative/j2_transition_model.cpp
   src/relative/kepler_transition_model.cpp)
