@@ -10,8 +10,8 @@
 #include "cavoid/cavoid.hpp"
 #include "cdm_plan_several.hpp"
 #include "cli_exit.hpp"
-#include "output_file.hpp"
 #include "cli_validators.hpp"
+#include "output_file.hpp"
 #include "plan_restitution.hpp"
 
 namespace {
@@ -22,9 +22,14 @@ const char* const program = "cavoid-cdm";
 
 /// The library's parameter names in messages, and the options that set them.
 const cavoid::cli::OptionNames option_names{
-    {"step_s", "--step-s"},       {"max_pc", "--max-pc"},         {"min_miss_m", "--min-miss-m"},
-    {"manoeuvring_object", "--manoeuvring-object"}, {"mass_kg", "--mass-kg"}, {"hbr_m", "--hbr-m"},
-    {"dv_max_mps", "--dv-max-mps"}, {"dv_points", "--dv-points"},
+    {"step_s", "--step-s"},
+    {"max_pc", "--max-pc"},
+    {"min_miss_m", "--min-miss-m"},
+    {"manoeuvring_object", "--manoeuvring-object"},
+    {"mass_kg", "--mass-kg"},
+    {"hbr_m", "--hbr-m"},
+    {"dv_max_mps", "--dv-max-mps"},
+    {"dv_points", "--dv-points"},
     {"the return window (restitution)", "the return window (--restitution-after-h/--restitution-within-h)"}};
 
 /// A probability strictly inside (0, 1), as a decimal number (no hex, nan, inf or junk).
@@ -323,10 +328,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? cavoid::cli::exit_ok : cavoid::cli::exit_bad_input;
   }
-  return cavoid::cli::run_reporting_errors(program, [&]() -> int {
-    if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
-    if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
-    if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
-    return run_tradespace(trade_in, dv_max_mps, dv_points);
-  }, option_names);
+  return cavoid::cli::run_reporting_errors(
+      program,
+      [&]() -> int {
+        if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out);
+        if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
+        if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
+        return run_tradespace(trade_in, dv_max_mps, dv_points);
+      },
+      option_names);
 }

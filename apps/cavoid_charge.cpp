@@ -11,8 +11,8 @@
 
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
-#include "output_file.hpp"
 #include "cli_validators.hpp"
+#include "output_file.hpp"
 
 namespace {
 

@@ -15,9 +15,9 @@
 
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
-#include "output_file.hpp"
 #include "cli_restitution.hpp"
 #include "cli_validators.hpp"
+#include "output_file.hpp"
 
 namespace {
 
@@ -110,21 +110,23 @@ void check_combinations(const Inputs& in, const Options& o) {
         bad(nlopt_only->get_name() + " " + nlopt_only->results().back() +
             " applies only to NLopt, but --method is closed; use --method nlopt or both, or drop it");
   if (in.to_h > in.from_h)
-    bad("--to-h " + cavoid::cli::typed_value(o.to, in.to_h) + " is earlier than --from-h " + cavoid::cli::typed_value(o.from, in.from_h) +
+    bad("--to-h " + cavoid::cli::typed_value(o.to, in.to_h) + " is earlier than --from-h " +
+        cavoid::cli::typed_value(o.from, in.from_h) +
         ": burns run from --from-h down to --to-h hours before TCA, so --to-h must not exceed --from-h");
 }
 
 /// Physical ranges of the scalar inputs, checked before anything is derived from them.
 void check_ranges(const Inputs& in, const Options& o) {
   if (in.altitude_km && *in.altitude_km > max_altitude_km)
-    bad("--altitude-km " + cavoid::cli::typed_value(o.altitude, *in.altitude_km) + " is beyond the Moon's mean distance (" +
-        format_shortest(max_altitude_km) + " km), where an Earth orbit is not a model of anything");
+    bad("--altitude-km " + cavoid::cli::typed_value(o.altitude, *in.altitude_km) +
+        " is beyond the Moon's mean distance (" + format_shortest(max_altitude_km) +
+        " km), where an Earth orbit is not a model of anything");
   if (in.earth_radius_km > max_body_radius_km)
-    bad("--earth-radius-km " + cavoid::cli::typed_value(o.earth_radius, in.earth_radius_km) + " is larger than the Sun (" +
-        format_shortest(max_body_radius_km) + " km)");
+    bad("--earth-radius-km " + cavoid::cli::typed_value(o.earth_radius, in.earth_radius_km) +
+        " is larger than the Sun (" + format_shortest(max_body_radius_km) + " km)");
   if (in.mu_km3ps2 > max_mu_km3ps2)
-    bad("--mu-km3ps2 " + cavoid::cli::typed_value(o.mu, in.mu_km3ps2) + " is larger than the Sun's (" + format_shortest(max_mu_km3ps2) +
-        " km^3/s^2)");
+    bad("--mu-km3ps2 " + cavoid::cli::typed_value(o.mu, in.mu_km3ps2) + " is larger than the Sun's (" +
+        format_shortest(max_mu_km3ps2) + " km^3/s^2)");
 }
 
 /// The orbit and box of each regime asked for, checked against each other and the window.
@@ -141,8 +143,8 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
     if (!(std::isfinite(n) && n > 0.0))
       bad(c.regime + ": the orbit radius a = " + format_shortest(a_km) + " km (--earth-radius-km " +
           cavoid::cli::typed_value(o.earth_radius, in.earth_radius_km) + " plus the altitude) with --mu-km3ps2 " +
-          cavoid::cli::typed_value(o.mu, in.mu_km3ps2) + " gives a mean motion n = sqrt(mu/a^3) = " + format_shortest(n) +
-          " rad/s, outside double precision");
+          cavoid::cli::typed_value(o.mu, in.mu_km3ps2) +
+          " gives a mean motion n = sqrt(mu/a^3) = " + format_shortest(n) + " rad/s, outside double precision");
     for (int i = 0; i < 3; ++i)
       if (!(c.box.half_size_m(i) < c.orbit.semi_major_axis_m))
         bad(c.regime + ": box half size " + format_shortest(c.box.half_size_m(i) / 1e3) + " km (" +
@@ -151,8 +153,8 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
             " km: linearised (CW) relative motion does not hold at that scale");
     const double phase = n * in.from_h * 3600.0;
     if (!(phase <= cavoid::max_burn_phase_rad))
-      bad("--from-h " + cavoid::cli::typed_value(o.from, in.from_h) + ": " + c.regime + " orbit phase n t = " + format_shortest(phase) +
-          " rad at the earliest burn exceeds " + format_shortest(cavoid::max_burn_phase_rad) +
+      bad("--from-h " + cavoid::cli::typed_value(o.from, in.from_h) + ": " + c.regime + " orbit phase n t = " +
+          format_shortest(phase) + " rad at the earliest burn exceeds " + format_shortest(cavoid::max_burn_phase_rad) +
           " rad, beyond which n t loses its precision (about 1.6e8 orbits)");
     try {  // the latest burn needs the largest impulse: below the speed of light, finite
       cavoid::box_exit_min_dv(c.orbit, in.to_h * 3600.0, c.box);
@@ -169,15 +171,16 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
 
 /// Refuses up front a request beyond cavoid::max_sweep_points rows in all (issue 8, class 2).
 void check_row_limit(const Inputs& in, const Options& o, std::size_t regimes) {
-  const double per_regime =
-      cavoid::BurnTimeGrid::count({in.to_h * 3600.0, in.from_h * 3600.0}, in.settings.step_s);
+  const double per_regime = cavoid::BurnTimeGrid::count({in.to_h * 3600.0, in.from_h * 3600.0}, in.settings.step_s);
   const double rows = per_regime * static_cast<double>(regimes);
   if (in.from_h > in.to_h && in.settings.step_s < 8.0 * std::numeric_limits<double>::epsilon() * in.from_h * 3600.0)
-    bad("--step-s " + cavoid::cli::typed_value(o.step, in.settings.step_s) + " is too small to separate burn times near --from-h " +
-        cavoid::cli::typed_value(o.from, in.from_h) + " in double precision (consecutive times would be equal)");
+    bad("--step-s " + cavoid::cli::typed_value(o.step, in.settings.step_s) +
+        " is too small to separate burn times near --from-h " + cavoid::cli::typed_value(o.from, in.from_h) +
+        " in double precision (consecutive times would be equal)");
   if (!(rows <= static_cast<double>(cavoid::max_sweep_points)))
-    bad("--step-s " + cavoid::cli::typed_value(o.step, in.settings.step_s) + " from --from-h " + cavoid::cli::typed_value(o.from, in.from_h) + " to --to-h " +
-        cavoid::cli::typed_value(o.to, in.to_h) + " implies " + format_shortest(per_regime) + " burn times x " + std::to_string(regimes) +
+    bad("--step-s " + cavoid::cli::typed_value(o.step, in.settings.step_s) + " from --from-h " +
+        cavoid::cli::typed_value(o.from, in.from_h) + " to --to-h " + cavoid::cli::typed_value(o.to, in.to_h) +
+        " implies " + format_shortest(per_regime) + " burn times x " + std::to_string(regimes) +
         " regime(s) = " + format_shortest(rows) + " rows, more than the limit of " +
         std::to_string(cavoid::max_sweep_points) + " rows; use a larger --step-s or a shorter window");
 }
@@ -226,7 +229,8 @@ int run(Inputs& in, const Options& o) {
     for (const auto& s : summaries) any_reachable = any_reachable || s.nlopt_unreachable < s.points;
     if (!any_reachable) {
       std::string why = "no burn time from --from-h " + cavoid::cli::typed_value(o.from, in.from_h) + " to --to-h " +
-                        cavoid::cli::typed_value(o.to, in.to_h) + " can leave the box with every impulse component within --dv-max-mps " +
+                        cavoid::cli::typed_value(o.to, in.to_h) +
+                        " can leave the box with every impulse component within --dv-max-mps " +
                         cavoid::cli::typed_value(o.dv_max, settings.dv_max_mps) + " m/s";
       for (std::size_t i = 0; i < cases.size(); ++i)
         why += "; " + cases[i].regime +
@@ -392,7 +396,10 @@ int main(int argc, char** argv) {
   }
   // The library's parameter names in messages, and the options that set them.
   const cavoid::cli::OptionNames option_names{
-      {"step_s", "--step-s"}, {"dv_max_mps", "--dv-max-mps"}, {"mass_kg", "--mass-kg"},
+      {"step_s", "--step-s"},
+      {"dv_max_mps", "--dv-max-mps"},
+      {"mass_kg", "--mass-kg"},
       {"the return window (restitution)", "the return window (--restitution-after-h/--restitution-within-h)"}};
-  return cavoid::cli::run_reporting_errors("cavoid-sweep", [&] { return run(in, o); }, option_names);
+  return cavoid::cli::run_reporting_errors(
+      "cavoid-sweep", [&] { return run(in, o); }, option_names);
 }

@@ -78,8 +78,8 @@ inline int run_plan_several(const SeveralPlanInputs& in, const char* program) {
   auto write = [&](const MultiAvoidanceBurn& b, std::optional<double> prop) {
     if (b.status == AvoidanceStatus::failed || b.status == AvoidanceStatus::uncertified) {
       exit_status = exit_uncertified;
-      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << plan_status_name(b.status) << ": "
-                << b.message << "\n";
+      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << plan_status_name(b.status) << ": " << b.message
+                << "\n";
     }
     write_plan_csv_cells(csv, layout, b, prop);
     csv.end_row();

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "cavoid/core/errors.hpp"
 #include "cavoid/avoidance/restitution.hpp"
+#include "cavoid/core/errors.hpp"
 #include "cavoid/io/csv_writer.hpp"
 #include "cli_validators.hpp"
 

@@ -18,13 +18,13 @@
 #include <vector>
 
 #include "bench_timing.hpp"
+#include "cavoid/avoidance/exact_avoidance.hpp"
+#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
+#include "cavoid/avoidance/pc_manoeuvre.hpp"
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/collision_probability.hpp"
-#include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
-#include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/core/constants.hpp"
-#include "cavoid/avoidance/pc_manoeuvre.hpp"
 #include "cavoid/io/csv_writer.hpp"
 
 using namespace cavoid;

@@ -6,5 +6,5 @@
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/eigen_types.hpp"
-#include "cavoid/core/format.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/core/format.hpp"

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/impulsive/propellant.hpp"
-#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 #include "cavoid/relative/cw_transition_model.hpp"
 #include "trampolines.hpp"

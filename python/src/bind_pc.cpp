@@ -12,13 +12,13 @@
 
 #include "bindings.hpp"
 #include "cavoid/avoidance/avoidance_problem.hpp"
-#include "cavoid/conjunction/collision_probability.hpp"
-#include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
-#include "cavoid/conjunction/hard_body_radius.hpp"
-#include "cavoid/conjunction/pc_2d.hpp"
 #include "cavoid/avoidance/pc_criterion.hpp"
 #include "cavoid/avoidance/pc_manoeuvre.hpp"
+#include "cavoid/conjunction/collision_probability.hpp"
+#include "cavoid/conjunction/encounter_geometry.hpp"
+#include "cavoid/conjunction/hard_body_radius.hpp"
+#include "cavoid/conjunction/pc_2d.hpp"
 
 namespace cavoid::python {
 
@@ -181,7 +181,8 @@ void bind_avoidance(py::module_& m) {
       .def("miss_before_m", &AvoidanceProblem::miss_before_m)
       .def("plane_from_tca_rtn", &AvoidanceProblem::plane_from_tca_rtn,
            "(2, 3) P: miss change [m] per displacement [m] at TCA on the RTN axes at TCA")
-      .def("relative_velocity_from_impulse", &AvoidanceProblem::relative_velocity_from_impulse, py::arg("t_before_tca_s"),
+      .def("relative_velocity_from_impulse", &AvoidanceProblem::relative_velocity_from_impulse,
+           py::arg("t_before_tca_s"),
            "(3, 3) relative velocity change at TCA (object 1 - object 2, inertial) [m/s] per burn [m/s]")
       .def("reference_orbit", &AvoidanceProblem::reference_orbit)
       .def("miss_from_impulse", &AvoidanceProblem::miss_from_impulse, py::arg("t_before_tca_s"),

@@ -48,8 +48,8 @@ AvoidanceBoundary::AvoidanceBoundary(const AvoidanceProblem& problem, const Avoi
   options.validate();
   by_pc_ = problem.requirement().kind == AvoidanceRequirement::Kind::max_pc;
   min_miss_m_ = problem.requirement().min_miss_m;
-  whitening_ = by_pc_ ? Matrix2d(problem.pc_kernel().axes() * problem.pc_kernel().sigma_m().asDiagonal())
-                      : Matrix2d::Identity();
+  whitening_ =
+      by_pc_ ? Matrix2d(problem.pc_kernel().axes() * problem.pc_kernel().sigma_m().asDiagonal()) : Matrix2d::Identity();
   empty_ = !(problem.violation(Vector2d::Zero()) + options.margin > 0.0);
   if (empty_) return;
   const int n = options.points;

@@ -42,8 +42,8 @@ AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
                                    std::shared_ptr<const LinearTransitionModel> model, const Pc2dOptions& pc_options,
                                    const AvoidanceBoundaryOptions& boundary_options)
     : AvoidanceProblem(DefaultModel{}, conjunction, hbr_m, requirement, manoeuvring_object,
-                       model ? std::move(model) : throw invalid_argument("AvoidanceProblem: model is null"),
-                       pc_options, boundary_options) {}
+                       model ? std::move(model) : throw invalid_argument("AvoidanceProblem: model is null"), pc_options,
+                       boundary_options) {}
 
 AvoidanceProblem::AvoidanceProblem(DefaultModel, const Conjunction& conjunction, double hbr_m,
                                    const AvoidanceRequirement& requirement, int manoeuvring_object,

@@ -87,8 +87,8 @@ double nearer_line_crossing(const AvoidanceProblem& problem, const Vector2d& d, 
     return std::pair<double, double>(val, grad.dot(d));
   };
   double best_x = nan_value;
-  const double scale = std::max({m0.norm(), problem.pc_kernel().sigma_m()(0), problem.pc_kernel().hbr_m(),
-                                 problem.requirement().min_miss_m});
+  const double scale = std::max(
+      {m0.norm(), problem.pc_kernel().sigma_m()(0), problem.pc_kernel().hbr_m(), problem.requirement().min_miss_m});
   for (double dir : {1.0, -1.0}) {
     double lo = 0.0, hi = dir * scale;
     for (int k = 0; k < 80 && fd(hi).first > 0.0; ++k) lo = hi, hi *= 2.0;

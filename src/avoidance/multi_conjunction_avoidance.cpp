@@ -448,12 +448,12 @@ struct MultiConjunctionPlanner::Impl {
       }
     }
   };
-
 };
 
 namespace {
 
-std::vector<std::shared_ptr<const AvoidanceProblem>> shared_copies(const std::vector<const AvoidanceProblem*>& problems) {
+std::vector<std::shared_ptr<const AvoidanceProblem>> shared_copies(
+    const std::vector<const AvoidanceProblem*>& problems) {
   std::vector<std::shared_ptr<const AvoidanceProblem>> out;
   for (std::size_t i = 0; i < problems.size(); ++i) {
     if (!problems[i]) throw invalid_argument("several-conjunction plan: problem " + std::to_string(i) + " is null");

@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "cavoid/avoidance/pc_criterion.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/core/burn_time_grid.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
-#include "cavoid/avoidance/sweep.hpp"
 
 namespace cavoid {
 

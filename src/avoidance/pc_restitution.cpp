@@ -47,7 +47,6 @@ constexpr int max_recentrings = 50;
 /// 1e-4 rad).
 constexpr int max_boundary_angles = 65536;
 
-
 /// The boundary of S = {v > 0} at the planner's angle alpha: the problem's AvoidanceBoundary
 /// (avoidance_boundary.hpp; points at v = -margin, the one boundary root find).
 class SetBoundary {
@@ -273,8 +272,8 @@ struct JointGrid {
   double zeta_of(int l) const { return (l - (nulls - 1) / 2) * dzeta; }
 };
 
-JointGrid joint_grid(const BoundaryCircle& circle, const BurnGeometry& geometry, const Vector2d& m0, double n,
-                     double t, double j_0, double dv_min, const CircularOrbit& orbit, const ReturnWindow& window,
+JointGrid joint_grid(const BoundaryCircle& circle, const BurnGeometry& geometry, const Vector2d& m0, double n, double t,
+                     double j_0, double dv_min, const CircularOrbit& orbit, const ReturnWindow& window,
                      const PcRestitutionOptions& options) {
   JointGrid g;
   g.nulls = options.null_points;
@@ -366,8 +365,19 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
   for (std::size_t c = 0; c < minima.size() && c < static_cast<std::size_t>(options.refinements); ++c, ++refined) {
     const int k = minima[c].second / nulls, l = minima[c].second % nulls;
     const auto [t_1, t_2] = grid.times[static_cast<std::size_t>(minima[c].second)];
-    const JointRefinement ctx{&boundary,        &geometry, m0, n, t, k * dalpha, dalpha, grid.zeta_of(l), grid.dzeta,
-                              t_1,              t_2,       h,  1e6 * minima[c].first + 1.0,
+    const JointRefinement ctx{&boundary,
+                              &geometry,
+                              m0,
+                              n,
+                              t,
+                              k * dalpha,
+                              dalpha,
+                              grid.zeta_of(l),
+                              grid.dzeta,
+                              t_1,
+                              t_2,
+                              h,
+                              1e6 * minima[c].first + 1.0,
                               circle.radii[k]};
     const RefinedBurn r = refine(ctx, window, options.max_evaluations_per_refinement);
     if (!r.dv.allFinite()) continue;

@@ -16,9 +16,8 @@ std::string name_of(const Conjunction& c, std::size_t i) {
 
 }  // namespace
 
-SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunctions,
-                                         const std::vector<double>& hbr_m, const AvoidanceRequirement& requirement,
-                                         int manoeuvring_object) {
+SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunctions, const std::vector<double>& hbr_m,
+                                         const AvoidanceRequirement& requirement, int manoeuvring_object) {
   const std::size_t n = conjunctions.size();
   if (n == 0) throw invalid_argument("several conjunctions: none given");
   if (hbr_m.size() != n)

@@ -77,8 +77,8 @@ SweepRow compute_row(const SweepCase& c, const SweepSettings& settings, const Li
     // Results are checked as the avoidance is: a return window so short that the return
     // needs an impulse at or above the speed of light is not a physical request.
     if (!(row.restitution->dv_total_mps < speed_of_light_mps))
-      throw invalid_argument("the return window (restitution) is too short: at " +
-                             detail::format_value(t) + " s before TCA the return needs a total of " +
+      throw invalid_argument("the return window (restitution) is too short: at " + detail::format_value(t) +
+                             " s before TCA the return needs a total of " +
                              detail::format_value(row.restitution->dv_total_mps) +
                              " m/s, at or above the speed of light");
   }

@@ -53,8 +53,7 @@ constexpr double on_boundary_rel = 1e-10;
 
 }  // namespace
 
-TEST_CASE("a model that is not CW plugs into the exact, NLopt and several-conjunction planners",
-          "[avoidance][model]") {
+TEST_CASE("a model that is not CW plugs into the exact, NLopt and several-conjunction planners", "[avoidance][model]") {
   const Conjunction c = test::synthetic_conjunction(Vector3d(20, 0, 15), Vector3d(50, 400, 20), Vector3d(80, 900, 40));
   const auto req = AvoidanceRequirement::pc_at_most(1e-4);
   const AvoidanceProblem cw(c, 10.0, req, 1);
@@ -73,7 +72,8 @@ TEST_CASE("a model that is not CW plugs into the exact, NLopt and several-conjun
     REQUIRE(b.status == AvoidanceStatus::ok);
     REQUIRE(n.status == SolveStatus::ok);
     // The planners used the user's model: the miss after the burn is m0 + P B_user(t) dv ...
-    const Vector2d miss = user.miss_before_m() + user.plane_from_tca_rtn() * (other->position_from_impulse(t) * b.dv_rtn_mps);
+    const Vector2d miss =
+        user.miss_before_m() + user.plane_from_tca_rtn() * (other->position_from_impulse(t) * b.dv_rtn_mps);
     CHECK((miss - b.miss_after_m).norm() <= test::closed_form_rel * miss.norm());
     CHECK(test::close(user.pc(miss).pc, 1e-4, on_boundary_rel));
     // ... the independent NLopt multistart on the same model finds the same minimum ...
@@ -95,10 +95,12 @@ TEST_CASE("the default model is CW of the vis-viva orbit, and a CW model passed 
   const Conjunction c = test::synthetic_conjunction(Vector3d(20, 0, 15), Vector3d(50, 400, 20), Vector3d(80, 900, 40));
   const auto req = AvoidanceRequirement::pc_at_most(1e-4);
   const AvoidanceProblem by_default(c, 10.0, req, 1);
-  const AvoidanceProblem given(c, 10.0, req, 1, std::make_shared<const CwTransitionModel>(by_default.reference_orbit()));
+  const AvoidanceProblem given(c, 10.0, req, 1,
+                               std::make_shared<const CwTransitionModel>(by_default.reference_orbit()));
   for (double t : {600.0, 5 * 3600.0}) {
     CHECK(given.miss_from_impulse(t) == by_default.miss_from_impulse(t));
-    CHECK(ExactAvoidancePlanner(given).plan_at(t).dv_rtn_mps == ExactAvoidancePlanner(by_default).plan_at(t).dv_rtn_mps);
+    CHECK(ExactAvoidancePlanner(given).plan_at(t).dv_rtn_mps ==
+          ExactAvoidancePlanner(by_default).plan_at(t).dv_rtn_mps);
   }
   // The planner keeps its own copy: the problem it was built from may go away.
   std::unique_ptr<ExactAvoidancePlanner> planner;

@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "cavoid/avoidance/box_exit_criterion.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/relative/cw.hpp"
 #include "cavoid/relative/cw_transition_model.hpp"
 #include "tolerances.hpp"

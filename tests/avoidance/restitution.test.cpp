@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/avoidance/sweep.hpp"
 #include "impulsive/cw_burns_cvode.hpp"
 #include "tolerances.hpp"
 

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include "cavoid/avoidance/box_exit_criterion.hpp"
-#include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/impulsive/gavigan_cases.hpp"
 #include "cavoid/relative/cw.hpp"
 #include "cavoid/relative/cw_transition_model.hpp"
 #include "tolerances.hpp"

@@ -1,10 +1,10 @@
-#include "cavoid/relative/cw_transition_model.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"
 
 #include <catch2/catch.hpp>
 
 #include "cavoid/astro/conic.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 
 using namespace cavoid;
 

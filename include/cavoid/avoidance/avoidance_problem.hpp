@@ -33,7 +33,6 @@
 
 namespace cavoid {
 
-
 /// When a conjunction counts as avoided: Pc <= max_pc, or encounter-plane miss >= min_miss_m.
 struct AvoidanceRequirement {
   enum class Kind { max_pc, min_miss };

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/avoidance/tca_criterion.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 
 namespace cavoid {
 

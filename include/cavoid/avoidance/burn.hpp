@@ -43,9 +43,7 @@ auto best_burn_in(const Planner& planner, const BurnWindow& window, double step_
   detail::require_positive("burn-time step [s]", step_s);
   if (window.is_fixed()) return planner.plan_at(window.t_min_before_tca_s);
   const BurnTimeScan scan = burn_time_scan(window, step_s, period_s);
-  const auto score = [](const Burn& b) {
-    return b.usable() ? b.dv_norm_mps : std::numeric_limits<double>::infinity();
-  };
+  const auto score = [](const Burn& b) { return b.usable() ? b.dv_norm_mps : std::numeric_limits<double>::infinity(); };
   return best_over_burn_times(
       scan, [&](double t) { return planner.plan_at(t); }, score,
       [](const Burn& b) { return b.status == PlanStatus::not_needed; });

@@ -8,9 +8,9 @@
 /// (A = U Sigma V^T, full rank), reached by dv = V Sigma^-1 U^T (m - m0). If m0 is in S, the
 /// W-norm (W = U Sigma^-2 U^T) from m0 to any point outside S is at least that to the point
 /// where the segment crosses the boundary of S (S convex), so the minimum is over the
-/// boundary curve alone (the problem's AvoidanceBoundary, avoidance_boundary.hpp). S is star-shaped about 0 (log-concave and centrally symmetric, its
-/// maximum at 0), so in whitened coordinates w = L^-1 m (L L^T the covariance) the boundary
-/// is w = rho(alpha) (cos alpha, sin alpha) with rho the unique root of v along each ray, and
+/// boundary curve alone (the problem's AvoidanceBoundary, avoidance_boundary.hpp). S is star-shaped about 0
+/// (log-concave and centrally symmetric, its maximum at 0), so in whitened coordinates w = L^-1 m (L L^T the
+/// covariance) the boundary is w = rho(alpha) (cos alpha, sin alpha) with rho the unique root of v along each ray, and
 /// rho(alpha + pi) = rho(alpha). The minimum |dv| is min over alpha of
 /// c(alpha) = |Sigma^-1 U^T (L rho(alpha) u(alpha) - m0)|, a one-dimensional problem. The
 /// boundary is computed once per conjunction (it does not depend on t): rho and rho' at

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
-#include "cavoid/core/burn_window.hpp"
 #include "cavoid/avoidance/pc_manoeuvre.hpp"
+#include "cavoid/core/burn_window.hpp"
 
 namespace cavoid {
 

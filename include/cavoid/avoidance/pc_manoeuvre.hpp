@@ -12,8 +12,8 @@
 
 #include "cavoid/avoidance/avoidance_problem.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
-#include "cavoid/core/burn_window.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/core/burn_window.hpp"
 #include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 

@@ -36,6 +36,8 @@ inline const char* status_name(PlanStatus status) { return plan_status_name(stat
 inline const char* avoidance_status_name(PlanStatus status) { return plan_status_name(status); }
 
 /// The worse of two statuses for a plan made of parts (ok < not_needed < uncertified < failed).
-inline PlanStatus worse_status(PlanStatus a, PlanStatus b) { return static_cast<int>(a) >= static_cast<int>(b) ? a : b; }
+inline PlanStatus worse_status(PlanStatus a, PlanStatus b) {
+  return static_cast<int>(a) >= static_cast<int>(b) ? a : b;
+}
 
 }  // namespace cavoid

@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/impulsive/proximity_box.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/core/eigen_types.hpp"
 #include "cavoid/core/errors.hpp"
-#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/relative/cw_rendezvous.hpp"
 
 namespace cavoid {

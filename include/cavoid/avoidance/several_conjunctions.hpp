@@ -27,8 +27,7 @@ struct SeveralConjunctions {
 /// naming the conjunction by its `source` (else its position): an empty list, mismatched
 /// sizes, a TCA that does not parse, a bad problem (AvoidanceProblem), or a manoeuvring
 /// object whose designator differs between conjunctions (the burn must be of one object).
-SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunctions,
-                                         const std::vector<double>& hbr_m, const AvoidanceRequirement& requirement,
-                                         int manoeuvring_object);
+SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunctions, const std::vector<double>& hbr_m,
+                                         const AvoidanceRequirement& requirement, int manoeuvring_object);
 
 }  // namespace cavoid

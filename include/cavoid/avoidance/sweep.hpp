@@ -14,13 +14,13 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/impulsive/proximity_box.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/core/burn_time_grid.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
-#include "cavoid/avoidance/nlopt_planner.hpp"
-#include "cavoid/avoidance/restitution.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 
 namespace cavoid {

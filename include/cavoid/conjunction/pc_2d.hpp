@@ -28,7 +28,6 @@
 
 namespace cavoid {
 
-
 struct Pc2dOptions {
   /// Relative accuracy requested of Pc: on the change between the last two trapezoid levels,
   /// or on the Gauss-Kronrod error estimate |K15 - G7|; for these analytic integrands both

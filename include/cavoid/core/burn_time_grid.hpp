@@ -30,8 +30,8 @@ class BurnTimeGrid {
     const double from = window.t_max_before_tca_s;
     if (!window.is_fixed() && step_s < 8.0 * 2.220446049250313e-16 * from)
       throw invalid_argument("step_s = " + format_shortest(step_s) +
-                             " s is too small to separate burn times near t_max_before_tca_s = " + format_shortest(from) +
-                             " s in double precision (consecutive times would be equal)");
+                             " s is too small to separate burn times near t_max_before_tca_s = " +
+                             format_shortest(from) + " s in double precision (consecutive times would be equal)");
     const double n = count(window, step_s);
     if (!(n <= static_cast<double>(constants::max_rows)))
       throw invalid_argument("step_s = " + format_shortest(step_s) + " s over the window (" + format_shortest(from) +

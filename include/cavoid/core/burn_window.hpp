@@ -58,7 +58,8 @@ inline BurnTimeScan burn_time_scan(const BurnWindow& window, double step_s, doub
   if (!(wanted <= max_grid_points))
     throw invalid_argument("step_s = " + detail::format_value(step_s) + " s over a window of " +
                            detail::format_value(window.length_s()) + " s implies " + detail::format_value(wanted) +
-                           " burn times to scan, more than the limit of " + std::to_string(constants::max_rows) + " rows");
+                           " burn times to scan, more than the limit of " + std::to_string(constants::max_rows) +
+                           " rows");
   return {window, std::max(1L, static_cast<long>(wanted))};
 }
 

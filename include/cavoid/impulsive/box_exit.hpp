@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/numerics/roots.hpp"
 #include "cavoid/relative/cw.hpp"
 
@@ -73,8 +73,9 @@ inline void check_box_exit_inputs(double n_radps, double t_before_tca_s, const P
   require_positive("mean motion n [rad/s]", n_radps);
   require_positive("t_before_tca_s", t_before_tca_s);
   if (!(n_radps * t_before_tca_s <= max_burn_phase_rad))
-    throw invalid_argument("t_before_tca_s = " + format_shortest(t_before_tca_s) + " s is invalid: the orbit phase n t = " +
-                           format_shortest(n_radps * t_before_tca_s) + " rad exceeds " + format_shortest(max_burn_phase_rad) +
+    throw invalid_argument("t_before_tca_s = " + format_shortest(t_before_tca_s) +
+                           " s is invalid: the orbit phase n t = " + format_shortest(n_radps * t_before_tca_s) +
+                           " rad exceeds " + format_shortest(max_burn_phase_rad) +
                            " rad, beyond which n t loses its precision (see max_burn_phase_rad)");
   box.validate();
 }
@@ -102,7 +103,8 @@ inline void check_box_exit_result(const BoxExitManoeuvre<double>& m, double t_be
     throw invalid_argument("t_before_tca_s = " + format_shortest(t_before_tca_s) +
                            " s: the box-exit impulse or its time derivative overflows double precision for this "
                            "box and orbit (dv = " +
-                           format_shortest(m.dv_norm_mps) + " m/s, d dv/dt = " + format_shortest(m.ddv_dt_mps_per_s) + " m/s per s)");
+                           format_shortest(m.dv_norm_mps) + " m/s, d dv/dt = " + format_shortest(m.ddv_dt_mps_per_s) +
+                           " m/s per s)");
 }
 }  // namespace detail
 

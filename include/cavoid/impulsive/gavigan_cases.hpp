@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
-#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/eigen_types.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 
 namespace cavoid {
 
