@@ -2,7 +2,7 @@
 # under src/<area>/ may include cavoid headers only from the areas its own area depends on.
 #
 #   core <- numerics <- astro <- relative <- impulsive   (the memo's kernels: box exit, propellant)
-#   core, numerics <- conjunction                        (conjunction data and probability only)
+#   core, numerics, astro <- conjunction                 (conjunction data and probability only)
 #   conjunction, impulsive, relative <- avoidance        (problem, criteria, planners, sweeps)
 #   electrostatic <- astro, numerics, core
 #   io <- any area (the CLIs' CSV schemas); no other area includes io
@@ -18,7 +18,7 @@ set(allowed_core core)
 set(allowed_numerics core numerics)
 set(allowed_astro core numerics astro)
 set(allowed_relative core numerics astro relative)
-set(allowed_conjunction core numerics conjunction)
+set(allowed_conjunction core numerics astro conjunction)
 set(allowed_impulsive core numerics astro relative impulsive)
 set(allowed_avoidance core numerics astro relative conjunction impulsive avoidance)
 set(allowed_electrostatic core numerics astro electrostatic)
