@@ -97,7 +97,7 @@ struct Options {
 
 [[noreturn]] void bad(const std::string& message) { throw cavoid::invalid_argument(message); }
 
-/// Option combinations that would silently ignore an option (class 9 of issue 8).
+/// Option combinations that would silently ignore an option.
 void check_combinations(const Inputs& in, const Options& o) {
   if (in.regime == "both" && (o.altitude->count() > 0 || o.box->count() > 0))
     bad(std::string(o.altitude->count() > 0 ? "--altitude-km " + o.altitude->results().back()
@@ -169,7 +169,7 @@ std::vector<cavoid::SweepCase> build_cases(const Inputs& in, const Options& o) {
   return cases;
 }
 
-/// Refuses up front a request beyond cavoid::max_sweep_points rows in all (issue 8, class 2).
+/// Refuses up front a request beyond cavoid::max_sweep_points rows in all.
 void check_row_limit(const Inputs& in, const Options& o, std::size_t regimes) {
   const double per_regime = cavoid::BurnTimeGrid::count({in.to_h * 3600.0, in.from_h * 3600.0}, in.settings.step_s);
   const double rows = per_regime * static_cast<double>(regimes);

@@ -94,7 +94,7 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(from_h_overflow 2 "'1e999' is too large for a double" --from-h 1e999)
   cavoid_cli_test(step_trailing_junk 2 "'60s' is not a number" --step-s 60s)
   cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
-  # Issue 8, class 2: a request beyond the documented row limit is refused before any work.
+  # A request beyond the documented row limit is refused before any work.
   cavoid_cli_test(row_limit 2 "implies 99623078 burn times x 1 regime(s) = 99623078 rows, more than the limit of 10000000"
     --step-s 0.0026 --method closed --regime leo)
   cavoid_cli_test(row_limit_counts_regimes 2 "implies 5180401 burn times x 2 regime(s) = 10360802 rows" --step-s 0.05
@@ -138,7 +138,7 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(seed_with_closed 2 "--seed 3 applies only to NLopt, but --method is closed" --method closed --seed 3)
   cavoid_cli_test(help_limits 0 "at most 10000000 rows in all" --help)
   cavoid_cli_test(help_exit_4 0 "4 when, with NLopt, no burn time can leave the box" --help)
-  # Restitution (issue 12): columns, the joint optimum, bad windows, the grid limit.
+  # Restitution: columns, the joint optimum, bad windows, the grid limit.
   set(restitution_geo --regime geo --from-h 2 --to-h 1 --step-s 1800 --method closed --quiet --out -)
   cavoid_cli_test(restitution_faster_than_light 2 "at or above the speed of light" --regime leo --method closed --step-s 3600 --restitution-after-h 0 --restitution-within-h 1e-9 --out r.csv)
   cavoid_cli_test(restitution_columns 0
@@ -171,7 +171,7 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(restitution_singular_window_length 0 ",ok"
     --regime leo --from-h 1 --to-h 1 --method closed --restitution-after-h 0 --restitution-within-h 1.6812259990452816 --quiet --out -)
 
-  # Where --out writes (issue 8, class 1): devices, FIFOs, links, modes, long names, signals.
+  # Where --out writes: devices, FIFOs, links, modes, long names, signals.
   find_program(CAVOID_BASH bash)
   if(CAVOID_BASH)
     foreach(output_case IN ITEMS dev_null dev_full fifo stdout_link stdout_dash symlink mode_kept owner_kept hard_link
@@ -242,7 +242,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(missing_file 2 "nonexistent.cdm" pc nonexistent.cdm --out pc.csv)
   cdm_cli_test(unknown_thruster 2 "warp" plan ${cdm_real} --thruster warp --out plan.csv)
   cdm_cli_test(unwritable_output 1 "cannot open" pc ${cdm_real} --out /nonexistent-dir/x.csv)
-  # ---- cavoid-cdm plan with the return to the reference (issue 12) ----
+  # ---- cavoid-cdm plan with the return to the reference ----
   function(cdm_cli_csv_test name nonempty value_column column_value)
     add_test(NAME cli.cavoid-cdm.${name}
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-cdm> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-cdm/${name}
@@ -330,7 +330,7 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(plan_robust_nan 2 "'nan' is not a number" plan --robust-debye-m nan,10 --out plan.csv)
   charge_cli_test(plan_robust_one_length 2 "two lengths" plan --robust-debye-m 30 --out plan.csv)
   charge_cli_test(rs_not_below_ro 2 "must be < r_o" plan --r-s-m 15 --out plan.csv)
-  # Valid input without a schedule: exit 4 (issue 8, item 4; these were exit 2 before).
+  # Valid input without a schedule: exit 4 (not 2: the input is valid).
   charge_cli_test(mu_too_small 4 "below the minimum |mu_I,c| = 0.00214285" plan --mu-I-m3ps2 -0.001 --out plan.csv)
   charge_cli_test(receding 4 "never reaches r_o" plan --v2-mps -0.02,0,0 --out plan.csv)
   charge_cli_test(no_threat 4 "no collision to avoid" plan --r2-m -16,7.5,0 --out plan.csv)
@@ -348,7 +348,7 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(sweep_bad_gamma 2 "gamma = 0.5" sweep --gamma 0.5 --out sweep.csv)
   charge_cli_test(sweep_d_beyond_threat 2 "d_max_m = 6" sweep --kind d --to 6 --out sweep.csv)
   charge_cli_test(sweep_mu_below_minimum 2 "below the minimum" sweep --from 1e-6 --out sweep.csv)
-  # Issue 8 for cavoid-charge. Class 2: rows refused up front beyond the documented limit.
+  # cavoid-charge: rows refused up front beyond the documented limit.
   charge_cli_test(simulate_row_limit 2 "--sample-s 1e-09 implies 370487578037" simulate --sample-s 1e-9 --out sim.csv)
   charge_cli_test(sweep_d_row_limit 2 "above the limit of 1e+07 rows" sweep --kind d --points 1000000 --out sweep.csv)
   # Class 4: no schedule is exit 4 with the paper's condition; sweeps carry a status column.

@@ -2,7 +2,10 @@
 // Named tolerances of the test suite, each with where it comes from.
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 namespace cavoid::test {
 
@@ -27,5 +30,28 @@ inline constexpr double closed_form_rel = 1e-12;
 inline bool close(double a, double b, double rel, double abs = 0.0) {
   return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + abs;
 }
+
+/// CHECK_THAT(actual, test::IsClose(expected, rel, abs)): close() as a Catch matcher, so a
+/// failure prints both sides, their difference and the allowed margin.
+class IsClose : public Catch::MatcherBase<double> {
+ public:
+  IsClose(double expected, double rel, double abs = 0.0) : expected_(expected), rel_(rel), abs_(abs) {}
+  bool match(const double& actual) const override {
+    actual_ = actual;
+    return close(actual, expected_, rel_, abs_);
+  }
+  std::string describe() const override {
+    std::ostringstream out;
+    out.precision(17);
+    out << "is close to " << expected_ << " (difference " << std::abs(actual_ - expected_) << ", allowed "
+        << rel_ * std::max(std::abs(actual_), std::abs(expected_)) + abs_ << " = " << rel_ << " relative + " << abs_
+        << " absolute)";
+    return out.str();
+  }
+
+ private:
+  double expected_, rel_, abs_;
+  mutable double actual_ = 0.0;
+};
 
 }  // namespace cavoid::test

@@ -1,4 +1,4 @@
-"""The README's Python example runs as written from the repository root (issue 16): the
+"""The README's Python example runs as written from the repository root: the
 ```python block of README.md is executed with the current directory at the root of the
 checkout, against the installed cavoid package, and its first printed value is the Pc the
 README's comment states."""

@@ -51,6 +51,10 @@ NloptOptions many_starts() {
 /// that margin plus the Pc kernel's own 1e-12 relative accuracy, a factor 10 above both.
 constexpr double on_boundary_rel = 1e-10;
 
+/// A 10 % larger orbit changes n by 13 %, and with it the minimum |dv| by percents: far more
+/// than this, so agreement to it would mean the user's model was ignored.
+constexpr double different_model_rel = 1e-3;
+
 }  // namespace
 
 TEST_CASE("a model that is not CW plugs into the exact, NLopt and several-conjunction planners", "[avoidance][model]") {
@@ -75,11 +79,11 @@ TEST_CASE("a model that is not CW plugs into the exact, NLopt and several-conjun
     const Vector2d miss =
         user.miss_before_m() + user.plane_from_tca_rtn() * (other->position_from_impulse(t) * b.dv_rtn_mps);
     CHECK((miss - b.miss_after_m).norm() <= test::closed_form_rel * miss.norm());
-    CHECK(test::close(user.pc(miss).pc, 1e-4, on_boundary_rel));
+    CHECK_THAT(user.pc(miss).pc, test::IsClose(1e-4, on_boundary_rel));
     // ... the independent NLopt multistart on the same model finds the same minimum ...
-    CHECK(test::close(n.dv_norm_mps, b.dv_norm_mps, test::nlopt_vs_exact_rel));
+    CHECK_THAT(n.dv_norm_mps, test::IsClose(b.dv_norm_mps, test::nlopt_vs_exact_rel));
     // ... and it is not the CW problem's answer (so the model was not ignored).
-    CHECK_FALSE(test::close(b_cw.dv_norm_mps, b.dv_norm_mps, 1e-3));
+    CHECK_THAT(b_cw.dv_norm_mps, !test::IsClose(b.dv_norm_mps, different_model_rel));
   }
   // Several conjunctions: one problem is enough to see the model used (the single-conjunction
   // minimum is the several-conjunction one, certified global).
@@ -87,7 +91,7 @@ TEST_CASE("a model that is not CW plugs into the exact, NLopt and several-conjun
   const MultiAvoidanceBurn m = multi.plan_at(3 * 3600.0);
   REQUIRE(m.status == AvoidanceStatus::ok);
   CHECK(m.certified_global);
-  CHECK(test::close(m.dv_norm_mps, exact.plan_at(3 * 3600.0).dv_norm_mps, test::closed_form_rel));
+  CHECK_THAT(m.dv_norm_mps, test::IsClose(exact.plan_at(3 * 3600.0).dv_norm_mps, test::closed_form_rel));
 }
 
 TEST_CASE("the default model is CW of the vis-viva orbit, and a CW model passed in gives the same burns",

@@ -23,6 +23,26 @@ namespace {
 /// leaves room for the golden section's sqrt(eps) bracket on a quadratic minimum.
 constexpr double brute_boundary_rel = 1e-9;
 
+/// The burn lands at ln(Pc / max_pc) = -1e-12 (the boundary margin), and the Pc kernel is
+/// accurate to ~1e-12 relative: 1e-9 leaves three orders of margin.
+constexpr double on_threshold_rel = 1e-9;
+/// The certified minimum is below any boundary point up to its certificate gap (1e-7) at
+/// worst; in these cases the branch and bound closes to rounding, so 1e-12.
+constexpr double certified_below_rel = 1e-12;
+/// The miss requirement lands at |m| = min_miss e^margin, margin 1e-12, plus rounding.
+constexpr double miss_margin_rel = 1e-11;
+/// Just off a whole period (t (1 + 1e-7)) the rank-2 minimum is within O(1e-7 / ratio of
+/// singular values) of the rank-1 one: 1e-5 bounds it.
+constexpr double continuity_rel = 1e-5;
+/// 96 against 384 boundary angles: the branch and bound refines the 96-angle table to the
+/// same certified minimum, to well below its 1e-7 certificate gap.
+constexpr double resolution_rel = 1e-9;
+/// Positions of ~7e6 m rounded at 1e-9 m against misses of hundreds of metres, through Pc.
+constexpr double moved_miss_rel = 1e-6;
+/// Recomputing the conjunction from the moved state turns the object's RTN frame (and its
+/// covariance) by |dr| / |r| ~ 4e-4 rad at 5 h: Pc moves by ~1e-3, what the model neglects.
+constexpr double turned_covariance_rel = 5e-3;
+
 double brute_min_dv(const AvoidanceProblem& p, double t) {
   const Matrix23d a = p.miss_from_impulse(t);
   const Eigen::JacobiSVD<Matrix23d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -70,8 +90,8 @@ TEST_CASE("exact minimum-dv burn: on the Pc boundary, and no boundary point is c
                      << ", Pc after " << b.pc_after);
       REQUIRE(b.status == AvoidanceStatus::ok);
       CHECK(b.pc_after <= 1e-4);
-      CHECK_THAT(b.pc_after, WithinRel(1e-4, 1e-9));
-      CHECK(b.dv_norm_mps <= brute * (1 + 1e-12));
+      CHECK_THAT(b.pc_after, WithinRel(1e-4, on_threshold_rel));
+      CHECK(b.dv_norm_mps <= brute * (1 + certified_below_rel));
       CHECK_THAT(b.dv_norm_mps, WithinRel(brute, brute_boundary_rel));
     }
   }
@@ -85,7 +105,7 @@ TEST_CASE("exact minimum-dv burn for a minimum miss distance", "[conjunction][av
     const AvoidanceBurn b = planner.plan_at(t);
     INFO(b.message);
     REQUIRE(b.status == AvoidanceStatus::ok);
-    CHECK_THAT(b.miss_after_m.norm(), WithinRel(500.0, 1e-11));
+    CHECK_THAT(b.miss_after_m.norm(), WithinRel(500.0, miss_margin_rel));
     CHECK_THAT(b.dv_norm_mps, WithinRel(brute_min_dv(p, t), brute_boundary_rel));
   }
 }
@@ -106,10 +126,10 @@ TEST_CASE("no burn when the requirement already holds; rank-1 burn times work", 
   const AvoidanceBurn at_period = planner.plan_at(period);
   INFO(at_period.message);
   REQUIRE(at_period.status == AvoidanceStatus::ok);
-  CHECK_THAT(at_period.pc_after, WithinRel(1e-4, 1e-9));
+  CHECK_THAT(at_period.pc_after, WithinRel(1e-4, on_threshold_rel));
   // Just off the period the rank-2 answer must approach it (continuity of the minimum).
   const AvoidanceBurn near = planner.plan_at(period * (1 + 1e-7));
-  CHECK_THAT(near.dv_norm_mps, WithinRel(at_period.dv_norm_mps, 1e-5));
+  CHECK_THAT(near.dv_norm_mps, WithinRel(at_period.dv_norm_mps, continuity_rel));
 }
 
 TEST_CASE("the boundary grid resolves a very anisotropic covariance", "[conjunction][avoidance]") {
@@ -125,7 +145,7 @@ TEST_CASE("the boundary grid resolves a very anisotropic covariance", "[conjunct
     const AvoidanceBurn a = coarse_planner.plan_at(t), b = fine_planner.plan_at(t);
     INFO(a.message << " / " << b.message);
     REQUIRE(a.status == AvoidanceStatus::ok);
-    CHECK_THAT(a.dv_norm_mps, WithinRel(b.dv_norm_mps, 1e-9));
+    CHECK_THAT(a.dv_norm_mps, WithinRel(b.dv_norm_mps, resolution_rel));
   }
 }
 
@@ -163,12 +183,12 @@ TEST_CASE("the burn's effect matches moving the manoeuvring object in the conjun
       INFO("object " << object << ", t = " << t << ": planner miss " << b.miss_after_m.transpose() << ", moved "
                      << miss.transpose());
       // Rounding of positions ~7e6 m: 1e-9 m relative to misses of hundreds of metres.
-      CHECK((miss - b.miss_after_m).norm() <= 1e-6 * b.miss_after_m.norm());
-      CHECK_THAT(p.pc(miss).pc, WithinRel(b.pc_after, 1e-6));
+      CHECK((miss - b.miss_after_m).norm() <= moved_miss_rel * b.miss_after_m.norm());
+      CHECK_THAT(p.pc(miss).pc, WithinRel(b.pc_after, moved_miss_rel));
       // Recomputing everything from the moved conjunction also re-derives the object's RTN
       // frame (rotated by |dr| / |r| ~ 4e-4 rad at 5 h), which turns its covariance: Pc then
       // moves by ~1e-3, the size of what the fixed-covariance model neglects.
-      CHECK_THAT(conjunction_pc(moved, 10.0).pc.pc, WithinRel(b.pc_after, 5e-3));
+      CHECK_THAT(conjunction_pc(moved, 10.0).pc.pc, WithinRel(b.pc_after, turned_covariance_rel));
     }
   }
 }

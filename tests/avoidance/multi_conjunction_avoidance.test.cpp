@@ -13,6 +13,14 @@
 #include "conjunction/synthetic_conjunction.hpp"
 
 using namespace cavoid;
+
+namespace {
+/// The burn lands at ln(Pc / max_pc) = -1e-12 (the boundary margin), and the Pc kernel is
+/// accurate to ~1e-12 relative: 1e-9 leaves three orders of margin.
+constexpr double on_threshold_rel = 1e-9;
+/// No feasible burn is below the certified single-conjunction minimum but by rounding.
+constexpr double certified_below_rel = 1e-12;
+}  // namespace
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -227,8 +235,8 @@ TEST_CASE("several conjunctions: one conjunction is the single-conjunction plann
     CHECK(a.dv_norm_mps == s.dv_norm_mps);
     CHECK(b.status == AvoidanceStatus::ok);
     CHECK_THAT(b.dv_norm_mps, WithinRel(s.dv_norm_mps, grid_vs_single_rel));
-    CHECK(b.dv_norm_mps >= s.dv_norm_mps * (1 - 1e-12));  // the single minimum is certified
-    CHECK_THAT(b.conjunctions[0].pc_after, WithinRel(1e-4, 1e-9));
+    CHECK(b.dv_norm_mps >= s.dv_norm_mps * (1 - certified_below_rel));  // the single minimum is certified
+    CHECK_THAT(b.conjunctions[0].pc_after, WithinRel(1e-4, on_threshold_rel));
   }
 }
 

@@ -19,6 +19,9 @@ NloptOptions with_starts(int fixed, int per_burn_time) {
   return o;
 }
 const NloptOptions many_starts = with_starts(16, 4);
+/// NLopt's impulse agrees with the exact one to its 1e-6 cost tolerance; the direction of a
+/// minimum is determined to about the square root of that in a flat valley: 1e-3.
+constexpr double same_direction_rel = 1e-3;
 }  // namespace
 
 TEST_CASE("exact Pc-sized burn agrees with NLopt on the PcCriterion", "[impulsive][avoidance][nlopt]") {
@@ -35,9 +38,9 @@ TEST_CASE("exact Pc-sized burn agrees with NLopt on the PcCriterion", "[impulsiv
                        << n.dv_norm_mps << " (" << n.message << ")");
         REQUIRE(e.status == AvoidanceStatus::ok);
         REQUIRE(n.status == SolveStatus::ok);
-        CHECK(test::close(n.dv_norm_mps, e.dv_norm_mps, test::nlopt_vs_exact_rel));
+        CHECK_THAT(n.dv_norm_mps, test::IsClose(e.dv_norm_mps, test::nlopt_vs_exact_rel));
         // Same direction too (the minimum is unique here).
-        CHECK((n.dv_mps - e.dv_rtn_mps).norm() <= 1e-3 * e.dv_norm_mps);
+        CHECK((n.dv_mps - e.dv_rtn_mps).norm() <= same_direction_rel * e.dv_norm_mps);
       }
     }
   }
@@ -52,7 +55,7 @@ TEST_CASE("exact best burn time in a window agrees with NLopt over the window", 
   INFO("exact " << e.dv_norm_mps << " at " << e.t_before_tca_s << " s; nlopt " << n.dv_norm_mps << " at "
                 << n.t_before_tca_s << " s (" << n.message << ")");
   REQUIRE(n.status == SolveStatus::ok);
-  CHECK(test::close(n.dv_norm_mps, e.dv_norm_mps, test::nlopt_vs_exact_rel));
+  CHECK_THAT(n.dv_norm_mps, test::IsClose(e.dv_norm_mps, test::nlopt_vs_exact_rel));
 }
 
 TEST_CASE("sweep rows go from the earliest burn to the latest, with propellant", "[impulsive][avoidance]") {
@@ -66,7 +69,8 @@ TEST_CASE("sweep rows go from the earliest burn to the latest, with propellant",
   CHECK(rows.front().burn.t_before_tca_s == 7200);
   CHECK(rows.back().burn.t_before_tca_s == 3600);
   REQUIRE(rows[0].propellant_kg);
-  CHECK(test::close(*rows[0].propellant_kg, prop.propellant_kg(rows[0].burn.dv_norm_mps), 1e-15));
+  CHECK_THAT(*rows[0].propellant_kg,
+             test::IsClose(prop.propellant_kg(rows[0].burn.dv_norm_mps), test::closed_form_rel));
   rows.clear();
   sweep_avoidance(planner, BurnWindow::at(6 * 3600.0), 60, std::nullopt,
                   [&](const AvoidanceSweepRow& r) { rows.push_back(r); });

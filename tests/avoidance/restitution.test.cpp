@@ -106,7 +106,7 @@ TEST_CASE("the return search matches a grid eight times denser", "[impulsive][re
         CHECK(opt.manoeuvre.t_2_after_tca_s > opt.manoeuvre.t_1_after_tca_s);
         // The reported burns are the closed-form return at the reported times.
         const CwReturn again = cw_return(orbit, x_tca, opt.manoeuvre.t_1_after_tca_s, opt.manoeuvre.t_2_after_tca_s);
-        CHECK(test::close(again.dv_total_mps, opt.manoeuvre.dv_total_mps, test::closed_form_rel));
+        CHECK_THAT(again.dv_total_mps, test::IsClose(opt.manoeuvre.dv_total_mps, test::closed_form_rel));
       }
     }
   }
@@ -125,8 +125,9 @@ TEST_CASE("the joint optimum never costs more than avoidance-only plus its retur
         CHECK(joint.dv_total_mps <= alone.dv_total_mps);
         CHECK(joint.dv_avoid_norm_mps >= alone.dv_avoid_norm_mps * (1 - test::closed_form_rel));
         CHECK(preset.box.is_outside(joint.r_tca_m, test::closed_form_rel));
-        CHECK(test::close(joint.dv_total_mps, joint.dv_avoid_norm_mps + joint.return_optimum.manoeuvre.dv_total_mps,
-                          test::closed_form_rel));
+        CHECK_THAT(joint.dv_total_mps,
+                   test::IsClose(joint.dv_avoid_norm_mps + joint.return_optimum.manoeuvre.dv_total_mps,
+                                 test::closed_form_rel));
       }
     }
   }

@@ -115,7 +115,7 @@ TEST_CASE("the gradient of ln Pc matches central differences", "[conjunction][pc
       e(i) = step;
       const double fd = (kernel(c.miss_m + e).log_pc - kernel(c.miss_m - e).log_pc) / (2 * step);
       INFO(c.what << ", component " << i << ": analytic " << r.grad_log_pc(i) << ", finite difference " << fd);
-      CHECK(test::close(r.grad_log_pc(i), fd, fd_rel, quadrature_abs / step));
+      CHECK_THAT(r.grad_log_pc(i), test::IsClose(fd, fd_rel, quadrature_abs / step));
     }
   }
 }

@@ -77,7 +77,7 @@ TEST_CASE("Fig. 8 sweep: |Q_II| > Q_I occurs only for d > d*", "[charge][sweep]"
 }
 
 TEST_CASE("sweeps give one point per value asked, infeasible ones with their status", "[charge][sweep]") {
-  // Issue 8 classes 4 and 7. The apoapsis branch of the Fig. 10 case has no schedule for a
+  // The apoapsis branch of the Fig. 10 case has no schedule for a
   // strong Phase I (no root of r_p,II = gamma r_s with an elliptic Phase II).
   const ScheduleRequest apoapsis = wang_schaub::eq64_request(-0.01, ScheduleBranch::apoapsis);
   const double mu_c = std::abs(circular_mu_I(find_trigger_point(eq67.relative(), 15.0).at_A, 7.0));

@@ -225,7 +225,7 @@ TEST_CASE("J1 and J2 are Eq. (66) for a planned schedule, and the three-phase fo
   }
 }
 
-TEST_CASE("issue 8 class 3: the t_B search converges where a fixed 1e-10 m tolerance failed", "[charge][schedule]") {
+TEST_CASE("the t_B search converges where a fixed 1e-10 m tolerance failed", "[charge][schedule]") {
   // mu_I = -100 (Eq. 65 otherwise): the bracket on t_B closes to adjacent doubles with
   // |r_p,II - gamma r_s| = 1.15e-10 m, above the former absolute 1e-10 m.
   const ChargeSchedule s = plan_three_phase(eq65, pair50, request(-100));

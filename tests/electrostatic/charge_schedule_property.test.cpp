@@ -1,5 +1,5 @@
 // Property test of the three-phase planner over a seeded random family of geometries and
-// scales (issue 8, class 3): every case either plans, reaching gamma r_s, or is proven to
+// scales: every case either plans, reaching gamma r_s, or is proven to
 // have no schedule.
 #include <algorithm>
 #include <catch2/catch.hpp>

@@ -140,7 +140,7 @@ TEST_CASE("Debye compensation restores r_min and the exit direction at a charge 
 }
 
 TEST_CASE("a fully screened flight is a straight line, and cannot be compensated", "[charge][cvode][debye]") {
-  // Issue 8 class 6: at lambda_d = 1e-17 m the check reported r_min = 7 m and the
+  // At lambda_d = 1e-17 m the check once reported r_min = 7 m and the
   // compensation returned the ideal schedule as compensated.
   const ChargeSchedule s = plan(-0.01);
   const SimulationResult r = simulate_schedule(s, 1e-17);

@@ -53,7 +53,7 @@ TEST_CASE("sphere potential and equal charge split", "[coulomb]") {
 }
 
 TEST_CASE("Eq. (6) neither overflows nor underflows for extreme masses", "[coulomb][errors]") {
-  // Issue 8 class 5: (m1 + m2) / (m1 m2) overflowed to nan for 1e300 kg craft.
+  // (m1 + m2) / (m1 m2) once overflowed to nan for 1e300 kg craft.
   const ChargedPair heavy{1e300, 1e300};
   const double q = heavy.charge_product_from_mu(-0.01);
   INFO("Q = " << q);
@@ -66,7 +66,7 @@ TEST_CASE("Eq. (6) neither overflows nor underflows for extreme masses", "[coulo
 }
 
 TEST_CASE("tiny Debye lengths screen the force completely, never read as no shielding", "[coulomb][debye]") {
-  // Issue 8 class 6: for lambda_d <= 1e-16 m the shielding term underflowed or cancelled.
+  // For lambda_d <= 1e-16 m the shielding term once underflowed or cancelled.
   for (double lambda : {1e-17, 1e-100, 1e-310}) {
     INFO("lambda_d = " << lambda);
     CHECK(debye_factor(7.0, lambda) == 0.0);  // not NaN ((1 + inf) * 0) nor 1

@@ -57,9 +57,9 @@ TEST_CASE("the closed-form impulse reaches its face exactly", "[box_exit]") {
       const Vector3d r = cw_phi_rv(n, t) * m.dv_mps;
       const int axis = static_cast<int>(m.exit_axis);
       INFO(c.name << " t = " << t);
-      CHECK(test::close(r(axis), c.box.half_size_m(axis), test::closed_form_rel));
+      CHECK_THAT(r(axis), test::IsClose(c.box.half_size_m(axis), test::closed_form_rel));
       CHECK(c.box.is_outside(r, test::closed_form_rel));
-      CHECK(test::close(m.dv_mps.norm(), m.dv_norm_mps, test::closed_form_rel));
+      CHECK_THAT(m.dv_mps.norm(), test::IsClose(m.dv_norm_mps, test::closed_form_rel));
     }
   }
 }
@@ -97,7 +97,7 @@ TEST_CASE("ddv_dt is the derivative of dv_min with respect to the burn time", "[
           (box_exit_min_dv(c.orbit, t + h, c.box).dv_norm_mps - box_exit_min_dv(c.orbit, t - h, c.box).dv_norm_mps) /
           (2 * h);
       INFO(c.name << " t = " << t << ": analytic " << m.ddv_dt_mps_per_s << ", finite difference " << fd);
-      CHECK(test::close(m.ddv_dt_mps_per_s, fd, finite_difference_rel, finite_difference_abs_per_dv * m.dv_norm_mps));
+      CHECK_THAT(m.ddv_dt_mps_per_s, test::IsClose(fd, finite_difference_rel, finite_difference_abs_per_dv * m.dv_norm_mps));
     }
   }
 }
@@ -109,7 +109,7 @@ TEST_CASE("Eq. (6) is the in-track-only impulse - never cheaper than the optimum
     for (double hours = 0.05; hours <= 72.0; hours += 0.37) {
       const double t = hours * 3600.0;
       const double theory = intrack_theory_dv_mps(n, t, y_p);
-      CHECK(test::close(theory, y_p / std::abs(cw_phi_rv(n, t)(1, 1)), test::closed_form_rel));
+      CHECK_THAT(theory, test::IsClose(y_p / std::abs(cw_phi_rv(n, t)(1, 1)), test::closed_form_rel));
       CHECK(theory >= box_exit_min_dv(c.orbit, t, c.box).dv_norm_mps * (1.0 - test::closed_form_rel));
     }
   }

@@ -18,9 +18,9 @@ TEST_CASE("the two forms of the rocket equation agree: m_0 = m_f + m_p (Eq. 8)",
     for (double ve : {110.0, 2982.24, 29430.0}) {
       const double m_f = final_mass_kg;
       const double m_p = propellant_from_final_mass_kg(dv, ve, m_f);
-      CHECK(test::close(propellant_from_initial_mass_kg(dv, ve, m_f + m_p), m_p, test::closed_form_rel));
+      CHECK_THAT(propellant_from_initial_mass_kg(dv, ve, m_f + m_p), test::IsClose(m_p, test::closed_form_rel));
       // Eq. (7): dv = v_e ln(m_0 / m_f)
-      CHECK(test::close(ve * std::log1p(m_p / m_f), dv, test::closed_form_rel));
+      CHECK_THAT(ve * std::log1p(m_p / m_f), test::IsClose(dv, test::closed_form_rel));
     }
   }
 }
