@@ -34,7 +34,7 @@ struct Inputs {
   double r_o_m = cavoid::wang_schaub::eq64_request().r_o_m, r_s_m = cavoid::wang_schaub::eq64_request().r_s_m;
   double gamma = cavoid::wang_schaub::eq64_request().gamma;
   double mu_I = cavoid::wang_schaub::eq64_request().mu_I_m3ps2;
-  std::string optimize;  // "", "j1", "j2"
+  std::string optimise;  // "", "j1", "j2"
   std::string branch = "periapsis";
   std::optional<double> debye_m;
   bool compensate = false;
@@ -101,7 +101,8 @@ void add_schedule_options(CLI::App& app, Inputs& in) {
   auto* mu = app.add_option("--mu-I-m3ps2", in.mu_I, "Phase I parameter mu_I < 0 [m^3/s^2] (Eq. 6)")
                  ->check(finite_number)
                  ->capture_default_str();
-  app.add_option("--optimize", in.optimize, "Choose mu_I minimising J1 (peak charge) or J2 (mean charge), Eq. 66")
+  app.add_option("--optimise,--optimize", in.optimise,
+                 "Choose mu_I minimising J1 (peak charge) or J2 (mean charge), Eq. 66 (--optimize: the same)")
       ->check(CLI::IsMember({"j1", "j2"}))
       ->excludes(mu);
   app.add_option("--branch", in.branch, "D at the periapsis or apoapsis of Phase II, or a circular Phase II")
@@ -120,9 +121,9 @@ void add_flight_options(CLI::App& app, Inputs& in) {
 }
 
 cavoid::ChargeSchedule plan(const Inputs& in, std::optional<cavoid::MuIOptimum>* optimum = nullptr) {
-  if (!in.optimize.empty()) {
-    auto o = cavoid::optimize_mu_I(in.state(), in.pair(), in.request(),
-                                   in.optimize == "j1" ? cavoid::ChargeCost::j1 : cavoid::ChargeCost::j2);
+  if (!in.optimise.empty()) {
+    auto o = cavoid::optimise_mu_I(in.state(), in.pair(), in.request(),
+                                   in.optimise == "j1" ? cavoid::ChargeCost::j1 : cavoid::ChargeCost::j2);
     if (optimum) *optimum = o;
     return o.schedule;
   }
@@ -408,7 +409,7 @@ int main(int argc, char** argv) {
       }();
       if (kind != "debye")
         for (const char* debye_only :
-             {"--mu-I-m3ps2", "--optimize", "--branch", "--compensate-debye", "--integrator", "--log"})
+             {"--mu-I-m3ps2", "--optimise", "--branch", "--compensate-debye", "--integrator", "--log"})
           if (given(debye_only)) throw cavoid::invalid_argument(std::string(debye_only) + " applies to --kind debye");
       if (kind == "debye") {
         if (!given("--from")) lo = 10.0;

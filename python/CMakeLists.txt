@@ -34,7 +34,8 @@ pybind11_add_module(_cavoid MODULE
 target_link_libraries(_cavoid PRIVATE cavoid::cavoid)
 cavoid_target_options(_cavoid)
 
-set(CAVOID_PY_FILES __init__.py __init__.pyi _cavoid.pyi constants.pyi wang_schaub.pyi py.typed)
+set(CAVOID_PY_FILES __init__.py __init__.pyi _cavoid.pyi constants.pyi wang_schaub.pyi py.typed
+    avoidance.py conjunction.py electrostatic.py impulsive.py)
 
 if(SKBUILD)
   install(TARGETS _cavoid LIBRARY DESTINATION cavoid)

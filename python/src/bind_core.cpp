@@ -115,8 +115,8 @@ void bind_geometry(py::module_& m) {
   py::enum_<Axis>(m, "Axis", "CW frame axes in state order: radial (x), intrack (y), crosstrack (z).")
       .value("radial", Axis::radial)
       .value("intrack", Axis::intrack)
-      .value("crosstrack", Axis::crosstrack);
-  m.def("axis_name", &axis_name, py::arg("axis"), "'radial', 'intrack' or 'crosstrack' (the CSV spelling).");
+      .value("crosstrack", Axis::crosstrack)
+      .def("__str__", [](Axis v) { return std::string(axis_name(v)); });
 
   py::class_<ProximityBox>(m, "ProximityBox",
                            "Proximity box centred on the un-manoeuvred position: half sizes [m] along radial, "

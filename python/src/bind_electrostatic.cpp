@@ -85,8 +85,8 @@ void bind_pair_and_request(py::module_& m) {
   py::enum_<ScheduleBranch>(m, "ScheduleBranch", "Where the Phase II symmetry point D lies.")
       .value("periapsis", ScheduleBranch::periapsis)
       .value("apoapsis", ScheduleBranch::apoapsis)
-      .value("circular", ScheduleBranch::circular);
-  m.def("branch_name", &branch_name, py::arg("branch"));
+      .value("circular", ScheduleBranch::circular)
+      .def("__str__", [](ScheduleBranch v) { return std::string(branch_name(v)); });
 
   py::class_<ScheduleRequest>(m, "ScheduleRequest",
                               "Trigger separation r_o [m], safety distance r_s [m] and factor gamma (closest "
@@ -182,7 +182,8 @@ void bind_schedule(py::module_& m) {
 
   py::enum_<ChargeCost>(m, "ChargeCost", "j1: peak charge product; j2: time-averaged charge product (Eq. 66).")
       .value("j1", ChargeCost::j1)
-      .value("j2", ChargeCost::j2);
+      .value("j2", ChargeCost::j2)
+      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
   py::class_<MuIOptimum>(m, "MuIOptimum", "The schedule at the cost-minimising mu_I.")
       .def_readonly("schedule", &MuIOptimum::schedule)
       .def_readonly("cost_c2", &MuIOptimum::cost_c2, "J1 or J2 at the optimum [C^2]")
@@ -197,17 +198,18 @@ void bind_schedule(py::module_& m) {
             .raw("on_upper_edge", o.on_upper_edge ? "True" : "False")
             .str();
       });
-  m.def("optimize_mu_I", &optimize_mu_I, py::arg("initial"), py::arg("pair"), py::arg("request"), py::arg("cost"),
+  m.def("optimise_mu_I", &optimise_mu_I, py::arg("initial"), py::arg("pair"), py::arg("request"), py::arg("cost"),
         py::arg("mu_I_max_abs") = 0.0,
         "Minimises J1 or J2 over |mu_I| in (|mu_I,c|, mu_I_max_abs] (<= 0: 100 |mu_I,c|) for the request's branch.");
+  m.attr("optimize_mu_I") = m.attr("optimise_mu_I");  // the former spelling
 }
 
 void bind_flight(py::module_& m) {
   // Registered here (not in bind_shielded.cpp): fly_encounter's default argument needs it.
   py::enum_<FlightIntegrator>(m, "FlightIntegrator", "quadrature (default, exact) or cvode (independent check).")
       .value("quadrature", FlightIntegrator::quadrature)
-      .value("cvode", FlightIntegrator::cvode);
-  m.def("flight_integrator_name", &flight_integrator_name, py::arg("integrator"));
+      .value("cvode", FlightIntegrator::cvode)
+      .def("__str__", [](FlightIntegrator v) { return std::string(flight_integrator_name(v)); });
   py::class_<CvodeOptions>(m, "CvodeOptions", "CVODE (Adams) tolerances: relative, absolute [m, m/s].")
       .def(py::init([](double rtol, double atol, long max_steps, int fp) {
              return CvodeOptions{rtol, atol, max_steps, fp};
@@ -221,7 +223,8 @@ void bind_flight(py::module_& m) {
 
   py::enum_<Formulation>(m, "Formulation", "encke: deviation from each phase's conic; cowell: direct.")
       .value("encke", Formulation::encke)
-      .value("cowell", Formulation::cowell);
+      .value("cowell", Formulation::cowell)
+      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
 
   py::class_<TrajectorySample>(m, "TrajectorySample")
       .def_readonly("t_from_A_s", &TrajectorySample::t_from_A_s)
@@ -338,8 +341,8 @@ void bind_cases_and_sweeps(py::module_& m) {
 
   py::enum_<SweepPointStatus>(m, "SweepPointStatus", "Whether a sweep point has a schedule.")
       .value("ok", SweepPointStatus::ok)
-      .value("no_solution", SweepPointStatus::no_solution);
-  m.def("sweep_point_status_name", &sweep_point_status_name, py::arg("status"));
+      .value("no_solution", SweepPointStatus::no_solution)
+      .def("__str__", [](SweepPointStatus v) { return std::string(sweep_point_status_name(v)); });
 
   py::class_<ImpactParameterPoint>(m, "ImpactParameterPoint", "A Fig. 8 sweep point (charge products [C^2]).")
       .def_readonly("d_m", &ImpactParameterPoint::d_m)

@@ -212,7 +212,6 @@ void bind_planner(py::module_& m) {
   // The names of the two enums it replaces.
   m.attr("SolveStatus") = m.attr("PlanStatus");
   m.attr("AvoidanceStatus") = m.attr("PlanStatus");
-  m.def("status_name", &plan_status_name, py::arg("status"));
 
   py::class_<NloptResult>(m, "NloptResult", "Outcome of solve_nlopt.")
       .def_readonly("status", &NloptResult::status)
@@ -292,7 +291,8 @@ void bind_sweep(py::module_& m) {
   py::enum_<SweepMethod>(m, "SweepMethod", "closed form only, or with an NLopt solve at every point.")
       .value("closed", SweepMethod::closed)
       .value("nlopt", SweepMethod::nlopt)
-      .value("both", SweepMethod::both);
+      .value("both", SweepMethod::both)
+      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
   py::class_<SweepCase>(m, "SweepCase", "One orbit and box to sweep.")
       .def(py::init([](std::string regime, const CircularOrbit& orbit, const ProximityBox& box) {
              return SweepCase{std::move(regime), orbit, box};

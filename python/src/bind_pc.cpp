@@ -125,7 +125,8 @@ void bind_pc_types(py::module_& m) {
                             "projected: the relative position projected on the encounter plane (reproduces "
                             "CARA's Pc2D); cara_pc_circle: |r| along its in-plane direction (CARA's Pc2D_NoAdj).")
       .value("projected", MissConvention::projected)
-      .value("cara_pc_circle", MissConvention::cara_pc_circle);
+      .value("cara_pc_circle", MissConvention::cara_pc_circle)
+      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
   py::class_<ConjunctionPc>(m, "ConjunctionPc", "A conjunction's 2-D Pc with its geometry.")
       .def_readonly("geometry", &ConjunctionPc::geometry)
       .def_readonly("hbr_m", &ConjunctionPc::hbr_m)
@@ -148,7 +149,8 @@ void bind_avoidance(py::module_& m) {
                                        "When a conjunction counts as avoided: Pc <= max_pc, or miss >= min_miss_m.");
   py::enum_<AvoidanceRequirement::Kind>(req, "Kind")
       .value("max_pc", AvoidanceRequirement::Kind::max_pc)
-      .value("min_miss", AvoidanceRequirement::Kind::min_miss);
+      .value("min_miss", AvoidanceRequirement::Kind::min_miss)
+      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
   req.def_readwrite("kind", &AvoidanceRequirement::kind)
       .def_readwrite("max_pc", &AvoidanceRequirement::max_pc)
       .def_readwrite("min_miss_m", &AvoidanceRequirement::min_miss_m)
@@ -198,7 +200,6 @@ void bind_avoidance(py::module_& m) {
       .def("pc", &AvoidanceProblem::pc, py::arg("miss_m"))
       .def("burn_needed", &AvoidanceProblem::burn_needed);
 
-  m.def("avoidance_status_name", &plan_status_name, py::arg("status"));
 
   py::class_<AvoidanceBurn>(m, "AvoidanceBurn", "A minimum-|dv| avoidance burn.")
       .def_readonly("status", &AvoidanceBurn::status)

@@ -40,8 +40,8 @@ void bind_quadrature_flight(py::module_& m) {
   py::enum_<PhaseMethod>(m, "PhaseMethod", "How a constant-charge phase was flown.")
       .value("quadrature", PhaseMethod::quadrature)
       .value("cvode_near_circular", PhaseMethod::cvode_near_circular)
-      .value("conic_near_circular", PhaseMethod::conic_near_circular);
-  m.def("phase_method_name", &phase_method_name, py::arg("method"));
+      .value("conic_near_circular", PhaseMethod::conic_near_circular)
+      .def("__str__", [](PhaseMethod v) { return std::string(phase_method_name(v)); });
 
   py::class_<ShieldedPhase>(m, "ShieldedPhase", "One constant-charge phase flown for a duration.")
       .def_readonly("at_end", &ShieldedPhase::at_end)

@@ -104,7 +104,7 @@ def test_debye_undershoot_and_compensation(ideal):
 
 
 def test_mu_I_optimum_j1_beats_a_sweep():
-    o = cavoid.optimize_mu_I(ws.eq67_state(), ws.eq64_pair(), ws.eq64_request(), cavoid.ChargeCost.j1)
+    o = cavoid.optimise_mu_I(ws.eq67_state(), ws.eq64_pair(), ws.eq64_request(), cavoid.ChargeCost.j1)
     assert not o.on_lower_edge and not o.on_upper_edge
     assert o.schedule.Q_I_c2 == pytest.approx(abs(o.schedule.Q_II_c2), rel=1e-6)
     sweep = cavoid.sweep_mu_I(ws.eq67_state(), ws.eq64_pair(), ws.eq64_request(), 0.0, 0.0, 60)

@@ -25,10 +25,10 @@ constexpr double mu_I_lower_offset = 1e-9;
 constexpr double edge_fraction_of_cell = 1e-6;
 }  // namespace
 
-MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
+MuIOptimum optimise_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
                          ChargeCost cost, double mu_I_max_abs) {
   if (request.branch == ScheduleBranch::circular)
-    throw invalid_argument("optimize_mu_I: the circular branch has no free parameter (mu_I = mu_I,c)");
+    throw invalid_argument("optimise_mu_I: the circular branch has no free parameter (mu_I = mu_I,c)");
   pair.validate();
   request.validate();
   if (std::isnan(mu_I_max_abs))

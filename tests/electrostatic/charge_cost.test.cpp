@@ -26,7 +26,7 @@ constexpr double sweep_tie_rel = 1e-9;
 }  // namespace
 
 TEST_CASE("Fig. 10 case: the J1 optimum is inside the range at Q_I = |Q_II|", "[charge][cost]") {
-  const MuIOptimum o = optimize_mu_I(eq67, pair50, wang_schaub::eq64_request(), ChargeCost::j1);
+  const MuIOptimum o = optimise_mu_I(eq67, pair50, wang_schaub::eq64_request(), ChargeCost::j1);
   CHECK_FALSE(o.on_lower_edge);
   CHECK_FALSE(o.on_upper_edge);
   CHECK_THAT(o.schedule.Q_I_c2, WithinRel(std::abs(o.schedule.Q_II_c2), optimum_rel));
@@ -40,7 +40,7 @@ TEST_CASE("Fig. 10 case: the J1 optimum is inside the range at Q_I = |Q_II|", "[
 }
 
 TEST_CASE("Fig. 10 case: the J2 optimum is at the edge - the circular transition", "[charge][cost]") {
-  const MuIOptimum o = optimize_mu_I(eq67, pair50, wang_schaub::eq64_request(), ChargeCost::j2);
+  const MuIOptimum o = optimise_mu_I(eq67, pair50, wang_schaub::eq64_request(), ChargeCost::j2);
   CHECK(o.on_lower_edge);
   const ScheduleRequest circular = wang_schaub::eq64_request(-0.01, ScheduleBranch::circular);
   const ChargeSchedule c = plan_three_phase(eq67, pair50, circular);
@@ -48,11 +48,11 @@ TEST_CASE("Fig. 10 case: the J2 optimum is at the edge - the circular transition
 }
 
 TEST_CASE("d < d*: the J1 optimum is the circular transition (the paper states the reverse)", "[charge][cost]") {
-  const MuIOptimum o = optimize_mu_I(eq65, pair50, wang_schaub::eq64_request(), ChargeCost::j1);
+  const MuIOptimum o = optimise_mu_I(eq65, pair50, wang_schaub::eq64_request(), ChargeCost::j1);
   CHECK(o.on_lower_edge);
   CHECK(o.schedule.Q_I_c2 > std::abs(o.schedule.Q_II_c2));
   CHECK_THROWS_AS(
-      optimize_mu_I(eq65, pair50, wang_schaub::eq64_request(-0.01, ScheduleBranch::circular), ChargeCost::j1),
+      optimise_mu_I(eq65, pair50, wang_schaub::eq64_request(-0.01, ScheduleBranch::circular), ChargeCost::j1),
       cavoid::invalid_argument);
 }
 

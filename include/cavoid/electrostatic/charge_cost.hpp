@@ -27,7 +27,13 @@ struct MuIOptimum {
 /// golden section handles (it needs unimodality, not smoothness). mu_I_max_abs <= 0 means
 /// 100 |mu_I,c|. Throws cavoid::invalid_argument for the circular branch or a bad range,
 /// cavoid::no_solution (as plan_three_phase) if no mu_I in the range gives a schedule.
-MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
+MuIOptimum optimise_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
                          ChargeCost cost, double mu_I_max_abs = 0.0);
+
+/// The former spelling of optimise_mu_I (cavoid spells -ise everywhere).
+inline MuIOptimum optimize_mu_I(const TwoCraftState& initial, const ChargedPair& pair, ScheduleRequest request,
+                                ChargeCost cost, double mu_I_max_abs = 0.0) {
+  return optimise_mu_I(initial, pair, request, cost, mu_I_max_abs);
+}
 
 }  // namespace cavoid

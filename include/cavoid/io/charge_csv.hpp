@@ -27,7 +27,7 @@ struct ChargePlanRow {
   /// The CVODE flight at the Debye length, if one was asked for.
   const SimulationResult* check = nullptr;
   std::optional<double> debye_length_m;
-  /// "lower", "upper" or "no" with --optimize, empty otherwise.
+  /// "lower", "upper" or "no" with --optimise, empty otherwise.
   std::optional<std::string> optimum_on_edge;
   /// Craft radius [m] for the sphere potentials of an equal charge split, and k_c.
   std::optional<double> sphere_radius_m;
