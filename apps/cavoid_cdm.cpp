@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
+#include "cdm_help.hpp"
+#include "cdm_options.hpp"
 #include "cdm_plan_several.hpp"
 #include "cli_exit.hpp"
 #include "cli_validators.hpp"
@@ -16,72 +18,7 @@
 
 namespace {
 
-using cavoid::cli::finite_positive;
-
-const char* const program = "cavoid-cdm";
-
-/// The library's parameter names in messages, and the options that set them.
-const cavoid::cli::OptionNames option_names{
-    {"step_s", "--step-s"},
-    {"max_pc", "--max-pc"},
-    {"min_miss_m", "--min-miss-m"},
-    {"manoeuvring_object", "--manoeuvring-object"},
-    {"mass_kg", "--mass-kg"},
-    {"hbr_m", "--hbr-m"},
-    {"dv_max_mps", "--dv-max-mps"},
-    {"dv_points", "--dv-points"},
-    {"the return window (restitution)", "the return window (--restitution-after-h/--restitution-within-h)"}};
-
-/// A probability strictly inside (0, 1), as a decimal number (no hex, nan, inf or junk).
-const CLI::Validator open_probability =
-    cavoid::cli::number_validator([](double v) { return v > 0.0 && v < 1.0; }, "in the open interval (0, 1)", "PC");
-
-/// Options shared by plan and tradespace.
-struct PlanInputs {
-  std::vector<std::string> files;
-  std::optional<double> hbr_m;
-  double max_pc = 1e-4;
-  std::optional<double> min_miss_m;
-  double from_h = 24.0, to_h = 1.0, step_s = 60.0;
-  int object = 1;
-  std::string out = "-";
-  /// plan only: the return to the reference (plan_restitution.hpp).
-  cavoid::cli::RestitutionOptionInputs restitution;
-};
-
-void warn(const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings) std::cerr << program << ": warning: " << w << "\n";
-}
-
-cavoid::Conjunction read(const std::string& path) {
-  cavoid::Conjunction c = cavoid::read_conjunction(path);
-  c.source = path;
-  warn(c.warnings);
-  return c;
-}
-
-double resolve_hbr(const cavoid::Conjunction& c, const std::optional<double>& user) {
-  const cavoid::HardBodyRadius hbr = cavoid::resolve_hard_body_radius(c, user);
-  warn(hbr.warnings);
-  return hbr.hbr_m;
-}
-
-cavoid::AvoidanceRequirement requirement(const PlanInputs& in) {
-  auto r = in.min_miss_m ? cavoid::AvoidanceRequirement::miss_at_least(*in.min_miss_m)
-                         : cavoid::AvoidanceRequirement::pc_at_most(in.max_pc);
-  r.validate();
-  return r;
-}
-
-cavoid::BurnWindow window(const PlanInputs& in) {
-  if (in.from_h < in.to_h)
-    throw cavoid::invalid_argument("--from-h = " + cavoid::format_shortest(in.from_h) +
-                                   " is below --to-h = " + cavoid::format_shortest(in.to_h) +
-                                   ": burns go from --from-h hours before TCA down to --to-h");
-  cavoid::BurnWindow w{in.to_h * 3600.0, in.from_h * 3600.0};
-  w.validate("--from-h/--to-h");
-  return w;
-}
+using namespace cavoid::cli::cdm;
 
 int run_pc(const std::vector<std::string>& files, const std::optional<double>& hbr_m, const std::string& miss,
            const std::string& out) {
@@ -213,57 +150,17 @@ int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int d
   return exit_status;
 }
 
-void add_plan_options(CLI::App& cmd, PlanInputs& in) {
-  cmd.add_option("FILE", in.files, "CDM file(s), KVN or XML")->required()->check(CLI::ExistingFile);
-  cmd.add_option("--hbr-m", in.hbr_m, "Combined hard-body radius [m] (default: from the CDM)")->check(finite_positive);
-  auto* max_pc =
-      cmd.add_option("--max-pc", in.max_pc, "Pc threshold, in (0, 1)")->check(open_probability)->capture_default_str();
-  cmd.add_option("--min-miss-m", in.min_miss_m, "Instead of a Pc threshold: encounter-plane miss distance to reach [m]")
-      ->check(finite_positive)
-      ->excludes(max_pc);
-  cmd.add_option("--from-h", in.from_h, "Earliest burn [h before TCA]")->check(finite_positive)->capture_default_str();
-  cmd.add_option("--to-h", in.to_h, "Latest burn [h before TCA] (<= --from-h)")
-      ->check(finite_positive)
-      ->capture_default_str();
-  cmd.add_option("--step-s", in.step_s, "Burn-time step [s]")->check(finite_positive)->capture_default_str();
-  cmd.add_option("--manoeuvring-object", in.object, "Which object burns: 1 or 2")
-      ->check(CLI::IsMember({1, 2}))
-      ->capture_default_str();
-  cmd.add_option("--out", in.out, "Output CSV ('-' for standard output)")->capture_default_str();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "cavoid-cdm: 2-D probability of collision (Pc) of CCSDS conjunction data messages (CDM 1.0 and\n"
-      "the 2.0 draft, KVN or XML) and the minimum impulsive burn that brings it below a threshold.\n\n"
-      "Pc: both objects' RTN position covariances are rotated to the inertial frame with their own\n"
-      "state and summed; the encounter plane is perpendicular to the relative velocity; Pc is the\n"
-      "Gaussian integral over the hard-body disk, exact to ~1e-12 relative (down to 1e-308, and\n"
-      "log10_pc below that). A non-positive-definite 2x2 covariance is eigenvalue-clipped as CARA\n"
-      "does ((1e-4 HBR)^2) and covariance_remediated says so. HBR: --hbr-m, else the CDM 2.0 HBR\n"
-      "keywords summed, else a `COMMENT HBR = ...` line, else an error.\n\n"
-      "Burns (plan, tradespace): dv in the manoeuvring object's RTN frame at the burn (radial,\n"
-      "in-track, cross-track), Clohessy-Wiltshire about a circular orbit of its vis-viva semi-major\n"
-      "axis (mu = 3.986004418e14 m^3/s^2); encounter plane and covariance held fixed. Valid for\n"
-      "high relative speed (short encounters), lead times of hours to a few days, near-circular orbits.\n"
-      "See docs/conjunction.md.\n\n" +
-          std::string(cavoid::cli::exit_status_help()),
-      program};
+  CLI::App app{cavoid::cli::cdm_description(), program};
   app.set_version_flag("--version", CAVOID_VERSION_STRING);
   app.require_subcommand(1);
 
   std::vector<std::string> pc_files;
   std::optional<double> pc_hbr;
   std::string pc_out = "-", miss = "projected";
-  auto* pc_cmd = app.add_subcommand(
-      "pc",
-      "Pc of each FILE, one CSV row per file in the order given:\n"
-      "file (as given), message_id, tca_utc, object1, object2 (designators), ref_frame, miss_m (|r1 - r2| at\n"
-      "TCA), relative_speed_mps, hbr_m, pc, covariance_remediated (true|false), log10_pc, encounter_miss_m\n"
-      "(the miss integrated over: projected on the encounter plane, or |r| with --miss cara), hbr_source\n"
-      "(user|cdm|comment).");
+  auto* pc_cmd = app.add_subcommand("pc", cavoid::cli::pc_help());
   pc_cmd->add_option("FILE", pc_files, "CDM file(s)")->required()->check(CLI::ExistingFile);
   pc_cmd->add_option("--hbr-m", pc_hbr, "Combined hard-body radius [m] (default: from the CDM)")
       ->check(finite_positive);
@@ -279,18 +176,7 @@ int main(int argc, char** argv) {
   bool best = false, with_nlopt = false;
   std::string thruster;
   std::optional<double> mass_kg;
-  auto* plan_cmd = app.add_subcommand(
-      "plan",
-      "Minimum-|dv| burn that brings Pc to --max-pc (default 1e-4) or the encounter-plane miss to\n"
-      "--min-miss-m, one CSV row per burn time from --from-h down to --to-h hours before TCA in steps\n"
-      "of --step-s (--from-h 6 --to-h 6: one row), or with --best the one row at the optimal burn time\n"
-      "in that window. Columns: t_before_tca_s, dv_min_mps, dv_radial_mps, dv_intrack_mps,\n"
-      "dv_crosstrack_mps (RTN at the burn), pc_before, pc_after, miss_before_m, miss_after_m (encounter-\n"
-      "plane miss), status (ok | not_needed: already below, dv 0 | uncertified | failed: empty cells),\n"
-      "then propellant_kg with --thruster (rocket equation at its maximum I_sp from --mass-kg), then\n"
-      "dv_nlopt_mps,nlopt_status with --nlopt (NLopt multistart, 2 starts: an independent check; the\n"
-      "feasible set is not convex and it can stop in a worse local minimum).\n\n" +
-          std::string(cavoid::cli::plan_several_help()));
+  auto* plan_cmd = app.add_subcommand("plan", cavoid::cli::plan_help());
   add_plan_options(*plan_cmd, plan_in);
   plan_cmd->add_flag("--best", best, "Only the optimal burn time in the window");
   auto* thruster_opt =
@@ -308,14 +194,7 @@ int main(int argc, char** argv) {
   trade_in.step_s = 600.0;
   std::optional<double> dv_max_mps;
   int dv_points = 41;
-  auto* trade_cmd = app.add_subcommand(
-      "tradespace",
-      "The operator's trade space: for each burn time (--from-h down to --to-h, --step-s, default 600 s)\n"
-      "and each dv magnitude on [0, --dv-max-mps] (--dv-points values), the Pc after the burn. Columns:\n"
-      "t_before_tca_s, dv_mps, pc_optimal_direction (along that time's minimum-dv direction),\n"
-      "pc_radial, pc_intrack, pc_crosstrack (pure axis burns, the better sign), dv_min_mps (the minimum\n"
-      "dv at that time), threshold_pc (0 with --min-miss-m), status (of the minimum-dv solve).\n"
-      "docs/make_conjunction_figures.py turns it into a figure.");
+  auto* trade_cmd = app.add_subcommand("tradespace", cavoid::cli::tradespace_help());
   add_plan_options(*trade_cmd, trade_in);
   trade_cmd->add_option("--dv-max-mps", dv_max_mps, "Largest dv [m/s] (default: twice the largest minimum dv)")
       ->check(finite_positive);

@@ -32,6 +32,15 @@ class IoError(Error, OSError):
 '''
 
 
+# Names bound as aliases of other objects (m.attr(...) = ...), which pybind11-stubgen lists
+# in __all__ but does not write out.
+ALIASES = '''
+SolveStatus: type[PlanStatus] = PlanStatus
+AvoidanceStatus: type[PlanStatus] = PlanStatus
+optimize_mu_I: typing.Callable[..., MuIOptimum] = optimise_mu_I
+'''
+
+
 def main():
     with tempfile.TemporaryDirectory() as out:
         subprocess.run([sys.executable, "-m", "pybind11_stubgen", "cavoid._cavoid", "-o", out,
@@ -41,7 +50,7 @@ def main():
         main_stub = re.sub(r"^from cavoid import \w+\n", "", main_stub, flags=re.M)
         main_stub = main_stub.replace("from . import _bench\n", "")
         main_stub = main_stub.replace("__all__: list[str]", EXCEPTIONS + "__all__: list[str]", 1)
-        (HERE / "_cavoid.pyi").write_text(main_stub)
+        (HERE / "_cavoid.pyi").write_text(main_stub + ALIASES)
         for sub in ("constants", "wang_schaub"):
             (HERE / f"{sub}.pyi").write_text((generated / f"{sub}.pyi").read_text())
 

@@ -18,7 +18,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'avoidance_status_name', 'axis_name', 'box_exit_min_dv', 'box_exit_window_optimum', 'branch_name', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'flight_integrator_name', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'phase_method_name', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'status_name', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'sweep_point_status_name', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
+__all__: list[str] = ['AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'NloptOptions', 'NloptResult', 'NoSolution', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'PcCriterion', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PlanStatus', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'WorstDebye', 'box_exit_min_dv', 'box_exit_window_optimum', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'optimise_mu_I', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'pc_2d', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -53,6 +53,10 @@ class Axis:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -209,13 +213,13 @@ class LinearTransitionModel:
         """
         dB/dt (dimensionless), (3, 3).
         """
-    def velocity_from_impulse(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
-        """
-        D(t) (dimensionless), (3, 3): inertial velocity change at TCA [m/s] per unit impulse [m/s], on the axes of position_from_impulse.
-        """
     def time_scale_s(self) -> float:
         """
         Time scale of B(t) [s] (CW: 1/n).
+        """
+    def velocity_from_impulse(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        D(t) (dimensionless), (3, 3): inertial velocity change at TCA [m/s] per unit impulse [m/s], on the axes of position_from_impulse.
         """
 class CwTransitionModel(LinearTransitionModel):
     """
@@ -441,22 +445,25 @@ class NloptOptions:
         ...
     def validate(self) -> None:
         ...
-class SolveStatus:
+class PlanStatus:
     """
-    ok: certified; uncertified: feasible but failed KKT; failed: none feasible.
+    Every planner's outcome. ok: certified; not_needed: the requirement already holds (dv 0); uncertified: feasible but a check failed; failed: no burn. str() is the CSV spelling.
     
     Members:
     
       ok
     
+      not_needed
+    
       uncertified
     
       failed
     """
-    __members__: typing.ClassVar[dict[str, SolveStatus]]
-    failed: typing.ClassVar[SolveStatus]
-    ok: typing.ClassVar[SolveStatus]
-    uncertified: typing.ClassVar[SolveStatus]
+    __members__: typing.ClassVar[dict[str, PlanStatus]]
+    failed: typing.ClassVar[PlanStatus]
+    not_needed: typing.ClassVar[PlanStatus]
+    ok: typing.ClassVar[PlanStatus]
+    uncertified: typing.ClassVar[PlanStatus]
     def __eq__(self, other: typing.Any) -> bool:
         ...
     def __getstate__(self) -> int:
@@ -475,6 +482,10 @@ class SolveStatus:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -521,7 +532,7 @@ class NloptResult:
     def starts(self) -> int:
         ...
     @property
-    def status(self) -> SolveStatus:
+    def status(self) -> PlanStatus:
         ...
     @property
     def t_before_tca_s(self) -> float:
@@ -620,6 +631,10 @@ class SweepMethod:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -768,6 +783,10 @@ class ScheduleBranch:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -926,6 +945,10 @@ class ChargeCost:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -988,6 +1011,10 @@ class FlightIntegrator:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -1037,6 +1064,10 @@ class Formulation:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -1201,6 +1232,10 @@ class SweepPointStatus:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -1320,6 +1355,10 @@ class PhaseMethod:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -1832,6 +1871,10 @@ class MissConvention:
         ...
     def __setstate__(self, state: int) -> None:
         ...
+    @typing.overload
+    def __str__(self) -> str:
+        ...
+    @typing.overload
     def __str__(self) -> str:
         ...
     @property
@@ -1893,6 +1936,10 @@ class AvoidanceRequirement:
             ...
         def __setstate__(self, state: int) -> None:
             ...
+        @typing.overload
+        def __str__(self) -> str:
+            ...
+        @typing.overload
         def __str__(self) -> str:
             ...
         @property
@@ -1918,8 +1965,14 @@ class AvoidanceProblem:
     """
     One conjunction's linearised avoidance problem for a burn of object 1 or 2.
     """
+    @typing.overload
     def __init__(self, conjunction: Conjunction, hbr_m: float, requirement: AvoidanceRequirement, manoeuvring_object: int, pc_options: Pc2dOptions = ...) -> None:
         ...
+    @typing.overload
+    def __init__(self, conjunction: Conjunction, hbr_m: float, requirement: AvoidanceRequirement, manoeuvring_object: int, model: LinearTransitionModel, pc_options: Pc2dOptions = ...) -> None:
+        """
+        The same with your own LinearTransitionModel (e.g. a Python subclass) of the manoeuvring object.
+        """
     def burn_needed(self) -> bool:
         ...
     def geometry(self) -> EncounterGeometry:
@@ -1932,13 +1985,19 @@ class AvoidanceProblem:
         """
         (2, 3) A(t) = P Phi_rv(t): miss change [m] per burn [m/s]
         """
-    def model(self) -> CwTransitionModel:
+    def model(self) -> LinearTransitionModel:
         ...
     def pc(self, miss_m: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]) -> Pc2dResult:
         ...
-    def plane_from_cw(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+    def plane_from_tca_rtn(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[3]], numpy.dtype[numpy.float64]]:
         """
-        (2, 3) P
+        (2, 3) P: miss change [m] per displacement [m] at TCA on the RTN axes at TCA
+        """
+    def reference_orbit(self) -> CircularOrbit:
+        ...
+    def relative_velocity_from_impulse(self, t_before_tca_s: float) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[3]], numpy.dtype[numpy.float64]]:
+        """
+        (3, 3) relative velocity change at TCA (object 1 - object 2, inertial) [m/s] per burn [m/s]
         """
     def requirement(self) -> AvoidanceRequirement:
         ...
@@ -1946,49 +2005,6 @@ class AvoidanceProblem:
         """
         (v, dv/dm): ln(Pc/max_pc) or ln(min_miss/|m|); avoided when v <= 0.
         """
-class AvoidanceStatus:
-    """
-    Members:
-    
-      ok
-    
-      not_needed
-    
-      uncertified
-    
-      failed
-    """
-    __members__: typing.ClassVar[dict[str, AvoidanceStatus]]
-    failed: typing.ClassVar[AvoidanceStatus]
-    not_needed: typing.ClassVar[AvoidanceStatus]
-    ok: typing.ClassVar[AvoidanceStatus]
-    uncertified: typing.ClassVar[AvoidanceStatus]
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: int) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: int) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class AvoidanceBurn:
     """
     A minimum-|dv| avoidance burn.
@@ -2018,7 +2034,7 @@ class AvoidanceBurn:
     def pc_after(self) -> float:
         ...
     @property
-    def status(self) -> AvoidanceStatus:
+    def status(self) -> PlanStatus:
         ...
     @property
     def t_before_tca_s(self) -> float:
@@ -2027,10 +2043,8 @@ class AvoidanceBurn:
     def violation_after(self) -> float:
         ...
 class ExactAvoidanceOptions:
-    boundary_points: int
     certificate_gap: float
     kkt_tolerance: float
-    margin: float
     max_splits: int
     def __init__(self) -> None:
         ...
@@ -2170,7 +2184,7 @@ class ReturnOptimum:
     def refinement_evaluations(self) -> int:
         ...
     @property
-    def status(self) -> SolveStatus:
+    def status(self) -> PlanStatus:
         ...
 class RestitutionOptions:
     """
@@ -2217,7 +2231,7 @@ class RestitutionPlan:
     def return_optimum(self) -> ReturnOptimum:
         ...
     @property
-    def status(self) -> SolveStatus:
+    def status(self) -> PlanStatus:
         ...
     @property
     def t_avoid_before_tca_s(self) -> float:
@@ -2266,7 +2280,7 @@ class PcRestitutionPlan:
     def return_optimum(self) -> ReturnOptimum:
         ...
     @property
-    def status(self) -> SolveStatus:
+    def status(self) -> PlanStatus:
         ...
     @property
     def zeta_step_mps(self) -> float:
@@ -2278,11 +2292,9 @@ class MultiAvoidanceOptions:
     Settings of MultiConjunctionPlanner.
     """
     active_tolerance: float
-    boundary_points: int
     certificate_gap: float
     kkt_tolerance: float
     lower_bound_shortcut: bool
-    margin: float
     refinements: int
     single: ExactAvoidanceOptions
     def __init__(self) -> None:
@@ -2357,7 +2369,7 @@ class MultiAvoidanceBurn:
     def message(self) -> str:
         ...
     @property
-    def status(self) -> AvoidanceStatus:
+    def status(self) -> PlanStatus:
         ...
     @property
     def t_before_first_tca_s(self) -> float:
@@ -2386,12 +2398,6 @@ class MultiConjunctionPlanner:
         ...
     def tca_offset_s(self, i: int) -> float:
         ...
-def avoidance_status_name(status: AvoidanceStatus) -> str:
-    ...
-def axis_name(axis: Axis) -> str:
-    """
-    'radial', 'intrack' or 'crosstrack' (the CSV spelling).
-    """
 @typing.overload
 def box_exit_min_dv(orbit: CircularOrbit, t_before_tca_s: float, box: ProximityBox) -> BoxExitManoeuvre:
     """
@@ -2404,8 +2410,6 @@ def box_exit_window_optimum(orbit: CircularOrbit, window: BurnWindow, box: Proxi
     """
     Exact box-exit optimum over the burn times of `window` [s before TCA]: critical points bracketed on a grid of grid_points_per_period (>= 16) per orbit and refined by bisection. Raises InvalidArgument, or ConvergenceError if a bracketed critical point cannot be refined.
     """
-def branch_name(branch: ScheduleBranch) -> str:
-    ...
 def circular_mu_I(at_A: KeplerState, rho_m: float) -> float:
     """
     Eq. (24): circular-transition mu_I,c [m^3/s^2] for the state at A, rho = gamma r_s [m].
@@ -2520,8 +2524,6 @@ def find_thruster(name: str) -> Thruster:
     """
 def find_trigger_point(relative: KeplerState, r_o_m: float) -> TriggerPoint:
     ...
-def flight_integrator_name(integrator: FlightIntegrator) -> str:
-    ...
 def fly_encounter(initial: TwoCraftState, pair: ChargedPair, schedule: ChargeSchedule, debye_length_m: float, sample_interval_s: float, options: SimulationOptions = ..., integrator: FlightIntegrator = ...) -> tuple:
     """
     The whole encounter (drift to A = phase 0, charged phases 1-3, coast = 4) sampled every sample_interval_s [s]: returns (SimulationResult, dict of NumPy arrays t_s, phase, relative_r_m, relative_v_mps, r1_m, r2_m (inertial, [m])).
@@ -2550,13 +2552,13 @@ def minimum_phase_I_charge_product_c2(pair: ChargedPair, r_o_m: float, r_s_m: fl
     """
     Eq. (61): lower bound of Q_I [C^2].
     """
+def optimise_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, cost: ChargeCost, mu_I_max_abs: float = 0.0) -> MuIOptimum:
+    """
+    Minimises J1 or J2 over |mu_I| in (|mu_I,c|, mu_I_max_abs] (<= 0: 100 |mu_I,c|) for the request's branch.
+    """
 def optimise_return(orbit: CircularOrbit, state_at_tca: numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]], window: ReturnWindow, options: ReturnSearchOptions = ...) -> ReturnOptimum:
     """
     Minimum |dv_1| + |dv_2| over return burns in `window` from the CW state at TCA (global to the grid's resolution; see restitution.hpp).
-    """
-def optimize_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, cost: ChargeCost, mu_I_max_abs: float = 0.0) -> MuIOptimum:
-    """
-    Minimises J1 or J2 over |mu_I| in (|mu_I,c|, mu_I_max_abs] (<= 0: 100 |mu_I,c|) for the request's branch.
     """
 def parse_cdm(text: str, source_name: str = '<string>') -> Cdm:
     """
@@ -2566,8 +2568,6 @@ def pc_2d(miss_m: numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], num
     """
     2-D Pc of a hard-body disk of radius hbr_m [m] for a relative position ~ N(miss_m (2,) [m], covariance_m2 (2, 2) [m^2]). InvalidArgument for bad input.
     """
-def phase_method_name(method: PhaseMethod) -> str:
-    ...
 def plan_avoidance_then_return(orbit: CircularOrbit, box: ProximityBox, t_avoid_before_tca_s: float, window: ReturnWindow, options: RestitutionOptions = ...) -> RestitutionPlan:
     """
     The minimum-dv box exit at t_avoid_before_tca_s followed by its optimal return in `window`.
@@ -2662,8 +2662,6 @@ def solve_nlopt(orbit: CircularOrbit, criterion: TcaCriterion, problem: Impulsiv
     """
     The same with Clohessy-Wiltshire dynamics about `orbit`.
     """
-def status_name(status: SolveStatus) -> str:
-    ...
 def sweep_avoidance(planner: ExactAvoidancePlanner, window: BurnWindow, step_s: float, propellant: PropellantModel | None = None) -> dict:
     """
     Exact burns from window.t_max down to t_min in steps of step_s [s]: dict of NumPy columns.
@@ -2680,8 +2678,6 @@ def sweep_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleReque
     """
     Fig. 10 sweep over |mu_I| [m^3/s^2], log-spaced, both ends included (<= 0: just above |mu_I,c| and 20 |mu_I,c|); feasible_only drops the no_solution points.
     """
-def sweep_point_status_name(status: SweepPointStatus) -> str:
-    ...
 def thruster_catalogue() -> list[Thruster]:
     """
     Memo Table 2, in the memo's order.
@@ -2703,3 +2699,10 @@ def write_cdm_kvn(cdm: Cdm) -> str:
 __version__: str = '0.1.0'
 earth_rotation_rate_radps: float = 7.292115e-05
 max_debye_sweep_points: int = 1000000
+SolveStatus = PlanStatus
+AvoidanceStatus = PlanStatus
+optimize_mu_I = optimise_mu_I
+
+SolveStatus: type[PlanStatus] = PlanStatus
+AvoidanceStatus: type[PlanStatus] = PlanStatus
+optimize_mu_I: typing.Callable[..., MuIOptimum] = optimise_mu_I

@@ -116,7 +116,8 @@ void bind_geometry(py::module_& m) {
       .value("radial", Axis::radial)
       .value("intrack", Axis::intrack)
       .value("crosstrack", Axis::crosstrack)
-      .def("__str__", [](Axis v) { return std::string(axis_name(v)); });
+      .def(
+          "__str__", [](Axis v) { return std::string(axis_name(v)); }, py::prepend());
 
   py::class_<ProximityBox>(m, "ProximityBox",
                            "Proximity box centred on the un-manoeuvred position: half sizes [m] along radial, "

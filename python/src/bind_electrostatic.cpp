@@ -86,7 +86,8 @@ void bind_pair_and_request(py::module_& m) {
       .value("periapsis", ScheduleBranch::periapsis)
       .value("apoapsis", ScheduleBranch::apoapsis)
       .value("circular", ScheduleBranch::circular)
-      .def("__str__", [](ScheduleBranch v) { return std::string(branch_name(v)); });
+      .def(
+          "__str__", [](ScheduleBranch v) { return std::string(branch_name(v)); }, py::prepend());
 
   py::class_<ScheduleRequest>(m, "ScheduleRequest",
                               "Trigger separation r_o [m], safety distance r_s [m] and factor gamma (closest "
@@ -183,7 +184,8 @@ void bind_schedule(py::module_& m) {
   py::enum_<ChargeCost>(m, "ChargeCost", "j1: peak charge product; j2: time-averaged charge product (Eq. 66).")
       .value("j1", ChargeCost::j1)
       .value("j2", ChargeCost::j2)
-      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
   py::class_<MuIOptimum>(m, "MuIOptimum", "The schedule at the cost-minimising mu_I.")
       .def_readonly("schedule", &MuIOptimum::schedule)
       .def_readonly("cost_c2", &MuIOptimum::cost_c2, "J1 or J2 at the optimum [C^2]")
@@ -209,7 +211,8 @@ void bind_flight(py::module_& m) {
   py::enum_<FlightIntegrator>(m, "FlightIntegrator", "quadrature (default, exact) or cvode (independent check).")
       .value("quadrature", FlightIntegrator::quadrature)
       .value("cvode", FlightIntegrator::cvode)
-      .def("__str__", [](FlightIntegrator v) { return std::string(flight_integrator_name(v)); });
+      .def(
+          "__str__", [](FlightIntegrator v) { return std::string(flight_integrator_name(v)); }, py::prepend());
   py::class_<CvodeOptions>(m, "CvodeOptions", "CVODE (Adams) tolerances: relative, absolute [m, m/s].")
       .def(py::init([](double rtol, double atol, long max_steps, int fp) {
              return CvodeOptions{rtol, atol, max_steps, fp};
@@ -224,7 +227,8 @@ void bind_flight(py::module_& m) {
   py::enum_<Formulation>(m, "Formulation", "encke: deviation from each phase's conic; cowell: direct.")
       .value("encke", Formulation::encke)
       .value("cowell", Formulation::cowell)
-      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
 
   py::class_<TrajectorySample>(m, "TrajectorySample")
       .def_readonly("t_from_A_s", &TrajectorySample::t_from_A_s)
@@ -342,7 +346,8 @@ void bind_cases_and_sweeps(py::module_& m) {
   py::enum_<SweepPointStatus>(m, "SweepPointStatus", "Whether a sweep point has a schedule.")
       .value("ok", SweepPointStatus::ok)
       .value("no_solution", SweepPointStatus::no_solution)
-      .def("__str__", [](SweepPointStatus v) { return std::string(sweep_point_status_name(v)); });
+      .def(
+          "__str__", [](SweepPointStatus v) { return std::string(sweep_point_status_name(v)); }, py::prepend());
 
   py::class_<ImpactParameterPoint>(m, "ImpactParameterPoint", "A Fig. 8 sweep point (charge products [C^2]).")
       .def_readonly("d_m", &ImpactParameterPoint::d_m)

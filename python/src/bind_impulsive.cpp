@@ -208,7 +208,8 @@ void bind_planner(py::module_& m) {
       .value("not_needed", PlanStatus::not_needed)
       .value("uncertified", PlanStatus::uncertified)
       .value("failed", PlanStatus::failed)
-      .def("__str__", [](PlanStatus s) { return std::string(plan_status_name(s)); });
+      .def(
+          "__str__", [](PlanStatus s) { return std::string(plan_status_name(s)); }, py::prepend());
   // The names of the two enums it replaces.
   m.attr("SolveStatus") = m.attr("PlanStatus");
   m.attr("AvoidanceStatus") = m.attr("PlanStatus");
@@ -292,7 +293,8 @@ void bind_sweep(py::module_& m) {
       .value("closed", SweepMethod::closed)
       .value("nlopt", SweepMethod::nlopt)
       .value("both", SweepMethod::both)
-      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
   py::class_<SweepCase>(m, "SweepCase", "One orbit and box to sweep.")
       .def(py::init([](std::string regime, const CircularOrbit& orbit, const ProximityBox& box) {
              return SweepCase{std::move(regime), orbit, box};

@@ -126,7 +126,8 @@ void bind_pc_types(py::module_& m) {
                             "CARA's Pc2D); cara_pc_circle: |r| along its in-plane direction (CARA's Pc2D_NoAdj).")
       .value("projected", MissConvention::projected)
       .value("cara_pc_circle", MissConvention::cara_pc_circle)
-      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
   py::class_<ConjunctionPc>(m, "ConjunctionPc", "A conjunction's 2-D Pc with its geometry.")
       .def_readonly("geometry", &ConjunctionPc::geometry)
       .def_readonly("hbr_m", &ConjunctionPc::hbr_m)
@@ -150,7 +151,8 @@ void bind_avoidance(py::module_& m) {
   py::enum_<AvoidanceRequirement::Kind>(req, "Kind")
       .value("max_pc", AvoidanceRequirement::Kind::max_pc)
       .value("min_miss", AvoidanceRequirement::Kind::min_miss)
-      .def("__str__", [](const py::object& v) { return py::str(v.attr("name")); });
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
   req.def_readwrite("kind", &AvoidanceRequirement::kind)
       .def_readwrite("max_pc", &AvoidanceRequirement::max_pc)
       .def_readwrite("min_miss_m", &AvoidanceRequirement::min_miss_m)
@@ -199,7 +201,6 @@ void bind_avoidance(py::module_& m) {
           py::arg("miss_m"), "(v, dv/dm): ln(Pc/max_pc) or ln(min_miss/|m|); avoided when v <= 0.")
       .def("pc", &AvoidanceProblem::pc, py::arg("miss_m"))
       .def("burn_needed", &AvoidanceProblem::burn_needed);
-
 
   py::class_<AvoidanceBurn>(m, "AvoidanceBurn", "A minimum-|dv| avoidance burn.")
       .def_readonly("status", &AvoidanceBurn::status)

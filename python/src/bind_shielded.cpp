@@ -41,7 +41,8 @@ void bind_quadrature_flight(py::module_& m) {
       .value("quadrature", PhaseMethod::quadrature)
       .value("cvode_near_circular", PhaseMethod::cvode_near_circular)
       .value("conic_near_circular", PhaseMethod::conic_near_circular)
-      .def("__str__", [](PhaseMethod v) { return std::string(phase_method_name(v)); });
+      .def(
+          "__str__", [](PhaseMethod v) { return std::string(phase_method_name(v)); }, py::prepend());
 
   py::class_<ShieldedPhase>(m, "ShieldedPhase", "One constant-charge phase flown for a duration.")
       .def_readonly("at_end", &ShieldedPhase::at_end)

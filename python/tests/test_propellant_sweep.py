@@ -67,7 +67,7 @@ def test_run_sweep_with_nlopt(leo):
 def test_run_sweep_too_many_points(leo):
     settings = cavoid.SweepSettings()
     settings.step_s = 1e-3
-    with pytest.raises(cavoid.InvalidArgument, match="max_sweep_points"):
+    with pytest.raises(cavoid.InvalidArgument, match="more than the limit of 10000000 rows"):
         cavoid.run_sweep(cavoid.SweepCase("leo", leo.orbit(), leo.box), settings)
 
 
