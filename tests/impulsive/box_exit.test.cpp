@@ -97,7 +97,8 @@ TEST_CASE("ddv_dt is the derivative of dv_min with respect to the burn time", "[
           (box_exit_min_dv(c.orbit, t + h, c.box).dv_norm_mps - box_exit_min_dv(c.orbit, t - h, c.box).dv_norm_mps) /
           (2 * h);
       INFO(c.name << " t = " << t << ": analytic " << m.ddv_dt_mps_per_s << ", finite difference " << fd);
-      CHECK_THAT(m.ddv_dt_mps_per_s, test::IsClose(fd, finite_difference_rel, finite_difference_abs_per_dv * m.dv_norm_mps));
+      CHECK_THAT(m.ddv_dt_mps_per_s,
+                 test::IsClose(fd, finite_difference_rel, finite_difference_abs_per_dv * m.dv_norm_mps));
     }
   }
 }
