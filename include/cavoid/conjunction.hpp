@@ -6,8 +6,10 @@
 
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/collision_probability.hpp"
+#include "cavoid/conjunction/collision_rate.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
+#include "cavoid/conjunction/nc3d.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
 #include "cavoid/conjunction/utc_time.hpp"

@@ -2,7 +2,8 @@
 # under src/<area>/ may include cavoid headers only from the areas its own area depends on.
 #
 #   core <- numerics <- astro <- relative <- impulsive   (the memo's kernels: box exit, propellant)
-#   core, numerics, astro <- conjunction                 (conjunction data and probability only)
+#   core, numerics, astro <- conjunction                 (conjunction data and probability; two-body
+#                                                        motion for the curvilinear Nc)
 #   conjunction, impulsive, relative <- avoidance        (problem, criteria, planners, sweeps)
 #   electrostatic <- astro, numerics, core
 #   io <- any area (the CLIs' CSV schemas); no other area includes io
