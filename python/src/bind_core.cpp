@@ -12,16 +12,16 @@
 #include "cavoid/astro/circular_orbit.hpp"
 #include "cavoid/astro/conic.hpp"
 #include "cavoid/avoidance/box_exit_criterion.hpp"
-#include "cavoid/conjunction/conjunction.hpp"
-#include "cavoid/impulsive/proximity_box.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/avoidance/tca_criterion.hpp"
+#include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/core/burn_window.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/electrostatic/charge_schedule.hpp"
 #include "cavoid/electrostatic/coulomb.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
-#include "cavoid/avoidance/sweep.hpp"
+#include "cavoid/impulsive/proximity_box.hpp"
 #include "cavoid/relative/cw.hpp"
 #include "cavoid/relative/cw_transition_model.hpp"
 #include "cavoid/relative/linear_transition_model.hpp"
@@ -115,8 +115,9 @@ void bind_geometry(py::module_& m) {
   py::enum_<Axis>(m, "Axis", "CW frame axes in state order: radial (x), intrack (y), crosstrack (z).")
       .value("radial", Axis::radial)
       .value("intrack", Axis::intrack)
-      .value("crosstrack", Axis::crosstrack);
-  m.def("axis_name", &axis_name, py::arg("axis"), "'radial', 'intrack' or 'crosstrack' (the CSV spelling).");
+      .value("crosstrack", Axis::crosstrack)
+      .def(
+          "__str__", [](Axis v) { return std::string(axis_name(v)); }, py::prepend());
 
   py::class_<ProximityBox>(m, "ProximityBox",
                            "Proximity box centred on the un-manoeuvred position: half sizes [m] along radial, "

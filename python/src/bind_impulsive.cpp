@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/impulsive/propellant.hpp"
-#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
 #include "cavoid/relative/cw_transition_model.hpp"
 #include "trampolines.hpp"
@@ -208,11 +208,11 @@ void bind_planner(py::module_& m) {
       .value("not_needed", PlanStatus::not_needed)
       .value("uncertified", PlanStatus::uncertified)
       .value("failed", PlanStatus::failed)
-      .def("__str__", [](PlanStatus s) { return std::string(plan_status_name(s)); });
+      .def(
+          "__str__", [](PlanStatus s) { return std::string(plan_status_name(s)); }, py::prepend());
   // The names of the two enums it replaces.
   m.attr("SolveStatus") = m.attr("PlanStatus");
   m.attr("AvoidanceStatus") = m.attr("PlanStatus");
-  m.def("status_name", &plan_status_name, py::arg("status"));
 
   py::class_<NloptResult>(m, "NloptResult", "Outcome of solve_nlopt.")
       .def_readonly("status", &NloptResult::status)
@@ -292,7 +292,9 @@ void bind_sweep(py::module_& m) {
   py::enum_<SweepMethod>(m, "SweepMethod", "closed form only, or with an NLopt solve at every point.")
       .value("closed", SweepMethod::closed)
       .value("nlopt", SweepMethod::nlopt)
-      .value("both", SweepMethod::both);
+      .value("both", SweepMethod::both)
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
   py::class_<SweepCase>(m, "SweepCase", "One orbit and box to sweep.")
       .def(py::init([](std::string regime, const CircularOrbit& orbit, const ProximityBox& box) {
              return SweepCase{std::move(regime), orbit, box};

@@ -12,13 +12,13 @@
 
 #include "bindings.hpp"
 #include "cavoid/avoidance/avoidance_problem.hpp"
-#include "cavoid/conjunction/collision_probability.hpp"
-#include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
-#include "cavoid/conjunction/hard_body_radius.hpp"
-#include "cavoid/conjunction/pc_2d.hpp"
 #include "cavoid/avoidance/pc_criterion.hpp"
 #include "cavoid/avoidance/pc_manoeuvre.hpp"
+#include "cavoid/conjunction/collision_probability.hpp"
+#include "cavoid/conjunction/encounter_geometry.hpp"
+#include "cavoid/conjunction/hard_body_radius.hpp"
+#include "cavoid/conjunction/pc_2d.hpp"
 
 namespace cavoid::python {
 
@@ -125,7 +125,9 @@ void bind_pc_types(py::module_& m) {
                             "projected: the relative position projected on the encounter plane (reproduces "
                             "CARA's Pc2D); cara_pc_circle: |r| along its in-plane direction (CARA's Pc2D_NoAdj).")
       .value("projected", MissConvention::projected)
-      .value("cara_pc_circle", MissConvention::cara_pc_circle);
+      .value("cara_pc_circle", MissConvention::cara_pc_circle)
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
   py::class_<ConjunctionPc>(m, "ConjunctionPc", "A conjunction's 2-D Pc with its geometry.")
       .def_readonly("geometry", &ConjunctionPc::geometry)
       .def_readonly("hbr_m", &ConjunctionPc::hbr_m)
@@ -148,7 +150,9 @@ void bind_avoidance(py::module_& m) {
                                        "When a conjunction counts as avoided: Pc <= max_pc, or miss >= min_miss_m.");
   py::enum_<AvoidanceRequirement::Kind>(req, "Kind")
       .value("max_pc", AvoidanceRequirement::Kind::max_pc)
-      .value("min_miss", AvoidanceRequirement::Kind::min_miss);
+      .value("min_miss", AvoidanceRequirement::Kind::min_miss)
+      .def(
+          "__str__", [](const py::object& v) { return py::str(v.attr("name")); }, py::prepend());
   req.def_readwrite("kind", &AvoidanceRequirement::kind)
       .def_readwrite("max_pc", &AvoidanceRequirement::max_pc)
       .def_readwrite("min_miss_m", &AvoidanceRequirement::min_miss_m)
@@ -181,7 +185,8 @@ void bind_avoidance(py::module_& m) {
       .def("miss_before_m", &AvoidanceProblem::miss_before_m)
       .def("plane_from_tca_rtn", &AvoidanceProblem::plane_from_tca_rtn,
            "(2, 3) P: miss change [m] per displacement [m] at TCA on the RTN axes at TCA")
-      .def("relative_velocity_from_impulse", &AvoidanceProblem::relative_velocity_from_impulse, py::arg("t_before_tca_s"),
+      .def("relative_velocity_from_impulse", &AvoidanceProblem::relative_velocity_from_impulse,
+           py::arg("t_before_tca_s"),
            "(3, 3) relative velocity change at TCA (object 1 - object 2, inertial) [m/s] per burn [m/s]")
       .def("reference_orbit", &AvoidanceProblem::reference_orbit)
       .def("miss_from_impulse", &AvoidanceProblem::miss_from_impulse, py::arg("t_before_tca_s"),
@@ -196,8 +201,6 @@ void bind_avoidance(py::module_& m) {
           py::arg("miss_m"), "(v, dv/dm): ln(Pc/max_pc) or ln(min_miss/|m|); avoided when v <= 0.")
       .def("pc", &AvoidanceProblem::pc, py::arg("miss_m"))
       .def("burn_needed", &AvoidanceProblem::burn_needed);
-
-  m.def("avoidance_status_name", &plan_status_name, py::arg("status"));
 
   py::class_<AvoidanceBurn>(m, "AvoidanceBurn", "A minimum-|dv| avoidance burn.")
       .def_readonly("status", &AvoidanceBurn::status)
