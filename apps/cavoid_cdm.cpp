@@ -478,7 +478,14 @@ int main(int argc, char** argv) {
   trade_in.step_s = 600.0;
   std::optional<double> dv_max_mps;
   int dv_points = 41;
-  auto* trade_cmd = app.add_subcommand("tradespace", cavoid::cli::tradespace_help());
+  auto* trade_cmd = app.add_subcommand(
+      "tradespace",
+      "The operator's trade space: for each burn time (--from-h down to --to-h, --step-s, default 600 s)\n"
+      "and each dv magnitude on [0, --dv-max-mps] (--dv-points values), the Pc after the burn. Columns:\n"
+      "t_before_tca_s, dv_mps, pc_optimal_direction (along that time's minimum-dv direction),\n"
+      "pc_radial, pc_intrack, pc_crosstrack (pure axis burns, the better sign), dv_min_mps (the minimum\n"
+      "dv at that time), threshold_pc (0 with --min-miss-m), status (of the minimum-dv solve).\n"
+      "docs/make_conjunction_figures.py turns it into a figure.");
   add_plan_options(*trade_cmd, trade_in);
   trade_cmd->add_option("--dv-max-mps", dv_max_mps, "Largest dv [m/s] (default: twice the largest minimum dv)")
       ->check(finite_positive);
