@@ -8,10 +8,13 @@ target_link_libraries(cavoid_catch_main PUBLIC Catch2::Catch2)
 add_executable(cavoid_tests
   astro/conic.test.cpp
   conjunction/cdm.test.cpp
+  conjunction/cdm_small_gaps.test.cpp
+  conjunction/cdm_xml_input.test.cpp
   conjunction/encounter_geometry.test.cpp
   conjunction/exact_avoidance.test.cpp
   conjunction/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
+  conjunction/pc_2d_property.test.cpp
   conjunction/pc_validation.test.cpp
   conjunction/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
@@ -38,6 +41,7 @@ add_executable(cavoid_tests
   numerics/quadrature.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp
+  relative/cw_validity.test.cpp
   relative/cw_rendezvous.test.cpp
   relative/linear_transition_model.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -215,7 +219,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_best_row_limit 2 "more than the limit of 10000000 rows" plan ${cdm_real} --step-s 1e-9 --best)
   cdm_cli_test(tradespace_row_limit 2 "more than the limit of 10000000 rows" tradespace ${cdm_real} --step-s 1e-9)
   cdm_cli_test(empty_file 2 "empty.cdm:1: empty file" pc ${cdm_bad}/empty.cdm --out pc.csv)
-  cdm_cli_test(binary_file 2 "binary.cdm:1: non-ASCII" pc ${cdm_bad}/binary.cdm --out pc.csv)
+  cdm_cli_test(binary_file 2 "binary.cdm:1: binary data" pc ${cdm_bad}/binary.cdm --out pc.csv)
   cdm_cli_test(truncated_file 2 "truncated.cdm:61: OBJECT" pc ${cdm_bad}/truncated.cdm --out pc.csv)
   cdm_cli_test(missing_tca 2 "TCA: missing" pc ${cdm_bad}/no_tca.cdm --out pc.csv)
   cdm_cli_test(missing_object 2 "no OBJECT2 block" plan ${cdm_bad}/no_object2.cdm --out plan.csv)

@@ -5,6 +5,7 @@
 
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -197,13 +198,33 @@ void bind_geometry(py::module_& m) {
 
 /// Scalar and array forms of a CW block: f(n, t) with t a float (fast path, a (Rows, Cols)
 /// array back) or any array of times (t.shape + (Rows, Cols)).
+/// The CW matrices' domain: a mean motion n_radps finite and > 0, a time t_s finite, the
+/// phase |n t| at most max_burn_phase_rad (beyond it sin(nt) has no correct digit). NaN or
+/// n <= 0 once returned NaN matrices.
+void check_cw_arguments(double n, double t) {
+  detail::require_positive("n_radps", n);
+  detail::require_finite("t_s", t);
+  if (!(std::abs(n * t) <= max_burn_phase_rad))
+    detail::throw_invalid("orbit phase |n_radps t_s| [rad]", std::abs(n * t), "must be <= 1e9");
+}
+
 template <int Rows, int Cols, class F>
 void def_cw(py::module_& m, const char* name, F f, const char* doc) {
   m.def(
-      name, [f](double n, double t) { return f(n, t); }, py::arg("n_radps"), py::arg("t_s").noconvert(), doc);
+      name,
+      [f](double n, double t) {
+        check_cw_arguments(n, t);
+        return f(n, t);
+      },
+      py::arg("n_radps"), py::arg("t_s").noconvert(), doc);
   m.def(
       name,
-      [f](double n, const DoubleArray& t) { return map_fixed<Rows, Cols>(t, [f, n](double ti) { return f(n, ti); }); },
+      [f](double n, const DoubleArray& t) {
+        return map_fixed<Rows, Cols>(t, [f, n](double ti) {
+          check_cw_arguments(n, ti);
+          return f(n, ti);
+        });
+      },
       py::arg("n_radps"), py::arg("t_s"), doc);
 }
 
@@ -227,13 +248,20 @@ void bind_cw(py::module_& m) {
       "Full 6x6 CW state-transition matrix, x(t) = Phi(t) x(0), state [x, y, z, xdot, ydot, zdot] [m, m/s]. "
       "t_s a float or an array (result t.shape + (6, 6)).");
   m.def(
-      "cw_propagate", [](const Vector6d& state, double n, double t) { return cw_propagate(state, n, t); },
+      "cw_propagate",
+      [](const Vector6d& state, double n, double t) {
+        check_cw_arguments(n, t);
+        return cw_propagate(state, n, t);
+      },
       py::arg("state"), py::arg("n_radps"), py::arg("t_s").noconvert(),
       "CW state [m, m/s] (6,) propagated by t_s [s].");
   m.def(
       "cw_propagate",
       [](const Vector6d& state, double n, const DoubleArray& t) {
-        return map_fixed<6, 1>(t, [&state, n](double ti) { return Vector6d(cw_propagate(state, n, ti)); });
+        return map_fixed<6, 1>(t, [&state, n](double ti) {
+          check_cw_arguments(n, ti);
+          return Vector6d(cw_propagate(state, n, ti));
+        });
       },
       py::arg("state"), py::arg("n_radps"), py::arg("t_s"),
       "CW state [m, m/s] (6,) propagated to each time of the array t_s [s]: result t.shape + (6,).");

@@ -108,6 +108,9 @@ void bind_pc_types(py::module_& m) {
               py::gil_scoped_release release;
               for (py::ssize_t i = 0; i < n; ++i) {
                 const Pc2dResult r = k(Vector2d(in[2 * i], in[2 * i + 1]));
+                if (!r.converged)
+                  throw convergence_error("Pc2dKernel.pc: the integral did not reach its tolerance at miss_m[" +
+                                          std::to_string(i) + "]");
                 p[i] = r.pc;
                 lp[i] = r.log_pc;
               }
@@ -140,7 +143,8 @@ void bind_pc_types(py::module_& m) {
       });
   m.def("conjunction_pc", &conjunction_pc, py::arg("conjunction"), py::arg("hbr_m"),
         py::arg("convention") = MissConvention::projected, py::arg("options") = Pc2dOptions{},
-        "2-D Pc of a conjunction at the message's TCA with hard-body radius hbr_m [m].");
+        "2-D Pc of a conjunction at the message's TCA with hard-body radius hbr_m [m]; ConvergenceError if the "
+        "integral does not reach its tolerance (never converged=False).");
 }
 
 void bind_avoidance(py::module_& m) {

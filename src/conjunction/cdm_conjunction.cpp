@@ -1,10 +1,12 @@
 // From the CDM as written to the inertial, SI conjunction record.
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/core/errors.hpp"
@@ -20,7 +22,13 @@ FrameKind frame_kind(const Cdm& cdm, const CdmObject& o, cdm_detail::Reporter& r
   for (char c : o.ref_frame) f += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (f == "EME2000" || f == "GCRF" || f == "ICRF") return FrameKind::inertial;
   // ITRF in CDM 1.0; the 2.0 draft's SANA frames name realisations (ITRF-93, ITRF2000, ...).
-  if (f.rfind("ITRF", 0) == 0) return FrameKind::earth_fixed;
+  // Only those names: ITRF, then optionally '-' and a two- or four-digit year.
+  if (f.rfind("ITRF", 0) == 0) {
+    std::string_view year = std::string_view(f).substr(4);
+    if (!year.empty() && year[0] == '-') year.remove_prefix(1);
+    const bool digits = std::all_of(year.begin(), year.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    if ((f.size() == 4) || (digits && (year.size() == 2 || year.size() == 4))) return FrameKind::earth_fixed;
+  }
   (void)cdm;
   rep.fail(o.ref_frame_line, "REF_FRAME",
            "'" + o.ref_frame.substr(0, 40) + "' (" + o.object +
@@ -86,9 +94,19 @@ ConjunctionObject convert(const Cdm& cdm, const CdmObject& o, FrameKind kind, cd
 
 Conjunction conjunction_from_cdm(const Cdm& cdm) {
   cdm_detail::Reporter rep(cdm.source);
+  // The states are geocentric: cavoid's frames and mu are the Earth's (CDM 2.0 ORBIT_CENTER).
+  for (const CdmObject* o : {&cdm.object1, &cdm.object2}) {
+    if (const CdmEntry* centre = o->metadata.find("ORBIT_CENTER");
+        centre && !cdm_detail::iequal(centre->value, "EARTH"))
+      rep.fail(
+          centre->line, "ORBIT_CENTER",
+          "'" + centre->value.substr(0, 40) + "' (" + o->object + "): cavoid reads geocentric states only (EARTH)");
+  }
   const FrameKind k1 = frame_kind(cdm, cdm.object1, rep);
   const FrameKind k2 = frame_kind(cdm, cdm.object2, rep);
-  if (cdm.object1.ref_frame != cdm.object2.ref_frame) {
+  // Frame names compare without case (eme2000 is EME2000: the standard's values are
+  // upper case, and nothing distinguishes the spellings).
+  if (!cdm_detail::iequal(cdm.object1.ref_frame, cdm.object2.ref_frame)) {
     rep.fail(cdm.object2.ref_frame_line, "REF_FRAME",
              "OBJECT2 is in " + cdm.object2.ref_frame + ", OBJECT1 in " + cdm.object1.ref_frame +
                  ": cavoid does not transform between frames");

@@ -1,18 +1,22 @@
 // Reading CCSDS CDMs, KVN and XML. Both readers turn the message into the same stream of
 // tokens (keyword, value, unit, line; or a comment), which one builder checks and stores.
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <cstring>
 #include <map>
 #include <pugixml.hpp>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -113,7 +117,9 @@ std::vector<Token> tokenize_kvn(std::string_view text, Reporter& rep) {
     const bool is_comment = line.size() >= 7 && line.substr(0, 7) == "COMMENT" &&
                             (line.size() == 7 || line[7] == ' ' || line[7] == '\t' || line[7] == '=');
     for (unsigned char c : line) {
-      if (((c < 0x20 && c != '\t') || c == 0x7F) || (c >= 0x80 && !is_comment)) {
+      // Non-ASCII bytes are judged by the builder, which knows the keyword's kind: a warning
+      // in free text, an error in a number, date, keyword or unit.
+      if ((c < 0x20 && c != '\t') || c == 0x7F) {
         // Name the keyword if the line starts with one.
         std::string_view key = is_comment ? std::string_view("COMMENT") : trim(line.substr(0, line.find('=')));
         if (key.size() > 64 || !std::all_of(key.begin(), key.end(), [](char k) {
@@ -121,9 +127,6 @@ std::vector<Token> tokenize_kvn(std::string_view text, Reporter& rep) {
                      k == '_';
             })) {
           key = "";
-        }
-        if (c >= 0x80) {
-          rep.fail(line_no, key, "non-ASCII byte " + byte_hex(c) + " outside a COMMENT: KVN CDMs are ASCII");
         }
         rep.fail(line_no, key, "binary data (byte " + byte_hex(c) + "): not a KVN CDM");
       }
@@ -180,22 +183,81 @@ std::string_view trim_space(std::string_view s) {
   return s.substr(b, e - b);
 }
 
+/// Line numbers of byte offsets: 4 bytes per line (the text is at most cdm_max_bytes long).
 class LineIndex {
  public:
   explicit LineIndex(std::string_view text) {
     starts_.push_back(0);
     for (std::size_t i = 0; i < text.size(); ++i) {
-      if (text[i] == '\n') starts_.push_back(static_cast<std::ptrdiff_t>(i + 1));
+      if (text[i] == '\n') starts_.push_back(static_cast<std::uint32_t>(i + 1));
     }
   }
   int line_of(std::ptrdiff_t offset) const {
     if (offset < 0) return 0;
-    return static_cast<int>(std::upper_bound(starts_.begin(), starts_.end(), offset) - starts_.begin());
+    return static_cast<int>(std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::uint32_t>(offset)) -
+                            starts_.begin());
   }
 
  private:
-  std::vector<std::ptrdiff_t> starts_;
+  std::vector<std::uint32_t> starts_;
 };
+
+/// The whole text of a leaf element: every PCDATA and CDATA child concatenated (a comment or
+/// processing instruction inside a value is not part of it, as in XML's string value of an
+/// element). A child element makes it a container, handled by the caller.
+std::string element_text(const pugi::xml_node& node) {
+  std::string text;
+  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) text += c.value();
+  }
+  return text;
+}
+
+/// Duplicate attributes make a document not well-formed (XML 1.0, 3.1 "Unique Att Spec");
+/// pugixml does not check it.
+void check_unique_attributes(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep) {
+  for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
+    for (pugi::xml_attribute b = a.next_attribute(); b; b = b.next_attribute()) {
+      if (std::string_view(a.name()) == b.name()) {
+        rep.fail(lines.line_of(node.offset_debug()), std::string_view(node.name()).substr(0, 64),
+                 "attribute '" + std::string(std::string_view(a.name()).substr(0, 64)) +
+                     "' given twice: not well-formed XML");
+      }
+    }
+  }
+}
+
+/// A character reference to a character XML does not allow (XML 1.0, 4.1 "Legal Character":
+/// #x9, #xA, #xD, #x20-#xD7FF, #xE000-#xFFFD, #x10000-#x10FFFF). pugixml decodes &#0; to a
+/// NUL that would end the value silently.
+void check_character_references(std::string_view text, const LineIndex& lines, Reporter& rep) {
+  for (std::size_t at = text.find("&#"); at != std::string_view::npos; at = text.find("&#", at + 2)) {
+    std::size_t i = at + 2;
+    const bool hex = i < text.size() && text[i] == 'x';
+    if (hex) ++i;
+    unsigned long code = 0;
+    bool overflow = false;
+    const std::size_t digits_start = i;
+    while (i < text.size() && (hex ? std::isxdigit(static_cast<unsigned char>(text[i]))
+                                   : std::isdigit(static_cast<unsigned char>(text[i])))) {
+      const char ch = text[i];
+      const unsigned long d = std::isdigit(static_cast<unsigned char>(ch))
+                                  ? static_cast<unsigned long>(ch - '0')
+                                  : static_cast<unsigned long>(std::tolower(static_cast<unsigned char>(ch)) - 'a' + 10);
+      code = code * (hex ? 16 : 10) + d;
+      if (code > 0x10FFFF) overflow = true, code = 0x110000;
+      ++i;
+    }
+    if (i == digits_start || i >= text.size() || text[i] != ';') continue;  // pugixml reports malformed ones
+    const bool legal = !overflow && (code == 0x9 || code == 0xA || code == 0xD || (code >= 0x20 && code <= 0xD7FF) ||
+                                     (code >= 0xE000 && code <= 0xFFFD) || (code >= 0x10000 && code <= 0x10FFFF));
+    if (!legal) {
+      rep.fail(lines.line_of(static_cast<std::ptrdiff_t>(at)), "",
+               "character reference " + std::string(text.substr(at, std::min<std::size_t>(i + 1 - at, 16))) +
+                   " to a character XML does not allow: not well-formed XML");
+    }
+  }
+}
 
 std::string_view local_name(const char* name) {
   std::string_view n(name);
@@ -207,9 +269,18 @@ void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep,
               int depth) {
   if (depth > 16) rep.fail(lines.line_of(node.offset_debug()), "", "XML nested too deep for a CDM");
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
+      // Text beside elements (mixed content): no CDM element holds both.
+      if (!trim_space(child.value()).empty())
+        rep.fail(lines.line_of(child.offset_debug()), local_name(node.name()).substr(0, 64),
+                 "text '" + std::string(trim_space(child.value()).substr(0, 32)) +
+                     "' beside child elements: not a CDM element");
+      continue;
+    }
     if (child.type() != pugi::node_element) continue;
     const int line = lines.line_of(child.offset_debug());
     const std::string_view name = local_name(child.name());
+    check_unique_attributes(child, lines, rep);
     bool has_elements = false;
     for (pugi::xml_node g = child.first_child(); g; g = g.next_sibling()) {
       if (g.type() == pugi::node_element) has_elements = true;
@@ -235,7 +306,8 @@ void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep,
     }
     Token tok;
     tok.line = line;
-    const std::string value(trim_space(child.text().get()));
+    const std::string whole = element_text(child);
+    const std::string value(trim_space(whole));
     for (unsigned char c : value) {
       if ((c < 0x20 && c != '\t') || c == 0x7F) {
         rep.fail(line, name, "control character " + byte_hex(c) + " in the value");
@@ -258,23 +330,52 @@ void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep,
 
 std::vector<Token> tokenize_xml(std::string_view text, Reporter& rep) {
   const LineIndex lines(text);
+  check_character_references(text, lines, rep);
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size(), pugi::parse_default);
+  // parse_default keeps PCDATA and CDATA (concatenated by element_text); comments and
+  // processing instructions are dropped. parse_fragment keeps text at the document level
+  // (otherwise silently dropped) so that the check below sees it; it also lets several or no
+  // root elements through, which the check below refuses.
+  const pugi::xml_parse_result parsed =
+      doc.load_buffer(text.data(), text.size(),
+                      pugi::parse_default | pugi::parse_declaration | pugi::parse_doctype | pugi::parse_fragment);
   if (!parsed) rep.fail(lines.line_of(parsed.offset), "", std::string("not well-formed XML: ") + parsed.description());
-  pugi::xml_node root = doc.document_element();
-  if (local_name(root.name()) == "ndm") {
+  // Well-formed: exactly one root element, and nothing but a declaration, a DOCTYPE,
+  // comments, processing instructions and white space around it (XML 1.0, 2.1 "document").
+  pugi::xml_node root;
+  for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_element) {
+      if (root)
+        rep.fail(lines.line_of(c.offset_debug()), local_name(c.name()).substr(0, 64),
+                 "a second root element after <" + std::string(local_name(root.name()).substr(0, 64)) +
+                     ">: not well-formed XML (one message per file)");
+      root = c;
+    } else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      if (!trim_space(c.value()).empty())
+        rep.fail(lines.line_of(c.offset_debug()), "",
+                 std::string(root ? "content after" : "content before") + " the root element: not well-formed XML");
+    }
+  }
+  if (root) check_unique_attributes(root, lines, rep);
+  if (root && local_name(root.name()) == "ndm") {
+    // One message per file, as in KVN (where a second CCSDS_CDM_VERS is a repeated keyword):
+    // an <ndm> holding several <cdm> is refused with their count, not read in part.
     pugi::xml_node cdm;
+    int count = 0;
     for (pugi::xml_node c = root.first_child(); c; c = c.next_sibling()) {
       if (c.type() == pugi::node_element && local_name(c.name()) == "cdm") {
-        if (cdm)
-          rep.fail(lines.line_of(c.offset_debug()), "cdm", "more than one <cdm> in the <ndm>: read one at a time");
-        cdm = c;
+        ++count;
+        if (!cdm) cdm = c;
       }
     }
+    if (count > 1)
+      rep.fail(lines.line_of(root.offset_debug()), "ndm",
+               "holds " + std::to_string(count) +
+                   " <cdm> messages: cavoid reads one CDM per file (KVN and XML); split them into files");
     root = cdm;
   }
   if (!root || local_name(root.name()) != "cdm") {
-    rep.fail(lines.line_of(root ? root.offset_debug() : 0), root ? local_name(root.name()) : "",
+    rep.fail(lines.line_of(root ? root.offset_debug() : 0), root ? local_name(root.name()).substr(0, 64) : "",
              "the XML root is not <cdm> (CCSDS NDM/XML CDM)");
   }
   std::vector<Token> tokens;
@@ -442,12 +543,29 @@ class Builder {
     }
     for (const std::string* part : {&t.value, &t.unit}) {
       for (unsigned char c : *part) {
-        if ((c < 0x20 && c != '\t') || c >= 0x7F) {
-          rep_.fail(t.line, shown_key, "control or non-ASCII byte " + byte_hex(c) + " in the value or unit");
+        if ((c < 0x20 && c != '\t') || c == 0x7F) {
+          rep_.fail(t.line, shown_key, "control byte " + byte_hex(c) + " in the value or unit");
         }
+        if (c >= 0x80 && part == &t.unit)
+          rep_.fail(t.line, shown_key, "non-ASCII byte " + byte_hex(c) + " in the unit");
         if (c == '[' || c == ']') rep_.fail(t.line, shown_key, "bracket outside '[unit]'");
       }
     }
+  }
+
+  /// A non-ASCII byte (CCSDS KVN is ASCII): in free text, a warning (Orekit's CDMExample1,
+  /// copied from the standard, has a Unicode minus in INTERNATIONAL_DESIGNATOR); in a
+  /// number or a date, an error (the value would not be what it looks like).
+  void check_non_ascii(const Token& t, const KeywordSpec* spec) {
+    const auto bad =
+        std::find_if(t.value.begin(), t.value.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x80; });
+    if (bad == t.value.end()) return;
+    const std::string what = "non-ASCII byte " + byte_hex(static_cast<unsigned char>(*bad)) + " in the value";
+    const std::string_view shown_key = std::string_view(t.key).substr(0, 64);
+    if (spec && spec->kind != Kind::text) rep_.fail(t.line, shown_key, what + " (a number or date is ASCII)");
+    if (t.key == "OBJECT" || t.key == "REF_FRAME" || t.key == "CCSDS_CDM_VERS")
+      rep_.fail(t.line, shown_key, what + " (a value cavoid matches against the standard's names)");
+    rep_.warn(t.line, shown_key, what + ": free text, kept as written (CCSDS KVN is ASCII)");
   }
 
   void take(const Token& t) {
@@ -456,6 +574,7 @@ class Builder {
       if (t.key != "CCSDS_CDM_VERS") rep_.fail(t.line, t.key, "the first keyword of a CDM must be CCSDS_CDM_VERS");
     }
     const KeywordSpec* spec = cdm_detail::find_keyword(t.key);
+    check_non_ascii(t, spec);
     if (!spec) {
       take_unknown(t);
       return;
@@ -763,6 +882,10 @@ int count_lines(std::string_view text) {
 
 Cdm parse_cdm(std::string_view text, const std::string& source_name) {
   Reporter rep(source_name);
+  if (text.size() > cdm_max_bytes)
+    rep.fail(0, "",
+             std::to_string(text.size()) + " bytes, more than the " + std::to_string(cdm_max_bytes) +
+                 "-byte limit of one CDM (real CDMs are a few kB)");
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") {
     text.remove_prefix(3);
     rep.warn(1, "", "UTF-8 byte-order mark at the start: skipped");
@@ -779,14 +902,44 @@ Cdm parse_cdm(std::string_view text, const std::string& source_name) {
 }
 
 Cdm read_cdm_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw io_error("cannot read CDM file '" + path + "': a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw io_error("cannot open CDM file '" + path + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw io_error("cannot read CDM file '" + path + "'");
-  return parse_cdm(buffer.str(), path);
+  // O_NONBLOCK: open() of a FIFO without a writer would otherwise block forever; the type
+  // is checked before anything is read, so the flag never matters for the regular file read.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw io_error("cannot open CDM file '" + path + "': " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw io_error("cannot read CDM file '" + path + "': " + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw io_error("cannot read CDM file '" + path + "': a directory");
+  if (!S_ISREG(st.st_mode))
+    throw io_error("cannot read CDM file '" + path +
+                   "': not a regular file (a device, FIFO or socket); CDMs are read from regular files only");
+  if (st.st_size > static_cast<off_t>(cdm_max_bytes))
+    throw io_error("cannot read CDM file '" + path + "': " + std::to_string(st.st_size) + " bytes, more than the " +
+                   std::to_string(cdm_max_bytes) + "-byte limit of one CDM (real CDMs are a few kB)");
+  // Read at most the limit plus one byte: a file growing while it is read is caught too.
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t have = 0;
+  while (true) {
+    if (have == text.size()) {
+      if (text.size() > cdm_max_bytes) break;
+      text.resize(std::min(cdm_max_bytes + 1, std::max<std::size_t>(2 * text.size(), 4096)));
+    }
+    const ssize_t n = ::read(fd, &text[have], text.size() - have);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw io_error("cannot read CDM file '" + path + "': " + std::strerror(errno));
+    }
+    if (n == 0) break;
+    have += static_cast<std::size_t>(n);
+  }
+  text.resize(have);
+  if (text.size() > cdm_max_bytes)
+    throw io_error("cannot read CDM file '" + path + "': more than the " + std::to_string(cdm_max_bytes) +
+                   "-byte limit of one CDM (the file grew while it was read)");
+  return parse_cdm(text, path);
 }
 
 }  // namespace cavoid

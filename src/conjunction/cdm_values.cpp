@@ -149,6 +149,8 @@ void check_date(std::string_view text, int line, std::string_view key, Reporter&
   ++i;
   if (!read_int(s, i, 2, second)) bad("second");
   if (hour > 23 || minute > 59 || second > 60) bad("time out of range");
+  // A leap second is inserted (UTC) only as 23:59:60, at the end of a day.
+  if (second == 60 && !(hour == 23 && minute == 59)) bad("second 60 other than at 23:59:60 (a leap second)");
   if (i < s.size() && s[i] == '.') {
     ++i;
     const std::size_t start = i;

@@ -61,9 +61,10 @@ class KvnWriter {
   }
   static void check_text(std::string_view key, const std::string& value, bool comment) {
     for (unsigned char c : value) {
-      if ((c < 0x20 && c != '\t') || c == 0x7F || (!comment && c >= 0x80)) {
+      // Non-ASCII bytes in free text are written as read (the reader accepts them with a warning).
+      if ((c < 0x20 && c != '\t') || c == 0x7F) {
         throw invalid_argument("write_cdm_kvn: " + std::string(key) +
-                               " holds a character a KVN line cannot (line break, control or non-ASCII)");
+                               " holds a character a KVN line cannot (line break or control)");
       }
     }
     if (!comment && (value.find_first_of("[]") != std::string::npos)) {

@@ -2,7 +2,9 @@
 #include "cavoid/conjunction/encounter_geometry.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "cavoid/core/errors.hpp"
@@ -10,10 +12,24 @@
 namespace cavoid {
 namespace {
 
+/// The largest |P_ij - P_ji| / sqrt(P_ii P_jj) of the position block (0 for a symmetric one).
+double position_covariance_asymmetry(const Matrix6d& p) {
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j) {
+      const double d = std::abs(p(i, j) - p(j, i));
+      if (d == 0.0) continue;
+      const double scale = std::sqrt(std::abs(p(i, i))) * std::sqrt(std::abs(p(j, j)));
+      worst = std::max(worst, scale > 0.0 ? d / scale : std::numeric_limits<double>::infinity());
+    }
+  return worst;
+}
+
 void check_object(const ConjunctionObject& o, const char* which_name) {
   // The messages are built only on failure: this runs once per Pc.
+  const double asymmetry = position_covariance_asymmetry(o.covariance_rtn);
   if (o.r_m.allFinite() && o.v_mps.allFinite() && o.covariance_rtn.allFinite() &&
-      (o.covariance_rtn.diagonal().head<3>().array() >= 0.0).all())
+      (o.covariance_rtn.diagonal().head<3>().array() >= 0.0).all() && asymmetry <= pc_covariance_asymmetry_tolerance)
     return;
   const std::string which(which_name);
   for (int i = 0; i < 3; ++i) {
@@ -25,6 +41,9 @@ void check_object(const ConjunctionObject& o, const char* which_name) {
   for (int i = 0; i < 3; ++i)
     if (o.covariance_rtn(i, i) < 0.0)
       detail::throw_invalid(which + " variance " + names[i] + " [m^2]", o.covariance_rtn(i, i), "must be >= 0");
+  // A covariance is symmetric: rounding (a few ulps) is averaged below, more is an input error.
+  detail::throw_invalid(which + " RTN position covariance asymmetry max |P_ij - P_ji| / sqrt(P_ii P_jj)", asymmetry,
+                        "must be <= 1e-9 (a covariance is symmetric)");
 }
 
 }  // namespace

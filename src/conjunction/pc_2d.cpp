@@ -1,4 +1,5 @@
-// 2-D probability of collision by a one-dimensional adaptive Gauss-Kronrod integral; see pc_2d.hpp.
+// 2-D probability of collision by a one-dimensional integral (periodic trapezoid, or Gauss-Kronrod
+// around the integrand's peak); see pc_2d.hpp.
 #include "cavoid/conjunction/pc_2d.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -8,6 +9,7 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "cavoid/numerics/quadrature.hpp"
 
 namespace cavoid {
 namespace {
@@ -78,44 +80,45 @@ NormalInterval normal_interval(double mu, double w) {
           inv_sqrt_2pi * (std::exp(-0.5 * a * a) - std::exp(-0.5 * b * b))};
 }
 
-// Gauss-Kronrod 7/15 (QUADPACK qk15): Kronrod abscissae, Kronrod weights, Gauss weights of
-// the odd-indexed abscissae.
-constexpr double gk_x[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                            0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                            0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                            0.207784955007898467600689403773245, 0.0};
-constexpr double gk_w[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                            0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                            0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                            0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-constexpr double g_w[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                           0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
-
-/// The outer integrand at theta: Pc = int exp(log_value) * (f, fx, fy) dtheta, with
-/// f = h (Phi(b) - Phi(a)) phi_x-scale, fx the mx-derivative and fy the my-derivative.
+/// The outer integrand g(theta) = h (Phi(b) - Phi(a)) phi_x at one node, as its logarithm
+/// (which never underflows) and the derivatives of ln g with respect to the eigenframe miss
+/// components (mx, my) [1/m].
 struct Node {
-  double log_value;
-  double f, fx, fy;
+  double log_g;
+  double dmx, dmy;
 };
 
 struct Frame {
-  double r, sx, sy, mx, my, log_norm_x;
+  double r, log_r, sx, sy, mx, my, log_norm_x;
   Node at(double theta) const { return at_unit(std::sin(theta), std::cos(theta)); }
   /// The integrand at the node with sin(theta) = s, cos(theta) = c (c >= 0).
   Node at_unit(double s, double c) const {
+    constexpr double minus_inf = -std::numeric_limits<double>::infinity();
+    if (!(c > 0.0)) return {minus_inf, 0.0, 0.0};  // the chord has shrunk to a point
     const double x = r * s, h = r * c;
     const double zx = (x - mx) / sx;
     const NormalInterval inner = normal_interval(-my / sy, h / sy);
-    const double f = h * inner.mass;
-    return {-0.5 * zx * zx - log_norm_x + inner.log_scale, f, f * zx / sx, h * inner.slope / sy};
+    if (!(inner.mass > 0.0)) return {minus_inf, 0.0, 0.0};
+    // ln h = ln R + ln cos(theta): h itself underflows for R near the smallest double.
+    const double log_g = -0.5 * zx * zx - log_norm_x + inner.log_scale + std::log(inner.mass) + log_r + std::log(c);
+    return {log_g, zx / sx, inner.slope / (inner.mass * sy)};
   }
 };
 
-struct Interval {
-  double lo, hi;
-  double k, kx, ky, err;
-  bool operator<(const Interval& o) const { return err < o.err; }
-};
+/// The relative accuracy Pc can have from double inputs, to which a requested tolerance is
+/// raised (else no quadrature settles). Pc depends on the miss and HBR through ln g, whose
+/// gradient with respect to the miss is `gradient` [1/m]: rounding the miss or R (or the
+/// chord h = R cos(theta) against m_y) by eps (R + |m|) moves ln Pc by eps (R + |m|) |gradient|,
+/// and ln g itself is rounded to eps |ln g|. Both are far below 1e-12 for ordinary geometries;
+/// they dominate only far in the tail (a density 5000 sigma_y from the edge of a 200 km disk:
+/// 1e-4, where Pc is below 1e-300000 anyway) and for HBR >> sigma (R / sigma_y = 1e8: 4e-7,
+/// where Pc = 1 to that).
+double conditioning_floor(const Frame& frame, double log_scale, double gradient_per_m) {
+  // Across the density's bump |d ln g / dm| is at least ~1 / sigma_y even where it is 0 at the peak.
+  const double lengths_m = frame.r + std::hypot(frame.mx, frame.my);
+  return 16.0 * std::numeric_limits<double>::epsilon() *
+         (1.0 + std::abs(log_scale) + lengths_m * (std::abs(gradient_per_m) + 1.0 / frame.sy));
+}
 
 /// sin and cos of theta_k = -pi/2 + pi k / trapezoid_table_nodes, k = 0..nodes: every
 /// trapezoid level (a power of two up to the table's size) takes every stride-th entry.
@@ -137,39 +140,45 @@ const TrapezoidTable& trapezoid_table() {
   return table;
 }
 
+/// The narrowest feature of ln g in theta [rad], from the curvature of the log-density along
+/// the disk's edge R u(theta), u = (sin, cos): |d^2/dtheta^2 (R u - m)^T C^-1 (R u - m) / 2| <=
+/// R^2 / sigma_y^2 + R |C^-1 m|. The first term also covers the chord's edges (their
+/// argument (h -+ m_y) / sigma_y moves by R / sigma_y per radian) and the x-Gaussian.
+double narrowest_feature(const Frame& frame) {
+  const double ratio = frame.r / frame.sy;
+  const double curvature =
+      ratio * ratio + frame.r * std::hypot(frame.mx / (frame.sx * frame.sx), frame.my / (frame.sy * frame.sy));
+  return 1.0 / std::sqrt(curvature);
+}
+
 /// Pc by the periodic trapezoid rule (pc_2d.hpp): false when the geometry needs more than
 /// max_nodes nodes or the sums do not settle, leaving `result` for Gauss-Kronrod.
 bool integrate_periodic_trapezoid(const Frame& frame, double tolerance, int max_nodes, const Matrix2d& axes,
                                   Pc2dResult& result) {
   max_nodes = std::min(max_nodes, trapezoid_table_nodes);
-  // The narrowest feature in theta, from the curvature of the log-density along the disk's
-  // edge R u(theta), u = (sin, cos): |d^2/dtheta^2 (R u - m)^T C^-1 (R u - m) / 2| <=
-  // R^2 / sigma_y^2 + R |C^-1 m|. The first term also covers the chord's edges (their
-  // argument (h -+ m_y) / sigma_y moves by R / sigma_y per radian) and the x-Gaussian.
-  const double curvature = frame.r * frame.r / (frame.sy * frame.sy) +
-                           frame.r * std::hypot(frame.mx / (frame.sx * frame.sx), frame.my / (frame.sy * frame.sy));
-  const double feature = 1.0 / std::sqrt(curvature);
-  const double needed = constants::pi / feature;   // nodes for a spacing pi / M <= feature
-  if (!(needed <= 0.5 * max_nodes)) return false;  // room for at least one doubling
+  const double needed = constants::pi / narrowest_feature(frame);  // nodes for a spacing pi / M <= feature
+  if (!(needed <= 0.5 * max_nodes)) return false;                  // room for at least one doubling
   int nodes = 8;
   while (nodes < needed) nodes *= 2;
 
   const TrapezoidTable& table = trapezoid_table();
   double log_scale = -std::numeric_limits<double>::infinity();
   double sum = 0.0, sum_x = 0.0, sum_y = 0.0, previous = 0.0;
+  double peak_gradient = 0.0;  // |d ln g / dm| at the largest node, for conditioning_floor
   auto add = [&](int index) {
     const Node n = frame.at_unit(table.sin_theta[index], table.cos_theta[index]);
     ++result.evaluations;
-    if (!(n.f > 0.0) || n.log_value == -std::numeric_limits<double>::infinity()) return;
+    if (n.log_g == -std::numeric_limits<double>::infinity()) return;
     double weight = 1.0;
-    if (n.log_value > log_scale) {  // a new largest node: everything so far is rescaled to it
-      const double factor = std::exp(log_scale - n.log_value);
+    if (n.log_g > log_scale) {  // a new largest node: everything so far is rescaled to it
+      const double factor = std::exp(log_scale - n.log_g);
       sum *= factor, sum_x *= factor, sum_y *= factor, previous *= factor;
-      log_scale = n.log_value;
+      log_scale = n.log_g;
+      peak_gradient = std::abs(n.dmx) + std::abs(n.dmy);
     } else {
-      weight = std::exp(n.log_value - log_scale);
+      weight = std::exp(n.log_g - log_scale);
     }
-    sum += weight * n.f, sum_x += weight * n.fx, sum_y += weight * n.fy;
+    sum += weight, sum_x += weight * n.dmx, sum_y += weight * n.dmy;
   };
   // The first level: interior nodes k = 1 .. nodes - 1 (the ends are zero: h = 0).
   int stride = trapezoid_table_nodes / nodes;
@@ -181,13 +190,13 @@ bool integrate_periodic_trapezoid(const Frame& frame, double tolerance, int max_
     stride /= 2;
     for (int k = 1; k < nodes; k += 2) add(k * stride);
     const double current = sum * (constants::pi / nodes);
-    if (!(current > 0.0)) return false;
+    if (!(current > 0.0) || !std::isfinite(log_scale)) return false;
     const double change = std::abs(current - previous);
-    if (change <= tolerance * current) {
+    const double floor = conditioning_floor(frame, log_scale, peak_gradient);
+    if (change <= std::max(tolerance, floor) * current) {
       // Geometric convergence: the error of `current` is far below the change from `previous`,
       // which is reported as the estimate.
       result.log_pc = log_scale + std::log(current);
-      result.pc = std::exp(result.log_pc);
       result.relative_error_estimate = change / current;
       result.converged = true;
       result.periodic_trapezoid = true;
@@ -197,6 +206,127 @@ bool integrate_periodic_trapezoid(const Frame& frame, double tolerance, int max_
     previous = current;
   }
   return false;
+}
+
+/// The theta of the largest integrand value, by golden-section search on ln g over
+/// [-pi/2, pi/2]. ln g is unimodal in theta: the x-marginal f(x) of the density restricted
+/// to the disk is log-concave (Prekopa: a Gaussian times a convex set's indicator), so
+/// d/dtheta ln g = R cos(theta) (ln f)'(x) - tan(theta) changes sign at most once (with
+/// u = sin(theta), (ln f)'(R u) R (1 - u^2) = u has at most one root: the left side
+/// decreases wherever a root is possible). The search ends when the bracket is below the
+/// resolution of theta (a few ulps of pi/2).
+double integrand_mode(const Frame& frame, int& evaluations) {
+  constexpr double inv_phi = 0.61803398874989484820;
+  double lo = -constants::pi / 2, hi = constants::pi / 2;
+  double a = hi - inv_phi * (hi - lo), b = lo + inv_phi * (hi - lo);
+  double fa = frame.at(a).log_g, fb = frame.at(b).log_g;
+  evaluations += 2;
+  while (hi - lo > 1e-15) {
+    if (fa < fb) {
+      lo = a, a = b, fa = fb;
+      b = lo + inv_phi * (hi - lo);
+      fb = frame.at(b).log_g;
+    } else {
+      hi = b, b = a, fb = fa;
+      a = hi - inv_phi * (hi - lo);
+      fa = frame.at(a).log_g;
+    }
+    ++evaluations;
+  }
+  return fa > fb ? a : b;
+}
+
+/// Pc by Gauss-Kronrod (numerics/quadrature.hpp's G10-K21 rule) on pieces placed around the
+/// integrand's peak: break points at theta* -+ w (2^k - 1), w the narrowest feature, so
+/// that a peak narrower than the disk (HBR >> sigma: width sigma / R) is always resolved
+/// whatever its position; then global adaptive bisection of the piece with the largest error.
+/// The tails beyond the last piece on each side are bounded (g is monotone there) and
+/// counted in the error estimate rather than integrated when negligible.
+void integrate_around_peak(const Frame& frame, const Pc2dOptions& options, const Matrix2d& axes, Pc2dResult& result) {
+  constexpr double half_pi = constants::pi / 2;
+  const double peak = integrand_mode(frame, result.evaluations);
+  const Node peak_node = frame.at(peak);
+  const double log_scale = peak_node.log_g;
+  ++result.evaluations;
+  const double tolerance =
+      std::max(options.relative_tolerance,
+               conditioning_floor(frame, log_scale, std::abs(peak_node.dmx) + std::abs(peak_node.dmy)));
+  if (!std::isfinite(log_scale)) {  // every node underflowed even in log: cannot happen for finite input
+    result.converged = false;
+    result.relative_error_estimate = std::numeric_limits<double>::infinity();
+    return;
+  }
+  auto integrand = [&](double theta) {
+    const Node n = frame.at(theta);
+    const double v = std::exp(n.log_g - log_scale);
+    return Eigen::Vector3d(v, v > 0.0 ? v * n.dmx : 0.0, v > 0.0 ? v * n.dmy : 0.0);
+  };
+  using Rule = detail::GaussKronrod21;
+  struct Piece {
+    double lo, hi;
+    QuadratureResult<Eigen::Vector3d> q;
+  };
+  std::vector<Piece> pieces;
+  auto integrate_piece = [&](double lo, double hi) {
+    Piece p{lo, hi, gauss_kronrod<Rule>(integrand, lo, hi)};
+    result.evaluations += p.q.evaluations;
+    return p;
+  };
+  double total = 0.0;
+  double tail_bound = 0.0;  // the neglected tails, bounded by g(edge) * (distance to the end)
+  const double width = std::max(narrowest_feature(frame), 1e-14);
+  for (const double side : {-1.0, 1.0}) {
+    const double end = side * half_pi;
+    double edge = peak;
+    for (int k = 0; edge != end; ++k) {
+      double next = peak + side * width * (std::ldexp(1.0, k + 1) - 1.0);
+      if (side * (next - end) >= 0.0 || k > 1100) next = end;
+      pieces.push_back(side < 0 ? integrate_piece(next, edge) : integrate_piece(edge, next));
+      total += pieces.back().q.value(0);
+      edge = next;
+      if (edge == end) break;
+      // Beyond edge, g decreases monotonically to the end: the remainder is at most
+      // g(edge) |end - edge|. Stop when that is far below the tolerance.
+      const double bound = integrand(edge)(0) * std::abs(end - edge);
+      ++result.evaluations;
+      if (bound <= 1e-3 * tolerance * total) {
+        tail_bound += bound;
+        break;
+      }
+    }
+  }
+  auto sums = [&](Eigen::Vector3d& value, double& error) {
+    value.setZero();
+    error = tail_bound;
+    for (const Piece& p : pieces) value += p.q.value, error += p.q.error(0);
+  };
+  Eigen::Vector3d value;
+  double error = 0.0;
+  sums(value, error);
+  bool non_finite = false;
+  for (const Piece& p : pieces) non_finite = non_finite || p.q.status == QuadratureStatus::non_finite;
+  while (!non_finite && !(error <= tolerance * value(0)) && static_cast<int>(pieces.size()) < options.max_intervals) {
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+      if (pieces[i].q.error(0) > pieces[worst].q.error(0)) worst = i;
+    const Piece old = pieces[worst];
+    const double mid = 0.5 * (old.lo + old.hi);
+    if (!(mid > old.lo && mid < old.hi)) break;  // no double left inside: the best there is
+    pieces[worst] = integrate_piece(old.lo, mid);
+    pieces.push_back(integrate_piece(mid, old.hi));
+    non_finite = pieces[worst].q.status == QuadratureStatus::non_finite ||
+                 pieces.back().q.status == QuadratureStatus::non_finite;
+    sums(value, error);
+  }
+  if (non_finite || !(value(0) > 0.0)) {
+    result.converged = false;
+    result.relative_error_estimate = std::numeric_limits<double>::infinity();
+    return;
+  }
+  result.log_pc = log_scale + std::log(value(0));
+  result.relative_error_estimate = error / value(0);
+  result.converged = result.relative_error_estimate <= tolerance;
+  result.grad_log_pc = axes * Vector2d(value(1) / value(0), value(2) / value(0));
 }
 
 }  // namespace
@@ -224,22 +354,34 @@ Pc2dKernel::Pc2dKernel(const Matrix2d& covariance_m2, double hbr_m, const Pc2dOp
   if (options.max_trapezoid_nodes < 0)
     detail::throw_invalid("Pc max_trapezoid_nodes", options.max_trapezoid_nodes, "must be >= 0");
   for (int i = 0; i < 4; ++i) detail::require_finite("encounter-plane covariance element [m^2]", covariance_m2(i));
+  // A covariance is symmetric; rounding in a projection leaves a few ulps of asymmetry,
+  // which is averaged. More than pc_covariance_asymmetry_tolerance of the geometric mean of
+  // the variances is an input error, not rounding: rejected with its size.
+  const double asymmetry = std::abs(covariance_m2(0, 1) - covariance_m2(1, 0));
+  const double scale = std::sqrt(std::abs(covariance_m2(0, 0))) * std::sqrt(std::abs(covariance_m2(1, 1)));
+  if (asymmetry > pc_covariance_asymmetry_tolerance * scale)
+    detail::throw_invalid("encounter-plane covariance asymmetry |C_xy - C_yx| / sqrt(C_xx C_yy)",
+                          scale > 0.0 ? asymmetry / scale : std::numeric_limits<double>::infinity(),
+                          "must be <= 1e-9 (a covariance is symmetric)");
   Matrix2d c = covariance_m2;
   c(0, 1) = c(1, 0) = 0.5 * (covariance_m2(0, 1) + covariance_m2(1, 0));
   const Eigen::SelfAdjointEigenSolver<Matrix2d> eig(c);
-  double big = eig.eigenvalues()(1), small = eig.eigenvalues()(0);
+  const double big = eig.eigenvalues()(1), small = eig.eigenvalues()(0);
   if (!(big > 0.0))
     detail::throw_invalid("largest eigenvalue of the encounter-plane covariance [m^2]", big,
                           "must be > 0 (the covariance has no positive variance to clip to)");
-  const double clip = (options.clip_factor * hbr_m) * (options.clip_factor * hbr_m);
-  if (big < clip) big = clip, remediated_ = true;
-  if (small < clip) small = clip, remediated_ = true;
-  if (!(small > 0.0))
-    detail::throw_invalid("smallest eigenvalue of the encounter-plane covariance [m^2]", eig.eigenvalues()(0),
+  // Clipped as standard deviations (clip_factor HBR): its square underflows for an HBR
+  // below 1e-150 m, the standard deviation does not.
+  const double clip_sigma = options.clip_factor * hbr_m;
+  double sigma_big = std::sqrt(big), sigma_small = std::sqrt(std::max(small, 0.0));
+  if (sigma_big < clip_sigma) sigma_big = clip_sigma, remediated_ = true;
+  if (sigma_small < clip_sigma) sigma_small = clip_sigma, remediated_ = true;
+  if (!(sigma_small > 0.0))
+    detail::throw_invalid("smallest eigenvalue of the encounter-plane covariance [m^2]", small,
                           "must be > 0 when clip_factor is 0");
   axes_.col(0) = eig.eigenvectors().col(1);
   axes_.col(1) = eig.eigenvectors().col(0);
-  sigma_ = Vector2d(std::sqrt(big), std::sqrt(small));
+  sigma_ = Vector2d(sigma_big, sigma_small);
   covariance_ = axes_ * sigma_.cwiseAbs2().asDiagonal() * axes_.transpose();
 }
 
@@ -247,147 +389,19 @@ Pc2dResult Pc2dKernel::operator()(const Vector2d& miss_m) const {
   detail::require_finite("encounter-plane miss x [m]", miss_m(0));
   detail::require_finite("encounter-plane miss y [m]", miss_m(1));
   const Vector2d m = axes_.transpose() * miss_m;
-  const Frame frame{hbr_m_, sigma_(0), sigma_(1), m(0), m(1), std::log(sigma_(0)) + log_sqrt_2pi};
-  constexpr double half_pi = constants::pi / 2;
+  const Frame frame{hbr_m_, std::log(hbr_m_), sigma_(0), sigma_(1), m(0), m(1), std::log(sigma_(0)) + log_sqrt_2pi};
 
   Pc2dResult result;
   result.covariance_remediated = remediated_;
-  if (options_.max_trapezoid_nodes > 0 &&
-      integrate_periodic_trapezoid(frame, options_.relative_tolerance, options_.max_trapezoid_nodes, axes_, result))
-    return result;
-
-  // Break points: only where the density has features narrower than the disk (a sigma below
-  // the HBR); otherwise the integrand is one smooth bump across it.
-  std::vector<double> cuts{-half_pi, half_pi};
-  if (std::abs(m(0)) < hbr_m_ && sigma_(0) < hbr_m_) cuts.push_back(std::asin(m(0) / hbr_m_));
-  if (std::abs(m(1)) < hbr_m_ && sigma_(1) < hbr_m_) {
-    const double c = std::acos(std::abs(m(1)) / hbr_m_);
-    cuts.push_back(c);
-    cuts.push_back(-c);
+  if (!(options_.max_trapezoid_nodes > 0 &&
+        integrate_periodic_trapezoid(frame, options_.relative_tolerance, options_.max_trapezoid_nodes, axes_, result)))
+    integrate_around_peak(frame, options_, axes_, result);
+  if (result.converged) {
+    // A probability: the quadrature's last digits may exceed 1 by rounding when the density
+    // lies inside the disk (Pc = 1 to the tolerance).
+    result.log_pc = std::min(result.log_pc, 0.0);
+    result.pc = std::exp(result.log_pc);
   }
-  std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end(), [](double a, double b) { return b - a < 1e-9; }), cuts.end());
-  if (cuts.back() < half_pi) cuts.back() = half_pi;
-
-  double log_scale = std::numeric_limits<double>::quiet_NaN();  // set from the first nodes
-  std::vector<Interval> heap;
-  heap.reserve(32);
-  double total = 0.0, total_x = 0.0, total_y = 0.0, total_err = 0.0;
-
-  Node nodes[15];
-  auto evaluate_nodes = [&](double lo, double hi) {
-    const double c = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    for (int j = 0; j < 7; ++j) {
-      nodes[2 * j] = frame.at(c - half * gk_x[j]);
-      nodes[2 * j + 1] = frame.at(c + half * gk_x[j]);
-    }
-    nodes[14] = frame.at(c);
-    result.evaluations += 15;
-  };
-  // Rescales everything accumulated so far when a node exceeds the current scale by much
-  // (the sums would otherwise risk overflow).
-  auto rescale = [&](double new_scale) {
-    const double factor = std::exp(log_scale - new_scale);
-    for (auto& iv : heap) iv.k *= factor, iv.kx *= factor, iv.ky *= factor, iv.err *= factor;
-    total *= factor, total_x *= factor, total_y *= factor, total_err *= factor;
-    log_scale = new_scale;
-  };
-  auto integrate_nodes = [&](double lo, double hi) {
-    // The mantissas are bounded (f <= HBR (1 + 2 e w)), so the scale is set from the first
-    // nodes with a logarithm each, and later only a node far above the scale costs one.
-    double top = -std::numeric_limits<double>::infinity();
-    for (const Node& n : nodes) top = std::max(top, n.log_value);
-    if (std::isnan(log_scale) || top > log_scale + 300.0) {
-      double peak = -std::numeric_limits<double>::infinity();
-      for (const Node& n : nodes)
-        if (n.f > 0.0) peak = std::max(peak, n.log_value + std::log(n.f));
-      if (std::isnan(log_scale)) {
-        if (std::isfinite(peak)) log_scale = peak;
-      } else if (peak > log_scale + 300.0) {
-        rescale(peak);
-      }
-    }
-    const double half = 0.5 * (hi - lo);
-    Interval iv{lo, hi, 0, 0, 0, 0};
-    if (std::isnan(log_scale)) return iv;  // every node exactly zero so far
-    double scaled[15];
-    for (int i = 0; i < 15; ++i) scaled[i] = std::exp(nodes[i].log_value - log_scale);
-    double g = 0.0;
-    for (int j = 0; j < 8; ++j) {
-      const int count = j < 7 ? 2 : 1;
-      for (int s = 0; s < count; ++s) {
-        const int i = j < 7 ? 2 * j + s : 14;
-        const Node& n = nodes[i];
-        iv.k += gk_w[j] * scaled[i] * n.f;
-        iv.kx += gk_w[j] * scaled[i] * n.fx;
-        iv.ky += gk_w[j] * scaled[i] * n.fy;
-        if (j % 2 == 1) g += g_w[j / 2] * scaled[i] * n.f;
-      }
-    }
-    iv.k *= half, iv.kx *= half, iv.ky *= half;
-    // QUADPACK's (qk15) error estimate: |K15 - G7| scaled by the integrand's variation
-    // (resasc), err = resasc min(1, (200 |K - G| / resasc)^1.5), which reflects that K15
-    // converges much faster than G7 on analytic integrands.
-    const double mean = iv.k / (2.0 * half);
-    double resasc = 0.0;
-    for (int j = 0; j < 8; ++j) {
-      const int count = j < 7 ? 2 : 1;
-      for (int s = 0; s < count; ++s) {
-        const int i = j < 7 ? 2 * j + s : 14;
-        resasc += gk_w[j] * std::abs(scaled[i] * nodes[i].f - mean);
-      }
-    }
-    resasc *= half;
-    const double raw = std::abs(iv.k - g * half);
-    iv.err = resasc > 0.0 && raw > 0.0 ? resasc * std::min(1.0, std::pow(200.0 * raw / resasc, 1.5)) : raw;
-    return iv;
-  };
-  auto add = [&](const Interval& iv) {
-    heap.push_back(iv);
-    std::push_heap(heap.begin(), heap.end());
-    total += iv.k, total_x += iv.kx, total_y += iv.ky, total_err += iv.err;
-  };
-
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    evaluate_nodes(cuts[i], cuts[i + 1]);
-    add(integrate_nodes(cuts[i], cuts[i + 1]));
-  }
-  while (!(total_err <= options_.relative_tolerance * total) &&
-         static_cast<int>(heap.size()) < options_.max_intervals) {
-    std::pop_heap(heap.begin(), heap.end());
-    const Interval worst = heap.back();
-    heap.pop_back();
-    total -= worst.k, total_x -= worst.kx, total_y -= worst.ky, total_err -= worst.err;
-    const double mid = 0.5 * (worst.lo + worst.hi);
-    if (!(mid > worst.lo && mid < worst.hi)) {  // cannot split further: keep it and stop
-      add(worst);
-      break;
-    }
-    evaluate_nodes(worst.lo, mid);
-    const Interval left = integrate_nodes(worst.lo, mid);
-    evaluate_nodes(mid, worst.hi);
-    const Interval right = integrate_nodes(mid, worst.hi);
-    add(left);
-    add(right);
-    // Re-sum now and then: the running totals lose digits to the subtractions.
-    if (heap.size() % 32 == 0) {
-      total = total_x = total_y = total_err = 0.0;
-      for (const auto& iv : heap) total += iv.k, total_x += iv.kx, total_y += iv.ky, total_err += iv.err;
-    }
-  }
-  total = total_x = total_y = total_err = 0.0;
-  for (const auto& iv : heap) total += iv.k, total_x += iv.kx, total_y += iv.ky, total_err += iv.err;
-
-  if (!(total > 0.0) || std::isnan(log_scale)) {
-    result.converged = false;
-    result.relative_error_estimate = std::numeric_limits<double>::infinity();
-    return result;
-  }
-  result.log_pc = log_scale + std::log(total);
-  result.pc = std::exp(result.log_pc);
-  result.relative_error_estimate = total_err / total;
-  result.converged = result.relative_error_estimate <= options_.relative_tolerance;
-  result.grad_log_pc = axes_ * Vector2d(total_x / total, total_y / total);
   return result;
 }
 

@@ -70,6 +70,8 @@ double utc_seconds_since_2000(std::string_view text) {
   ++i;
   if (!read_digits(s, i, 2, second)) bad("second");
   if (hour > 23 || minute > 59 || second > 60) bad("time out of range");
+  // A leap second is inserted (UTC) only as 23:59:60, at the end of a day.
+  if (second == 60 && !(hour == 23 && minute == 59)) bad("second 60 other than at 23:59:60 (a leap second)");
   double fraction = 0.0;
   if (i < s.size() && s[i] == '.') {
     ++i;

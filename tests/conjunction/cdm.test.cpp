@@ -674,8 +674,11 @@ TEST_CASE("bad CDMs are rejected with the file, the line and the key", "[cdm]") 
     require_rejected(test::with_line(base, "CCSDS_CDM_VERS", "CCSDS_CDM_VERS = 3.0"),
                      "fixture.cdm:1: CCSDS_CDM_VERS: ", "unsupported version");
     require_rejected(test::with_line(base, "CDRG_NDOT", ""), "fixture.cdm:", "no CDRG_NDOT");
-    require_rejected(test::with_line(base, "OBJECT_NAME", "OBJECT_NAME = caf\xC3\xA9"), at(base, "OBJECT_NAME"),
-                     "non-ASCII");
+    // Non-ASCII: an error in a number (free text is a warning: cdm_small_gaps.test.cpp).
+    require_rejected(test::with_line(base, "MASS",
+                                     "MASS = 2\xC3\xA9"
+                                     "50 [kg]"),
+                     at(base, "MASS"), "non-ASCII");
     require_rejected(test::with_line(base, "OBJECT_NAME", "OBJECT_NAME = A]B"), at(base, "OBJECT_NAME"), "bracket");
   }
   SECTION("XML that is not a CDM") {

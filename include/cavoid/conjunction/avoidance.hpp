@@ -67,10 +67,14 @@ class AvoidanceProblem {
     return plane_from_cw_ * model_.position_from_impulse(t_before_tca_s);
   }
 
-  /// v(m) (see the file comment) and, if grad is non-null, dv/dm [1/m].
+  /// v(m) (see the file comment) and, if grad is non-null, dv/dm [1/m]. Throws
+  /// cavoid::convergence_error naming the conjunction's source when the Pc integral did not
+  /// converge: no decision is ever taken on an unconverged Pc.
   double violation(const Vector2d& miss_m, Vector2d* grad = nullptr) const;
-  /// Pc at a miss vector.
-  Pc2dResult pc(const Vector2d& miss_m) const { return kernel_(miss_m); }
+  /// Pc at a miss vector; converged, or cavoid::convergence_error naming the source.
+  Pc2dResult pc(const Vector2d& miss_m) const;
+  /// Where the conjunction came from (Conjunction::source), for messages.
+  const std::string& source() const { return source_; }
   /// True when the conjunction as given violates the requirement (a burn is needed).
   bool burn_needed() const { return violation(miss_before_m()) > 0.0; }
 
@@ -81,6 +85,7 @@ class AvoidanceProblem {
   int object_;
   CwTransitionModel model_;
   Matrix23d plane_from_cw_;
+  std::string source_;
 };
 
 }  // namespace cavoid

@@ -9,6 +9,7 @@
 /// a cavoid::io_error). What the standard does not allow but real files contain is accepted
 /// with a note in Cdm::warnings; docs/cdm.md lists both.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -134,12 +135,20 @@ struct Cdm {
 bool operator==(const Cdm& a, const Cdm& b);
 inline bool operator!=(const Cdm& a, const Cdm& b) { return !(a == b); }
 
+/// The largest CDM read, in bytes: 16 MiB, some thousand times a real message (a few kB, the
+/// largest CDM 2.0 with every optional block well under 100 kB), so that a device, a runaway
+/// file or a hostile one cannot exhaust memory: reading costs at most a few times this.
+inline constexpr std::size_t cdm_max_bytes = std::size_t{16} << 20;
+
 /// Parses a CDM held in memory, KVN or XML (detected from the first non-blank character).
 /// `source_name` is used in messages. Throws cavoid::invalid_argument naming source, line
-/// and keyword for what is really wrong (see docs/cdm.md).
+/// and keyword for what is really wrong (see docs/cdm.md), and for a text longer than
+/// cdm_max_bytes.
 Cdm parse_cdm(std::string_view text, const std::string& source_name);
 
-/// Reads and parses a CDM file. cavoid::io_error if it cannot be read.
+/// Reads and parses a CDM file. cavoid::io_error if it cannot be read, is not a regular file
+/// (a directory, FIFO, socket or device such as /dev/zero: refused from its type, checked
+/// before reading and without blocking in open()), or is longer than cdm_max_bytes.
 Cdm read_cdm_file(const std::string& path);
 
 /// The conjunction in SI units and an inertial frame: km -> m, km/s -> m/s; REF_FRAME

@@ -3,9 +3,12 @@
 /// A conjunction's 2-D Pc from the states and covariances at the message's TCA:
 /// encounter geometry (encounter_geometry.hpp) + the disk integral (pc_2d.hpp).
 
+#include <string>
+
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
+#include "cavoid/core/errors.hpp"
 
 namespace cavoid {
 
@@ -28,7 +31,9 @@ struct ConjunctionPc {
   Pc2dResult pc;
 };
 
-/// Throws cavoid::invalid_argument for a bad state, covariance or HBR (see encounter_geometry, pc_2d).
+/// Throws cavoid::invalid_argument for a bad state, covariance or HBR (see encounter_geometry,
+/// pc_2d), and cavoid::convergence_error naming conjunction.source if the integral did not
+/// reach its tolerance (out.pc.converged is therefore always true).
 inline ConjunctionPc conjunction_pc(const Conjunction& conjunction, double hbr_m,
                                     MissConvention convention = MissConvention::projected,
                                     const Pc2dOptions& options = {}) {
@@ -38,6 +43,10 @@ inline ConjunctionPc conjunction_pc(const Conjunction& conjunction, double hbr_m
   out.miss_used_m =
       convention == MissConvention::projected ? out.geometry.miss_m : Vector2d(out.geometry.miss_distance_m, 0.0);
   out.pc = pc_2d(out.miss_used_m, out.geometry.covariance_m2, hbr_m, options);
+  if (!out.pc.converged)
+    throw convergence_error((conjunction.source.empty() ? std::string("conjunction") : conjunction.source) +
+                            ": the Pc integral did not reach its tolerance (relative error estimate " +
+                            detail::format_value(out.pc.relative_error_estimate) + ")");
   return out;
 }
 

@@ -14,9 +14,14 @@
 /// whole period and the trapezoid rule with zero end values converges geometrically. It is
 /// used (nodes doubling from a spacing that resolves the narrowest feature, sigma_y /
 /// sqrt(R max(R, |m|)), until two successive sums agree to the tolerance) whenever that
-/// needs at most max_trapezoid_nodes nodes; otherwise, and whenever it does not settle, by
-/// adaptive Gauss-Kronrod (7/15) with break points at the density's peak and where the chord
-/// equals |m_y|. Every factor is
+/// needs at most max_trapezoid_nodes nodes. Otherwise (and whenever it does not settle)
+/// Gauss-Kronrod G10-K21 (numerics/quadrature.hpp) integrates pieces placed around the
+/// integrand's peak: g is unimodal in theta (the x-marginal of the density restricted to the
+/// disk is log-concave), its peak theta* is found by golden section, and break points at
+/// theta* -+ w (2^k - 1), w the narrowest feature, resolve a peak of any width at any
+/// position (HBR >> sigma: a spike of width sigma / R; a far miss: a narrow bump at the
+/// disk's edge); the piece with the largest error is bisected until the tolerance is met.
+/// Pc is at most 1 (the quadrature's rounding above it is removed). Every factor is
 /// carried as a logarithm plus a bounded mantissa (normal tails by erfc or the asymptotic
 /// erfcx series, short chords by a Hermite series), so Pc down to the smallest double and
 /// log Pc below it come out with full relative accuracy.
@@ -31,9 +36,13 @@ namespace cavoid {
 using Vector2d = Eigen::Vector2d;
 using Matrix2d = Eigen::Matrix2d;
 
+/// Largest |C_xy - C_yx| / sqrt(C_xx C_yy) of an encounter-plane covariance averaged as
+/// rounding (a projection E^T C E of a symmetric C leaves a few ulps); more is rejected.
+inline constexpr double pc_covariance_asymmetry_tolerance = 1e-9;
+
 struct Pc2dOptions {
   /// Relative accuracy requested of Pc: on the change between the last two trapezoid levels,
-  /// or on the Gauss-Kronrod error estimate |K15 - G7|; for these analytic integrands both
+  /// or on the Gauss-Kronrod error estimate (QUADPACK's, from |K21 - G10|); for these analytic integrands both
   /// overestimate the true error by orders of magnitude.
   double relative_tolerance = 1e-12;
   /// Subdivision budget of the adaptive quadrature.
@@ -66,8 +75,11 @@ struct Pc2dResult {
 
 /// Pc for a hard-body disk of radius hbr_m centred at the origin of the encounter plane and
 /// a relative position ~ N(miss_m, covariance_m2). Throws cavoid::invalid_argument for a
-/// non-finite input, a negative or zero HBR, or a covariance whose largest eigenvalue is not
-/// positive (nothing to clip to); clips smaller non-positive eigenvalues as CARA does.
+/// non-finite input, a negative or zero HBR, an asymmetric covariance (beyond
+/// pc_covariance_asymmetry_tolerance), or a covariance whose largest eigenvalue is not
+/// positive (nothing to clip to); clips smaller non-positive eigenvalues as CARA does
+/// (standard deviations below clip_factor * HBR are raised to it). Pc below the smallest
+/// double is 0 with log_pc exact; converged is false only if the quadrature budget is spent.
 Pc2dResult pc_2d(const Vector2d& miss_m, const Matrix2d& covariance_m2, double hbr_m, const Pc2dOptions& options = {});
 
 /// The same, precomputed for one covariance and HBR and evaluated at many miss vectors
