@@ -66,6 +66,7 @@ add_library(cavoid
   src/io/charge_csv.cpp
   src/io/csv_writer.cpp
   src/io/output_file.cpp
+  src/io/output_guard.cpp
   src/io/restitution_csv.cpp
   src/io/sweep_csv.cpp
   src/numerics/cvode_integrator.cpp)

@@ -276,6 +276,12 @@ void write_sweep(std::ostream& out, const Inputs& in, const std::string& kind, d
 /// Options that conflict or do not apply: refused, never silently ignored.
 void check_planning_options(const CLI::App& command, const Inputs& in) {
   if (in.compensate && !in.debye_m) throw cavoid::invalid_argument("--compensate-debye needs --debye-m");
+  // plan flies a schedule only at --debye-m or over --robust-debye-m: otherwise --integrator
+  // would be silently ignored (simulate always flies).
+  if (command.get_name() == "plan" && command.count("--integrator") > 0 && !in.debye_m && !in.robust_debye)
+    throw cavoid::invalid_argument("--integrator " + in.integrator +
+                                   " applies to the shielded flight of plan, which needs --debye-m (or "
+                                   "--robust-debye-m): without them nothing is flown");
   if (in.branch == "circular" && command.count("--mu-I-m3ps2") > 0)
     throw cavoid::invalid_argument("--mu-I-m3ps2 = " + cavoid::format_shortest(in.mu_I) +
                                    " does not apply to --branch circular: its mu_I is mu_I,c, fixed by the geometry "

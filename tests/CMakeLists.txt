@@ -379,6 +379,7 @@ if(CAVOID_BUILD_APPS)
   # Fails after the ideal row is ready: nothing may reach standard output or a file.
   charge_cli_test(compensation_fails_stdout 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out -)
   charge_cli_test(compensation_fails_file 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out plan.csv)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli_tests.cmake)
 endif()
 
 # ---- README's library example is the one the install test compiles -----------------

@@ -5,5 +5,6 @@
 #include "cavoid/io/charge_csv.hpp"
 #include "cavoid/io/csv_writer.hpp"
 #include "cavoid/io/output_file.hpp"
+#include "cavoid/io/output_guard.hpp"
 #include "cavoid/io/restitution_csv.hpp"
 #include "cavoid/io/sweep_csv.hpp"

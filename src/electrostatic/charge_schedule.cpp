@@ -365,6 +365,19 @@ TBSearch search_t_B(const PhaseOne& one, const Encounter& g, const ScheduleReque
     if (!found) break;
     r = illinois(g_of_f, a, ga, b, gb, tol);
   }
+  if (r.status == RootStatus::non_finite) {
+    // The sign change is only across a gap of the bracket where Phase II is inadmissible
+    // (Eq. 44 has no admissible root there): no admissible t_B has r_p,II = gamma r_s. Seen
+    // for nearly head-on approaches (issue 17: --r2-m=-16,0.001,0 once ended in "t_B search
+    // did not converge ... nan m").
+    throw no_solution(std::string("no ") + branch_name(request.branch) +
+                      "-branch schedule exists for mu_I = " + detail::format_value(one.mu) +
+                      " m^3/s^2: r_p,II - gamma r_s changes sign only across t_B where Phase II is inadmissible "
+                      "(no admissible t_B reaching gamma r_s = " +
+                      detail::format_value(g.rho) + " m in a scan of the bracket at " +
+                      std::to_string(t_B_pocket_scan_points) + " points, " + std::to_string(t_B_pocket_refinements) +
+                      " times; a nearly head-on approach)");
+  }
   const auto two = r.converged() ? eval_f(r.x) : std::nullopt;
   if (!two || !(std::abs(two->g) <= t_B_rounding_residual_limit * g.rho))
     throw convergence_error(

@@ -1,5 +1,6 @@
 #include "cavoid/electrostatic/debye_sweep.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cavoid {
@@ -18,7 +19,13 @@ double DebyeSweepGrid::at(int k) const {
   if (points == 1 || k == 0) return from_m;
   if (k == points - 1) return to_m;
   const double f = static_cast<double>(k) / (points - 1);
-  return log_spacing ? from_m * std::pow(to_m / from_m, f) : from_m + (to_m - from_m) * f;
+  // Log spacing in logarithms: to_m / from_m overflows for a range such as 1e-30 .. 1.7e308
+  // (which wrote debye_m = inf); the result stays within [from_m, to_m].
+  if (log_spacing) {
+    const double v = std::exp(std::log(from_m) + f * (std::log(to_m) - std::log(from_m)));
+    return std::min(std::max(v, from_m), to_m);
+  }
+  return from_m + (to_m - from_m) * f;
 }
 
 void sweep_debye_length(const ChargeSchedule& schedule, const ChargedPair& pair, double r_o_m, double rho_m,

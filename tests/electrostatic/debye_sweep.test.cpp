@@ -34,6 +34,22 @@ TEST_CASE("the Debye sweep grid: even and geometric spacing, one point, bad rang
   CHECK_THROWS_AS((DebyeSweepGrid{1.0, 10.0, max_debye_sweep_points + 1, false}.validate()), invalid_argument);
 }
 
+TEST_CASE("a geometric Debye grid over the whole double range stays finite and inside it", "[charge][debye]") {
+  // Issue 17: cavoid-charge sweep --kind debye --log --from 1e-30 --to 1.7e308 wrote debye_m = inf
+  // (to / from overflowed).
+  const DebyeSweepGrid wide{1e-30, 1.7e308, 5, true};
+  REQUIRE_NOTHROW(wide.validate());
+  double previous = 0.0;
+  for (int k = 0; k < wide.points; ++k) {
+    INFO("k = " << k << ": " << wide.at(k));
+    CHECK(std::isfinite(wide.at(k)));
+    CHECK(wide.at(k) > previous);
+    previous = wide.at(k);
+  }
+  // The middle point is the geometric mean, 10^((-30 + 308.23) / 2).
+  CHECK_THAT(std::log10(wide.at(2)), WithinRel(0.5 * (-30.0 + std::log10(1.7e308)), 1e-13));
+}
+
 TEST_CASE("the Debye sweep flies the schedule at each length, as a single flight does", "[charge][debye]") {
   const ChargeSchedule s = eq65_plan();
   std::vector<DebyeSweepPoint> rows;

@@ -1,0 +1,30 @@
+# Issue 17 (reliability, third pass): CLI tests, included from tests/CMakeLists.txt inside its
+# CLI section (cdm_cli_test, charge_cli_test and ${cdm_real} are defined there).
+
+set(cdm_cara_20580 ${CAVOID_CDM_DATA_DIR}/cara-pc/000020580_conj_000002017_20230613_001923_20230608_063715.cdm)
+set(cdm_cara_30580 ${CAVOID_CDM_DATA_DIR}/cara-pc/000030580_conj_000019175_20230302_224136_20230224_154111.cdm)
+
+function(reliability_csv_test exe name expect_text)
+  add_test(NAME cli.${exe}.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${exe}/${name}
+            -DEXPECT_EXIT=0 "-DEXPECT_TEXT=${expect_text}" "-DNONEMPTY=" "-DARGS=${ARGN}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_csv.cmake)
+endfunction()
+
+# Class 1: HBR >> sigma gave Pc = 0.5 (GK missed the peak) or 1.0000000000000004; the truth is 1.
+cdm_cli_test(pc_hbr_1e6_is_one 0 ",1e+06,1,true,0," pc ${cdm_cara_20580} --hbr-m 1e6)
+# Class 3: Pc below the smallest double is 0 with log10_pc (was exit 1).
+cdm_cli_test(pc_hbr_1e-200_underflows 0 ",1e-200,0,false,-406.7" pc ${cdm_cara_20580} --hbr-m 1e-200)
+# Class 6: special files refused from their type, without reading or blocking.
+cdm_cli_test(pc_dev_zero 1 "not a regular file" pc /dev/zero --out pc.csv)
+# Class 4: the CW model refused for an eccentric manoeuvring object (e = 0.84), allowed for the other.
+cdm_cli_test(plan_eccentric_refused 2 "manoeuvring object 1 of" plan ${cdm_cara_30580} --hbr-m 10 --from-h 6 --to-h 6 --out plan.csv)
+cdm_cli_test(plan_eccentric_other_object 0 "t_before_tca_s" plan ${cdm_cara_30580} --hbr-m 10 --from-h 6 --to-h 6 --manoeuvring-object 2)
+
+# Class 7: a log Debye sweep over the whole double range wrote debye_m = inf.
+reliability_csv_test(cavoid-charge debye_sweep_whole_range "debye_m" sweep --kind debye --log --from 1e-30 --to 1.7e308 --points 3)
+# Class 10: a nearly head-on approach planned (was exit 1, "t_B search did not converge ... nan m").
+charge_cli_test(plan_head_on_j2 0 "t_A_s" plan --r2-m=-16,0.001,0 --optimize=j2)
+# Class 10: --integrator without a flight is an error, not silently ignored.
+charge_cli_test(plan_integrator_without_debye 2 "--integrator cvode applies" plan --integrator cvode)
+charge_cli_test(plan_integrator_with_debye 0 "t_A_s" plan --integrator cvode --debye-m 50)
