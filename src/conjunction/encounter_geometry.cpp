@@ -7,10 +7,14 @@
 #include <limits>
 #include <string>
 
+#include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
 
 namespace cavoid {
 namespace {
+
+/// The smallest relative speed, in units of the velocities' rounding eps max |v|.
+constexpr double min_relative_speed_rounding_multiple = 1e4;
 
 /// The largest |P_ij - P_ji| / sqrt(P_ii P_jj) of the position block (0 for a symmetric one).
 double position_covariance_asymmetry(const Matrix6d& p) {
@@ -28,8 +32,10 @@ double position_covariance_asymmetry(const Matrix6d& p) {
 void check_object(const ConjunctionObject& o, const char* which_name) {
   // The messages are built only on failure: this runs once per Pc.
   const double asymmetry = position_covariance_asymmetry(o.covariance_rtn);
+  const double r = o.r_m.norm(), v = o.v_mps.norm();
   if (o.r_m.allFinite() && o.v_mps.allFinite() && o.covariance_rtn.allFinite() &&
-      (o.covariance_rtn.diagonal().head<3>().array() >= 0.0).all() && asymmetry <= pc_covariance_asymmetry_tolerance)
+      (o.covariance_rtn.diagonal().head<3>().array() >= 0.0).all() && asymmetry <= pc_covariance_asymmetry_tolerance &&
+      r >= constants::earth_polar_radius_m && v < constants::speed_of_light_mps)
     return;
   const std::string which(which_name);
   for (int i = 0; i < 3; ++i) {
@@ -37,6 +43,13 @@ void check_object(const ConjunctionObject& o, const char* which_name) {
     detail::require_finite((which + " velocity [m/s]").c_str(), o.v_mps(i));
   }
   for (int i = 0; i < 36; ++i) detail::require_finite((which + " RTN covariance element").c_str(), o.covariance_rtn(i));
+  // Physical limits: a state inside the Earth (below its polar radius, at any latitude) or
+  // faster than light is not an orbiting object (issue 17: such states were planned).
+  if (!(r >= constants::earth_polar_radius_m))
+    detail::throw_invalid(which + " distance from the Earth's centre |r| [m]", r,
+                          "must be >= the Earth's polar radius 6356752 m (the object would be inside the Earth)");
+  if (!(v < constants::speed_of_light_mps))
+    detail::throw_invalid(which + " speed |v| [m/s]", v, "must be below the speed of light");
   static const char* names[3] = {"CR_R", "CT_T", "CN_N"};
   for (int i = 0; i < 3; ++i)
     if (o.covariance_rtn(i, i) < 0.0)
@@ -62,15 +75,24 @@ Matrix3d rtn_to_inertial(const Vector3d& r_m, const Vector3d& v_mps) {
 }
 
 EncounterGeometry encounter_geometry(const Conjunction& c) {
-  check_object(c.object1, "object 1");
-  check_object(c.object2, "object 2");
+  // Messages name the file (one of several in a several-file plan).
+  const std::string prefix = c.source.empty() ? std::string() : c.source + ": ";
+  check_object(c.object1, (prefix + "object 1").c_str());
+  check_object(c.object2, (prefix + "object 2").c_str());
   EncounterGeometry g;
   g.relative_position_m = c.object1.r_m - c.object2.r_m;
   g.relative_velocity_mps = c.object1.v_mps - c.object2.v_mps;
   g.miss_distance_m = g.relative_position_m.norm();
   g.relative_speed_mps = g.relative_velocity_mps.norm();
-  if (!(g.relative_speed_mps > 0.0))
-    detail::throw_invalid("relative speed [m/s]", g.relative_speed_mps, "must be > 0 for an encounter plane");
+  // The encounter plane is perpendicular to v1 - v2, which carries the rounding of the two
+  // velocities, eps max(|v1|, |v2|): below 1e4 times that its direction is not known to 1e-4
+  // rad (1.7e-8 m/s at 7.5 km/s; issue 17: a 1e-9 m/s encounter was accepted).
+  const double speed_floor = min_relative_speed_rounding_multiple * std::numeric_limits<double>::epsilon() *
+                             std::max(c.object1.v_mps.norm(), c.object2.v_mps.norm());
+  if (!(g.relative_speed_mps > speed_floor))
+    detail::throw_invalid(prefix + "relative speed |v1 - v2| [m/s]", g.relative_speed_mps,
+                          "must be > " + detail::format_value(speed_floor) +
+                              " (1e4 times the rounding of the velocities): the encounter plane is undefined");
   const Matrix3d m1 = rtn_to_inertial(c.object1.r_m, c.object1.v_mps);
   const Matrix3d m2 = rtn_to_inertial(c.object2.r_m, c.object2.v_mps);
   const Matrix3d p1 = c.object1.covariance_rtn.topLeftCorner<3, 3>();

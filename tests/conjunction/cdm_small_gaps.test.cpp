@@ -80,3 +80,21 @@ TEST_CASE("an asymmetric RTN covariance is refused with the size of the asymmetr
   c.object1.covariance_rtn(0, 1) = c.object1.covariance_rtn(1, 0) * (1 + 1e-15);  // rounding
   CHECK_NOTHROW(encounter_geometry(c));
 }
+
+TEST_CASE("physical limits of a conjunction: inside the Earth, faster than light, no relative speed",
+          "[cdm][gaps][limits]") {
+  const Conjunction base = read(test::cdm_fixture_kvn());
+  Conjunction c = base;
+  c.object2.r_m *= 6.3e6 / c.object2.r_m.norm();  // below the polar radius
+  CHECK_THROWS_WITH(encounter_geometry(c), Contains("gap.cdm: object 2 distance from the Earth's centre"));
+  c = base;
+  c.object1.v_mps *= 3e8 / c.object1.v_mps.norm();
+  CHECK_THROWS_WITH(encounter_geometry(c), Contains("speed of light"));
+  // A 1e-9 m/s encounter: the plane's direction is rounding (issue 17).
+  c = base;
+  c.object2.v_mps = c.object1.v_mps + Vector3d(1e-9, 0, 0);
+  CHECK_THROWS_WITH(encounter_geometry(c), Contains("gap.cdm: relative speed"));
+  // Alfano's slow encounters (14 mm/s) stay readable.
+  c.object2.v_mps = c.object1.v_mps + Vector3d(0.014, 0, 0);
+  CHECK_NOTHROW(encounter_geometry(c));
+}

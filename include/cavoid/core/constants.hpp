@@ -18,6 +18,13 @@ inline constexpr double gavigan_memo_earth_mu_m3ps2 = 3.986004356e14;
 /// Earth equatorial radius [m] (WGS-84), used to turn altitudes into semi-major axes.
 inline constexpr double earth_equatorial_radius_m = 6378137.0;
 
+/// Earth polar radius [m] (WGS-84, b = a (1 - f)): a geocentric distance below it is inside
+/// the Earth at every latitude.
+inline constexpr double earth_polar_radius_m = 6356752.314245;
+
+/// Speed of light in vacuum [m/s] (SI, exact).
+inline constexpr double speed_of_light_mps = 299792458.0;
+
 /// Standard gravity used by the memo to convert specific impulse to exhaust velocity,
 /// Eq. (2): v_e = I_sp g_0 with g_0 = 9.81 m/s^2 (Annex A), not the exact 9.80665.
 inline constexpr double memo_g0_mps2 = 9.81;
