@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "cavoid/avoidance/restitution.hpp"
 #include "cavoid/core/errors.hpp"
-#include "cavoid/impulsive/restitution.hpp"
 #include "cavoid/io/csv_writer.hpp"
 #include "cli_validators.hpp"
 
@@ -40,12 +40,6 @@ inline void add_restitution_options(CLI::App& app, RestitutionOptionInputs& in) 
       ->needs(in.after);
 }
 
-/// What the user typed for an option (its last occurrence).
-inline std::string typed_value(const CLI::Option* option, double value) {
-  if (option->count() > 0 && !option->results().empty()) return option->results().back();
-  return format_shortest(value);
-}
-
 /// The return window after TCA, as typed; throws cavoid::invalid_argument (exit 2) for a
 /// return before TCA or an empty window. Call only when requested().
 inline ReturnWindow checked_return_window(const RestitutionOptionInputs& in) {
@@ -73,6 +67,16 @@ inline ReturnWindow checked_return_window(const RestitutionOptionInputs& in) {
 /// grid intervals than the return search allows; `what` (e.g. "leo: ") precedes the reason.
 inline void check_return_grid(const RestitutionOptionInputs& in, const CircularOrbit& orbit, const ReturnWindow& w,
                               const ReturnSearchOptions& search, const std::string& what = "") {
+  // The same phase limit as the burns (max_burn_phase_rad): beyond it n t has no precision
+  // (issue 17: --restitution-after-h 1e9 returned at 0.73 c; the sweep's return phase
+  // exceeded its own limit).
+  const double end_phase = orbit.mean_motion_radps() * w.end_after_tca_s;
+  if (!(end_phase <= max_burn_phase_rad))
+    throw invalid_argument("--restitution-after-h " + typed_value(in.after, *in.after_h) +
+                           " with --restitution-within-h " + typed_value(in.within, *in.within_h) + ": " + what +
+                           "the orbit phase n t = " + format_shortest(end_phase) +
+                           " rad at the end of the return window exceeds " + format_shortest(max_burn_phase_rad) +
+                           " rad, beyond which n t loses its precision");
   try {
     return_grid_intervals(orbit, w, search);
   } catch (const invalid_argument& e) {

@@ -11,12 +11,13 @@ add_executable(cavoid_tests
   conjunction/cdm_small_gaps.test.cpp
   conjunction/cdm_xml_input.test.cpp
   conjunction/encounter_geometry.test.cpp
-  conjunction/exact_avoidance.test.cpp
-  conjunction/multi_conjunction_avoidance.test.cpp
+  avoidance/avoidance_problem.test.cpp
+  avoidance/exact_avoidance.test.cpp
+  avoidance/multi_conjunction_avoidance.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_2d_property.test.cpp
   conjunction/pc_validation.test.cpp
-  conjunction/tca_criterion.test.cpp
+  avoidance/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
   electrostatic/charge_schedule_property.test.cpp
@@ -27,12 +28,13 @@ add_executable(cavoid_tests
   electrostatic/robust_schedule.test.cpp
   electrostatic/shielded_flight.test.cpp
   impulsive/box_exit.test.cpp
-  impulsive/nlopt_planner.test.cpp
-  impulsive/pc_manoeuvre.test.cpp
-  impulsive/pc_restitution.test.cpp
+  avoidance/nlopt_planner.test.cpp
+  avoidance/pc_manoeuvre.test.cpp
+  avoidance/pc_restitution.test.cpp
+  avoidance/reliability.test.cpp
   impulsive/propellant.test.cpp
-  impulsive/restitution.test.cpp
-  impulsive/sweep.test.cpp
+  avoidance/restitution.test.cpp
+  avoidance/sweep.test.cpp
   impulsive/thrusters.test.cpp
   io/charge_csv.test.cpp
   io/csv_writer.test.cpp
@@ -46,7 +48,7 @@ add_executable(cavoid_tests
   relative/linear_transition_model.test.cpp)
 target_include_directories(cavoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # NLopt directly too: tests check closed forms against an NLopt solution of the same problem.
-target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_catch_main Catch2::Catch2 ${CAVOID_NLOPT_TARGET})
+target_link_libraries(cavoid_tests PRIVATE cavoid::cavoid cavoid_cli cavoid_catch_main Catch2::Catch2 ${CAVOID_NLOPT_TARGET})
 cavoid_target_options(cavoid_tests)
 # CAVOID_CDM_DATA_DIR (top-level CMakeLists.txt): the repository's data/cdm, real CDMs and
 # fixtures alike; no test is skipped for want of data.
@@ -60,7 +62,7 @@ add_test(NAME architecture.include_rules COMMAND ${CMAKE_COMMAND} -DROOT=${PROJE
 add_test(NAME architecture.include_rules_reject_forbidden
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/forbidden -P ${include_rules})
 set_tests_properties(architecture.include_rules_reject_forbidden PROPERTIES
-  PASS_REGULAR_EXPRESSION "area 'core' may not include 'impulsive'.*area 'impulsive' may not include 'io'")
+  PASS_REGULAR_EXPRESSION "area 'core' may not include 'impulsive'.*area 'impulsive' may not include 'avoidance'.*area 'conjunction' may not include 'relative'.*area 'conjunction' may not include 'avoidance'.*area 'impulsive' may not include 'io'")
 
 # ---- CLI behaviour: exit codes, messages, no partial output ----------------------
 if(CAVOID_BUILD_APPS)
@@ -98,7 +100,7 @@ if(CAVOID_BUILD_APPS)
   cavoid_cli_test(step_trailing_junk 2 "'60s' is not a number" --step-s 60s)
   cavoid_cli_test(stdout_thruster 0 "propellant_kg" --regime geo --from-h 2 --to-h 1 --step-s 600 --thruster solid --out -)
   # Issue 8, class 2: a request beyond the documented row limit is refused before any work.
-  cavoid_cli_test(row_limit 2 "implies 99623077 burn times x 1 regime(s) = 99623077 rows, more than the limit of 10000000"
+  cavoid_cli_test(row_limit 2 "implies 99623078 burn times x 1 regime(s) = 99623078 rows, more than the limit of 10000000"
     --step-s 0.0026 --method closed --regime leo)
   cavoid_cli_test(row_limit_counts_regimes 2 "implies 5180401 burn times x 2 regime(s) = 10360802 rows" --step-s 0.05
     --method closed)
@@ -128,11 +130,11 @@ if(CAVOID_BUILD_APPS)
               "-DARGS=${ARGN};--out;sweep.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_complete.cmake)
   endfunction()
   # LEO is partly reachable within 0.1 m/s, GEO not at all: both regimes warn (once only the first did).
-  cavoid_cli_complete_test(warning_for_every_regime_leo 3 "leo: NLopt was not certified at" 24
+  cavoid_cli_complete_test(warning_for_every_regime_leo 3 "leo: NLopt was not certified at" 26
     --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
-  cavoid_cli_complete_test(warning_for_every_regime_geo 3 "geo: NLopt was not certified at 12 of 12 points" 24
+  cavoid_cli_complete_test(warning_for_every_regime_geo 3 "geo: NLopt was not certified at 13 of 13 points" 26
     --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
-  cavoid_cli_complete_test(no_gap_without_certified_point 3 "0/12 certified (no certified point, so no gap to report)" 24
+  cavoid_cli_complete_test(no_gap_without_certified_point 3 "0/13 certified (no certified point, so no gap to report)" 26
     --dv-max-mps 0.1 --from-h 2 --to-h 0.05 --step-s 600)
   # Class 9: options that would be silently ignored are errors.
   cavoid_cli_test(mass_without_thruster 2 "--mass-kg requires --thruster" --mass-kg 5)
@@ -357,7 +359,7 @@ if(CAVOID_BUILD_APPS)
   # Class 4: no schedule is exit 4 with the paper's condition; sweeps carry a status column.
   charge_cli_test(sweep_status_column 0 "Q_II_abs_gt_Q_I,status" sweep --kind d --points 2)
   charge_cli_test(sweep_mu_status_column 0 "J2_uC2,status" sweep --points 2)
-  charge_cli_test(sweep_beyond_range 2 "must be at most 100000 |mu_I,c|" sweep --from 1e300 --to 1e301 --out sweep.csv)
+  charge_cli_test(sweep_beyond_range 2 "must be at most 1e+05 |mu_I,c|" sweep --from 1e300 --to 1e301 --out sweep.csv)
   charge_cli_test(compensation_screened 4 "screens the Coulomb force" plan --debye-m 1e-17 --compensate-debye --out plan.csv)
   charge_cli_test(help_statuses 0 "4 valid input with no solution" --help)
   # Class 3: the t_B search converges where a fixed 1e-10 m tolerance did not.

@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "cavoid/avoidance/nlopt_planner.hpp"
+#include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
 #include "cavoid/impulsive/gavigan_cases.hpp"
-#include "cavoid/impulsive/nlopt_planner.hpp"
 #include "cavoid/impulsive/propellant.hpp"
-#include "cavoid/impulsive/sweep.hpp"
 #include "cavoid/impulsive/thrusters.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 #include "trampolines.hpp"
 
 namespace cavoid::python {
@@ -55,7 +56,9 @@ BoxExitArrays box_exit_arrays(const CircularOrbit& orbit, const DoubleArray& t, 
   const py::ssize_t count = t.size();
   {
     py::gil_scoped_release release;
+    SignalCheck check_signals(4096);
     for (py::ssize_t i = 0; i < count; ++i) {
+      check_signals();
       detail::check_box_exit_inputs(n, in[i], box);
       const Manoeuvre m = box_exit_min_dv_unchecked(n, in[i], box);
       detail::check_box_exit_result(m, in[i]);
@@ -200,12 +203,18 @@ void bind_planner(py::module_& m) {
       .def_readwrite("kkt_tolerance", &NloptOptions::kkt_tolerance)
       .def("validate", &NloptOptions::validate);
 
-  py::enum_<SolveStatus>(m, "SolveStatus",
-                         "ok: certified; uncertified: feasible but failed KKT; failed: none feasible.")
-      .value("ok", SolveStatus::ok)
-      .value("uncertified", SolveStatus::uncertified)
-      .value("failed", SolveStatus::failed);
-  m.def("status_name", &status_name, py::arg("status"));
+  py::enum_<PlanStatus>(m, "PlanStatus",
+                        "Every planner's outcome. ok: certified; not_needed: the requirement already holds (dv 0); "
+                        "uncertified: feasible but a check failed; failed: no burn. str() is the CSV spelling.")
+      .value("ok", PlanStatus::ok)
+      .value("not_needed", PlanStatus::not_needed)
+      .value("uncertified", PlanStatus::uncertified)
+      .value("failed", PlanStatus::failed)
+      .def("__str__", [](PlanStatus s) { return std::string(plan_status_name(s)); });
+  // The names of the two enums it replaces.
+  m.attr("SolveStatus") = m.attr("PlanStatus");
+  m.attr("AvoidanceStatus") = m.attr("PlanStatus");
+  m.def("status_name", &plan_status_name, py::arg("status"));
 
   py::class_<NloptResult>(m, "NloptResult", "Outcome of solve_nlopt.")
       .def_readonly("status", &NloptResult::status)
@@ -322,7 +331,9 @@ void bind_sweep(py::module_& m) {
         t.reserve(count);
         {
           py::gil_scoped_release release;
+          SignalCheck check_signals;
           run_sweep(sweep_case, settings, [&](const SweepRow& row) {
+            check_signals();
             const double nan = std::numeric_limits<double>::quiet_NaN();
             t.push_back(row.t_before_tca_s);
             dv_min.push_back(row.exact.dv_norm_mps);

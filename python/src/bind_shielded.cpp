@@ -128,7 +128,9 @@ void bind_debye_sweep(py::module_& m) {
         std::vector<int> converged;
         {
           py::gil_scoped_release release;
+          SignalCheck check_signals;
           sweep_debye_length(schedule, pair, r_o_m, rho_m, grid, options, [&](const DebyeSweepPoint& p) {
+            check_signals();
             debye.push_back(p.debye_m);
             r_min.push_back(p.flight.r_min_m);
             angle.push_back(p.flight.exit_angle_deg);

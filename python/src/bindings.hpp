@@ -73,6 +73,27 @@ inline std::vector<py::ssize_t> mapped_shape(const DoubleArray& t, std::vector<p
   return shape;
 }
 
+/// A cancellation point for C++ loops that run without the GIL (issue 17: Ctrl-C waited for a
+/// long call to return). Every `period`-th call takes the GIL and runs the Python signal
+/// handlers (PyErr_CheckSignals); a pending KeyboardInterrupt (or any exception a handler
+/// raises) is thrown as py::error_already_set, which unwinds the C++ loop and reaches Python.
+/// Loops call it once per element or row; a single long library call without a callback
+/// (one NLopt solve, optimize_mu_I) is not interruptible inside (documented in docs/python.md
+/// or the binding's docstring).
+class SignalCheck {
+ public:
+  explicit SignalCheck(long period = 1) : period_(period < 1 ? 1 : period) {}
+  void operator()() {
+    if (++count_ % period_ != 0) return;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  }
+
+ private:
+  long period_;
+  long count_ = 0;
+};
+
 /// Applies f (double -> Rows x Cols Eigen matrix) to every element of t without the GIL:
 /// result shape t.shape + (Rows, Cols), or t.shape + (Rows,) for a vector.
 template <int Rows, int Cols, class F>
@@ -86,7 +107,11 @@ py::array_t<double> map_fixed(const DoubleArray& t, F f) {
   using Block = Eigen::Matrix<double, Rows, Cols, Cols == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
   {
     py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) Eigen::Map<Block>(o + i * Rows * Cols) = f(in[i]);
+    SignalCheck check_signals(4096);  // elements are cheap (a CW matrix: ~100 ns)
+    for (py::ssize_t i = 0; i < n; ++i) {
+      check_signals();
+      Eigen::Map<Block>(o + i * Rows * Cols) = f(in[i]);
+    }
   }
   return out;
 }

@@ -7,12 +7,12 @@
 #include <filesystem>
 
 #include "cavoid/astro/conic.hpp"
-#include "cavoid/conjunction/avoidance.hpp"
+#include "cavoid/avoidance/avoidance_problem.hpp"
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
-#include "cavoid/relative/linear_transition_model.hpp"
+#include "cavoid/relative/cw_transition_model.hpp"
 
 using namespace cavoid;
 

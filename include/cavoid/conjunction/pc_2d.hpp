@@ -33,9 +33,6 @@
 
 namespace cavoid {
 
-using Vector2d = Eigen::Vector2d;
-using Matrix2d = Eigen::Matrix2d;
-
 /// Largest |C_xy - C_yx| / sqrt(C_xx C_yy) of an encounter-plane covariance averaged as
 /// rounding (a projection E^T C E of a symmetric C leaves a few ulps); more is rejected.
 inline constexpr double pc_covariance_asymmetry_tolerance = 1e-9;

@@ -1,0 +1,83 @@
+// Several conjunctions of one object on one time line; see several_conjunctions.hpp.
+#include "cavoid/avoidance/several_conjunctions.hpp"
+
+#include <algorithm>
+
+#include "cavoid/conjunction/utc_time.hpp"
+#include "cavoid/core/errors.hpp"
+
+namespace cavoid {
+
+namespace {
+
+std::string name_of(const Conjunction& c, std::size_t i) {
+  return c.source.empty() ? "conjunction " + std::to_string(i + 1) : c.source;
+}
+
+}  // namespace
+
+SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunctions, const std::vector<double>& hbr_m,
+                                         const AvoidanceRequirement& requirement, int manoeuvring_object) {
+  const std::size_t n = conjunctions.size();
+  if (n == 0) throw invalid_argument("several conjunctions: none given");
+  if (hbr_m.size() != n)
+    throw invalid_argument("several conjunctions: " + std::to_string(n) + " conjunctions but " +
+                           std::to_string(hbr_m.size()) + " hard-body radii");
+  if (manoeuvring_object != 1 && manoeuvring_object != 2)
+    detail::throw_invalid("manoeuvring_object", manoeuvring_object, "must be 1 or 2");
+  SeveralConjunctions out;
+  std::vector<double> tca_s;
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      tca_s.push_back(utc_seconds_since_2000(conjunctions[i].tca_utc));
+    } catch (const invalid_argument& e) {
+      throw invalid_argument(name_of(conjunctions[i], i) + ": TCA: " + e.what());
+    }
+  }
+  // The same manoeuvring object in every conjunction: by its OBJECT_DESIGNATOR, or where that
+  // is empty by its OBJECT_NAME; with neither, refused (issue 17: different primaries with
+  // empty designators were planned as one object).
+  const auto object = [&](const Conjunction& c) -> const ConjunctionObject& {
+    return manoeuvring_object == 1 ? c.object1 : c.object2;
+  };
+  const bool by_designator = !object(conjunctions[0]).designator.empty();
+  const auto identity = [&](const Conjunction& c) { return by_designator ? object(c).designator : object(c).name; };
+  const char* key = by_designator ? "OBJECT_DESIGNATOR" : "OBJECT_NAME (OBJECT_DESIGNATOR is empty)";
+  for (std::size_t i = 0; i < n; ++i) {
+    if (identity(conjunctions[i]).empty())
+      throw invalid_argument("several conjunctions need the same manoeuvring object (manoeuvring_object " +
+                             std::to_string(manoeuvring_object) + "): " + name_of(conjunctions[i], i) +
+                             " gives it neither an OBJECT_DESIGNATOR nor an OBJECT_NAME" +
+                             (by_designator ? " matching the others" : "") + ", so it cannot be checked");
+    if (identity(conjunctions[i]) != identity(conjunctions[0]))
+      throw invalid_argument("several conjunctions need the same manoeuvring object (manoeuvring_object " +
+                             std::to_string(manoeuvring_object) + ") in all: " + name_of(conjunctions[0], 0) + " has " +
+                             key + " '" + identity(conjunctions[0]).substr(0, 64) + "' but " +
+                             name_of(conjunctions[i], i) + " has '" + identity(conjunctions[i]).substr(0, 64) + "'");
+  }
+  if (!by_designator)
+    out.warnings.emplace_back(
+        "the manoeuvring object has no OBJECT_DESIGNATOR: the conjunctions are matched by OBJECT_NAME");
+  // TCAs within one span the CW model can bridge (several_conjunctions_max_tca_span_s).
+  {
+    const auto [lo, hi] = std::minmax_element(tca_s.begin(), tca_s.end());
+    const auto i_lo = static_cast<std::size_t>(lo - tca_s.begin()), i_hi = static_cast<std::size_t>(hi - tca_s.begin());
+    if (!(*hi - *lo <= several_conjunctions_max_tca_span_s))
+      throw invalid_argument("several conjunctions: the TCAs of " + name_of(conjunctions[i_lo], i_lo) + " and " +
+                             name_of(conjunctions[i_hi], i_hi) + " are " + detail::format_value((*hi - *lo) / 86400.0) +
+                             " days apart, more than the 10-day span one burn is planned over");
+  }
+  const double first = *std::min_element(tca_s.begin(), tca_s.end());
+  for (double t : tca_s) out.tca_offsets_s.push_back(t - first);
+  out.problems.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      out.problems.emplace_back(conjunctions[i], hbr_m[i], requirement, manoeuvring_object);
+    } catch (const invalid_argument& e) {
+      throw invalid_argument(name_of(conjunctions[i], i) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+}  // namespace cavoid
