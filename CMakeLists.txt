@@ -112,7 +112,7 @@ set(CAVOID_CDM_DATA_DIR "${PROJECT_SOURCE_DIR}/data/cdm")
 # The CLIs' private support library: complete-or-nothing output files and the signal handling
 # that removes their temporaries (apps/cli_support). Not part of the library, not installed.
 if(CAVOID_BUILD_APPS OR CAVOID_BUILD_TESTS)
-  add_library(cavoid_cli STATIC apps/cli_support/output_file.cpp)
+  add_library(cavoid_cli STATIC apps/cli_support/output_file.cpp apps/cli_support/output_guard.cpp)
   target_include_directories(cavoid_cli PUBLIC ${PROJECT_SOURCE_DIR}/apps/cli_support)
   target_link_libraries(cavoid_cli PUBLIC cavoid::cavoid)
   cavoid_target_options(cavoid_cli)

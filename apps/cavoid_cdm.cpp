@@ -14,6 +14,7 @@
 #include "cli_exit.hpp"
 #include "cli_validators.hpp"
 #include "output_file.hpp"
+#include "output_guard.hpp"
 #include "plan_restitution.hpp"
 
 namespace {
@@ -89,6 +90,16 @@ cavoid::BurnWindow window(const PlanInputs& in) {
   return w;
 }
 
+/// The earliest burn within the phase limit of the problem's orbit, reported with the option
+/// as typed (the library names t_before_tca_s).
+void check_from_h(const cavoid::AvoidanceProblem& problem, const PlanInputs& in) {
+  try {
+    problem.check_burn_time(in.from_h * 3600.0);
+  } catch (const cavoid::invalid_argument& e) {
+    throw cavoid::invalid_argument("--from-h " + cavoid::format_shortest(in.from_h) + ": " + e.what());
+  }
+}
+
 /// --monte-carlo and its options (cavoid-cdm pc).
 struct MonteCarloInputs {
   bool enabled = false;
@@ -100,6 +111,7 @@ struct MonteCarloInputs {
 
 int run_pc(const std::vector<std::string>& files, const std::optional<double>& hbr_m, const std::string& miss,
            const std::string& out, const MonteCarloInputs& mc) {
+  cavoid::refuse_output_over_inputs(out, files);
   const auto convention = miss == "cara" ? cavoid::MissConvention::cara_pc_circle : cavoid::MissConvention::projected;
   cavoid::AtomicOutputFile file(out);
   cavoid::CsvWriter csv(file.stream());
@@ -205,6 +217,7 @@ void write_oem(const std::string& path, const cavoid::Conjunction& c, int object
 
 int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::optional<double> mass_kg,
              bool with_nlopt) {
+  cavoid::refuse_output_over_inputs(in.out, in.files);
   if (in.files.size() > 1) {
     if (with_nlopt) throw cavoid::invalid_argument("--nlopt takes one FILE (plan was given several)");
     std::optional<cavoid::PropellantModel> prop;
@@ -223,6 +236,7 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   const double hbr = resolve_hbr(c, in.hbr_m);
   const cavoid::Dynamics dynamics = plan_dynamics(in, in.restitution.requested(), "a return (--restitution-*)");
   const cavoid::AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
+  check_from_h(problem, in);
   const cavoid::ExactAvoidancePlanner planner(problem);
   const cavoid::Pc2dResult before = problem.pc(problem.miss_before_m());
   // kepler, j2: every burn verified by nonlinear propagation and refined (docs/dynamics.md).
@@ -326,15 +340,27 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
 
 int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int dv_points) {
   if (in.files.size() > 1) throw cavoid::invalid_argument("tradespace takes one FILE");
+  cavoid::refuse_output_over_inputs(in.out, in.files);
   const auto req = requirement(in);
   const auto w = window(in);
   cavoid::detail::require_positive("--step-s", in.step_s);
+  // The row limit up front (issue 17: 1.4e8 or 1e12 rows ran for hours): burn times x --dv-points.
+  const double rows = cavoid::BurnTimeGrid::count(w, in.step_s) * dv_points;
+  if (!(rows <= static_cast<double>(cavoid::constants::max_rows)))
+    throw cavoid::invalid_argument("tradespace would write " + cavoid::format_shortest(rows) + " rows (" +
+                                   cavoid::format_shortest(cavoid::BurnTimeGrid::count(w, in.step_s)) +
+                                   " burn times from --from-h/--to-h/--step-s x --dv-points " +
+                                   std::to_string(dv_points) + "), more than the limit of " +
+                                   std::to_string(cavoid::constants::max_rows) + " rows per run");
+  // A bad --out is reported before any work (it was after the whole computation).
+  cavoid::AtomicOutputFile file(in.out);
   const cavoid::Conjunction c = read(in.files[0]);
-  const cavoid::ExactAvoidancePlanner planner(
-      make_problem(c, resolve_hbr(c, in.hbr_m), req, in.object, plan_dynamics(in, false, ""), w));
+  const cavoid::AvoidanceProblem problem =
+      make_problem(c, resolve_hbr(c, in.hbr_m), req, in.object, plan_dynamics(in, false, ""), w);
+  check_from_h(problem, in);
+  const cavoid::ExactAvoidancePlanner planner(problem);
   // The dv axis: up to --dv-max-mps, or twice the largest minimum dv over the window.
   const double dv_max = dv_max_mps ? *dv_max_mps : cavoid::trade_space_dv_max(planner, w, in.step_s);
-  cavoid::AtomicOutputFile file(in.out);
   cavoid::CsvWriter csv(file.stream());
   for (const auto& col : cavoid::trade_space_csv_columns()) csv.field(col);
   csv.end_row();

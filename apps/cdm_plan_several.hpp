@@ -10,6 +10,7 @@
 #include "cavoid/cavoid.hpp"
 #include "cli_exit.hpp"
 #include "output_file.hpp"
+#include "output_guard.hpp"
 
 namespace cavoid::cli {
 
@@ -48,6 +49,7 @@ inline int run_plan_several(const SeveralPlanInputs& in, const char* program) {
   const auto warn = [&](const std::vector<std::string>& warnings) {
     for (const auto& w : warnings) std::cerr << program << ": warning: " << w << "\n";
   };
+  refuse_output_over_inputs(in.out, in.files);
   in.requirement.validate();
   in.window.validate("--from-h/--to-h");
   detail::require_positive("--step-s", in.step_s);

@@ -67,6 +67,16 @@ inline ReturnWindow checked_return_window(const RestitutionOptionInputs& in) {
 /// grid intervals than the return search allows; `what` (e.g. "leo: ") precedes the reason.
 inline void check_return_grid(const RestitutionOptionInputs& in, const CircularOrbit& orbit, const ReturnWindow& w,
                               const ReturnSearchOptions& search, const std::string& what = "") {
+  // The same phase limit as the burns (max_burn_phase_rad): beyond it n t has no precision
+  // (issue 17: --restitution-after-h 1e9 returned at 0.73 c; the sweep's return phase
+  // exceeded its own limit).
+  const double end_phase = orbit.mean_motion_radps() * w.end_after_tca_s;
+  if (!(end_phase <= max_burn_phase_rad))
+    throw invalid_argument("--restitution-after-h " + typed_value(in.after, *in.after_h) +
+                           " with --restitution-within-h " + typed_value(in.within, *in.within_h) + ": " + what +
+                           "the orbit phase n t = " + format_shortest(end_phase) +
+                           " rad at the end of the return window exceeds " + format_shortest(max_burn_phase_rad) +
+                           " rad, beyond which n t loses its precision");
   try {
     return_grid_intervals(orbit, w, search);
   } catch (const invalid_argument& e) {

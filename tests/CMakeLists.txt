@@ -14,6 +14,8 @@ add_executable(cavoid_tests
   avoidance/burn_verification.test.cpp
   conjunction/cdm.test.cpp
   conjunction/collision_rate.test.cpp
+  conjunction/cdm_small_gaps.test.cpp
+  conjunction/cdm_xml_input.test.cpp
   conjunction/encounter_geometry.test.cpp
   avoidance/avoidance_problem.test.cpp
   avoidance/exact_avoidance.test.cpp
@@ -24,6 +26,7 @@ add_executable(cavoid_tests
   conjunction/pc_method.test.cpp
   conjunction/pc_monte_carlo.test.cpp
   conjunction/pc_usage.test.cpp
+  conjunction/pc_2d_property.test.cpp
   conjunction/pc_validation.test.cpp
   avoidance/tca_criterion.test.cpp
   electrostatic/charge_cost.test.cpp
@@ -39,6 +42,7 @@ add_executable(cavoid_tests
   avoidance/nlopt_planner.test.cpp
   avoidance/pc_manoeuvre.test.cpp
   avoidance/pc_restitution.test.cpp
+  avoidance/reliability.test.cpp
   impulsive/propellant.test.cpp
   avoidance/restitution.test.cpp
   avoidance/sweep.test.cpp
@@ -52,6 +56,7 @@ add_executable(cavoid_tests
   numerics/quadrature.test.cpp
   numerics/roots.test.cpp
   relative/cw.test.cpp
+  relative/cw_validity.test.cpp
   relative/cw_rendezvous.test.cpp
   relative/j2_transition_model.test.cpp
   relative/kepler_transition_model.test.cpp
@@ -242,7 +247,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_best_row_limit 2 "more than the limit of 10000000 rows" plan ${cdm_real} --step-s 1e-9 --best)
   cdm_cli_test(tradespace_row_limit 2 "more than the limit of 10000000 rows" tradespace ${cdm_real} --step-s 1e-9)
   cdm_cli_test(empty_file 2 "empty.cdm:1: empty file" pc ${cdm_bad}/empty.cdm --out pc.csv)
-  cdm_cli_test(binary_file 2 "binary.cdm:1: non-ASCII" pc ${cdm_bad}/binary.cdm --out pc.csv)
+  cdm_cli_test(binary_file 2 "binary.cdm:1: binary data" pc ${cdm_bad}/binary.cdm --out pc.csv)
   cdm_cli_test(truncated_file 2 "truncated.cdm:61: OBJECT" pc ${cdm_bad}/truncated.cdm --out pc.csv)
   cdm_cli_test(missing_tca 2 "TCA: missing" pc ${cdm_bad}/no_tca.cdm --out pc.csv)
   cdm_cli_test(missing_object 2 "no OBJECT2 block" plan ${cdm_bad}/no_object2.cdm --out plan.csv)
@@ -414,6 +419,7 @@ if(CAVOID_BUILD_APPS)
   # Fails after the ideal row is ready: nothing may reach standard output or a file.
   charge_cli_test(compensation_fails_stdout 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out -)
   charge_cli_test(compensation_fails_file 1 "did not converge" plan --debye-m 0.5 --compensate-debye --out plan.csv)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_cli_tests.cmake)
 endif()
 
 # ---- README's library example is the one the install test compiles -----------------

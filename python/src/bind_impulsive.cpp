@@ -56,7 +56,9 @@ BoxExitArrays box_exit_arrays(const CircularOrbit& orbit, const DoubleArray& t, 
   const py::ssize_t count = t.size();
   {
     py::gil_scoped_release release;
+    SignalCheck check_signals(4096);
     for (py::ssize_t i = 0; i < count; ++i) {
+      check_signals();
       detail::check_box_exit_inputs(n, in[i], box);
       const Manoeuvre m = box_exit_min_dv_unchecked(n, in[i], box);
       detail::check_box_exit_result(m, in[i]);
@@ -331,7 +333,9 @@ void bind_sweep(py::module_& m) {
         t.reserve(count);
         {
           py::gil_scoped_release release;
+          SignalCheck check_signals;
           run_sweep(sweep_case, settings, [&](const SweepRow& row) {
+            check_signals();
             const double nan = std::numeric_limits<double>::quiet_NaN();
             t.push_back(row.t_before_tca_s);
             dv_min.push_back(row.exact.dv_norm_mps);

@@ -106,8 +106,13 @@ void bind_pc_types(py::module_& m) {
             const py::ssize_t n = pc.size();
             {
               py::gil_scoped_release release;
+              SignalCheck check_signals(256);  // a Pc: ~10 us
               for (py::ssize_t i = 0; i < n; ++i) {
+                check_signals();
                 const Pc2dResult r = k(Vector2d(in[2 * i], in[2 * i + 1]));
+                if (!r.converged)
+                  throw convergence_error("Pc2dKernel.pc: the integral did not reach its tolerance at miss_m[" +
+                                          std::to_string(i) + "]");
                 p[i] = r.pc;
                 lp[i] = r.log_pc;
               }
@@ -142,7 +147,8 @@ void bind_pc_types(py::module_& m) {
       });
   m.def("conjunction_pc", &conjunction_pc, py::arg("conjunction"), py::arg("hbr_m"),
         py::arg("convention") = MissConvention::projected, py::arg("options") = Pc2dOptions{},
-        "2-D Pc of a conjunction at the message's TCA with hard-body radius hbr_m [m].");
+        "2-D Pc of a conjunction at the message's TCA with hard-body radius hbr_m [m]; ConvergenceError if the "
+        "integral does not reach its tolerance (never converged=False).");
 }
 
 void bind_avoidance(py::module_& m) {
@@ -243,7 +249,9 @@ void bind_avoidance(py::module_& m) {
             const double* in = t.data();
             {
               py::gil_scoped_release release;
+              SignalCheck check_signals;
               for (py::ssize_t i = 0; i < t.size(); ++i) {
+                check_signals();
                 const AvoidanceBurn b = p.plan_at(in[i]);
                 for (int k = 0; k < 3; ++k) dv[3 * i + k] = b.dv_rtn_mps(k);
                 norm[i] = b.dv_norm_mps, pc[i] = b.pc_after, status[i] = static_cast<int>(b.status);
@@ -294,7 +302,9 @@ void bind_avoidance(py::module_& m) {
         std::vector<std::string> status;
         {
           py::gil_scoped_release release;
+          SignalCheck check_signals;
           sweep_avoidance(planner, window, step_s, propellant, [&](const AvoidanceSweepRow& row) {
+            check_signals();
             t.push_back(row.burn.t_before_tca_s);
             dv.insert(dv.end(), row.burn.dv_rtn_mps.data(), row.burn.dv_rtn_mps.data() + 3);
             norm.push_back(row.burn.dv_norm_mps);

@@ -51,6 +51,23 @@ AvoidanceBurn ExactAvoidancePlanner::finish(double t, const Vector2d& target, co
   Vector2d grad;
   burn.violation_after = problem_->violation(burn.miss_after_m, &grad);
   (void)target;
+  // Physical limit: the impulse must stay below the escape margin of the reference orbit,
+  // (sqrt 2 - 1) n a (the least impulse that can unbind a circular orbit, applied along the
+  // velocity): beyond it the object may leave Earth orbit, far outside any linearised model
+  // (issue 17: --to-h 1e-9 planned 6.2e6 m/s "ok", --hbr-m 1e150 1.5e145 m/s, 1e300 inf).
+  const double escape_margin = (std::sqrt(2.0) - 1.0) * problem_->reference_orbit().mean_motion_radps() *
+                               problem_->reference_orbit().semi_major_axis_m;
+  if (!(burn.dv_norm_mps < escape_margin)) {
+    std::ostringstream why;
+    why << "the minimum burn needs dv = " << burn.dv_norm_mps << " m/s, at or beyond the escape margin "
+        << escape_margin << " m/s of the orbit ((sqrt 2 - 1) n a): no burn within the model meets the requirement"
+        << " at this time (burn earlier, or check the HBR and requirement)";
+    AvoidanceBurn failed;
+    failed.t_before_tca_s = t;
+    failed.status = AvoidanceStatus::failed;
+    failed.message = why.str();
+    return failed;
+  }
   if (!(burn.violation_after <= 0.0)) {
     std::ostringstream why;
     why << "the burn leaves the requirement violated (v = " << burn.violation_after << ")";
@@ -266,6 +283,7 @@ class BoundarySearch {
 
 AvoidanceBurn ExactAvoidancePlanner::plan_at(double t_before_tca_s) const {
   detail::require_positive("burn time before TCA [s]", t_before_tca_s);
+  problem_->check_burn_time(t_before_tca_s);  // also when no burn is needed (plan_at(1e300) was ok)
   if (!needed_) return not_needed(t_before_tca_s);
   AvoidanceBurn burn;
   burn.t_before_tca_s = t_before_tca_s;

@@ -26,18 +26,24 @@ void ImpulsiveProblem::validate() const {
 }
 
 void NloptOptions::validate() const {
-  if (starts_per_branch < 1) detail::throw_invalid("starts_per_branch", starts_per_branch, "must be >= 1");
-  if (starts_per_burn_time < 1) detail::throw_invalid("starts_per_burn_time", starts_per_burn_time, "must be >= 1");
-  if (restarts < 0) detail::throw_invalid("restarts", restarts, "must be >= 0");
-  if (max_evaluations_per_start < 1)
-    detail::throw_invalid("max_evaluations_per_start", max_evaluations_per_start, "must be >= 1");
+  // Upper bounds too (issue 17: huge starts_per_branch ran unbounded): each start is an SLSQP
+  // solve of up to max_evaluations_per_start evaluations, so these caps bound one call's work
+  // to about 1e4 starts x 1e6 evaluations per branch.
+  if (starts_per_branch < 1 || starts_per_branch > nlopt_max_starts)
+    detail::throw_invalid("starts_per_branch", starts_per_branch, "must be in [1, 10000]");
+  if (starts_per_burn_time < 1 || starts_per_burn_time > nlopt_max_starts)
+    detail::throw_invalid("starts_per_burn_time", starts_per_burn_time, "must be in [1, 10000]");
+  if (restarts < 0 || restarts > 100) detail::throw_invalid("restarts", restarts, "must be in [0, 100]");
+  if (max_evaluations_per_start < 1 || max_evaluations_per_start > 1000000)
+    detail::throw_invalid("max_evaluations_per_start", max_evaluations_per_start, "must be in [1, 1e6]");
   detail::require_positive("constraint_tolerance", constraint_tolerance);
   detail::require_positive("kkt_tolerance", kkt_tolerance);
   detail::require_non_negative("xtol_rel", xtol_rel);
   detail::require_non_negative("ftol_rel", ftol_rel);
   if (burn_time_starts_per_period < 1)
     detail::throw_invalid("burn_time_starts_per_period", burn_time_starts_per_period, "must be >= 1");
-  if (max_burn_time_starts < 2) detail::throw_invalid("max_burn_time_starts", max_burn_time_starts, "must be >= 2");
+  if (max_burn_time_starts < 2 || max_burn_time_starts > nlopt_max_starts)
+    detail::throw_invalid("max_burn_time_starts", max_burn_time_starts, "must be in [2, 10000]");
 }
 
 namespace {
@@ -378,6 +384,9 @@ NloptResult solve_nlopt(const LinearTransitionModel& model, const TcaCriterion& 
 
   NloptResult counts;
   SearchState state;
+  if (criterion.branch_count() > nlopt_max_branches)
+    detail::throw_invalid("criterion branch_count()", static_cast<double>(criterion.branch_count()),
+                          "must be <= 1000 (each branch is a multistart solve)");
   for (std::size_t branch = 0; branch < criterion.branch_count(); ++branch) {
     if (criterion.mirror_of(branch)) continue;  // solved through its mirror image (r is odd in dv)
     BranchContext ctx{model,

@@ -83,10 +83,16 @@ class AvoidanceProblem {
   /// s M_k: change of the relative position or velocity (object 1 - object 2, inertial) per
   /// change of the manoeuvring object's on its RTN axes at TCA.
   const Matrix3d& relative_from_tca_rtn() const { return relative_from_tca_rtn_; }
-  /// A(t) = P B(t): miss change [m] per burn [m/s] t seconds before TCA.
+  /// A(t) = P B(t): miss change [m] per burn [m/s] t seconds before TCA. Throws
+  /// cavoid::invalid_argument for a t outside check_burn_time's domain.
   Matrix23d miss_from_impulse(double t_before_tca_s) const {
+    check_burn_time(t_before_tca_s);
     return plane_from_tca_rtn_ * model_->position_from_impulse(t_before_tca_s);
   }
+  /// Throws cavoid::invalid_argument unless t_before_tca_s is finite, >= 0 and its orbit phase
+  /// n t (n of reference_orbit()) is at most max_burn_phase_rad (1e9 rad, box_exit.hpp):
+  /// beyond it n t has no precision (issue 17: --from-h 1e300 planned dv inf or 0, status ok).
+  void check_burn_time(double t_before_tca_s) const;
   /// s M_k D(t) (dimensionless): change of the relative velocity at TCA (object 1 - object 2,
   /// inertial frame) [m/s] per burn [m/s] t seconds before TCA; for a Pc that follows the
   /// encounter's velocity (3-D Pc).
@@ -94,10 +100,14 @@ class AvoidanceProblem {
     return relative_from_tca_rtn_ * model_->velocity_from_impulse(t_before_tca_s);
   }
 
-  /// v(m) (see the file comment) and, if grad is non-null, dv/dm [1/m].
+  /// v(m) (see the file comment) and, if grad is non-null, dv/dm [1/m]. Throws
+  /// cavoid::convergence_error naming the conjunction's source when the Pc integral did not
+  /// converge: no decision is ever taken on an unconverged Pc (none defaults to 0).
   double violation(const Vector2d& miss_m, Vector2d* grad = nullptr) const;
-  /// Pc at a miss vector.
-  Pc2dResult pc(const Vector2d& miss_m) const { return kernel_(miss_m); }
+  /// Pc at a miss vector; converged, or cavoid::convergence_error naming the source.
+  Pc2dResult pc(const Vector2d& miss_m) const;
+  /// Where the conjunction came from (Conjunction::source), for messages.
+  const std::string& source() const { return source_; }
   /// True when the conjunction as given violates the requirement (a burn is needed).
   bool burn_needed() const { return violation(miss_before_m()) > 0.0; }
   /// The boundary of the violating set {v > 0}, built once by the constructor
@@ -119,6 +129,7 @@ class AvoidanceProblem {
   std::shared_ptr<const LinearTransitionModel> model_;
   Matrix3d relative_from_tca_rtn_;
   Matrix23d plane_from_tca_rtn_;
+  std::string source_;  // before boundary_, whose construction evaluates Pc
   AvoidanceBoundary boundary_;
 };
 

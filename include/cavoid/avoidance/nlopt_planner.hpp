@@ -17,6 +17,7 @@
 /// position_from_impulse_rate and time_scale_s. The CircularOrbit overload is a
 /// convenience that builds a CwTransitionModel.
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -42,6 +43,11 @@ struct ImpulsiveProblem {
   /// Throws cavoid::invalid_argument naming the first bad field.
   void validate() const;
 };
+
+/// Caps on the work of one solve_nlopt call: starts (per branch, per burn time, burn-time
+/// starts) and a criterion's branches.
+inline constexpr int nlopt_max_starts = 10000;
+inline constexpr std::size_t nlopt_max_branches = 1000;
 
 /// Multistart and tolerance settings. Defaults are the ones the test suite certifies.
 struct NloptOptions {

@@ -12,6 +12,12 @@
 
 namespace cavoid {
 
+/// Largest span between the TCAs of conjunctions planned with one burn [s]: 10 days. The
+/// CW burn-to-TCA lever holds for lead times of hours to a few days (docs/conjunction.md,
+/// section 3), and screening issues CDMs for conjunctions up to 7 days ahead; TCAs 1000 years
+/// apart were accepted (issue 17).
+inline constexpr double several_conjunctions_max_tca_span_s = 10.0 * 86400.0;
+
 struct SeveralConjunctions {
   /// One problem per conjunction, in the order given.
   std::vector<AvoidanceProblem> problems;
@@ -26,7 +32,9 @@ struct SeveralConjunctions {
 /// `manoeuvring_object` (1 or 2), and their TCA offsets. Throws cavoid::invalid_argument,
 /// naming the conjunction by its `source` (else its position): an empty list, mismatched
 /// sizes, a TCA that does not parse, a bad problem (AvoidanceProblem), or a manoeuvring
-/// object whose designator differs between conjunctions (the burn must be of one object).
+/// object whose designator differs between conjunctions (the burn must be of one object;
+/// with empty designators its OBJECT_NAME is compared, and with neither it is refused), or
+/// TCAs more than several_conjunctions_max_tca_span_s apart.
 SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunctions, const std::vector<double>& hbr_m,
                                          const AvoidanceRequirement& requirement, int manoeuvring_object);
 
