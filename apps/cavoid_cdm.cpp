@@ -90,6 +90,18 @@ cavoid::BurnWindow window(const PlanInputs& in) {
   return w;
 }
 
+/// kepler and j2 store the reference trajectory over the window (ReferenceTrajectory::max_span_s):
+/// a longer --from-h is refused as typed, before any work.
+void check_from_h_for(cavoid::Dynamics dynamics, const PlanInputs& in) {
+  if (dynamics == cavoid::Dynamics::cw) return;
+  const double max_h = cavoid::ReferenceTrajectory::max_span_s / 3600.0;
+  if (!(in.from_h <= max_h)) {
+    throw cavoid::invalid_argument("--from-h " + cavoid::format_shortest(in.from_h) + ": --dynamics " +
+                                   cavoid::dynamics_name(dynamics) + " plans burns at most " +
+                                   cavoid::format_shortest(max_h) + " h before TCA");
+  }
+}
+
 /// The earliest burn within the phase limit of the problem's orbit, reported with the option
 /// as typed (the library names t_before_tca_s).
 void check_from_h(const cavoid::AvoidanceProblem& problem, const PlanInputs& in) {
@@ -235,6 +247,7 @@ int run_plan(const PlanInputs& in, bool best, const std::string& thruster, std::
   const cavoid::Conjunction c = read(in.files[0]);
   const double hbr = resolve_hbr(c, in.hbr_m);
   const cavoid::Dynamics dynamics = plan_dynamics(in, in.restitution.requested(), "a return (--restitution-*)");
+  check_from_h_for(dynamics, in);
   const cavoid::AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
   check_from_h(problem, in);
   const cavoid::ExactAvoidancePlanner planner(problem);
@@ -355,8 +368,9 @@ int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int d
   // A bad --out is reported before any work (it was after the whole computation).
   cavoid::AtomicOutputFile file(in.out);
   const cavoid::Conjunction c = read(in.files[0]);
-  const cavoid::AvoidanceProblem problem =
-      make_problem(c, resolve_hbr(c, in.hbr_m), req, in.object, plan_dynamics(in, false, ""), w);
+  const cavoid::Dynamics dynamics = plan_dynamics(in, false, "");
+  check_from_h_for(dynamics, in);
+  const cavoid::AvoidanceProblem problem = make_problem(c, resolve_hbr(c, in.hbr_m), req, in.object, dynamics, w);
   check_from_h(problem, in);
   const cavoid::ExactAvoidancePlanner planner(problem);
   // The dv axis: up to --dv-max-mps, or twice the largest minimum dv over the window.
@@ -524,10 +538,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? cavoid::cli::exit_ok : cavoid::cli::exit_bad_input;
   }
-  return cavoid::cli::run_reporting_errors(program, [&]() -> int {
-    if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out, mc_in);
-    if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
-    if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
-    return run_tradespace(trade_in, dv_max_mps, dv_points);
-  }, option_names);
+  return cavoid::cli::run_reporting_errors(
+      program,
+      [&]() -> int {
+        if (*pc_cmd) return run_pc(pc_files, pc_hbr, miss, pc_out, mc_in);
+        if (*plan_cmd && plan_in.restitution.requested()) cavoid::cli::require_one_file(plan_in.files.size());
+        if (*plan_cmd) return run_plan(plan_in, best, thruster, mass_kg, with_nlopt);
+        return run_tradespace(trade_in, dv_max_mps, dv_points);
+      },
+      option_names);
 }

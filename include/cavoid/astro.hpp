@@ -7,6 +7,6 @@
 #include "cavoid/astro/conic.hpp"
 #include "cavoid/astro/equinoctial.hpp"
 #include "cavoid/astro/equinoctial_state.hpp"
-#include "cavoid/astro/universal_kepler.hpp"
 #include "cavoid/astro/gravity.hpp"
 #include "cavoid/astro/kepler_stm.hpp"
+#include "cavoid/astro/universal_kepler.hpp"

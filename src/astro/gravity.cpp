@@ -132,6 +132,13 @@ ReferenceTrajectory::ReferenceTrajectory(const GravityModel& g, const KeplerStat
   check_state(at_zero);
   detail::require_non_negative("t_back_s", t_back_s);
   detail::require_non_negative("t_forward_s", t_forward_s);
+  if (!(t_back_s + t_forward_s <= max_span_s)) {
+    throw invalid_argument(
+        "reference trajectory span t_back_s + t_forward_s = " + detail::format_value(t_back_s + t_forward_s) +
+        " s is beyond the " + detail::format_value(max_span_s / 86400.0) + " days cavoid stores");
+  }
+  detail::require_non_negative("t_back_s", t_back_s);
+  detail::require_non_negative("t_forward_s", t_forward_s);
   detail::require_positive("node_step_s", node_step_s);
   n_back_ = static_cast<int>(std::ceil(t_back_s / node_step_s));
   const int n_forward = static_cast<int>(std::ceil(t_forward_s / node_step_s));

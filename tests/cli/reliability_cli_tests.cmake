@@ -19,7 +19,10 @@ cdm_cli_test(pc_hbr_1e-200_underflows 0 ",1e-200,0,false,-406.7" pc ${cdm_cara_2
 # Class 6: special files refused from their type, without reading or blocking.
 cdm_cli_test(pc_dev_zero 1 "not a regular file" pc /dev/zero --out pc.csv)
 # Class 4: the CW model refused for an eccentric manoeuvring object (e = 0.84), allowed for the other.
-cdm_cli_test(plan_eccentric_refused 2 "manoeuvring object 1 of" plan ${cdm_cara_30580} --hbr-m 10 --from-h 6 --to-h 6 --out plan.csv)
+cdm_cli_test(plan_eccentric_refused 2 "manoeuvring object 1 of" plan ${cdm_cara_30580} --dynamics cw --hbr-m 10 --from-h 6 --to-h 6 --out plan.csv)
+# The exact models hold at any e < 1: the same conjunction is planned with the default (j2).
+cdm_cli_test(plan_eccentric_j2 0 "" plan ${cdm_cara_30580} --hbr-m 10 --from-h 6 --to-h 6 --out plan.csv)
+cdm_cli_test(plan_from_h_beyond_j2_window 2 "--from-h 1000: --dynamics j2 plans burns at most 720 h" plan ${cdm_real} --from-h 1000 --to-h 1000 --out plan.csv)
 cdm_cli_test(plan_eccentric_other_object 0 "t_before_tca_s" plan ${cdm_cara_30580} --hbr-m 10 --from-h 6 --to-h 6 --manoeuvring-object 2)
 
 # Class 7: a log Debye sweep over the whole double range wrote debye_m = inf.

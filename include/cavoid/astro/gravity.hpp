@@ -52,6 +52,12 @@ KeplerState propagate_gravity(const GravityModel& g, const KeplerState& initial,
 /// (2 cm in position; 5e-8 and 0.35 m at 60 s), measured in tests/astro/gravity.test.cpp.
 class ReferenceTrajectory {
  public:
+  /// Longest span t_back_s + t_forward_s stored [s]: 30 days (86 400 nodes at 30 s, ~30 MB).
+  /// Plans are verified to 72 h (docs/dynamics.md); beyond days the carried covariance, not
+  /// the dynamics, is the larger error, so a longer span is refused rather than stored.
+  static constexpr double max_span_s = 30 * 86400.0;
+
+  /// Throws cavoid::invalid_argument for a span that is negative, not finite or above max_span_s.
   ReferenceTrajectory(const GravityModel& g, const KeplerState& at_zero, double t_back_s, double t_forward_s,
                       double node_step_s = 30.0, const PropagationOptions& options = {});
 
