@@ -42,6 +42,11 @@ awk -F, -v max_pc="$max_pc" -v from_h="$from_h" -v to_h="$to_h" '
     t = $col["t_before_tca_s"]; dv = $col["dv_min_mps"]; status = $col["status"]
     dr = $col["dv_radial_mps"]; dt = $col["dv_intrack_mps"]; dn = $col["dv_crosstrack_mps"]
     pc_after = $col["pc_after"]; miss_before = $col["miss_before_m"]; miss_after = $col["miss_after_m"]
+    # --dynamics kepler|j2 (the default): the burn verified by propagating both objects.
+    if ("pc_after_verified" in col) {
+      dynamics = $col["dynamics"]; pc_after = $col["pc_after_verified"]; miss_after = $col["miss_after_verified_m"]
+      tca_shift = $col["tca_shift_s"]
+    }
   }
   END {
     printf "\nSummary: objects %s and %s reach their closest approach at %s UTC, %.1f m apart at %.0f m/s; ", \
@@ -56,7 +61,11 @@ awk -F, -v max_pc="$max_pc" -v from_h="$from_h" -v to_h="$to_h" '
         t / 3600, t, dv, dr, dt, dn
       printf "(radial, in-track, cross-track); it widens the encounter-plane miss from %.1f m to %.1f m ", \
         miss_before, miss_after
-      printf "and leaves Pc = %.3e%s.\n", pc_after, (status == "ok" ? "" : " (NOT certified: status uncertified)")
+      printf "and leaves Pc = %.3e%s", pc_after, (status == "ok" ? "" : " (NOT certified: status uncertified)")
+      if (dynamics != "")
+        printf ", as verified by propagating both objects (%s dynamics; the new TCA is %+.3f s from the CDM's)", \
+          dynamics, tca_shift
+      printf ".\n"
     } else {
       printf "No burn was found (status %s).\n", status
     }
