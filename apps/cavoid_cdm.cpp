@@ -146,8 +146,12 @@ int run_pc(const std::vector<std::string>& files, const std::optional<double>& h
     csv.field(r.pc.pc).field(std::string(r.pc.covariance_remediated ? "true" : "false"));
     csv.field(r.pc.log_pc / std::log(10.0)).field(r.miss_used_m.norm()).field(hbr.source);
     cavoid::PcMethodsRow m;
-    m.usage = cavoid::pc_2d_usage(c, hbr.hbr_m);
-    m.recommendation = cavoid::recommend_pc(r.pc.pc, m.usage, m.nc2d, m.nc3d);
+    const cavoid::PcAssessment assessment = cavoid::assess_pc(c, hbr.hbr_m, r.pc.pc);
+    m.usage = assessment.usage;
+    m.nc3d = assessment.nc3d;
+    m.recommendation = assessment.recommendation;
+    if (!assessment.nc3d_note.empty())
+      std::cerr << program << ": warning: " << path << ": " << assessment.nc3d_note << "\n";
     m.dilution = cavoid::pc_dilution(r.miss_used_m, r.geometry.covariance_m2, hbr.hbr_m);
     if (mc.enabled) {
       cavoid::PcMonteCarloOptions o;
@@ -443,8 +447,10 @@ int main(int argc, char** argv) {
       "file (as given), message_id, tca_utc, object1, object2 (designators), ref_frame, miss_m (|r1 - r2| at\n"
       "TCA), relative_speed_mps, hbr_m, pc, covariance_remediated (true|false), log10_pc, encounter_miss_m\n"
       "(the miss integrated over: projected on the encounter plane, or |r| with --miss cara), hbr_source\n"
-      "(user|cdm|comment); then pc_method (2d|nc2d|nc3d), pc_recommended, nc2d, nc3d (empty when not\n"
-      "computed), usage_violations (';'-separated 2-D usage flags, empty when none), pc_max_dilution,\n"
+      "(user|cdm|comment); then pc_method (2d|nc2d|nc3d), pc_recommended, nc2d (not implemented yet:\n"
+      "empty), nc3d (the 3-D collision expectation, computed only where the 2-D usage checks flag the\n"
+      "conjunction: 0.04 s to a minute each), usage_violations (';'-separated 2-D usage flags, empty\n"
+      "when none), pc_max_dilution,\n"
       "dilution_scale_at_max, diluted (true|false). The pc column stays the 2-D value; when the 2-D\n"
       "assumptions fail a warning on standard error names the file, the flags and both values.");
   pc_cmd->add_option("FILE", pc_files, "CDM file(s)")->required()->check(CLI::ExistingFile);

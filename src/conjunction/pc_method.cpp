@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cavoid/conjunction/nc3d.hpp"
+
 namespace cavoid {
 
 const char* pc_method_name(PcMethod method) {
@@ -56,6 +58,20 @@ PcRecommendation recommend_pc(double pc_2d, const Pc2dUsage& usage, std::optiona
   }
   r.reason = flags + "; neither Nc2D nor Nc3D available: the 2-D Pc is used against its usage checks";
   return r;
+}
+
+PcAssessment assess_pc(const Conjunction& conjunction, double hbr_m, double pc_2d, const PcMethodOptions& options) {
+  PcAssessment a;
+  a.usage = pc_2d_usage(conjunction, hbr_m);
+  if (a.usage.any()) {
+    const Nc3dResult n = nc3d(conjunction, hbr_m);
+    if (n.converged() && std::isfinite(n.nc))
+      a.nc3d = n.nc;
+    else
+      a.nc3d_note = std::string("Nc3D did not converge (") + nc3d_status_name(n.status) + ")";
+  }
+  a.recommendation = recommend_pc(pc_2d, a.usage, std::nullopt, a.nc3d, options);
+  return a;
 }
 
 }  // namespace cavoid

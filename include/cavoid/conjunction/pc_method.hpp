@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/pc_usage.hpp"
 
 namespace cavoid {
@@ -39,5 +40,19 @@ struct PcRecommendation {
 /// empty optional, or a non-finite value, means not available).
 PcRecommendation recommend_pc(double pc_2d, const Pc2dUsage& usage, std::optional<double> nc2d,
                               std::optional<double> nc3d, const PcMethodOptions& options = {});
+
+/// The multi-step assessment of one conjunction: the 2-D usage checks, Nc3D (nc3d.hpp) where
+/// they flag it (Nc3D costs 0.04 s to a minute per conjunction, so it is not computed where the
+/// 2-D Pc holds), and the recommendation. Nc2D is not implemented: nc2d stays empty.
+struct PcAssessment {
+  Pc2dUsage usage;
+  std::optional<double> nc3d;
+  /// Why nc3d is empty although the checks flag the conjunction (Nc3D did not converge: its
+  /// status), else empty.
+  std::string nc3d_note;
+  PcRecommendation recommendation;
+};
+
+PcAssessment assess_pc(const Conjunction& conjunction, double hbr_m, double pc_2d, const PcMethodOptions& options = {});
 
 }  // namespace cavoid
