@@ -392,7 +392,7 @@ int run_tradespace(const PlanInputs& in, std::optional<double> dv_max_mps, int d
 }
 
 void add_plan_options(CLI::App& cmd, PlanInputs& in) {
-  cmd.add_option("FILE", in.files, "CDM file(s), KVN or XML")->required()->check(CLI::ExistingFile);
+  cmd.add_option("FILE", in.files, "CDM file(s), KVN or XML")->required()->check(cavoid::cli::existing_input_file);
   cmd.add_option("--hbr-m", in.hbr_m, "Combined hard-body radius [m] (default: from the CDM)")->check(finite_positive);
   auto* max_pc =
       cmd.add_option("--max-pc", in.max_pc, "Pc threshold, in (0, 1)")->check(open_probability)->capture_default_str();
@@ -453,7 +453,7 @@ int main(int argc, char** argv) {
       "when none), pc_max_dilution,\n"
       "dilution_scale_at_max, diluted (true|false). The pc column stays the 2-D value; when the 2-D\n"
       "assumptions fail a warning on standard error names the file, the flags and both values.");
-  pc_cmd->add_option("FILE", pc_files, "CDM file(s)")->required()->check(CLI::ExistingFile);
+  pc_cmd->add_option("FILE", pc_files, "CDM file(s)")->required()->check(cavoid::cli::existing_input_file);
   pc_cmd->add_option("--hbr-m", pc_hbr, "Combined hard-body radius [m] (default: from the CDM)")
       ->check(finite_positive);
   pc_cmd

@@ -47,6 +47,19 @@ CLI::Validator number_validator(Predicate accept, const std::string& requirement
       type_name);
 }
 
+/// An existing regular file or device (CLI::ExistingFile), whose message says what a number
+/// in a FILE's place usually is: an option's value after the files, or a missing option name.
+inline const CLI::Validator existing_input_file(
+    [](std::string& path) -> std::string {
+      const std::string why = CLI::ExistingFile(path);
+      if (why.empty()) return why;
+      double value = 0.0;
+      if (!parse_decimal(path, value))
+        return "no file '" + path + "': it is a number (an option's value in the wrong place, or its option missing?)";
+      return why;
+    },
+    "FILE");
+
 /// Any finite decimal number.
 inline const CLI::Validator finite_number = number_validator([](double) { return true; }, "a finite number", "NUMBER");
 /// Finite and > 0.

@@ -19,22 +19,27 @@ void AvoidanceRequirement::validate() const {
       detail::throw_invalid("maximum Pc max_pc", max_pc, "must be in (0, 1)");
   } else {
     detail::require_positive("minimum miss distance min_miss_m [m]", min_miss_m);
+    if (!(min_miss_m <= max_min_miss_m))
+      detail::throw_invalid("minimum miss distance min_miss_m [m]", min_miss_m,
+                            "must be at most " + detail::format_value(max_min_miss_m) +
+                                " m (an Earth radius: beyond it no linearised relative motion holds)");
   }
 }
 
-namespace {
-
 CircularOrbit vis_viva_orbit(const ConjunctionObject& o, int which) {
-  // Messages name the object by its number; the caller adds the file.
+  // Messages name the object by its number and its speed against the escape speed (what a
+  // user can check in the CDM); the caller adds the file.
   const double mu = constants::wgs84_earth_mu_m3ps2;
   const double energy_term = 2.0 / o.r_m.norm() - o.v_mps.squaredNorm() / mu;  // 1 / a
-  if (!(energy_term > 0.0))
-    detail::throw_invalid("object " + std::to_string(which) + " 2/r - v^2/mu [1/m]", energy_term,
-                          "must be > 0 (the manoeuvring object's orbit is not bound)");
+  if (!(energy_term > 0.0)) {
+    const double escape_mps = std::sqrt(2.0 * mu / o.r_m.norm());
+    throw invalid_argument(
+        "object " + std::to_string(which) + ": speed " + detail::format_value(o.v_mps.norm()) + " m/s at " +
+        detail::format_value(o.r_m.norm()) + " m from the Earth's centre is at or above " + "the escape speed " +
+        detail::format_value(escape_mps) + " m/s: its orbit is not bound, and a manoeuvring object's orbit must be");
+  }
   return CircularOrbit{1.0 / energy_term, mu};
 }
-
-}  // namespace
 
 AvoidanceProblem::AvoidanceProblem(const Conjunction& conjunction, double hbr_m,
                                    const AvoidanceRequirement& requirement, int manoeuvring_object,

@@ -46,12 +46,7 @@ std::shared_ptr<const LinearTransitionModel> make_transition_model(Dynamics d, c
   const KeplerState s{o.r_m, o.v_mps};
   switch (d) {
     case Dynamics::cw: {
-      const double mu = constants::wgs84_earth_mu_m3ps2;
-      const double inv_a = 2.0 / o.r_m.norm() - o.v_mps.squaredNorm() / mu;
-      if (!(inv_a > 0.0))
-        detail::throw_invalid("object " + std::to_string(which) + " 2/r - v^2/mu [1/m]", inv_a,
-                              "must be > 0 (the manoeuvring object's orbit is not bound)");
-      return std::make_shared<const CwTransitionModel>(CircularOrbit{1.0 / inv_a, mu});
+      return std::make_shared<const CwTransitionModel>(vis_viva_orbit(o, which));
     }
     case Dynamics::kepler:
       return std::make_shared<const KeplerTransitionModel>(s, constants::wgs84_earth_mu_m3ps2);

@@ -25,17 +25,38 @@ bool iequal(std::string_view a, std::string_view b) {
   return true;
 }
 
+namespace {
+
+/// A message quotes what the file says; a hostile file can say megabytes. Beyond this many
+/// characters the rest is cut, saying how long it was (real messages are under 300).
+constexpr std::size_t max_message_chars = 1000;
+/// A keyword in "file:line: KEY: ..." longer than this is cut (CCSDS keywords are under 40).
+constexpr std::size_t max_key_chars = 64;
+
+std::string bounded(std::string message) {
+  if (message.size() <= max_message_chars) return message;
+  const std::size_t total = message.size();
+  message.resize(max_message_chars);
+  return message + "... (" + std::to_string(total) + " characters in all)";
+}
+
+}  // namespace
+
 void Reporter::fail(int line, std::string_view key, const std::string& what) const {
-  throw invalid_argument(where(line, key) + what);
+  throw invalid_argument(bounded(where(line, key) + what));
 }
 
 void Reporter::warn(int line, std::string_view key, const std::string& what) {
-  warnings_.push_back(where(line, key) + what);
+  warnings_.push_back(bounded(where(line, key) + what));
 }
 
 std::string Reporter::where(int line, std::string_view key) const {
   std::string s = source_ + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
-  if (!key.empty()) s += std::string(key) + ": ";
+  if (!key.empty()) {
+    s += std::string(key.substr(0, max_key_chars));
+    if (key.size() > max_key_chars) s += "...";
+    s += ": ";
+  }
   return s;
 }
 

@@ -131,3 +131,13 @@ TEST_CASE("relative velocity change per impulse: s M D(t), the inertial velocity
     CHECK((p.plane_from_tca_rtn() - plane).norm() <= test::closed_form_rel);
   }
 }
+
+TEST_CASE("an unbound manoeuvring object is refused naming its speed and the escape speed", "[avoidance][model]") {
+  ConjunctionObject o;
+  o.r_m = Vector3d(7000e3, 0, 0);
+  o.v_mps = Vector3d(0, 11000.0, 0);  // above sqrt(2 mu / r) = 10.67 km/s
+  CHECK_THROWS_WITH(vis_viva_orbit(o, 1), Catch::Contains("object 1: speed 11000 m/s") &&
+                                              Catch::Contains("escape speed 10671.") && !Catch::Contains("2/r"));
+  o.v_mps = Vector3d(0, 8000.0, 0);  // above the circular speed: a > r
+  CHECK(vis_viva_orbit(o, 2).semi_major_axis_m > 7000e3);
+}

@@ -22,6 +22,10 @@ cdm_cli_test(pc_dev_zero 1 "not a regular file" pc /dev/zero --out pc.csv)
 cdm_cli_test(plan_eccentric_refused 2 "manoeuvring object 1 of" plan ${cdm_cara_30580} --dynamics cw --hbr-m 10 --from-h 6 --to-h 6 --out plan.csv)
 # The exact models hold at any e < 1: the same conjunction is planned with the default (j2).
 cdm_cli_test(plan_eccentric_j2 0 "" plan ${cdm_cara_30580} --hbr-m 10 --from-h 6 --to-h 6 --out plan.csv)
+# A number where a FILE is expected: an option value in the wrong place.
+cdm_cli_test(misplaced_option_value 2 "no file '1e-5': it is a number" plan ${cdm_real} --max-pc 1e-4 1e-5)
+cdm_cli_test(pc_misplaced_option_value 2 "no file '1e-5': it is a number" pc ${cdm_real} 1e-5)
+cdm_cli_test(plan_min_miss_beyond_linear 2 "--min-miss-m" plan ${cdm_real} --min-miss-m 1e300 --from-h 6 --to-h 6 --out plan.csv)
 cdm_cli_test(plan_from_h_beyond_j2_window 2 "--from-h 1000: --dynamics j2 plans burns at most 720 h" plan ${cdm_real} --from-h 1000 --to-h 1000 --out plan.csv)
 cdm_cli_test(plan_eccentric_other_object 0 "t_before_tca_s" plan ${cdm_cara_30580} --hbr-m 10 --from-h 6 --to-h 6 --manoeuvring-object 2)
 

@@ -98,3 +98,19 @@ TEST_CASE("physical limits of a conjunction: inside the Earth, faster than light
   c.object2.v_mps = c.object1.v_mps + Vector3d(0.014, 0, 0);
   CHECK_NOTHROW(encounter_geometry(c));
 }
+
+TEST_CASE("a message quotes at most a bounded part of a hostile file", "[cdm][gaps]") {
+  // A 200 kB keyword: the message names the file and line, cuts the keyword and stays short
+  // (the reader's limit is 1000 characters plus the note of the length).
+  constexpr std::size_t longest_message = 1100;
+  const std::string text = test::cdm_fixture_kvn() + std::string(200000, 'A') + " = 3\n";
+  try {
+    parse_cdm(text, "huge.cdm");
+    FAIL("a 200 kB unknown keyword was accepted");
+  } catch (const cavoid::invalid_argument& e) {
+    const std::string what = e.what();
+    INFO(what.substr(0, 200));
+    CHECK(what.size() <= longest_message);
+    CHECK(what.rfind("huge.cdm:", 0) == 0);
+  }
+}

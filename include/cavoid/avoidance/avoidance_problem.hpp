@@ -43,12 +43,22 @@ struct AvoidanceRequirement {
   static AvoidanceRequirement pc_at_most(double max_pc) { return {Kind::max_pc, max_pc, 0.0}; }
   static AvoidanceRequirement miss_at_least(double min_miss_m) { return {Kind::min_miss, 1e-4, min_miss_m}; }
 
-  /// Throws cavoid::invalid_argument: max_pc must be in (0, 1), min_miss_m finite and > 0.
+  /// Largest min_miss_m [m]: about an Earth radius. A miss that large is no longer a small
+  /// displacement about the conjunction, which every transition model here linearises.
+  static constexpr double max_min_miss_m = 6.4e6;
+
+  /// Throws cavoid::invalid_argument: max_pc must be in (0, 1), min_miss_m finite, > 0 and at
+  /// most max_min_miss_m.
   void validate() const;
 };
 
 /// One conjunction's linearised avoidance problem (see the file comment). A value: it owns
 /// (shares) its model, and copies are independent.
+/// The circle of the vis-viva semi-major axis of object `which` (1 or 2, named in messages),
+/// the CW model's reference orbit. Throws cavoid::invalid_argument for an unbound orbit
+/// (speed at or above the escape speed), naming the speed and the escape speed.
+CircularOrbit vis_viva_orbit(const ConjunctionObject& object, int which);
+
 class AvoidanceProblem {
  public:
   /// manoeuvring_object is 1 or 2. Throws cavoid::invalid_argument for a bad conjunction,
