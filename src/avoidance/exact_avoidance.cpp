@@ -51,12 +51,10 @@ AvoidanceBurn ExactAvoidancePlanner::finish(double t, const Vector2d& target, co
   Vector2d grad;
   burn.violation_after = problem_->violation(burn.miss_after_m, &grad);
   (void)target;
-  // Physical limit: the impulse must stay below the escape margin of the reference orbit,
-  // (sqrt 2 - 1) n a (the least impulse that can unbind a circular orbit, applied along the
-  // velocity): beyond it the object may leave Earth orbit, far outside any linearised model
-  // (issue 17: --to-h 1e-9 planned 6.2e6 m/s "ok", --hbr-m 1e150 1.5e145 m/s, 1e300 inf).
-  const double escape_margin = (std::sqrt(2.0) - 1.0) * problem_->reference_orbit().mean_motion_radps() *
-                               problem_->reference_orbit().semi_major_axis_m;
+  // Physical limit: the impulse must stay below the escape margin of the reference orbit:
+  // beyond it the object may leave Earth orbit, far outside any linearised model (a burn
+  // 1e-9 h before TCA, or an HBR of 1e150 m, asked for such burns).
+  const double escape_margin = problem_->escape_margin_mps();
   if (!(burn.dv_norm_mps < escape_margin)) {
     std::ostringstream why;
     why << "the minimum burn needs dv = " << burn.dv_norm_mps << " m/s, at or beyond the escape margin "

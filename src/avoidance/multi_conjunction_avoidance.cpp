@@ -661,6 +661,22 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
   }
   burn.dv_rtn_mps = best_dv;
   burn.dv_norm_mps = best_dv.norm();
+  // The same physical limit as the single-conjunction planner: below the escape margin of
+  // every conjunction's reference orbit of the burning object.
+  double escape_margin = inf;
+  for (const auto& p : problems_) escape_margin = std::min(escape_margin, p->escape_margin_mps());
+  if (!(burn.dv_norm_mps < escape_margin)) {
+    std::ostringstream why;
+    why << "the burn needs dv = " << burn.dv_norm_mps << " m/s, at or beyond the escape margin " << escape_margin
+        << " m/s of the orbit ((sqrt 2 - 1) n a): no burn within the model meets every requirement at this time";
+    burn.status = AvoidanceStatus::failed;
+    burn.message = why.str();
+    burn.dv_rtn_mps = Vector3d::Zero();
+    burn.dv_norm_mps = 0.0;
+    burn.certified_global = false;
+    search.evaluate(Vector3d::Zero());
+    return burn;
+  }
   const double worst = search.evaluate(best_dv);
   burn.certified_global = lower_certified && burn.dv_norm_mps <= lower * (1.0 + options_.certificate_gap);
   if (!(worst <= 0.0)) {

@@ -60,3 +60,5 @@ cdm_cli_test(plan_from_h_phase 2 "--from-h 1e+300" plan ${cdm_real} --from-h 1e3
 reliability_csv_test(cavoid-cdm plan_to_h_tiny 3 "escape margin" plan ${cdm_real} --from-h 1e-9 --to-h 1e-9)
 cdm_cli_test(plan_return_phase 2 "orbit phase" plan ${cdm_real} --from-h 6 --to-h 6 --restitution-after-h 1e9 --restitution-within-h 1 --out plan.csv)
 reliability_csv_test(cavoid-cdm plan_hbr_beyond_escape_csv_finite 3 "escape margin" plan ${cdm_cara_20580} --hbr-m 1e150 --from-h 6 --to-h 6)
+# The same limit for one burn over several conjunctions (it planned 1.5e145 m/s "ok").
+reliability_csv_test(cavoid-cdm plan_several_hbr_beyond_escape 3 "escape margin" plan ${cdm_real} ${cdm_several}/second_secondary.cdm --hbr-m 1e150 --from-h 6 --to-h 6)

@@ -19,6 +19,7 @@
 /// symmetric with its maximum at m = 0.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -85,6 +86,11 @@ class AvoidanceProblem {
   /// The circular orbit of the manoeuvring object's vis-viva semi-major axis (mu = WGS-84):
   /// the default model's orbit, and the reference of the CW return (restitution).
   const CircularOrbit& reference_orbit() const { return reference_orbit_; }
+  /// (sqrt 2 - 1) n a of the reference orbit [m/s]: the least impulse that can unbind it (applied
+  /// along the velocity). A burn this large is outside every linearised model here.
+  double escape_margin_mps() const {
+    return (std::sqrt(2.0) - 1.0) * reference_orbit().mean_motion_radps() * reference_orbit().semi_major_axis_m;
+  }
   /// Miss vector before any burn [m].
   const Vector2d& miss_before_m() const { return geometry_.miss_m; }
   /// P: encounter-plane miss change [m] per displacement [m] of the manoeuvring object at TCA
