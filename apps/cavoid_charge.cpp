@@ -296,6 +296,13 @@ void check_planning_options(const CLI::App& command, const Inputs& in) {
 
 }  // namespace
 
+/// The sweep's library parameter names in messages, and the options that set them.
+const cavoid::cli::OptionNames sweep_option_names{{"mu_min_abs", "--from"},
+                                                  {"mu_max_abs", "--to"},
+                                                  {"d_min_m", "--from"},
+                                                  {"d_max_m", "--to"},
+                                                  {"points", "--points"}};
+
 int main(int argc, char** argv) {
   CLI::App app{
       "cavoid-charge: electrostatic collision avoidance of two close craft with a repel-attract-repel\n"
@@ -393,46 +400,50 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  return cavoid::cli::run_reporting_errors("cavoid-charge", [&] {
-    if (*plan_cmd) {
-      check_planning_options(*plan_cmd, plan_in);
-      cavoid::AtomicOutputFile file(plan_in.out);
-      write_plan(file.stream(), plan_in);
-      file.commit();
-    } else if (*sim_cmd) {
-      check_planning_options(*sim_cmd, sim_in);
-      cavoid::AtomicOutputFile file(sim_in.out);
-      write_simulation(file.stream(), sim_in, sample_s);
-      file.commit();
-    } else {
-      // Paper defaults for each figure unless the user gave the option.
-      auto given = [&](const char* name) { return sweep_cmd->count(name) > 0; };
-      const Inputs defaults_of_figure = [&] {
-        Inputs figure;
-        figure.set_state(kind == "d" ? cavoid::wang_schaub::eq62_state(cavoid::wang_schaub::eq62_default_d_m)
-                                     : cavoid::wang_schaub::eq67_state());
-        return figure;
-      }();
-      if (kind != "debye")
-        for (const char* debye_only :
-             {"--mu-I-m3ps2", "--optimise", "--branch", "--compensate-debye", "--integrator", "--log"})
-          if (given(debye_only)) throw cavoid::invalid_argument(std::string(debye_only) + " applies to --kind debye");
-      if (kind == "debye") {
-        if (!given("--from")) lo = 10.0;
-        if (!given("--to")) hi = 1000.0;
-      } else {
-        if (!given("--r2-m")) sweep_in.r2 = defaults_of_figure.r2;
-        if (!given("--v2-mps")) sweep_in.v2 = defaults_of_figure.v2;
-      }
-      if (kind == "d") {
-        if (!given("--r-s-m")) sweep_in.r_s_m = cavoid::wang_schaub::eq62_r_s_m;
-        if (!given("--from")) lo = 0.1;
-        if (!given("--to")) hi = 0.999 * sweep_in.gamma * sweep_in.r_s_m;
-      }
-      cavoid::AtomicOutputFile file(sweep_in.out);
-      write_sweep(file.stream(), sweep_in, kind, lo, hi, points, log_spacing);
-      file.commit();
-    }
-    return int(cavoid::cli::exit_ok);
-  });
+  return cavoid::cli::run_reporting_errors(
+      "cavoid-charge",
+      [&] {
+        if (*plan_cmd) {
+          check_planning_options(*plan_cmd, plan_in);
+          cavoid::AtomicOutputFile file(plan_in.out);
+          write_plan(file.stream(), plan_in);
+          file.commit();
+        } else if (*sim_cmd) {
+          check_planning_options(*sim_cmd, sim_in);
+          cavoid::AtomicOutputFile file(sim_in.out);
+          write_simulation(file.stream(), sim_in, sample_s);
+          file.commit();
+        } else {
+          // Paper defaults for each figure unless the user gave the option.
+          auto given = [&](const char* name) { return sweep_cmd->count(name) > 0; };
+          const Inputs defaults_of_figure = [&] {
+            Inputs figure;
+            figure.set_state(kind == "d" ? cavoid::wang_schaub::eq62_state(cavoid::wang_schaub::eq62_default_d_m)
+                                         : cavoid::wang_schaub::eq67_state());
+            return figure;
+          }();
+          if (kind != "debye")
+            for (const char* debye_only :
+                 {"--mu-I-m3ps2", "--optimise", "--branch", "--compensate-debye", "--integrator", "--log"})
+              if (given(debye_only))
+                throw cavoid::invalid_argument(std::string(debye_only) + " applies to --kind debye");
+          if (kind == "debye") {
+            if (!given("--from")) lo = 10.0;
+            if (!given("--to")) hi = 1000.0;
+          } else {
+            if (!given("--r2-m")) sweep_in.r2 = defaults_of_figure.r2;
+            if (!given("--v2-mps")) sweep_in.v2 = defaults_of_figure.v2;
+          }
+          if (kind == "d") {
+            if (!given("--r-s-m")) sweep_in.r_s_m = cavoid::wang_schaub::eq62_r_s_m;
+            if (!given("--from")) lo = 0.1;
+            if (!given("--to")) hi = 0.999 * sweep_in.gamma * sweep_in.r_s_m;
+          }
+          cavoid::AtomicOutputFile file(sweep_in.out);
+          write_sweep(file.stream(), sweep_in, kind, lo, hi, points, log_spacing);
+          file.commit();
+        }
+        return int(cavoid::cli::exit_ok);
+      },
+      sweep_option_names);
 }

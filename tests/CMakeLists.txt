@@ -389,7 +389,7 @@ if(CAVOID_BUILD_APPS)
   charge_cli_test(compensate_without_debye 2 "needs --debye-m" plan --compensate-debye --out plan.csv)
   charge_cli_test(optimize_and_mu 2 "excludes" plan --optimize j1 --mu-I-m3ps2 -0.01 --out plan.csv)
   charge_cli_test(sweep_bad_gamma 2 "gamma = 0.5" sweep --gamma 0.5 --out sweep.csv)
-  charge_cli_test(sweep_d_beyond_threat 2 "d_max_m = 6" sweep --kind d --to 6 --out sweep.csv)
+  charge_cli_test(sweep_d_beyond_threat 2 "--to = 6 is invalid" sweep --kind d --to 6 --out sweep.csv)
   charge_cli_test(sweep_mu_below_minimum 2 "below the minimum" sweep --from 1e-6 --out sweep.csv)
   # cavoid-charge: rows refused up front beyond the documented limit.
   charge_cli_test(simulate_row_limit 2 "--sample-s 1e-09 implies 370487578037" simulate --sample-s 1e-9 --out sim.csv)

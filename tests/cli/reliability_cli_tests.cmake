@@ -62,3 +62,6 @@ cdm_cli_test(plan_return_phase 2 "orbit phase" plan ${cdm_real} --from-h 6 --to-
 reliability_csv_test(cavoid-cdm plan_hbr_beyond_escape_csv_finite 3 "escape margin" plan ${cdm_cara_20580} --hbr-m 1e150 --from-h 6 --to-h 6)
 # The same limit for one burn over several conjunctions (it planned 1.5e145 m/s "ok").
 reliability_csv_test(cavoid-cdm plan_several_hbr_beyond_escape 3 "escape margin" plan ${cdm_real} ${cdm_several}/second_secondary.cdm --hbr-m 1e150 --from-h 6 --to-h 6)
+# cavoid-charge sweep names its options, not the library's parameters (mu_min_abs, d_max_m).
+charge_cli_test(sweep_mu_from_named 2 "--from = 0.001 is invalid" sweep --kind mu-I --from 0.001 --to 1 --points 3)
+charge_cli_test(sweep_d_order_named 2 "must be <= --to" sweep --kind d --from 100 --to 1 --points 3)
