@@ -4,7 +4,11 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <string>
 
+#include "cavoid/conjunction/cdm.hpp"
+#include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/errors.hpp"
 #include "conjunction/pc_reference.hpp"
 #include "tolerances.hpp"
@@ -49,4 +53,48 @@ TEST_CASE("Dilution: an anisotropic case against a dense scan; the dilution regi
   CHECK(d.diluted);
   CHECK(d.pc_max > d.pc_at_one);
   CHECK_THROWS_AS(pc_dilution(miss, cov, 10.0, PcDilutionOptions{2.0, 10.0}), invalid_argument);
+}
+
+namespace {
+/// Brute force of the real-CDM test: 40 points per decade over the whole range, then 4000 per
+/// decade over +-0.1 decade around the best: Pc to ~1e-7 (flat to second order), s to ~6e-4.
+struct ScanMaximum {
+  double pc = 0.0;
+  double scale = 0.0;
+};
+ScanMaximum dense_scan(const Vector2d& miss, const Matrix2d& cov, double hbr) {
+  ScanMaximum best;
+  auto visit = [&](double log10_s) {
+    const double s = std::pow(10.0, log10_s);
+    const double pc = pc_2d(miss, s * cov, hbr).pc;
+    if (pc > best.pc) best = {pc, s};
+  };
+  for (int i = 0; i <= 40 * 12; ++i) visit(-6.0 + i / 40.0);
+  const double centre = std::log10(best.scale);
+  for (int i = -400; i <= 400; ++i) visit(centre + i / 4000.0);
+  return best;
+}
+}  // namespace
+
+TEST_CASE("Dilution: the 11 real CDMs against a dense scan", "[conjunction][dilution]") {
+  const std::string dir = std::string(CAVOID_CDM_DATA_DIR) + "/cara-pc/";
+  std::ifstream in(dir + "expected.csv");
+  REQUIRE(in);
+  std::string line;
+  std::getline(in, line);
+  int cases = 0;
+  while (std::getline(in, line)) {
+    const std::string file = line.substr(0, line.find(','));
+    const double hbr = std::stod(line.substr(line.find(',') + 1));
+    const EncounterGeometry g = encounter_geometry(read_conjunction(dir + file));
+    const PcDilution d = pc_dilution(g.miss_m, g.covariance_m2, hbr);
+    const ScanMaximum scan = dense_scan(g.miss_m, g.covariance_m2, hbr);
+    INFO(file << ": pc_max " << d.pc_max << " at " << d.scale_at_max << "; scan " << scan.pc << " at " << scan.scale);
+    CHECK(test::close(d.pc_max, scan.pc, scan_pc_rel));
+    CHECK(d.pc_max >= scan.pc * (1.0 - scan_pc_rel));
+    CHECK(test::close(d.scale_at_max, scan.scale, scan_scale_rel));
+    CHECK(d.diluted == (scan.scale < 1.0));
+    ++cases;
+  }
+  CHECK(cases == 11);
 }
