@@ -18,18 +18,26 @@ fast=(cara-pc/000027424_conj_000031201_20230823_165542_20230819_215513.cdm
       alfano-2009/AlfanoTestCase05.cdm)
 dir="$(mktemp -d "${TMPDIR:-/tmp}/cavoid-bench-batch.XXXXXX")"
 trap 'rm -rf "$dir"' EXIT
-for ((i = 0; i < n; ++i)); do
-  sub="$dir/$((i / 1000))"
-  [ $((i % 1000)) -eq 0 ] && mkdir -p "$sub"
-  cp "$root/data/cdm/${fast[$((i % ${#fast[@]}))]}" "$sub/f$i.cdm"
-done
-cat "$dir"/*/*.cdm > /dev/null  # page cache warm for both runs
+# One python3 process writes the files (a cp per file forks 100 000 times).
+python3 - "$root/data/cdm" "$dir" "$n" "${fast[@]}" <<'PY'
+import os, sys
+src, dst, n, names = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
+texts = [open(os.path.join(src, name), "rb").read() for name in names]
+for i in range(n):
+    sub = os.path.join(dst, str(i // 1000))
+    if i % 1000 == 0:
+        os.makedirs(sub, exist_ok=True)
+    with open(os.path.join(sub, f"f{i}.cdm"), "wb") as f:
+        f.write(texts[i % len(texts)])
+PY
+find "$dir" -name '*.cdm' -exec cat {} + > /dev/null  # page cache warm for both runs
 declare -A us
+TIMEFORMAT='%R %U %S'
 for jobs in 1 2; do
-  start=$(date +%s.%N)
-  "$exe" pc "$dir" --jobs "$jobs" --out /dev/null 2>/dev/null
-  end=$(date +%s.%N)
-  us[$jobs]=$(echo "($end - $start) * 1000000 / $n" | bc -l)
-  printf 'cavoid-cdm pc, %d files, --jobs %d: %.1f us per CDM (whole process, wall clock)\n' "$n" "$jobs" "${us[$jobs]}"
+  t=$({ time "$exe" pc "$dir" --jobs "$jobs" --out /dev/null 2>/dev/null; } 2>&1)
+  read -r real user sys <<<"$t"
+  us[$jobs]=$(echo "$real * 1000000 / $n" | bc -l)
+  printf 'cavoid-cdm pc, %d files, --jobs %d: %.1f us per CDM wall clock, %.1f us per CDM of CPU (user+sys), load average %s\n' \
+    "$n" "$jobs" "${us[$jobs]}" "$(echo "($user + $sys) * 1000000 / $n" | bc -l)" "$(cut -d' ' -f1 /proc/loadavg)"
 done
-printf 'speed-up --jobs 2 / --jobs 1: %.2f\n' "$(echo "${us[1]} / ${us[2]}" | bc -l)"
+printf 'speed-up --jobs 2 / --jobs 1 (wall clock): %.2f\n' "$(echo "${us[1]} / ${us[2]}" | bc -l)"

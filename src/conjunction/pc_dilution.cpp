@@ -80,6 +80,16 @@ PcDilution pc_dilution(const Vector2d& miss_m, const Matrix2d& covariance_m2, do
   const LogPcOfScale log_pc(miss_m, covariance_m2, hbr_m);
   PcDilution out;
   out.pc_at_one = pc_2d(miss_m, covariance_m2, hbr_m).pc;
+  if (miss_m.norm() < hbr_m) {
+    // The miss inside the disk: Pc(s) -> 1 as s -> 0, the supremum of any probability, so the
+    // maximum over the range is at its small end (no search; the grid would spend most of its
+    // time on the sharply peaked integrands of tiny covariances).
+    out.at_range_end = true;
+    out.scale_at_max = options.scale_min;
+    out.pc_max = std::fmax(pc_2d(miss_m, options.scale_min * covariance_m2, hbr_m).pc, out.pc_at_one);
+    out.diluted = true;
+    return out;
+  }
   const std::vector<double> grid = log_scale_grid(options);
   std::vector<double> values(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) values[i] = log_pc(grid[i]);
