@@ -98,3 +98,16 @@ TEST_CASE("Dilution: the 11 real CDMs against a dense scan", "[conjunction][dilu
   }
   CHECK(cases == 11);
 }
+
+TEST_CASE("Dilution: a miss inside the HBR has its maximum at the range's small end", "[conjunction][dilution]") {
+  const Matrix2d cov = test::rotated_covariance(80.0, 15.0, -0.7);
+  const Vector2d miss(6.0, 3.0);  // |m| = 6.7 m inside a 10 m disk
+  const PcDilution d = pc_dilution(miss, cov, 10.0);
+  const ScanMaximum scan = dense_scan(miss, cov, 10.0);
+  INFO("pc_max " << d.pc_max << " at " << d.scale_at_max << "; scan " << scan.pc << " at " << scan.scale);
+  CHECK(d.at_range_end);
+  CHECK(d.diluted);
+  CHECK(d.scale_at_max == PcDilutionOptions{}.scale_min);
+  CHECK(test::close(d.pc_max, scan.pc, scan_pc_rel));
+  CHECK(d.pc_max > d.pc_at_one);
+}
