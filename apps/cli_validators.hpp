@@ -9,9 +9,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "cavoid/core/format.hpp"
@@ -59,6 +61,19 @@ inline const CLI::Validator existing_input_file(
       return why;
     },
     "FILE");
+
+/// A directory (walked for CDMs, cdm_inputs.hpp) or, as existing_input_file, a file.
+inline const CLI::Validator file_or_directory(
+    [](std::string& path) -> std::string {
+      std::error_code ec;
+      if (std::filesystem::is_directory(path, ec)) return "";
+      return existing_input_file(path);
+    },
+    "FILE|DIR");
+
+/// A list file of paths: "-" (standard input) or an existing file.
+inline const CLI::Validator list_file([](std::string& path) { return path == "-" ? std::string() : existing_input_file(path); },
+                                      "");
 
 /// Any finite decimal number.
 inline const CLI::Validator finite_number = number_validator([](double) { return true; }, "a finite number", "NUMBER");

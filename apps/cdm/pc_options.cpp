@@ -1,8 +1,5 @@
 #include "cdm/pc_options.hpp"
 
-#include <filesystem>
-#include <system_error>
-
 #include "cdm/help.hpp"
 #include "cli_validators.hpp"
 
@@ -10,24 +7,15 @@ namespace cavoid::cli::cdm {
 
 CLI::App* add_pc_command(CLI::App& app, PcInputs& in) {
   auto* pc_cmd = app.add_subcommand("pc", pc_help());
-  // A directory is walked (cdm_inputs.hpp); a file must exist, as for the other subcommands.
-  const CLI::Validator file_or_directory(
-      [](std::string& path) -> std::string {
-        std::error_code ec;
-        if (std::filesystem::is_directory(path, ec)) return "";
-        return existing_input_file(path);
-      },
-      "FILE|DIR");
   pc_cmd->add_option("FILE", in.files, "CDM file(s), or directories (recursive: *.cdm, and *.xml, *.txt that are CDMs)")
       ->check(file_or_directory);
-  const CLI::Validator list_file(
-      [](std::string& path) { return path == "-" ? std::string() : existing_input_file(path); }, "");
   pc_cmd
       ->add_option("--files-from", in.files_from,
                    "Also the CDM files (or directories) listed in LIST, one path a line ('-': standard input),\n"
                    "for more files than the command line takes")
       ->check(list_file)
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->allow_extra_args(false);  // one LIST per --files-from: a FILE after it stays a FILE
   pc_cmd->add_flag("--keep-going", in.keep_going,
                    "A file that cannot be read or computed is a row (empty values, status failed, error: the\n"
                    "message) and the others are computed; appends the columns status (ok|failed) and error.\n"

@@ -8,7 +8,7 @@ namespace cavoid::cli::cdm {
 
 CLI::App* add_plan_command(CLI::App& app, PlanInputs& in) {
   auto* plan_cmd = app.add_subcommand("plan", plan_help());
-  add_problem_options(*plan_cmd, in);
+  add_problem_options(*plan_cmd, in, true);
   plan_cmd->add_flag("--best", in.best, "Only the optimal burn time in the window");
   auto* thruster_opt =
       plan_cmd->add_option("--thruster", in.thruster, "Add propellant_kg for this thruster: " + thruster_names());

@@ -1,13 +1,27 @@
 #include "cdm/problem_inputs.hpp"
 
+#include <iostream>
+
 #include "cavoid/cavoid.hpp"
 #include "cdm/common.hpp"
 #include "cli_validators.hpp"
 
 namespace cavoid::cli::cdm {
 
-void add_problem_options(CLI::App& cmd, ProblemInputs& in) {
-  cmd.add_option("FILE", in.files, "CDM file(s), KVN or XML")->required()->check(existing_input_file);
+void add_problem_options(CLI::App& cmd, ProblemInputs& in, bool directories) {
+  if (directories) {
+    cmd.add_option("FILE", in.files,
+                   "CDM file(s), KVN or XML, or directories of them (recursive: *.cdm, and *.xml, *.txt that are "
+                   "CDMs)")
+        ->check(file_or_directory);
+    cmd.add_option("--files-from", in.files_from,
+                   "Also the CDM files (or directories) listed in LIST, one path a line ('-': standard input)")
+        ->check(list_file)
+        ->type_name("LIST")
+        ->allow_extra_args(false);  // one LIST per --files-from: a FILE after it stays a FILE
+  } else {
+    cmd.add_option("FILE", in.files, "CDM file(s), KVN or XML")->required()->check(existing_input_file);
+  }
   cmd.add_option("--hbr-m", in.hbr_m, "Combined hard-body radius [m] (default: from the CDM)")->check(finite_positive);
   auto* max_pc =
       cmd.add_option("--max-pc", in.max_pc, "Pc threshold, in (0, 1)")->check(open_probability)->capture_default_str();
@@ -77,6 +91,16 @@ AvoidanceProblem make_problem(const Conjunction& c, double hbr, const AvoidanceR
                               const BurnWindow& w) {
   if (d == Dynamics::cw) return AvoidanceProblem(c, hbr, req, object);
   return AvoidanceProblem(c, hbr, req, object, make_transition_model(d, c, object, w.t_max_before_tca_s));
+}
+
+ProblemInputs expand_cdm_paths(ProblemInputs in) {
+  if (in.files.empty() && in.files_from.empty()) throw invalid_argument("a FILE, a directory or --files-from LIST is needed");
+  const std::string given = in.files.empty() ? "--files-from " + in.files_from.front() : in.files.front();
+  CdmInputStream inputs(in.files, in.files_from, &std::cin);
+  in.files = collect_cdm_paths(inputs);
+  in.files_from.clear();
+  if (in.files.empty()) throw invalid_argument("no CDM in " + given + (inputs.count() > 1 ? " and the rest given" : ""));
+  return in;
 }
 
 }  // namespace cavoid::cli::cdm

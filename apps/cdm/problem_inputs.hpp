@@ -16,6 +16,8 @@ namespace cavoid::cli::cdm {
 /// Options shared by plan and tradespace.
 struct ProblemInputs {
   std::vector<std::string> files;
+  /// plan only: --files-from LIST (the paths of LIST, "-" standard input).
+  std::vector<std::string> files_from;
   std::optional<double> hbr_m;
   double max_pc = 1e-4;
   std::optional<double> min_miss_m;
@@ -27,8 +29,14 @@ struct ProblemInputs {
 };
 
 /// FILE, --hbr-m, --max-pc | --min-miss-m, --from-h, --to-h, --step-s, --manoeuvring-object,
-/// --out, --dynamics; the defaults shown are `in`'s at the call.
-void add_problem_options(CLI::App& cmd, ProblemInputs& in);
+/// --out, --dynamics; the defaults shown are `in`'s at the call. `directories`: FILE may also be
+/// a directory and --files-from LIST is added (plan: expanded by expand_cdm_paths).
+void add_problem_options(CLI::App& cmd, ProblemInputs& in, bool directories = false);
+
+/// `in` with its FILEs, directories (recursive: *.cdm, and *.xml, *.txt that are CDMs) and the
+/// paths of --files-from expanded into the CDM files they name, in order; none found is bad
+/// input naming what was given.
+ProblemInputs expand_cdm_paths(ProblemInputs in);
 
 /// --max-pc, or --min-miss-m when given; validated.
 AvoidanceRequirement requirement(const ProblemInputs& in);

@@ -225,7 +225,9 @@ int run_plan_of_one(const PlanInputs& in) {
 
 }  // namespace
 
-int run_plan(const PlanInputs& in) {
+int run_plan(const PlanInputs& given) {
+  PlanInputs in = given;
+  static_cast<ProblemInputs&>(in) = expand_cdm_paths(given);
   if (in.restitution.requested()) require_one_file(in.files.size());
   refuse_output_over_inputs(in.out, in.files);
   if (in.files.size() > 1) return run_plan_of_several(in);

@@ -2,6 +2,9 @@
 
 #include "cavoid/conjunction/cdm_inputs.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -9,6 +12,8 @@
 #include <fstream>
 #include <system_error>
 #include <utility>
+
+#include "cavoid/core/errors.hpp"
 
 namespace cavoid {
 
@@ -217,5 +222,36 @@ std::optional<CdmInput> CdmInputStream::next() {
 }
 
 std::size_t CdmInputStream::count() const { return state_->yielded; }
+
+std::optional<std::string> read_file_head(const std::string& path, std::size_t bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return std::nullopt;
+  std::string head(bytes, '\0');
+  std::size_t have = 0;
+  while (have < head.size()) {
+    const ssize_t n = ::read(fd, &head[have], head.size() - have);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    have += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  head.resize(have);
+  return head;
+}
+
+bool is_cdm_candidate(const CdmInput& input) {
+  if (!input.sniff) return true;
+  const std::optional<std::string> head = read_file_head(input.path);
+  return !head || looks_like_cdm(*head);
+}
+
+std::vector<std::string> collect_cdm_paths(CdmInputStream& inputs) {
+  std::vector<std::string> paths;
+  while (const std::optional<CdmInput> input = inputs.next()) {
+    if (!input->error.empty()) throw io_error(input->error);
+    if (is_cdm_candidate(*input)) paths.push_back(input->path);
+  }
+  return paths;
+}
 
 }  // namespace cavoid

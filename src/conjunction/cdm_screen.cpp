@@ -2,16 +2,13 @@
 
 #include "cavoid/conjunction/cdm_screen.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <new>
 
 #include "cavoid/conjunction/cdm.hpp"
+#include "cavoid/conjunction/cdm_inputs.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/core/format.hpp"
 #include "cavoid/core/ordered_parallel.hpp"
@@ -32,32 +29,10 @@ const char* screen_status_name(ScreenStatus status) {
 
 namespace {
 
-/// Bytes read to decide whether a directory's *.xml or *.txt is a CDM.
-constexpr std::size_t sniff_bytes = 1024;
-
-/// The start of a file, for looks_like_cdm; nullopt when it cannot be read (the reader then
-/// reports why, as for any other file).
-std::optional<std::string> file_head(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) return std::nullopt;
-  std::string head(sniff_bytes, '\0');
-  std::size_t have = 0;
-  while (have < head.size()) {
-    const ssize_t n = ::read(fd, &head[have], head.size() - have);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    have += static_cast<std::size_t>(n);
-  }
-  ::close(fd);
-  head.resize(have);
-  return head;
-}
-
 void fill(PcScreenRow& row, const CdmInput& input, const PcScreenOptions& options) {
   if (!input.error.empty()) throw io_error(input.error);
   if (input.sniff) {
-    const std::optional<std::string> head = file_head(input.path);
-    if (head && !looks_like_cdm(*head)) {
+    if (!is_cdm_candidate(input)) {
       row.status = ScreenStatus::skipped;
       return;
     }

@@ -67,4 +67,21 @@ class CdmInputStream {
   std::unique_ptr<State> state_;
 };
 
+/// Bytes read to decide whether a directory's *.xml or *.txt is a CDM.
+inline constexpr std::size_t cdm_sniff_bytes = 1024;
+
+/// The first `bytes` bytes of the file at `path` (fewer if it is shorter); std::nullopt when it
+/// cannot be opened or read (the reader then reports why, as for any other file).
+std::optional<std::string> read_file_head(const std::string& path, std::size_t bytes = cdm_sniff_bytes);
+
+/// Whether `input` is to be read: always, unless it was found in a directory as *.xml or *.txt
+/// (`sniff`) and its first bytes do not look like a CDM. A head that cannot be read counts as a
+/// CDM, so that the reader reports the error.
+bool is_cdm_candidate(const CdmInput& input);
+
+/// Every CDM path of `inputs`, for a computation that needs them all at once (a plan over
+/// several conjunctions): candidates that are not CDMs skipped, and a listing error (an
+/// unreadable directory or list file) thrown as cavoid::io_error with its message.
+std::vector<std::string> collect_cdm_paths(CdmInputStream& inputs);
+
 }  // namespace cavoid
