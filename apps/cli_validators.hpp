@@ -72,8 +72,8 @@ inline const CLI::Validator file_or_directory(
     "FILE|DIR");
 
 /// A list file of paths: "-" (standard input) or an existing file.
-inline const CLI::Validator list_file([](std::string& path) { return path == "-" ? std::string() : existing_input_file(path); },
-                                      "");
+inline const CLI::Validator list_file(
+    [](std::string& path) { return path == "-" ? std::string() : existing_input_file(path); }, "");
 
 /// Any finite decimal number.
 inline const CLI::Validator finite_number = number_validator([](double) { return true; }, "a finite number", "NUMBER");

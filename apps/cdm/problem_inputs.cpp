@@ -94,12 +94,14 @@ AvoidanceProblem make_problem(const Conjunction& c, double hbr, const AvoidanceR
 }
 
 ProblemInputs expand_cdm_paths(ProblemInputs in) {
-  if (in.files.empty() && in.files_from.empty()) throw invalid_argument("a FILE, a directory or --files-from LIST is needed");
+  if (in.files.empty() && in.files_from.empty())
+    throw invalid_argument("a FILE, a directory or --files-from LIST is needed");
   const std::string given = in.files.empty() ? "--files-from " + in.files_from.front() : in.files.front();
   CdmInputStream inputs(in.files, in.files_from, &std::cin);
   in.files = collect_cdm_paths(inputs);
   in.files_from.clear();
-  if (in.files.empty()) throw invalid_argument("no CDM in " + given + (inputs.count() > 1 ? " and the rest given" : ""));
+  if (in.files.empty())
+    throw invalid_argument("no CDM in " + given + (inputs.count() > 1 ? " and the rest given" : ""));
   return in;
 }
 
