@@ -103,6 +103,7 @@ add_library(cavoid
   src/avoidance/several_verification.cpp
   src/avoidance/execution_error.cpp
   src/avoidance/execution_error_planner.cpp
+  src/avoidance/fixed_axis_execution_error.cpp
   src/avoidance/execution_error_verification.cpp
   src/io/execution_error_csv.cpp)
 add_library(cavoid::cavoid ALIAS cavoid)

@@ -50,6 +50,7 @@ add_executable(cavoid_tests
   avoidance/sweep.test.cpp
   avoidance/operational_constraints.test.cpp
   avoidance/fixed_axis_burn.test.cpp
+  avoidance/fixed_axis_execution_error.test.cpp
   avoidance/aggregate_pc.test.cpp
   avoidance/operations_combined.test.cpp
   impulsive/thrusters.test.cpp
@@ -365,6 +366,15 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_execution_error_too_large 2 "--execution-error-pct = 150 is invalid" plan ${cdm_real} --execution-error-pct 150 --out plan.csv)
   cdm_cli_test(plan_execution_error_min_miss 2 "need a Pc threshold (--max-pc), not --min-miss-m"
     plan ${cdm_real} --min-miss-m 500 --execution-error-pct 5 --out plan.csv)
+  # With the operational constraints (one FILE): blackout rows, the trigger, the axis.
+  cdm_cli_uncertified_test(plan_execution_error_axis_blackout ",blackout,5,1,,2d"
+    plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --dynamics cw --max-pc 1e-5 --trigger-pc 1e-4 --blackout-h 8,4 --thrust-axis intrack ${exec_options})
+  cdm_cli_uncertified_test(plan_execution_error_axis_says "along the thrust axis: the first crossing on each sign"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --thrust-axis intrack ${exec_options})
+  cdm_cli_test(plan_execution_error_trigger 0 ",not_needed,5,1,0.00155914"
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --trigger-pc 2.3e-3 ${exec_options})
+  cdm_cli_keeps_output(plan_execution_error_blackout_everything 4 "inside a blackout window"
+    plan ${cdm_real} --from-h 9 --to-h 3 --dynamics cw --blackout-h 2,10 ${exec_options} --out @OUT@)
   cdm_cli_test(plan_execution_error_several 2 "take one FILE" plan ${cdm_real} ${cdm_real} --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(plan_execution_error_nlopt 2 "--nlopt does not take" plan ${cdm_real} --nlopt --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(tradespace_dynamics_kepler 0 "dv_min_mps,threshold_pc,status" tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics kepler)

@@ -86,7 +86,9 @@ const char* plan_execution_error_help() {
          "--max-pc with it included: pc_after includes it, and the row ends with execution_error_pct,\n"
          "pointing_error_deg, pc_after_without_execution_error. The minimum is a multistart local search\n"
          "over burn directions, not certified: status uncertified, exit 3 (docs/conjunction.md, section 10).\n"
-         "With kepler|j2 the verified Pc includes the burn covariance too. P = D = 0: the plan without them.";
+         "With kepler|j2 the verified Pc includes the burn covariance too. P = D = 0: the plan without them.\n"
+         "With --thrust-axis: the first crossing of each sign along the axis (1-D; uncertified too).\n"
+         "--trigger-pc and --blackout-h apply as without the error.";
 }
 
 const char* plan_several_help() {

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
@@ -103,33 +104,63 @@ inline void check_blackouts(const OperationalConstraints& oc, const BurnWindow& 
   for (const auto& warning : oc.check_window(w, step_s)) std::cerr << program << ": warning: " << warning << "\n";
 }
 
-/// The one-FILE plan under the constraints: the exact planner (or the fixed-axis one), the
-/// trigger and blackouts around it, swept over the window or searched for the best time;
-/// each row handed to write(AvoidanceBurn, propellant_kg). The caller writes and verifies.
+/// The burn of `problem` that is no burn at t, with the execution-error fields of a burn that
+/// is not there (Pc without the error = Pc with it = Pc before; error-free |dv| 0).
+inline ExecutionErrorBurn unburnt_execution_error_burn(const AvoidanceProblem& problem, double t) {
+  ExecutionErrorBurn b;
+  static_cast<AvoidanceBurn&>(b) = unburnt_avoidance_burn(problem, t);
+  b.pc_after_without_error = b.pc_after;
+  b.dv_without_error_mps = 0.0;
+  return b;
+}
+
+/// The one-FILE plan under the constraints: the exact planner (or the fixed-axis one; with an
+/// execution error ExecutionErrorPlanner or FixedAxisExecutionErrorPlanner), the trigger and
+/// blackouts around it, swept over the window or searched for the best time; each row handed
+/// to write(AvoidanceBurn, propellant_kg, const ExecutionErrorBurn* or nullptr). The caller
+/// writes and verifies.
 template <class Write>
 void plan_one_with_operations(const AvoidanceProblem& problem, const ExactAvoidancePlanner& exact,
                               const OperationalConstraints& oc, const std::optional<Vector3d>& axis,
-                              const BurnWindow& w, double step_s, bool best,
+                              const ExecutionError& error, const BurnWindow& w, double step_s, bool best,
                               const std::optional<PropellantModel>& propellant, const char* program, Write&& write) {
   check_blackouts(oc, w, step_s, program);
   const bool triggered = oc.triggered(problem.pc(problem.miss_before_m()).pc, problem.burn_needed());
-  const auto unburnt = [&](double t) { return unburnt_avoidance_burn(problem, t); };
   const double period_s = 2.0 * constants::pi * problem.model().time_scale_s();
-  const auto run = [&](const auto& planner) {
+  const auto run = [&](const auto& planner, const auto& unburnt) {
     const auto cp = constrained(planner, oc, triggered, unburnt);
+    using B = std::decay_t<decltype(cp.plan_at(0.0))>;
+    constexpr bool with_error = std::is_base_of_v<ExecutionErrorBurn, B>;
+    const auto emit = [&](const B& b, std::optional<double> prop) {
+      if constexpr (with_error)
+        write(b, prop, &b);
+      else
+        write(b, prop, nullptr);
+    };
     if (best) {
-      const AvoidanceBurn b = best_constrained_burn_in(cp, oc, w, step_s, period_s);
+      B b;
+      // The execution-error plans are feasible but uncertified: they count in the search.
+      if constexpr (with_error)
+        b = best_constrained_feasible_burn_in(cp, oc, w, step_s, period_s);
+      else
+        b = best_constrained_burn_in(cp, oc, w, step_s, period_s);
       std::optional<double> prop;
       if (propellant && plan_has_burn(b.status)) prop = propellant->propellant_kg(b.dv_norm_mps);
-      write(b, prop);
+      emit(b, prop);
     } else {
-      sweep_plans(cp, w, step_s, propellant, "TCA", [&](const auto& r) { write(r.burn, r.propellant_kg); });
+      sweep_plans(cp, w, step_s, propellant, "TCA", [&](const auto& r) { emit(r.burn, r.propellant_kg); });
     }
   };
-  if (axis) {
-    run(FixedAxisPlanner(exact.shared_problem(), *axis));
+  const auto unburnt = [&](double t) { return unburnt_avoidance_burn(problem, t); };
+  const auto unburnt_exec = [&](double t) { return unburnt_execution_error_burn(problem, t); };
+  if (!error.none() && axis) {
+    run(FixedAxisExecutionErrorPlanner(exact.shared_problem(), *axis, error), unburnt_exec);
+  } else if (!error.none()) {
+    run(ExecutionErrorPlanner(exact.shared_problem(), error), unburnt_exec);
+  } else if (axis) {
+    run(FixedAxisPlanner(exact.shared_problem(), *axis), unburnt);
   } else {
-    run(exact);
+    run(exact, unburnt);
   }
 }
 

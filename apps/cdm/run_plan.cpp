@@ -65,10 +65,6 @@ ExecutionError execution_error(const PlanInputs& in) {
     if (in.nlopt) throw invalid_argument("--nlopt does not take --execution-error-pct/--pointing-error-deg");
     if (in.restitution.requested())
       throw invalid_argument("a return (--restitution-*) does not take --execution-error-pct/--pointing-error-deg");
-    if (in.operations.any())
-      throw invalid_argument(
-          "--execution-error-pct/--pointing-error-deg with --trigger-pc, --blackout-h, --thrust-axis or --aggregate-pc "
-          "is not implemented");
   }
   return e;
 }
@@ -189,9 +185,10 @@ int run_plan_of_one(const PlanInputs& in) {
     write(plan.burn, prop, &plan, nullptr);
   };
   if (in.operations.any()) {
-    plan_one_with_operations(
-        problem, planner, constraints, axis, w, in.step_s, best, propellant, program,
-        [&](const AvoidanceBurn& b, std::optional<double> prop) { write(b, prop, nullptr, nullptr); });
+    plan_one_with_operations(problem, planner, constraints, axis, exec_error, w, in.step_s, best, propellant, program,
+                             [&](const AvoidanceBurn& b, std::optional<double> prop, const ExecutionErrorBurn* e) {
+                               write(b, prop, nullptr, e);
+                             });
   } else if (best && returns) {
     write_with_return(returns->best_in(w, in.step_s));
   } else if (best && exec) {

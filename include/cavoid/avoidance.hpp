@@ -17,6 +17,7 @@
 #include "cavoid/avoidance/execution_error_planner.hpp"
 #include "cavoid/avoidance/execution_error_verification.hpp"
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
+#include "cavoid/avoidance/fixed_axis_execution_error.hpp"
 #include "cavoid/avoidance/manoeuvred_ephemeris.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/avoidance/multi_pc_manoeuvre.hpp"

@@ -11,7 +11,7 @@ std::vector<std::string> execution_error_csv_columns() {
 
 void write_execution_error_csv_cells(CsvWriter& csv, const ExecutionError& error, const ExecutionErrorBurn& burn) {
   csv.field(error.magnitude_fraction * 100.0).field(error.pointing_rad * 180.0 / constants::pi);
-  if (burn.status == PlanStatus::failed) {
+  if (!plan_has_burn(burn.status)) {  // failed, blackout: no burn, no Pc after it
     csv.empty();
   } else {
     csv.field(burn.pc_after_without_error);

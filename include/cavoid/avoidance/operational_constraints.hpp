@@ -13,6 +13,7 @@
 /// The decisions are taken before the planner runs (the planner is not called at a blacked-out
 /// time, nor when the trigger does not fire), so the cost per burn time is one comparison.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -122,6 +123,31 @@ auto best_constrained_burn_in(const ConstrainedPlanner<Planner, Unburnt>& planne
   if (best.status != PlanStatus::blackout) return best;
   // best_burn_in returns its first grid time when nothing there is usable (e.g. it is blacked
   // out and every other time failed): say so rather than hand back a blackout as the best.
+  best.status = PlanStatus::failed;
+  best.message = "no usable burn outside the blackout windows";
+  return best;
+}
+
+/// best_constrained_burn_in for the planners whose found burns are feasible but uncertified
+/// (the execution-error planners, execution_error_planner.hpp): ok, not_needed and uncertified
+/// plans count; failed and blacked-out times do not. Throws cavoid::no_solution when the whole
+/// window is blacked out.
+template <class Planner, class Unburnt>
+auto best_constrained_feasible_burn_in(const ConstrainedPlanner<Planner, Unburnt>& planner,
+                                       const OperationalConstraints& constraints, const BurnWindow& window,
+                                       double step_s, double period_s) -> decltype(planner.plan_at(0.0)) {
+  constraints.check_window(window, step_s);
+  window.validate();
+  detail::require_positive("burn-time step [s]", step_s);
+  if (window.is_fixed()) return planner.plan_at(window.t_min_before_tca_s);
+  const BurnTimeScan scan = burn_time_scan(window, step_s, period_s);
+  const auto score = [](const Burn& b) {
+    return plan_has_burn(b.status) ? b.dv_norm_mps : std::numeric_limits<double>::infinity();
+  };
+  auto best = best_over_burn_times(
+      scan, [&](double t) { return planner.plan_at(t); }, score,
+      [](const Burn& b) { return b.status == PlanStatus::not_needed; });
+  if (plan_has_burn(best.status) || best.status == PlanStatus::failed) return best;
   best.status = PlanStatus::failed;
   best.message = "no usable burn outside the blackout windows";
   return best;

@@ -4,7 +4,7 @@
 /// (avoidance/execution_error_planner.hpp): execution_error_pct (1-sigma magnitude error,
 /// per cent of |dv|), pointing_error_deg (1-sigma pointing error, degrees), and
 /// pc_after_without_execution_error (the row's burn with the CDM covariance alone; pc_after
-/// then includes the burn's covariance). Empty last cell for a failed burn.
+/// then includes the burn's covariance). Empty last cell for a failed or blacked-out burn.
 
 #include <string>
 #include <vector>
