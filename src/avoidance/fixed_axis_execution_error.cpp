@@ -67,7 +67,8 @@ ExecutionErrorBurn FixedAxisExecutionErrorPlanner::plan_at(double t) const {
     double best_s = std::numeric_limits<double>::infinity();
     int best_sign = 0, rays = 0, evaluations = 0;
     for (int sign : {+1, -1}) {
-      const double end = free.status == PlanStatus::failed ? nan_value : (sign > 0 ? free.s_plus_mps : free.s_minus_mps);
+      const double end =
+          free.status == PlanStatus::failed ? nan_value : (sign > 0 ? free.s_plus_mps : free.s_minus_mps);
       const RayCrossing c = exec_.ray(t, sign * u, side_scale(end, p, a_norm), options_.scan_ratio);
       ++rays;
       evaluations += c.evaluations;
@@ -99,7 +100,8 @@ ExecutionErrorBurn FixedAxisExecutionErrorPlanner::plan_at(double t) const {
         << exec_.error().pointing_rad << " rad pointing, 1-sigma) in the Pc along the thrust axis: the first "
         << "crossing on each sign (" << evaluations << " Pc evaluations, scan factor " << options_.scan_ratio
         << "); feasible, not certified as the least |s| (a feasible interval narrower than a scan step is not "
-        << "excluded); |dv| is " << burn.dv_norm_mps / burn.dv_without_error_mps << " times the error-free axis minimum";
+        << "excluded); |dv| is " << burn.dv_norm_mps / burn.dv_without_error_mps
+        << " times the error-free axis minimum";
     burn.message = msg.str();
     return burn;
   } catch (const std::exception& e) {

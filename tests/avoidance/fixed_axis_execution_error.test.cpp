@@ -93,7 +93,7 @@ TEST_CASE("fixed axis + execution error: the least |s| against a 1-D scan", "[av
       const double scan = scan_minimum(p, t, u, large_error, step, b.dv_norm_mps + 2.0 * step);
       INFO("scan " << scan << " planner " << b.dv_norm_mps);
       CHECK(scan >= b.dv_norm_mps * (1.0 - crossing_margin_rel));  // nothing feasible nearer on either side
-      CHECK(scan <= b.dv_norm_mps + 1.0001 * step);                 // and the planner's end within one step
+      CHECK(scan <= b.dv_norm_mps + 1.0001 * step);                // and the planner's end within one step
     }
   }
 }

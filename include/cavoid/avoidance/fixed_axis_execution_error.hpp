@@ -40,8 +40,8 @@ class FixedAxisExecutionErrorPlanner {
   /// Throws cavoid::invalid_argument for a null problem, a zero axis, a bad error or options.
   FixedAxisExecutionErrorPlanner(std::shared_ptr<const AvoidanceProblem> problem, const Vector3d& axis_rtn,
                                  const ExecutionError& error, const FixedAxisExecutionErrorOptions& options = {});
-  FixedAxisExecutionErrorPlanner(const AvoidanceProblem& problem, const Vector3d& axis_rtn,
-                                 const ExecutionError& error, const FixedAxisExecutionErrorOptions& options = {});
+  FixedAxisExecutionErrorPlanner(const AvoidanceProblem& problem, const Vector3d& axis_rtn, const ExecutionError& error,
+                                 const FixedAxisExecutionErrorOptions& options = {});
 
   const AvoidanceProblem& problem() const { return exec_.problem(); }
   const Vector3d& axis() const { return axis_.axis(); }
