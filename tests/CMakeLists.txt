@@ -426,6 +426,15 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_keeps_output(plan_thrust_axis_zero 2 "--thrust-axis" plan ${cdm_real} --thrust-axis 0,0,0 --out @OUT@)
   cdm_cli_test(plan_thrust_axis_intrack 0 ",0,-0.005103339" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --thrust-axis intrack)
   cdm_cli_test(plan_aggregate_column 0 "pc_after_2,pc_aggregate_after" plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc)
+  # Several FILEs with the constraints under kepler/j2 (j2 by default): verified, then pc_aggregate_after_verified.
+  cdm_cli_test(plan_aggregate_j2_default 0 "pc_aggregate_after,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations,pc_aggregate_after_verified\n21600,"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc)
+  cdm_cli_test(plan_aggregate_kepler 0 ",kepler,"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc --dynamics kepler)
+  cdm_cli_test(plan_several_axis_blackout_j2 0 ",blackout,false,0,,,j2,,,,\n"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 4 --step-s 3600 --max-pc 1e-5 --thrust-axis intrack --blackout-h 4.5,5.5)
+  cdm_cli_test(plan_aggregate_cw_columns 0 "pc_after_2,pc_aggregate_after\n21600,"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc --dynamics cw)
   cdm_cli_keeps_output(plan_aggregate_one_file 2 "--aggregate-pc needs several FILEs" plan ${cdm_real} --aggregate-pc --out @OUT@)
 
   charge_cli_test(help 0 "DURATIONS" --help)

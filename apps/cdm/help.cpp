@@ -76,7 +76,10 @@ const char* plan_operations_help() {
          "--thrust-axis: the least burn s*axis (s of either sign), exact; kepler/j2 refine it along the axis.\n"
          "--aggregate-pc (several FILEs): 1 - prod(1 - Pc_i) <= --max-pc, then the column\n"
          "pc_aggregate_after; a local minimum of a multistart between a certified lower bound\n"
-         "(dv_lower_bound_mps) and a feasible upper bound, certified_global when it attains the lower bound.";
+         "(dv_lower_bound_mps) and a feasible upper bound, certified_global when it attains the lower bound.\n"
+         "Several FILEs with these options take --dynamics as the plain several-FILE plan (j2 default): each\n"
+         "conjunction's map is that model's, the burn verified and refined (on the verified aggregate with\n"
+         "--aggregate-pc, then the column pc_aggregate_after_verified); --dynamics cw: the earlier output.";
 }
 
 const char* plan_execution_error_help() {

@@ -5,6 +5,7 @@
 // aggregate_pc.hpp). Kept apart from the subcommand files so that they only call in.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -166,7 +167,9 @@ void plan_one_with_operations(const AvoidanceProblem& problem, const ExactAvoida
 
 /// Several FILEs with --aggregate-pc or --thrust-axis (and any --trigger-pc, --blackout-h): the
 /// AggregatePcPlanner's rows in the several-file schema, plus pc_aggregate_after with
-/// --aggregate-pc. CW only, as every several-file plan.
+/// --aggregate-pc. With kepler or j2 each conjunction's linear map is that model's and every
+/// burn is verified and refined by SeveralBurnVerifier (on the verified aggregate with
+/// --aggregate-pc), the verification columns appended, then pc_aggregate_after_verified.
 struct SeveralOperationsInputs {
   std::vector<std::string> files;
   std::optional<double> hbr_m;
@@ -180,7 +183,25 @@ struct SeveralOperationsInputs {
   OperationalConstraints constraints;
   bool aggregate = false;
   std::optional<Vector3d> axis;
+  Dynamics dynamics = Dynamics::cw;
 };
+
+/// pc_aggregate_after_verified: 1 - prod(1 - Pc_i) of the verified encounters, empty without.
+inline void write_verified_aggregate_cell(CsvWriter& csv, const RefinedSeveralBurn* refined) {
+  if (!refined || refined->encounters.empty()) {
+    csv.empty();
+    return;
+  }
+  std::vector<double> pc;
+  for (const auto& e : refined->encounters) {
+    if (!e.found) {
+      csv.empty();
+      return;
+    }
+    pc.push_back(e.pc);
+  }
+  csv.field(aggregate_pc(pc));
+}
 
 inline int run_plan_several_operations(const SeveralOperationsInputs& in, const char* program) {
   const auto warn = [&](const std::vector<std::string>& warnings) {
@@ -209,7 +230,17 @@ inline int run_plan_several_operations(const SeveralOperationsInputs& in, const 
   AggregatePcOptions options;
   options.aggregate = in.aggregate;
   options.axis = in.axis;
+  options.dynamics = in.dynamics;
+  options.t_max_before_first_tca_s = in.window.t_max_before_tca_s;
   const AggregatePcPlanner planner(conjunctions, hbr, in.requirement.max_pc, in.object, options);
+  // kepler, j2: the burn verified per conjunction at its own lead and refined (docs/dynamics.md).
+  std::unique_ptr<SeveralBurnVerifier> verifier;
+  if (in.dynamics != Dynamics::cw) {
+    const SeveralConjunctions several =
+        several_conjunctions(conjunctions, hbr, in.requirement, in.object, in.dynamics, in.window.t_max_before_tca_s);
+    verifier = std::make_unique<SeveralBurnVerifier>(in.dynamics, conjunctions, hbr, in.requirement, in.object, several,
+                                                     in.window.t_max_before_tca_s);
+  }
   warn(planner.warnings());
   const bool triggered = in.constraints.triggered(planner.pc_before(), planner.pc_before() > in.requirement.max_pc);
   const auto cp = constrained(planner, in.constraints, triggered, [&](double t) { return planner.unburnt(t); });
@@ -220,10 +251,24 @@ inline int run_plan_several_operations(const SeveralOperationsInputs& in, const 
   layout.conjunctions = in.files.size();
   layout.propellant = in.propellant.has_value();
   layout.aggregate = in.aggregate;
+  layout.verification = verifier != nullptr;
   for (const auto& col : plan_csv_columns(layout)) csv.field(col);
+  if (verifier && in.aggregate) csv.field(std::string("pc_aggregate_after_verified"));
   csv.end_row();
   int exit_status = exit_ok;
-  auto write = [&](const AggregateAvoidanceBurn& b) {
+  auto write = [&](AggregateAvoidanceBurn b) {
+    // kepler, j2: dv_* become the refined burn; pc_after* stay the linear model's.
+    std::optional<RefinedSeveralBurn> refined;
+    if (verifier && plan_has_burn(b.status)) {
+      refined = in.aggregate ? verifier->refine_aggregate(b.t_before_tca_s, b.dv_rtn_mps, in.requirement.max_pc)
+                             : verifier->refine(b.t_before_tca_s, b.dv_rtn_mps);
+      if (!refined->converged) {
+        exit_status = exit_uncertified;
+        std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << refined->message << "\n";
+      }
+      b.dv_rtn_mps = refined->dv_rtn_mps;
+      b.dv_norm_mps = refined->dv_rtn_mps.norm();
+    }
     if (b.status == PlanStatus::failed || b.status == PlanStatus::uncertified) {
       exit_status = exit_uncertified;
       std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << plan_status_name(b.status) << ": " << b.message
@@ -233,6 +278,8 @@ inline int run_plan_several_operations(const SeveralOperationsInputs& in, const 
     if (in.propellant && plan_has_burn(b.status)) prop = in.propellant->propellant_kg(b.dv_norm_mps);
     write_plan_csv_cells(csv, layout, b, prop);
     if (in.aggregate) write_plan_csv_aggregate_cell(csv, b);
+    if (verifier) write_plan_csv_verification_cells(csv, dynamics_name(in.dynamics), refined ? &*refined : nullptr);
+    if (verifier && in.aggregate) write_verified_aggregate_cell(csv, refined ? &*refined : nullptr);
     csv.end_row();
   };
   if (in.best) {

@@ -29,17 +29,15 @@ int run_plan_of_several(const PlanInputs& in) {
   if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
   std::optional<PropellantModel> prop;
   if (!in.thruster.empty()) prop = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
-  // The operational constraints with several FILEs (run_plan_several_operations) are CW only:
-  // cw by default there, and kepler or j2 refused rather than silently replaced.
-  const Dynamics dynamics = plan_dynamics(
-      in, in.operations.any(), "--trigger-pc, --blackout-h, --thrust-axis or --aggregate-pc and several FILEs");
+  // j2 by default, with or without the operational constraints (run_plan_several_operations).
+  const Dynamics dynamics = plan_dynamics(in, false, "");
   check_from_h_for(dynamics, in);
   if (!in.oem.empty()) throw invalid_argument("--oem takes one FILE (plan was given several)");
   if (in.operations.any()) {
     const AvoidanceRequirement req = requirement(in);
     return run_plan_several_operations({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
                                         prop, operational_constraints(in.operations, req, in.files.size()),
-                                        in.operations.aggregate_pc, thrust_axis(in.operations)},
+                                        in.operations.aggregate_pc, thrust_axis(in.operations), dynamics},
                                        program);
   }
   return run_plan_several(

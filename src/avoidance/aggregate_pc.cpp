@@ -73,13 +73,19 @@ AggregatePcPlanner::AggregatePcPlanner(const std::vector<Conjunction>& conjuncti
     throw invalid_argument("AggregatePcOptions: direction_starts, slsqp_starts must be >= 0 and ray_points >= 1");
   if (options_.line_scan_points < 2 || options_.line_scan_points > 10'000'000)
     detail::throw_invalid("AggregatePcOptions::line_scan_points", options_.line_scan_points, "must be in 2..1e7");
-  SeveralConjunctions s = several_conjunctions(conjunctions, hbr, req, object);
+  // cw: the problems of today exactly; kepler, j2: each CDM's own linear map.
+  const auto problems = [&](const AvoidanceRequirement& r) {
+    if (options_.dynamics == Dynamics::cw) return several_conjunctions(conjunctions, hbr, r, object);
+    detail::require_positive("AggregatePcOptions::t_max_before_first_tca_s", options_.t_max_before_first_tca_s);
+    return several_conjunctions(conjunctions, hbr, r, object, options_.dynamics, options_.t_max_before_first_tca_s);
+  };
+  SeveralConjunctions s = problems(req);
   warnings_ = s.warnings;
   const double n = static_cast<double>(conjunctions.size());
   const double t_eq = -std::expm1(std::log1p(-max_pc) / n);
   std::optional<MultiConjunctionPlanner> equal;
   if (options_.aggregate && !options_.axis) {
-    SeveralConjunctions q = several_conjunctions(conjunctions, hbr, AvoidanceRequirement::pc_at_most(t_eq), object);
+    SeveralConjunctions q = problems(AvoidanceRequirement::pc_at_most(t_eq));
     equal.emplace(MultiConjunctionPlanner::of(std::move(q.problems), std::move(q.tca_offsets_s), options_.multi));
   }
   impl_ = std::make_unique<Impl>(

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
+#include "cavoid/avoidance/aggregate_pc.hpp"
 #include "cavoid/core/errors.hpp"
 
 namespace cavoid {
@@ -44,13 +46,32 @@ SeveralBurnVerifier::SeveralBurnVerifier(Dynamics dynamics, const std::vector<Co
 }
 
 RefinedSeveralBurn SeveralBurnVerifier::refine(double t, const Vector3d& dv_plan) const {
+  return refine_on(t, dv_plan, [](const std::vector<VerifiedEncounter>& encounters) {
+    double worst = -std::numeric_limits<double>::infinity();
+    for (const auto& e : encounters) worst = std::max(worst, e.violation);
+    return worst;
+  });
+}
+
+RefinedSeveralBurn SeveralBurnVerifier::refine_aggregate(double t, const Vector3d& dv_plan, double max_pc) const {
+  detail::require_positive("max_pc", max_pc);
+  const double log_max = std::log(max_pc);
+  return refine_on(t, dv_plan, [log_max](const std::vector<VerifiedEncounter>& encounters) {
+    std::vector<double> pc;
+    for (const auto& e : encounters) pc.push_back(e.pc);
+    return std::log(aggregate_pc(pc)) - log_max;  // ln(Pc_agg / max_pc), aggregate_pc.hpp
+  });
+}
+
+RefinedSeveralBurn SeveralBurnVerifier::refine_on(
+    double t, const Vector3d& dv_plan,
+    const std::function<double(const std::vector<VerifiedEncounter>&)>& combined_violation) const {
   RefinedSeveralBurn out;
   out.dv_rtn_mps = dv_plan;
   std::string failure;
-  // The largest violation over the conjunctions at dv = s dv_plan; false on a failure.
+  // The combined violation of the conjunctions at dv = s dv_plan; false on a failure.
   const auto evaluate = [&](double s, std::vector<VerifiedEncounter>& encounters, double& worst) {
     encounters.clear();
-    worst = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < verifiers_.size(); ++i) {
       try {
         encounters.push_back(verifiers_[i]->evaluate(t + offsets_[i], s * dv_plan));
@@ -62,8 +83,8 @@ RefinedSeveralBurn SeveralBurnVerifier::refine(double t, const Vector3d& dv_plan
         failure = "conjunction " + std::to_string(i + 1) + ": " + encounters.back().message;
         return false;
       }
-      worst = std::max(worst, encounters.back().violation);
     }
+    worst = combined_violation(encounters);
     return true;
   };
   double v = 0.0;

@@ -8,6 +8,8 @@
 #include "cavoid/avoidance/dynamics.hpp"
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
 #include "cavoid/avoidance/operational_constraints.hpp"
+#include "cavoid/avoidance/several_conjunctions.hpp"
+#include "cavoid/avoidance/several_verification.hpp"
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
 #include "cavoid/core/constants.hpp"
@@ -83,4 +85,52 @@ TEST_CASE("trigger + blackout + axis + aggregate at once", "[avoidance][operatio
                               [&](double t) { return planner.unburnt(t); });
   CHECK(cq.plan_at(3600.0).status == PlanStatus::not_needed);
   CHECK(cq.plan_at(3600.0).pc_aggregate_after == planner.pc_before());
+}
+
+TEST_CASE("aggregate Pc and fixed axis with kepler/j2 maps, verified by nonlinear propagation",
+          "[avoidance][operations][aggregate][verification]") {
+  const std::vector<Conjunction> cs{cdm(metop), cdm("fixtures/several/second_secondary.cdm")};
+  const std::vector<double> hbr{resolve_hard_body_radius(cs[0]).hbr_m, resolve_hard_body_radius(cs[1]).hbr_m};
+  const double target = 1e-5, t = 6 * 3600.0, t_max = 6 * 3600.0;
+  const auto req = AvoidanceRequirement::pc_at_most(target);
+  AggregatePcOptions cw_options;
+  const AggregateAvoidanceBurn cw = AggregatePcPlanner(cs, hbr, target, 1, cw_options).plan_at(t);
+  for (Dynamics d : {Dynamics::kepler, Dynamics::j2}) {
+    for (bool axis : {false, true}) {
+      AggregatePcOptions o;
+      o.dynamics = d;
+      o.t_max_before_first_tca_s = t_max;
+      if (axis) o.axis = parse_thrust_axis("intrack");
+      const AggregatePcPlanner planner(cs, hbr, target, 1, o);
+      const AggregateAvoidanceBurn b = planner.plan_at(t);
+      INFO(dynamics_name(d) << (axis ? " intrack: " : " free: ") << b.message);
+      REQUIRE(plan_has_burn(b.status));
+      // The linear aggregate from its definition, each Pc from that model's own problem.
+      const SeveralConjunctions s = several_conjunctions(cs, hbr, req, 1, d, t_max);
+      double survive = 1.0;
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        const AvoidanceProblem& p = s.problems[i];
+        survive *= 1.0 - p.pc(p.miss_before_m() + p.miss_from_impulse(t + s.tca_offsets_s[i]) * b.dv_rtn_mps).pc;
+      }
+      CHECK(std::abs((1.0 - survive) / target - 1.0) <= on_threshold_rel);
+      // The model matters (the check discriminates): not the CW burn.
+      if (!axis) CHECK(std::abs(b.dv_norm_mps / cw.dv_norm_mps - 1.0) > 1e-3);
+      // Nonlinear: refined on the verified aggregate, then each conjunction re-propagated by its
+      // own BurnVerifier at its own lead (its reference trajectory integrated again, not shared
+      // with the problem's model) and the aggregate recomputed from its definition.
+      const SeveralBurnVerifier verifier(d, cs, hbr, req, 1, s, t_max);
+      const RefinedSeveralBurn r = verifier.refine_aggregate(t, b.dv_rtn_mps, target);
+      INFO(r.message);
+      REQUIRE(r.converged);
+      double survive_verified = 1.0;
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        const auto one = make_verifier(d, cs[i], hbr[i], req, 1, t_max + s.tca_offsets_s[i]);
+        const VerifiedEncounter e = one->evaluate(t + s.tca_offsets_s[i], r.dv_rtn_mps);
+        REQUIRE(e.found);
+        survive_verified *= 1.0 - e.pc;
+      }
+      CHECK(std::abs((1.0 - survive_verified) / target - 1.0) <= refined_rel);
+      if (axis) CHECK(r.dv_rtn_mps.normalized().cross(*o.axis).norm() <= on_axis);
+    }
+  }
 }

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/dynamics.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/core/eigen_types.hpp"
@@ -72,6 +73,11 @@ struct AggregatePcOptions {
   /// SLSQP: relative tolerance on dv and evaluation budget per start.
   double slsqp_xtol_rel = 1e-10;
   int slsqp_max_evaluations = 2000;
+  /// The linear map of each conjunction (several_conjunctions.hpp): cw (the default, each
+  /// problem's CW map), kepler or j2 from that CDM's TCA state, then for burns up to
+  /// t_max_before_first_tca_s (> 0, needed for kepler and j2) before the earliest TCA.
+  Dynamics dynamics = Dynamics::cw;
+  double t_max_before_first_tca_s = 0.0;
 };
 
 /// A several-conjunction burn (MultiAvoidanceBurn's fields and per-conjunction outcomes) with

@@ -10,6 +10,7 @@
 /// conjunction then meets its requirement under the nonlinear dynamics and the binding one
 /// holds it within the tolerance.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,8 +51,17 @@ class SeveralBurnVerifier {
   /// Verifies and refines a burn t seconds before the earliest TCA (see the file comment).
   /// Never throws for a numerical failure: converged = false and message say why.
   RefinedSeveralBurn refine(double t_before_first_tca_s, const Vector3d& dv_plan_rtn_mps) const;
+  /// The same with the total risk (aggregate_pc.hpp): the scaling's violation is
+  /// ln(Pc_agg / max_pc) of the verified Pc_i, Pc_agg = 1 - prod(1 - Pc_i), until
+  /// |Pc_agg / max_pc - 1| is within the tolerance (for a plan with --aggregate-pc).
+  RefinedSeveralBurn refine_aggregate(double t_before_first_tca_s, const Vector3d& dv_plan_rtn_mps,
+                                      double max_pc) const;
 
  private:
+  RefinedSeveralBurn refine_on(
+      double t, const Vector3d& dv_plan,
+      const std::function<double(const std::vector<VerifiedEncounter>&)>& combined_violation) const;
+
   std::vector<std::unique_ptr<BurnVerifier>> verifiers_;
   std::vector<AvoidanceProblem> problems_;
   std::vector<double> offsets_;
