@@ -50,6 +50,7 @@ add_executable(cavoid_tests
   avoidance/sweep.test.cpp
   avoidance/operational_constraints.test.cpp
   avoidance/fixed_axis_burn.test.cpp
+  avoidance/fixed_axis_execution_error.test.cpp
   avoidance/aggregate_pc.test.cpp
   avoidance/operations_combined.test.cpp
   impulsive/thrusters.test.cpp
@@ -368,6 +369,15 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_execution_error_too_large 2 "--execution-error-pct = 150 is invalid" plan ${cdm_real} --execution-error-pct 150 --out plan.csv)
   cdm_cli_test(plan_execution_error_min_miss 2 "need a Pc threshold (--max-pc), not --min-miss-m"
     plan ${cdm_real} --min-miss-m 500 --execution-error-pct 5 --out plan.csv)
+  # With the operational constraints (one FILE): blackout rows, the trigger, the axis.
+  cdm_cli_uncertified_test(plan_execution_error_axis_blackout ",blackout,5,1,,2d"
+    plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --dynamics cw --max-pc 1e-5 --trigger-pc 1e-4 --blackout-h 8,4 --thrust-axis intrack ${exec_options})
+  cdm_cli_uncertified_test(plan_execution_error_axis_says "along the thrust axis: the first crossing on each sign"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --thrust-axis intrack ${exec_options})
+  cdm_cli_test(plan_execution_error_trigger 0 ",not_needed,5,1,0.00155914"
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --trigger-pc 2.3e-3 ${exec_options})
+  cdm_cli_keeps_output(plan_execution_error_blackout_everything 4 "inside a blackout window"
+    plan ${cdm_real} --from-h 9 --to-h 3 --dynamics cw --blackout-h 2,10 ${exec_options} --out @OUT@)
   cdm_cli_test(plan_execution_error_several 2 "take one FILE" plan ${cdm_real} ${cdm_real} --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(plan_execution_error_nlopt 2 "--nlopt does not take" plan ${cdm_real} --nlopt --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(tradespace_dynamics_kepler 0 "dv_min_mps,threshold_pc,status" tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics kepler)
@@ -428,6 +438,15 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_keeps_output(plan_thrust_axis_zero 2 "--thrust-axis" plan ${cdm_real} --thrust-axis 0,0,0 --out @OUT@)
   cdm_cli_test(plan_thrust_axis_intrack 0 ",0,-0.005103339" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --thrust-axis intrack)
   cdm_cli_test(plan_aggregate_column 0 "pc_after_2,pc_aggregate_after" plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc)
+  # Several FILEs with the constraints under kepler/j2 (j2 by default): verified, then pc_aggregate_after_verified.
+  cdm_cli_test(plan_aggregate_j2_default 0 "pc_aggregate_after,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations,pc_aggregate_after_verified\n21600,"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc)
+  cdm_cli_test(plan_aggregate_kepler 0 ",kepler,"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc --dynamics kepler)
+  cdm_cli_test(plan_several_axis_blackout_j2 0 ",blackout,false,0,,,j2,,,,\n"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 4 --step-s 3600 --max-pc 1e-5 --thrust-axis intrack --blackout-h 4.5,5.5)
+  cdm_cli_test(plan_aggregate_cw_columns 0 "pc_after_2,pc_aggregate_after\n21600,"
+    plan ${cdm_real} ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc --dynamics cw)
   cdm_cli_keeps_output(plan_aggregate_one_file 2 "--aggregate-pc needs several FILEs" plan ${cdm_real} --aggregate-pc --out @OUT@)
 
   charge_cli_test(help 0 "DURATIONS" --help)

@@ -77,7 +77,10 @@ const char* plan_operations_help() {
          "--thrust-axis: the least burn s*axis (s of either sign), exact; kepler/j2 refine it along the axis.\n"
          "--aggregate-pc (several FILEs): 1 - prod(1 - Pc_i) <= --max-pc, then the column\n"
          "pc_aggregate_after; a local minimum of a multistart between a certified lower bound\n"
-         "(dv_lower_bound_mps) and a feasible upper bound, certified_global when it attains the lower bound.";
+         "(dv_lower_bound_mps) and a feasible upper bound, certified_global when it attains the lower bound.\n"
+         "Several FILEs with these options take --dynamics as the plain several-FILE plan (j2 default): each\n"
+         "conjunction's map is that model's, the burn verified and refined (on the verified aggregate with\n"
+         "--aggregate-pc, then the column pc_aggregate_after_verified); --dynamics cw: the earlier output.";
 }
 
 const char* plan_execution_error_help() {
@@ -87,7 +90,9 @@ const char* plan_execution_error_help() {
          "--max-pc with it included: pc_after includes it, and the row ends with execution_error_pct,\n"
          "pointing_error_deg, pc_after_without_execution_error. The minimum is a multistart local search\n"
          "over burn directions, not certified: status uncertified, exit 3 (docs/conjunction.md, section 10).\n"
-         "With kepler|j2 the verified Pc includes the burn covariance too. P = D = 0: the plan without them.";
+         "With kepler|j2 the verified Pc includes the burn covariance too. P = D = 0: the plan without them.\n"
+         "With --thrust-axis: the first crossing of each sign along the axis (1-D; uncertified too).\n"
+         "--trigger-pc and --blackout-h apply as without the error.";
 }
 
 const char* plan_several_help() {

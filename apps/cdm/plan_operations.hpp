@@ -5,8 +5,10 @@
 // aggregate_pc.hpp). Kept apart from the subcommand files so that they only call in.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
@@ -103,39 +105,71 @@ inline void check_blackouts(const OperationalConstraints& oc, const BurnWindow& 
   for (const auto& warning : oc.check_window(w, step_s)) std::cerr << program << ": warning: " << warning << "\n";
 }
 
-/// The one-FILE plan under the constraints: the exact planner (or the fixed-axis one), the
-/// trigger and blackouts around it, swept over the window or searched for the best time;
-/// each row handed to write(AvoidanceBurn, propellant_kg). The caller writes and verifies.
+/// The burn of `problem` that is no burn at t, with the execution-error fields of a burn that
+/// is not there (Pc without the error = Pc with it = Pc before; error-free |dv| 0).
+inline ExecutionErrorBurn unburnt_execution_error_burn(const AvoidanceProblem& problem, double t) {
+  ExecutionErrorBurn b;
+  static_cast<AvoidanceBurn&>(b) = unburnt_avoidance_burn(problem, t);
+  b.pc_after_without_error = b.pc_after;
+  b.dv_without_error_mps = 0.0;
+  return b;
+}
+
+/// The one-FILE plan under the constraints: the exact planner (or the fixed-axis one; with an
+/// execution error ExecutionErrorPlanner or FixedAxisExecutionErrorPlanner), the trigger and
+/// blackouts around it, swept over the window or searched for the best time; each row handed
+/// to write(AvoidanceBurn, propellant_kg, const ExecutionErrorBurn* or nullptr). The caller
+/// writes and verifies.
 template <class Write>
 void plan_one_with_operations(const AvoidanceProblem& problem, const ExactAvoidancePlanner& exact,
                               const OperationalConstraints& oc, const std::optional<Vector3d>& axis,
-                              const BurnWindow& w, double step_s, bool best,
+                              const ExecutionError& error, const BurnWindow& w, double step_s, bool best,
                               const std::optional<PropellantModel>& propellant, const char* program, Write&& write) {
   check_blackouts(oc, w, step_s, program);
   const bool triggered = oc.triggered(problem.pc(problem.miss_before_m()).pc, problem.burn_needed());
-  const auto unburnt = [&](double t) { return unburnt_avoidance_burn(problem, t); };
   const double period_s = 2.0 * constants::pi * problem.model().time_scale_s();
-  const auto run = [&](const auto& planner) {
+  const auto run = [&](const auto& planner, const auto& unburnt) {
     const auto cp = constrained(planner, oc, triggered, unburnt);
+    using B = std::decay_t<decltype(cp.plan_at(0.0))>;
+    constexpr bool with_error = std::is_base_of_v<ExecutionErrorBurn, B>;
+    const auto emit = [&](const B& b, std::optional<double> prop) {
+      if constexpr (with_error)
+        write(b, prop, &b);
+      else
+        write(b, prop, nullptr);
+    };
     if (best) {
-      const AvoidanceBurn b = best_constrained_burn_in(cp, oc, w, step_s, period_s);
+      B b;
+      // The execution-error plans are feasible but uncertified: they count in the search.
+      if constexpr (with_error)
+        b = best_constrained_feasible_burn_in(cp, oc, w, step_s, period_s);
+      else
+        b = best_constrained_burn_in(cp, oc, w, step_s, period_s);
       std::optional<double> prop;
       if (propellant && plan_has_burn(b.status)) prop = propellant->propellant_kg(b.dv_norm_mps);
-      write(b, prop);
+      emit(b, prop);
     } else {
-      sweep_plans(cp, w, step_s, propellant, "TCA", [&](const auto& r) { write(r.burn, r.propellant_kg); });
+      sweep_plans(cp, w, step_s, propellant, "TCA", [&](const auto& r) { emit(r.burn, r.propellant_kg); });
     }
   };
-  if (axis) {
-    run(FixedAxisPlanner(exact.shared_problem(), *axis));
+  const auto unburnt = [&](double t) { return unburnt_avoidance_burn(problem, t); };
+  const auto unburnt_exec = [&](double t) { return unburnt_execution_error_burn(problem, t); };
+  if (!error.none() && axis) {
+    run(FixedAxisExecutionErrorPlanner(exact.shared_problem(), *axis, error), unburnt_exec);
+  } else if (!error.none()) {
+    run(ExecutionErrorPlanner(exact.shared_problem(), error), unburnt_exec);
+  } else if (axis) {
+    run(FixedAxisPlanner(exact.shared_problem(), *axis), unburnt);
   } else {
-    run(exact);
+    run(exact, unburnt);
   }
 }
 
 /// Several FILEs with --aggregate-pc or --thrust-axis (and any --trigger-pc, --blackout-h): the
 /// AggregatePcPlanner's rows in the several-file schema, plus pc_aggregate_after with
-/// --aggregate-pc. CW only, as every several-file plan.
+/// --aggregate-pc. With kepler or j2 each conjunction's linear map is that model's and every
+/// burn is verified and refined by SeveralBurnVerifier (on the verified aggregate with
+/// --aggregate-pc), the verification columns appended, then pc_aggregate_after_verified.
 struct SeveralOperationsInputs {
   std::vector<std::string> files;
   std::optional<double> hbr_m;
@@ -149,7 +183,25 @@ struct SeveralOperationsInputs {
   OperationalConstraints constraints;
   bool aggregate = false;
   std::optional<Vector3d> axis;
+  Dynamics dynamics = Dynamics::cw;
 };
+
+/// pc_aggregate_after_verified: 1 - prod(1 - Pc_i) of the verified encounters, empty without.
+inline void write_verified_aggregate_cell(CsvWriter& csv, const RefinedSeveralBurn* refined) {
+  if (!refined || refined->encounters.empty()) {
+    csv.empty();
+    return;
+  }
+  std::vector<double> pc;
+  for (const auto& e : refined->encounters) {
+    if (!e.found) {
+      csv.empty();
+      return;
+    }
+    pc.push_back(e.pc);
+  }
+  csv.field(aggregate_pc(pc));
+}
 
 inline int run_plan_several_operations(const SeveralOperationsInputs& in, const char* program) {
   const auto warn = [&](const std::vector<std::string>& warnings) {
@@ -178,7 +230,17 @@ inline int run_plan_several_operations(const SeveralOperationsInputs& in, const 
   AggregatePcOptions options;
   options.aggregate = in.aggregate;
   options.axis = in.axis;
+  options.dynamics = in.dynamics;
+  options.t_max_before_first_tca_s = in.window.t_max_before_tca_s;
   const AggregatePcPlanner planner(conjunctions, hbr, in.requirement.max_pc, in.object, options);
+  // kepler, j2: the burn verified per conjunction at its own lead and refined (docs/dynamics.md).
+  std::unique_ptr<SeveralBurnVerifier> verifier;
+  if (in.dynamics != Dynamics::cw) {
+    const SeveralConjunctions several =
+        several_conjunctions(conjunctions, hbr, in.requirement, in.object, in.dynamics, in.window.t_max_before_tca_s);
+    verifier = std::make_unique<SeveralBurnVerifier>(in.dynamics, conjunctions, hbr, in.requirement, in.object, several,
+                                                     in.window.t_max_before_tca_s);
+  }
   warn(planner.warnings());
   const bool triggered = in.constraints.triggered(planner.pc_before(), planner.pc_before() > in.requirement.max_pc);
   const auto cp = constrained(planner, in.constraints, triggered, [&](double t) { return planner.unburnt(t); });
@@ -189,10 +251,24 @@ inline int run_plan_several_operations(const SeveralOperationsInputs& in, const 
   layout.conjunctions = in.files.size();
   layout.propellant = in.propellant.has_value();
   layout.aggregate = in.aggregate;
+  layout.verification = verifier != nullptr;
   for (const auto& col : plan_csv_columns(layout)) csv.field(col);
+  if (verifier && in.aggregate) csv.field(std::string("pc_aggregate_after_verified"));
   csv.end_row();
   int exit_status = exit_ok;
-  auto write = [&](const AggregateAvoidanceBurn& b) {
+  auto write = [&](AggregateAvoidanceBurn b) {
+    // kepler, j2: dv_* become the refined burn; pc_after* stay the linear model's.
+    std::optional<RefinedSeveralBurn> refined;
+    if (verifier && plan_has_burn(b.status)) {
+      refined = in.aggregate ? verifier->refine_aggregate(b.t_before_tca_s, b.dv_rtn_mps, in.requirement.max_pc)
+                             : verifier->refine(b.t_before_tca_s, b.dv_rtn_mps);
+      if (!refined->converged) {
+        exit_status = exit_uncertified;
+        std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << refined->message << "\n";
+      }
+      b.dv_rtn_mps = refined->dv_rtn_mps;
+      b.dv_norm_mps = refined->dv_rtn_mps.norm();
+    }
     if (b.status == PlanStatus::failed || b.status == PlanStatus::uncertified) {
       exit_status = exit_uncertified;
       std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << plan_status_name(b.status) << ": " << b.message
@@ -202,6 +278,8 @@ inline int run_plan_several_operations(const SeveralOperationsInputs& in, const 
     if (in.propellant && plan_has_burn(b.status)) prop = in.propellant->propellant_kg(b.dv_norm_mps);
     write_plan_csv_cells(csv, layout, b, prop);
     if (in.aggregate) write_plan_csv_aggregate_cell(csv, b);
+    if (verifier) write_plan_csv_verification_cells(csv, dynamics_name(in.dynamics), refined ? &*refined : nullptr);
+    if (verifier && in.aggregate) write_verified_aggregate_cell(csv, refined ? &*refined : nullptr);
     csv.end_row();
   };
   if (in.best) {

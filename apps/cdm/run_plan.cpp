@@ -29,17 +29,15 @@ int run_plan_of_several(const PlanInputs& in) {
   if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
   std::optional<PropellantModel> prop;
   if (!in.thruster.empty()) prop = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
-  // The operational constraints with several FILEs (run_plan_several_operations) are CW only:
-  // cw by default there, and kepler or j2 refused rather than silently replaced.
-  const Dynamics dynamics = plan_dynamics(
-      in, in.operations.any(), "--trigger-pc, --blackout-h, --thrust-axis or --aggregate-pc and several FILEs");
+  // j2 by default, with or without the operational constraints (run_plan_several_operations).
+  const Dynamics dynamics = plan_dynamics(in, false, "");
   check_from_h_for(dynamics, in);
   if (!in.oem.empty()) throw invalid_argument("--oem takes one FILE (plan was given several)");
   if (in.operations.any()) {
     const AvoidanceRequirement req = requirement(in);
     return run_plan_several_operations({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
                                         prop, operational_constraints(in.operations, req, in.files.size()),
-                                        in.operations.aggregate_pc, thrust_axis(in.operations)},
+                                        in.operations.aggregate_pc, thrust_axis(in.operations), dynamics},
                                        program);
   }
   return run_plan_several(
@@ -65,10 +63,6 @@ ExecutionError execution_error(const PlanInputs& in) {
     if (in.nlopt) throw invalid_argument("--nlopt does not take --execution-error-pct/--pointing-error-deg");
     if (in.restitution.requested())
       throw invalid_argument("a return (--restitution-*) does not take --execution-error-pct/--pointing-error-deg");
-    if (in.operations.any())
-      throw invalid_argument(
-          "--execution-error-pct/--pointing-error-deg with --trigger-pc, --blackout-h, --thrust-axis or --aggregate-pc "
-          "is not implemented");
   }
   return e;
 }
@@ -189,9 +183,10 @@ int run_plan_of_one(const PlanInputs& in) {
     write(plan.burn, prop, &plan, nullptr);
   };
   if (in.operations.any()) {
-    plan_one_with_operations(
-        problem, planner, constraints, axis, w, in.step_s, best, propellant, program,
-        [&](const AvoidanceBurn& b, std::optional<double> prop) { write(b, prop, nullptr, nullptr); });
+    plan_one_with_operations(problem, planner, constraints, axis, exec_error, w, in.step_s, best, propellant, program,
+                             [&](const AvoidanceBurn& b, std::optional<double> prop, const ExecutionErrorBurn* e) {
+                               write(b, prop, nullptr, e);
+                             });
   } else if (best && returns) {
     write_with_return(returns->best_in(w, in.step_s));
   } else if (best && exec) {
