@@ -47,6 +47,7 @@ add_library(cavoid
   src/avoidance/nlopt_planner.cpp
   src/avoidance/pc_manoeuvre.cpp
   src/avoidance/pc_method_manoeuvre.cpp
+  src/avoidance/model_return.cpp
   src/avoidance/pc_restitution.cpp
   src/avoidance/restitution.cpp
   src/avoidance/several_conjunctions.cpp

@@ -43,6 +43,7 @@ add_executable(cavoid_tests
   impulsive/box_exit.test.cpp
   avoidance/nlopt_planner.test.cpp
   avoidance/pc_manoeuvre.test.cpp
+  avoidance/model_return.test.cpp
   avoidance/pc_restitution.test.cpp
   avoidance/reliability.test.cpp
   impulsive/propellant.test.cpp
@@ -320,7 +321,7 @@ if(CAVOID_BUILD_APPS)
     "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,propellant_kg,${return_columns},propellant_total_kg"
     plan ${cdm_real} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500 ${cdm_return})
   cdm_cli_test(plan_restitution_nlopt_columns 0 "status,dv_nlopt_mps,nlopt_status,${return_columns},pc_method\n"
-    plan ${cdm_real} --from-h 6 --to-h 6 --nlopt ${cdm_return})
+    plan ${cdm_real} --from-h 6 --to-h 6 --nlopt --dynamics cw ${cdm_return})
   cdm_cli_csv_test(plan_restitution_rows "${return_columns},propellant_total_kg" return_status ok
     plan ${cdm_real} --from-h 3 --to-h 1 --step-s 3600 --thruster monopropellant ${cdm_return})
   cdm_cli_csv_test(plan_restitution_optimise_total "dv_min_mps,dv_total_mps" status ok
@@ -339,8 +340,13 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_dynamics_j2_row 0 ",ok,j2,9.99" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics j2)
   cdm_cli_test(plan_dynamics_kepler_row 0 ",ok,kepler,9.99" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics kepler)
   cdm_cli_test(plan_dynamics_unknown 2 "--dynamics" plan ${cdm_real} --dynamics sgp4 --out plan.csv)
-  cdm_cli_test(plan_dynamics_with_return 2 "--dynamics j2 with a return"
-    plan ${cdm_real} --dynamics j2 --restitution-after-h 1 --restitution-within-h 6 --out plan.csv)
+  cdm_cli_test(plan_dynamics_with_joint_return 2 "--dynamics j2 with --optimise-total (the joint avoidance + return optimum) is not implemented"
+    plan ${cdm_real} --dynamics j2 --restitution-after-h 1 --restitution-within-h 6 --optimise-total --out plan.csv)
+  # kepler / j2 with a return: from the refined burn, Newton-corrected on the nonlinear arrival.
+  cdm_cli_csv_test(plan_dynamics_j2_return "dv_return_total_mps,pc_after_verified" return_status ok
+    plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --restitution-after-h 1 --restitution-within-h 6)
+  cdm_cli_csv_test(plan_dynamics_kepler_return "dv_return_total_mps,pc_after_verified" dynamics kepler
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics kepler --restitution-after-h 1 --restitution-within-h 6 --best)
   cdm_cli_test(plan_oem_one_burn 0 ",ok,j2," plan ${cdm_real} --from-h 2 --to-h 2 --oem plan.oem)
   cdm_cli_test(plan_oem_needs_dynamics 2 "--oem needs --dynamics kepler or j2" plan ${cdm_real} --from-h 2 --to-h 2 --dynamics cw --oem plan.oem)
   cdm_cli_test(plan_oem_one_row 2 "--oem writes one burn" plan ${cdm_real} --from-h 3 --to-h 2 --oem plan.oem)

@@ -129,7 +129,12 @@ const char* plan_restitution_help() {
          "avoidance dv, or with --optimise-total the one of least total for the minimum-|dv| burn and its\n"
          "return, at which the joint optimum is then computed. One FILE only. Bad input (exit 2): A < 0,\n"
          "W <= 0, a window needing more than 3000 grid intervals (about 125 orbits), a return needing c or\n"
-         "more; exit 3 also when a return search is not certified (return_status).";
+         "more; exit 3 also when a return search is not certified (return_status).\n"
+         "With --dynamics kepler or j2 (the default; not with --optimise-total, which is CW only) the return\n"
+         "starts from the refined avoidance burn's nonlinear state at TCA: return times minimise the linear\n"
+         "cost with the model's own transition matrix, and the first burn is corrected (Newton) until the\n"
+         "nonlinear propagation arrives on the nominal trajectory within 1 mm; the return impulses are then\n"
+         "in the object's own RTN frame at each burn (docs/dynamics.md). --dynamics cw: the CW return above.";
 }
 
 const char* tradespace_help() {

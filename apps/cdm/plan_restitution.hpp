@@ -87,4 +87,59 @@ class CdmRestitutionRows {
   std::optional<PropellantModel> propellant_;
 };
 
+/// The return under --dynamics kepler|j2 (avoidance/model_return.hpp): from the row's refined
+/// avoidance burn (its manoeuvred state at the CDM's TCA, propagated nonlinearly by the
+/// BurnVerifier), the linear return with the model's transition matrix, its first burn
+/// corrected by Newton until the nonlinear propagation arrives on the nominal trajectory. The
+/// cells are the CW rows' (restitution_csv.hpp); dv_return_* are in the object's own RTN frame
+/// at each return burn.
+class CdmModelReturnRows {
+ public:
+  CdmModelReturnRows(Dynamics dynamics, const Conjunction& c, int object, const ReturnWindow& window,
+                     const std::optional<PropellantModel>& propellant)
+      : planner_(dynamics_gravity(dynamics), nominal(c, object), window), propellant_(propellant) {}
+
+  /// The plan of a row whose avoidance burn `burn` (already refined) was verified as `refined`.
+  PcRestitutionPlan plan(const AvoidanceBurn& burn, const RefinedBurn& refined) const {
+    PcRestitutionPlan p;
+    p.burn = burn;
+    const ModelReturn r = planner_.plan(refined.encounter.manoeuvred_at_cdm_tca);
+    p.return_optimum.status = r.status;
+    p.return_optimum.message = r.message;
+    p.return_optimum.manoeuvre = r.manoeuvre;
+    p.return_optimum.grid_intervals = planner_.grid_intervals();
+    p.status = r.status;
+    p.message = "return: " + r.message;
+    if (r.status == SolveStatus::failed) return p;
+    p.dv_total_mps = (burn.status == AvoidanceStatus::not_needed ? 0.0 : burn.dv_norm_mps) + r.manoeuvre.dv_total_mps;
+    if (!(p.dv_total_mps < speed_of_light_mps))
+      throw invalid_argument("the return window (--restitution-after-h/--restitution-within-h) is too short: at " +
+                             format_shortest(burn.t_before_tca_s) + " s before TCA the return needs a total of " +
+                             format_shortest(p.dv_total_mps) + " m/s, at or above the speed of light");
+    return p;
+  }
+
+  /// The return cells of a row (as CdmRestitutionRows::write_cells).
+  void write_cells(CsvWriter& csv, const PcRestitutionPlan& p) const {
+    if (p.status == SolveStatus::failed) {
+      for (std::size_t k = 0; k + 1 < restitution_csv_columns(false).size(); ++k) csv.empty();
+      csv.field(std::string(status_name(SolveStatus::failed)));
+      if (propellant_) csv.empty();
+      return;
+    }
+    std::optional<double> propellant_total;
+    if (propellant_) propellant_total = propellant_->propellant_kg(p.dv_total_mps);
+    write_restitution_csv_cells(csv, p.return_optimum.manoeuvre, p.dv_total_mps, p.status, propellant_total,
+                                "t_before_tca_s = " + format_shortest(p.burn.t_before_tca_s));
+  }
+
+ private:
+  static KeplerState nominal(const Conjunction& c, int object) {
+    const ConjunctionObject& o = object == 1 ? c.object1 : c.object2;
+    return {o.r_m, o.v_mps};
+  }
+  ModelReturnPlanner planner_;
+  std::optional<PropellantModel> propellant_;
+};
+
 }  // namespace cavoid::cli::cdm

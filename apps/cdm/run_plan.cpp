@@ -92,7 +92,9 @@ int run_plan_of_one(const PlanInputs& in) {
   if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
   const Conjunction c = read(in.files[0]);
   const double hbr = resolve_hbr(c, in.hbr_m);
-  const Dynamics dynamics = plan_dynamics(in, in.restitution.requested(), "a return (--restitution-*)");
+  // A return takes kepler/j2 (CdmModelReturnRows); the joint optimum (--optimise-total) is CW only.
+  const Dynamics dynamics = plan_dynamics(in, in.restitution.requested() && in.restitution.optimise_total,
+                                          "--optimise-total (the joint avoidance + return optimum)");
   check_from_h_for(dynamics, in);
   const AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
   check_from_h(problem, in);
@@ -120,17 +122,22 @@ int run_plan_of_one(const PlanInputs& in) {
     std::cerr << program << ": warning: --from-h " << in.from_h << ": burns more than " << covariance_dominates_h
               << " h before TCA are verified against the dynamics only; the CDM covariance (not propagated) dominates "
                  "the error there (docs/dynamics.md, Limits)\n";
-  std::optional<CdmRestitutionRows> returns;
-  if (in.restitution.requested())
-    returns.emplace(planner, cdm_return_window(in.restitution, problem.reference_orbit(), {}),
-                    in.restitution.optimise_total, propellant);
+  std::optional<CdmRestitutionRows> returns;        // cw
+  std::optional<CdmModelReturnRows> model_returns;  // kepler, j2: from the refined burn
+  if (in.restitution.requested()) {
+    const ReturnWindow return_window = cdm_return_window(in.restitution, problem.reference_orbit(), {});
+    if (verifier)
+      model_returns.emplace(dynamics, c, in.object, return_window, propellant);
+    else
+      returns.emplace(planner, return_window, in.restitution.optimise_total, propellant);
+  }
 
   AtomicOutputFile file(in.out);
   CsvWriter csv(file.stream());
   PlanCsvLayout layout;
   layout.propellant = propellant.has_value();
   layout.nlopt = with_nlopt;
-  layout.restitution = returns.has_value();
+  layout.restitution = returns.has_value() || model_returns.has_value();
   layout.verification = verifier != nullptr;
   for (const auto& col : plan_csv_columns(layout)) csv.field(col);
   if (exec)
@@ -156,6 +163,12 @@ int run_plan_of_one(const PlanInputs& in) {
       b.dv_norm_mps = refined->dv_rtn_mps.norm();
       if (propellant) prop = propellant->propellant_kg(b.dv_norm_mps);
     }
+    // kepler, j2 with a return: the return from the refined burn (no burn: empty cells, failed).
+    std::optional<PcRestitutionPlan> model_plan;
+    if (model_returns) {
+      model_plan = refined ? model_returns->plan(b, *refined) : PcRestitutionPlan{};
+      plan = &*model_plan;
+    }
     if (plan_has_burn(b.status)) oem_burn = b;
     if (b.status == AvoidanceStatus::failed || b.status == AvoidanceStatus::uncertified) {
       exit_status = exit_uncertified;
@@ -168,7 +181,10 @@ int run_plan_of_one(const PlanInputs& in) {
     else if (with_nlopt)
       write_plan_csv_nlopt_cells(csv, b, solve_avoidance_nlopt(problem, BurnWindow::at(b.t_before_tca_s)));
     if (plan) {
-      returns->write_cells(csv, *plan);
+      if (model_returns)
+        model_returns->write_cells(csv, *plan);
+      else
+        returns->write_cells(csv, *plan);
       if (plan->status != SolveStatus::ok) {
         exit_status = exit_uncertified;
         std::cerr << program << ": t = " << b.t_before_tca_s << " s: return " << plan_status_name(plan->status) << ": "

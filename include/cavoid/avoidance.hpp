@@ -18,6 +18,7 @@
 #include "cavoid/avoidance/execution_error_verification.hpp"
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
 #include "cavoid/avoidance/manoeuvred_ephemeris.hpp"
+#include "cavoid/avoidance/model_return.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/avoidance/multi_pc_manoeuvre.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"

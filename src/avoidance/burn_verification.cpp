@@ -97,6 +97,7 @@ VerifiedEncounter BurnVerifier::evaluate(double t, const Vector3d& dv_rtn) const
     at_tca.r_m += d.head<3>();
     at_tca.v_mps += d.tail<3>();
   }
+  out.manoeuvred_at_cdm_tca = at_tca;
   // Both objects from the CDM's TCA to the root of the range rate.
   Eigen::VectorXd y0(12);
   if (object_ == 1) {

@@ -61,6 +61,9 @@ struct VerifiedEncounter {
   double pc = 0.0, log_pc = 0.0;
   double violation = 0.0;  ///< ln(Pc / max_pc) or ln(min_miss / |miss|)
   Conjunction at_new_tca;  ///< both states at the new TCA, CDM covariances
+  /// The manoeuvring object's state at the CDM's TCA after the burn (before the TCA search):
+  /// the start of its return (avoidance/model_return.hpp).
+  KeplerState manoeuvred_at_cdm_tca{Vector3d::Zero(), Vector3d::Zero()};
   /// Picard passes of the burn's deviation by variation of constants; 0: integrated by CVODE
   /// (no burn, quadrature off, or not converged).
   int deviation_passes = 0;
