@@ -374,6 +374,18 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_execution_error_several 2 "take one FILE" plan ${cdm_real} ${cdm_real} --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(plan_execution_error_nlopt 2 "--nlopt does not take" plan ${cdm_real} --nlopt --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(tradespace_dynamics_kepler 0 "dv_min_mps,threshold_pc,status" tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics kepler)
+  # kepler / j2: each time's minimum burn verified and refined as plan does (docs/dynamics.md).
+  cdm_cli_test(tradespace_dynamics_j2_columns 0 "threshold_pc,status,dv_min_verified_mps,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations\n7200,"
+    tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3)
+  cdm_cli_test(tradespace_dynamics_cw_columns 0 "threshold_pc,status\n7200," tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics cw)
+  function(tradespace_matches_plan name)
+    add_test(NAME cli.cavoid-cdm.tradespace_matches_plan.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-cdm> -DFILE=${cdm_real}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-cdm/tradespace_matches_plan.${name} "-DARGS=${ARGN}"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_tradespace_matches_plan.cmake)
+  endfunction()
+  tradespace_matches_plan(j2 --from-h 48 --to-h 2 --step-s 82800 --dynamics j2)
+  tradespace_matches_plan(kepler --from-h 6 --to-h 2 --step-s 14400 --dynamics kepler)
   cdm_cli_test(plan_restitution_before_tca 2 "--restitution-after-h -1 is before TCA"
     plan ${cdm_real} --restitution-after-h -1 --restitution-within-h 12 --out plan.csv)
   cdm_cli_test(plan_restitution_empty_window 2 "--restitution-within-h 0 gives an empty return window"

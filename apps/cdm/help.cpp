@@ -143,6 +143,11 @@ const char* tradespace_help() {
          "t_before_tca_s, dv_mps, pc_optimal_direction (along that time's minimum-dv direction),\n"
          "pc_radial, pc_intrack, pc_crosstrack (pure axis burns, the better sign), dv_min_mps (the minimum\n"
          "dv at that time), threshold_pc (0 with --min-miss-m), status (of the minimum-dv solve).\n"
+         "With --dynamics kepler or j2 (the default) the grid is the linear map's, and each row ends with\n"
+         "that time's minimum burn verified by nonlinear propagation and refined as plan does it:\n"
+         "dv_min_verified_mps (plan's dv_min_mps at that time), dynamics, pc_after_verified,\n"
+         "miss_after_verified_m, tca_shift_s, verify_iterations; the default --dv-max-mps is then twice the\n"
+         "largest verified minimum. A refinement that does not converge: exit 3.\n"
          "docs/make_conjunction_figures.py turns it into a figure.";
 }
 
