@@ -1,5 +1,6 @@
 #include "cavoid/avoidance/model_return.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -47,25 +48,33 @@ struct Rk4Here {
 /// After the return the object is on its nominal trajectory: RK4 of both, one orbit past the
 /// second burn. RK4 at 0.5 s is good to ~1e-6 m; cavoid's deviation at TCA to 1e-4 m
 /// (deviation_propagation), its arrival to 1e-3 m (ModelReturnOptions), grown over an orbit
-/// by at most a few times: 5 mm and 5e-6 m/s (measured 0.06-0.8 mm, 2e-7-1.1e-6 m/s), against
+/// by at most a few times: 5 mm and 5e-6 m/s (measured 0.06-0.8 mm, 2e-8-1.1e-6 m/s), against
 /// the 470-810 m the avoidance burn leaves without the return (checked below, so that the test
 /// can fail).
 constexpr double returned_position_m = 5e-3, returned_velocity_mps = 5e-6;
 constexpr double unreturned_position_min_m = 100.0;
 
-Conjunction cara_case() {
-  return read_conjunction(std::string(CAVOID_CDM_DATA_DIR) +
-                          "/cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm");
+/// A real CARA conjunction (LEO, Pc 1.56e-3 before any burn, the CLI tests' CDM).
+const char* const cara_leo = "000038771_conj_000030802_20201216_182131_20201215_171306.cdm";
+/// CARA's e = 0.84 orbit (object 1).
+const char* const cara_eccentric = "000030580_conj_000019175_20230302_224136_20230224_154111.cdm";
+
+Conjunction cara_case(const char* name = cara_leo) {
+  return read_conjunction(std::string(CAVOID_CDM_DATA_DIR) + "/cara-pc/" + name);
 }
 
 /// The plan's avoidance burn at t (verified and refined as cavoid-cdm plan does), its return in
 /// `window`, and both against RK4: the two-burn trajectory vs the nominal one.
-void check_return(Dynamics dynamics, double t, const ReturnWindow& window) {
-  const Conjunction c = cara_case();
+void check_return(Dynamics dynamics, double t, const ReturnWindow& window, const char* cdm = cara_leo) {
+  const Conjunction c = cara_case(cdm);
   const double hbr = resolve_hard_body_radius(c, std::nullopt).hbr_m;
-  const AvoidanceRequirement req = AvoidanceRequirement::pc_at_most(1e-4);
+  const auto model = make_transition_model(dynamics, c, 1, t);
+  // Threshold 1e-4, or Pc_before / 10 where the CDM is already below 1e-4 (as the validation).
+  const AvoidanceProblem unburnt(c, hbr, AvoidanceRequirement::pc_at_most(1e-4), 1, model);
+  const double pc_before = unburnt.pc(unburnt.miss_before_m()).pc;
+  const AvoidanceRequirement req = AvoidanceRequirement::pc_at_most(std::min(1e-4, pc_before / 10.0));
   const BurnWindow w = BurnWindow::at(t);
-  const AvoidanceProblem problem(c, hbr, req, 1, make_transition_model(dynamics, c, 1, t));
+  const AvoidanceProblem problem(c, hbr, req, 1, model);
   const AvoidanceBurn b = ExactAvoidancePlanner(problem).plan_at(t);
   REQUIRE(b.status == PlanStatus::ok);
   const auto verifier = make_verifier(dynamics, c, hbr, req, 1, w.t_max_before_tca_s, problem.shared_model());
@@ -111,6 +120,10 @@ TEST_CASE("Model return: the j2 plan's burn and its return put the object back o
 
 TEST_CASE("Model return: the kepler plan's burn and its return, against two-body RK4", "[model_return]") {
   check_return(Dynamics::kepler, 3 * 3600.0, ReturnWindow::after_within(3600.0, 6 * 3600.0));
+}
+
+TEST_CASE("Model return: on CARA's e = 0.84 orbit (j2), against RK4", "[model_return]") {
+  check_return(Dynamics::j2, 12 * 3600.0, ReturnWindow::after_within(3600.0, 12 * 3600.0), cara_eccentric);
 }
 
 TEST_CASE("Model return: no deviation, no burns; bad input refused", "[model_return]") {
