@@ -43,6 +43,7 @@ add_executable(cavoid_tests
   impulsive/box_exit.test.cpp
   avoidance/nlopt_planner.test.cpp
   avoidance/pc_manoeuvre.test.cpp
+  avoidance/model_return.test.cpp
   avoidance/pc_restitution.test.cpp
   avoidance/reliability.test.cpp
   impulsive/propellant.test.cpp
@@ -324,7 +325,7 @@ if(CAVOID_BUILD_APPS)
     "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,propellant_kg,${return_columns},propellant_total_kg"
     plan ${cdm_real} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500 ${cdm_return})
   cdm_cli_test(plan_restitution_nlopt_columns 0 "status,dv_nlopt_mps,nlopt_status,${return_columns},pc_method\n"
-    plan ${cdm_real} --from-h 6 --to-h 6 --nlopt ${cdm_return})
+    plan ${cdm_real} --from-h 6 --to-h 6 --nlopt --dynamics cw ${cdm_return})
   cdm_cli_csv_test(plan_restitution_rows "${return_columns},propellant_total_kg" return_status ok
     plan ${cdm_real} --from-h 3 --to-h 1 --step-s 3600 --thruster monopropellant ${cdm_return})
   cdm_cli_csv_test(plan_restitution_optimise_total "dv_min_mps,dv_total_mps" status ok
@@ -343,8 +344,13 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_dynamics_j2_row 0 ",ok,j2,9.99" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics j2)
   cdm_cli_test(plan_dynamics_kepler_row 0 ",ok,kepler,9.99" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics kepler)
   cdm_cli_test(plan_dynamics_unknown 2 "--dynamics" plan ${cdm_real} --dynamics sgp4 --out plan.csv)
-  cdm_cli_test(plan_dynamics_with_return 2 "--dynamics j2 with a return"
-    plan ${cdm_real} --dynamics j2 --restitution-after-h 1 --restitution-within-h 6 --out plan.csv)
+  cdm_cli_test(plan_dynamics_with_joint_return 2 "--dynamics j2 with --optimise-total (the joint avoidance + return optimum) is not implemented"
+    plan ${cdm_real} --dynamics j2 --restitution-after-h 1 --restitution-within-h 6 --optimise-total --out plan.csv)
+  # kepler / j2 with a return: from the refined burn, Newton-corrected on the nonlinear arrival.
+  cdm_cli_csv_test(plan_dynamics_j2_return "dv_return_total_mps,pc_after_verified" return_status ok
+    plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --restitution-after-h 1 --restitution-within-h 6)
+  cdm_cli_csv_test(plan_dynamics_kepler_return "dv_return_total_mps,pc_after_verified" dynamics kepler
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics kepler --restitution-after-h 1 --restitution-within-h 6 --best)
   cdm_cli_test(plan_oem_one_burn 0 ",ok,j2," plan ${cdm_real} --from-h 2 --to-h 2 --oem plan.oem)
   cdm_cli_test(plan_oem_needs_dynamics 2 "--oem needs --dynamics kepler or j2" plan ${cdm_real} --from-h 2 --to-h 2 --dynamics cw --oem plan.oem)
   cdm_cli_test(plan_oem_one_row 2 "--oem writes one burn" plan ${cdm_real} --from-h 3 --to-h 2 --oem plan.oem)
@@ -381,6 +387,18 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_execution_error_several 2 "take one FILE" plan ${cdm_real} ${cdm_real} --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(plan_execution_error_nlopt 2 "--nlopt does not take" plan ${cdm_real} --nlopt --execution-error-pct 5 --out plan.csv)
   cdm_cli_test(tradespace_dynamics_kepler 0 "dv_min_mps,threshold_pc,status" tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics kepler)
+  # kepler / j2: each time's minimum burn verified and refined as plan does (docs/dynamics.md).
+  cdm_cli_test(tradespace_dynamics_j2_columns 0 "threshold_pc,status,dv_min_verified_mps,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations\n7200,"
+    tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3)
+  cdm_cli_test(tradespace_dynamics_cw_columns 0 "threshold_pc,status\n7200," tradespace ${cdm_real} --from-h 2 --to-h 1 --step-s 1800 --dv-points 3 --dynamics cw)
+  function(tradespace_matches_plan name)
+    add_test(NAME cli.cavoid-cdm.tradespace_matches_plan.${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-cdm> -DFILE=${cdm_real}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-cdm/tradespace_matches_plan.${name} "-DARGS=${ARGN}"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_tradespace_matches_plan.cmake)
+  endfunction()
+  tradespace_matches_plan(j2 --from-h 48 --to-h 2 --step-s 82800 --dynamics j2)
+  tradespace_matches_plan(kepler --from-h 6 --to-h 2 --step-s 14400 --dynamics kepler)
   cdm_cli_test(plan_restitution_before_tca 2 "--restitution-after-h -1 is before TCA"
     plan ${cdm_real} --restitution-after-h -1 --restitution-within-h 12 --out plan.csv)
   cdm_cli_test(plan_restitution_empty_window 2 "--restitution-within-h 0 gives an empty return window"

@@ -135,7 +135,12 @@ const char* plan_restitution_help() {
          "avoidance dv, or with --optimise-total the one of least total for the minimum-|dv| burn and its\n"
          "return, at which the joint optimum is then computed. One FILE only. Bad input (exit 2): A < 0,\n"
          "W <= 0, a window needing more than 3000 grid intervals (about 125 orbits), a return needing c or\n"
-         "more; exit 3 also when a return search is not certified (return_status).";
+         "more; exit 3 also when a return search is not certified (return_status).\n"
+         "With --dynamics kepler or j2 (the default; not with --optimise-total, which is CW only) the return\n"
+         "starts from the refined avoidance burn's nonlinear state at TCA: return times minimise the linear\n"
+         "cost with the model's own transition matrix, and the first burn is corrected (Newton) until the\n"
+         "nonlinear propagation arrives on the nominal trajectory within 1 mm; the return impulses are then\n"
+         "in the object's own RTN frame at each burn (docs/dynamics.md). --dynamics cw: the CW return above.";
 }
 
 const char* tradespace_help() {
@@ -144,6 +149,11 @@ const char* tradespace_help() {
          "t_before_tca_s, dv_mps, pc_optimal_direction (along that time's minimum-dv direction),\n"
          "pc_radial, pc_intrack, pc_crosstrack (pure axis burns, the better sign), dv_min_mps (the minimum\n"
          "dv at that time), threshold_pc (0 with --min-miss-m), status (of the minimum-dv solve).\n"
+         "With --dynamics kepler or j2 (the default) the grid is the linear map's, and each row ends with\n"
+         "that time's minimum burn verified by nonlinear propagation and refined as plan does it:\n"
+         "dv_min_verified_mps (plan's dv_min_mps at that time), dynamics, pc_after_verified,\n"
+         "miss_after_verified_m, tca_shift_s, verify_iterations; the default --dv-max-mps is then twice the\n"
+         "largest verified minimum. A refinement that does not converge: exit 3.\n"
          "docs/make_conjunction_figures.py turns it into a figure.";
 }
 

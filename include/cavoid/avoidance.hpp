@@ -19,6 +19,7 @@
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
 #include "cavoid/avoidance/fixed_axis_execution_error.hpp"
 #include "cavoid/avoidance/manoeuvred_ephemeris.hpp"
+#include "cavoid/avoidance/model_return.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/avoidance/multi_pc_manoeuvre.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
