@@ -294,36 +294,43 @@ void check_planning_options(const CLI::App& command, const Inputs& in) {
                                    cavoid::format_shortest(in.r_s_m) + " m (needs 2 R < r_s)");
 }
 
-}  // namespace
+/// The sweep subcommand's own options.
+struct SweepArgs {
+  std::string kind = "mu-I";
+  double lo = 0, hi = 0;
+  int points = 200;
+  bool log_spacing = false;
+};
 
-/// The sweep's library parameter names in messages, and the options that set them.
-const cavoid::cli::OptionNames sweep_option_names{{"mu_min_abs", "--from"},
-                                                  {"mu_max_abs", "--to"},
-                                                  {"d_min_m", "--from"},
-                                                  {"d_max_m", "--to"},
-                                                  {"points", "--points"}};
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "cavoid-charge: electrostatic collision avoidance of two close craft with a repel-attract-repel\n"
-      "piece-wise constant charge schedule (Wang & Schaub 2009). SI units; charge products in uC^2\n"
-      "(1e-12 C^2); mu = -k_c Q (m1 + m2) / (m1 m2) (Eq. 6). Positions and velocities are inertial; the\n"
-      "relative state is craft 2 minus craft 1. Defaults are the paper's Eqs. (64)-(65) case.\n\n"
-      "Times: t_A_s is the free drift from the given state to the trigger point A (separation r_o);\n"
-      "t_B_s, t_II_s, t_III_s are the DURATIONS of Phases I, II, III, Phase I starting at A. A schedule\n"
-      "can be re-integrated from these numbers alone.\n\n"
-      "No schedule (exit 4, the message names the paper's condition): a drift that never comes within\n"
-      "r_o or passes at d >= gamma r_s (no collision to avoid), |mu_I| below |mu_I,c| (Eq. 24), no\n"
-      "root of r_p,II = gamma r_s on the branch, a head-on approach (d = 0: this scheme cannot deflect\n"
-      "it). Row limit: a run writes at most 1e7 rows (simulate's samples, a sweep's points); a request\n"
-      "beyond it is refused before any work (exit 2).\n\n" +
-          std::string(cavoid::cli::exit_status_help()),
-      "cavoid-charge"};
-  app.set_version_flag("--version", CAVOID_VERSION_STRING);
-  app.require_subcommand(1);
-
+/// The subcommands and what they set.
+struct Commands {
   Inputs plan_in, sim_in, sweep_in;
-  auto* plan_cmd =
+  double sample_s = 5.0;
+  SweepArgs sweep;
+  CLI::App* plan_cmd = nullptr;
+  CLI::App* sim_cmd = nullptr;
+  CLI::App* sweep_cmd = nullptr;
+};
+
+std::string app_description() {
+  return "cavoid-charge: electrostatic collision avoidance of two close craft with a repel-attract-repel\n"
+         "piece-wise constant charge schedule (Wang & Schaub 2009). SI units; charge products in uC^2\n"
+         "(1e-12 C^2); mu = -k_c Q (m1 + m2) / (m1 m2) (Eq. 6). Positions and velocities are inertial; the\n"
+         "relative state is craft 2 minus craft 1. Defaults are the paper's Eqs. (64)-(65) case.\n\n"
+         "Times: t_A_s is the free drift from the given state to the trigger point A (separation r_o);\n"
+         "t_B_s, t_II_s, t_III_s are the DURATIONS of Phases I, II, III, Phase I starting at A. A schedule\n"
+         "can be re-integrated from these numbers alone.\n\n"
+         "No schedule (exit 4, the message names the paper's condition): a drift that never comes within\n"
+         "r_o or passes at d >= gamma r_s (no collision to avoid), |mu_I| below |mu_I,c| (Eq. 24), no\n"
+         "root of r_p,II = gamma r_s on the branch, a head-on approach (d = 0: this scheme cannot deflect\n"
+         "it). Row limit: a run writes at most 1e7 rows (simulate's samples, a sweep's points); a request\n"
+         "beyond it is refused before any work (exit 2).\n\n" +
+         std::string(cavoid::cli::exit_status_help());
+}
+
+void add_plan_command(CLI::App& app, Commands& c) {
+  Inputs& plan_in = c.plan_in;
+  CLI::App* plan_cmd = c.plan_cmd =
       app.add_subcommand("plan",
                          "Plan the three-phase schedule; one CSV row (two with --compensate-debye):\n"
                          "t_A_s,t_B_s,t_II_s,t_III_s,mu_I_m3ps2,mu_II_m3ps2,Q_I_uC2,Q_II_uC2,Q_III_uC2,r_D_m,\n"
@@ -337,9 +344,12 @@ int main(int argc, char** argv) {
                        "r_min >= gamma r_s for every Debye length in [L0, L1], with worst_debye_m, r_min_worst_m,\n"
                        "extra_J1_uC2, extra_J2_uC2 (over the ideal schedule) appended to every row");
   plan_cmd->add_option("--out", plan_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
+}
 
-  double sample_s = 5.0;
-  auto* sim_cmd =
+void add_simulate_command(CLI::App& app, Commands& c) {
+  Inputs& sim_in = c.sim_in;
+  double& sample_s = c.sample_s;
+  CLI::App* sim_cmd = c.sim_cmd =
       app.add_subcommand("simulate",
                          "Fly the planned schedule (at --debye-m, else unshielded; --integrator) and write the\n"
                          "trajectory: t_s (from the given state), phase (0 drift, 1-3, 4 coast), relative\n"
@@ -348,11 +358,12 @@ int main(int argc, char** argv) {
   add_common(*sim_cmd, sim_in, true);
   sim_cmd->add_option("--sample-s", sample_s, "Sample interval [s]")->check(finite_positive)->capture_default_str();
   sim_cmd->add_option("--out", sim_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
+}
 
-  std::string kind = "mu-I";
-  double lo = 0, hi = 0;
-  int points = 200;
-  auto* sweep_cmd =
+void add_sweep_command(CLI::App& app, Commands& c) {
+  Inputs& sweep_in = c.sweep_in;
+  SweepArgs& a = c.sweep;
+  CLI::App* sweep_cmd = c.sweep_cmd =
       app.add_subcommand("sweep",
                          "Design sweeps. --kind mu-I (paper Fig. 10; defaults Eq. 67: R2=(-16,6,0),\n"
                          "V2=(0.03,0,0), r_s=7): one row per |mu_I| value (--points rows):\n"
@@ -372,78 +383,99 @@ int main(int argc, char** argv) {
   add_common(*sweep_cmd, sweep_in, false);
   add_schedule_options(*sweep_cmd, sweep_in);
   add_flight_options(*sweep_cmd, sweep_in);
-  bool log_spacing = false;
-  sweep_cmd->add_flag("--log", log_spacing, "--kind debye: geometric spacing of the Debye lengths");
-  sweep_cmd->add_option("--kind", kind, "mu-I, d or debye")
+  sweep_cmd->add_flag("--log", a.log_spacing, "--kind debye: geometric spacing of the Debye lengths");
+  sweep_cmd->add_option("--kind", a.kind, "mu-I, d or debye")
       ->check(CLI::IsMember({"mu-I", "d", "debye"}))
       ->capture_default_str();
   sweep_cmd
-      ->add_option("--from", lo,
+      ->add_option("--from", a.lo,
                    "Sweep start: |mu_I| [m^3/s^2] (default |mu_I,c|, the circular transition), d [m] (default 0.1)\n"
                    "or lambda_d [m] (default 10)")
       ->check(finite_positive);
   sweep_cmd
-      ->add_option("--to", hi,
+      ->add_option("--to", a.hi,
                    "Sweep end: |mu_I| (default 20 |mu_I,c|), d [m] (default 0.999 gamma r_s) or lambda_d [m]\n"
                    "(default 1000)")
       ->check(finite_positive);
   sweep_cmd
-      ->add_option("--points", points,
+      ->add_option("--points", a.points,
                    "Number of sweep values, both ends included (mu-I and d: at least 2; debye: 1 to 1000000)")
       ->check(cavoid::cli::whole_number_in_range(1, 1000000))
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep_in.out, "Output CSV ('-' for standard output)")->capture_default_str();
+}
 
+/// sweep: the paper's defaults for each figure unless the user gave the option, then the rows.
+void run_sweep_command(const CLI::App& command, Inputs& sweep_in, SweepArgs a) {
+  const std::string& kind = a.kind;
+  double &lo = a.lo, &hi = a.hi;
+  auto given = [&](const char* name) { return command.count(name) > 0; };
+  const Inputs defaults_of_figure = [&] {
+    Inputs figure;
+    figure.set_state(kind == "d" ? cavoid::wang_schaub::eq62_state(cavoid::wang_schaub::eq62_default_d_m)
+                                 : cavoid::wang_schaub::eq67_state());
+    return figure;
+  }();
+  if (kind != "debye")
+    for (const char* debye_only :
+         {"--mu-I-m3ps2", "--optimise", "--branch", "--compensate-debye", "--integrator", "--log"})
+      if (given(debye_only)) throw cavoid::invalid_argument(std::string(debye_only) + " applies to --kind debye");
+  if (kind == "debye") {
+    if (!given("--from")) lo = 10.0;
+    if (!given("--to")) hi = 1000.0;
+  } else {
+    if (!given("--r2-m")) sweep_in.r2 = defaults_of_figure.r2;
+    if (!given("--v2-mps")) sweep_in.v2 = defaults_of_figure.v2;
+  }
+  if (kind == "d") {
+    if (!given("--r-s-m")) sweep_in.r_s_m = cavoid::wang_schaub::eq62_r_s_m;
+    if (!given("--from")) lo = 0.1;
+    if (!given("--to")) hi = 0.999 * sweep_in.gamma * sweep_in.r_s_m;
+  }
+  cavoid::AtomicOutputFile file(sweep_in.out);
+  write_sweep(file.stream(), sweep_in, kind, lo, hi, a.points, a.log_spacing);
+  file.commit();
+}
+
+int run_command(Commands& c) {
+  if (*c.plan_cmd) {
+    check_planning_options(*c.plan_cmd, c.plan_in);
+    cavoid::AtomicOutputFile file(c.plan_in.out);
+    write_plan(file.stream(), c.plan_in);
+    file.commit();
+  } else if (*c.sim_cmd) {
+    check_planning_options(*c.sim_cmd, c.sim_in);
+    cavoid::AtomicOutputFile file(c.sim_in.out);
+    write_simulation(file.stream(), c.sim_in, c.sample_s);
+    file.commit();
+  } else {
+    run_sweep_command(*c.sweep_cmd, c.sweep_in, c.sweep);
+  }
+  return int(cavoid::cli::exit_ok);
+}
+
+}  // namespace
+
+/// The sweep's library parameter names in messages, and the options that set them.
+const cavoid::cli::OptionNames sweep_option_names{{"mu_min_abs", "--from"},
+                                                  {"mu_max_abs", "--to"},
+                                                  {"d_min_m", "--from"},
+                                                  {"d_max_m", "--to"},
+                                                  {"points", "--points"}};
+
+int main(int argc, char** argv) {
+  CLI::App app{app_description(), "cavoid-charge"};
+  app.set_version_flag("--version", CAVOID_VERSION_STRING);
+  app.require_subcommand(1);
+  Commands commands;
+  add_plan_command(app, commands);
+  add_simulate_command(app, commands);
+  add_sweep_command(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-
   return cavoid::cli::run_reporting_errors(
-      "cavoid-charge",
-      [&] {
-        if (*plan_cmd) {
-          check_planning_options(*plan_cmd, plan_in);
-          cavoid::AtomicOutputFile file(plan_in.out);
-          write_plan(file.stream(), plan_in);
-          file.commit();
-        } else if (*sim_cmd) {
-          check_planning_options(*sim_cmd, sim_in);
-          cavoid::AtomicOutputFile file(sim_in.out);
-          write_simulation(file.stream(), sim_in, sample_s);
-          file.commit();
-        } else {
-          // Paper defaults for each figure unless the user gave the option.
-          auto given = [&](const char* name) { return sweep_cmd->count(name) > 0; };
-          const Inputs defaults_of_figure = [&] {
-            Inputs figure;
-            figure.set_state(kind == "d" ? cavoid::wang_schaub::eq62_state(cavoid::wang_schaub::eq62_default_d_m)
-                                         : cavoid::wang_schaub::eq67_state());
-            return figure;
-          }();
-          if (kind != "debye")
-            for (const char* debye_only :
-                 {"--mu-I-m3ps2", "--optimise", "--branch", "--compensate-debye", "--integrator", "--log"})
-              if (given(debye_only))
-                throw cavoid::invalid_argument(std::string(debye_only) + " applies to --kind debye");
-          if (kind == "debye") {
-            if (!given("--from")) lo = 10.0;
-            if (!given("--to")) hi = 1000.0;
-          } else {
-            if (!given("--r2-m")) sweep_in.r2 = defaults_of_figure.r2;
-            if (!given("--v2-mps")) sweep_in.v2 = defaults_of_figure.v2;
-          }
-          if (kind == "d") {
-            if (!given("--r-s-m")) sweep_in.r_s_m = cavoid::wang_schaub::eq62_r_s_m;
-            if (!given("--from")) lo = 0.1;
-            if (!given("--to")) hi = 0.999 * sweep_in.gamma * sweep_in.r_s_m;
-          }
-          cavoid::AtomicOutputFile file(sweep_in.out);
-          write_sweep(file.stream(), sweep_in, kind, lo, hi, points, log_spacing);
-          file.commit();
-        }
-        return int(cavoid::cli::exit_ok);
-      },
-      sweep_option_names);
+      "cavoid-charge", [&] { return run_command(commands); }, sweep_option_names);
 }
