@@ -185,7 +185,8 @@ void check_row_limit(const Inputs& in, const Options& o, std::size_t regimes) {
         std::to_string(cavoid::max_sweep_points) + " rows; use a larger --step-s or a shorter window");
 }
 
-int run(Inputs& in, const Options& o) {
+/// The settings of the sweep from the inputs (checked), and its cases.
+std::vector<cavoid::SweepCase> prepare(Inputs& in, const Options& o) {
   if (in.out.empty()) bad("--out '' is empty: give a file name, or '-' for standard output");
   check_combinations(in, o);
   check_ranges(in, o);
@@ -196,15 +197,16 @@ int run(Inputs& in, const Options& o) {
                     : in.method == "nlopt" ? cavoid::SweepMethod::nlopt
                                            : cavoid::SweepMethod::both;
   if (!in.thruster.empty()) settings.thruster = cavoid::find_thruster(in.thruster);
-  const std::vector<cavoid::SweepCase> cases = build_cases(in, o);
+  std::vector<cavoid::SweepCase> cases = build_cases(in, o);
   check_row_limit(in, o, cases.size());
   settings.window = {in.to_h * 3600.0, in.from_h * 3600.0};
   settings.validate();
+  return cases;
+}
 
-  std::ostream& log = in.out == "-" ? std::cerr : std::cout;
-  const bool show_progress = !in.quiet && ::isatty(STDERR_FILENO);
-  cavoid::AtomicOutputFile output(in.out);  // fails now, before any work, if it cannot be written
-  cavoid::write_sweep_csv_header(output.stream(), settings);
+/// Every case's rows, written to `output` as they are computed; one summary per case.
+std::vector<Summary> sweep_cases(const std::vector<cavoid::SweepCase>& cases, const cavoid::SweepSettings& settings,
+                                 bool show_progress, cavoid::AtomicOutputFile& output) {
   std::vector<Summary> summaries(cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto& c = cases[i];
@@ -221,55 +223,64 @@ int run(Inputs& in, const Options& o) {
         });
     if (show_progress) std::fprintf(stderr, "\n");
   }
+  return summaries;
+}
 
-  // Valid input, no solution: with NLopt, no burn time of any regime can leave the box
-  // within the impulse bound. Nothing is written (the output is not committed).
-  if (settings.uses_nlopt()) {
-    bool any_reachable = false;
-    for (const auto& s : summaries) any_reachable = any_reachable || s.nlopt_unreachable < s.points;
-    if (!any_reachable) {
-      std::string why = "no burn time from --from-h " + cavoid::cli::typed_value(o.from, in.from_h) + " to --to-h " +
-                        cavoid::cli::typed_value(o.to, in.to_h) +
-                        " can leave the box with every impulse component within --dv-max-mps " +
-                        cavoid::cli::typed_value(o.dv_max, settings.dv_max_mps) + " m/s";
-      for (std::size_t i = 0; i < cases.size(); ++i)
-        why += "; " + cases[i].regime +
-               ": the cheapest exit needs dv_min = " + format_shortest(summaries[i].dv_min_seen) + " m/s (at " +
-               format_shortest(summaries[i].t_of_dv_min_seen / 3600.0) + " h before TCA)";
-      throw cavoid::no_solution(why);
+/// Valid input, no solution: with NLopt, no burn time of any regime can leave the box
+/// within the impulse bound (throws cavoid::no_solution).
+void check_reachable(const Inputs& in, const Options& o, const std::vector<cavoid::SweepCase>& cases,
+                     const std::vector<Summary>& summaries) {
+  const cavoid::SweepSettings& settings = in.settings;
+  bool any_reachable = false;
+  for (const auto& s : summaries) any_reachable = any_reachable || s.nlopt_unreachable < s.points;
+  if (!any_reachable) {
+    std::string why = "no burn time from --from-h " + cavoid::cli::typed_value(o.from, in.from_h) + " to --to-h " +
+                      cavoid::cli::typed_value(o.to, in.to_h) +
+                      " can leave the box with every impulse component within --dv-max-mps " +
+                      cavoid::cli::typed_value(o.dv_max, settings.dv_max_mps) + " m/s";
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      why += "; " + cases[i].regime +
+             ": the cheapest exit needs dv_min = " + format_shortest(summaries[i].dv_min_seen) + " m/s (at " +
+             format_shortest(summaries[i].t_of_dv_min_seen / 3600.0) + " h before TCA)";
+    throw cavoid::no_solution(why);
+  }
+}
+
+/// The summary of each regime on `log`.
+void print_summaries(std::ostream& log, const Inputs& in, const std::vector<cavoid::SweepCase>& cases,
+                     const std::vector<Summary>& summaries) {
+  const cavoid::SweepSettings& settings = in.settings;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Summary& s = summaries[i];
+    const auto& c = cases[i];
+    log << c.regime << ": a = " << c.orbit.semi_major_axis_m / 1e3 << " km, box " << c.box.half_size_m(0) / 1e3 << "/"
+        << c.box.half_size_m(1) / 1e3 << "/" << c.box.half_size_m(2) / 1e3 << " km, " << s.points << " burn times from "
+        << in.from_h << " h to " << in.to_h << " h before TCA\n"
+        << "  dv_min = " << s.dv_at_from << " m/s at " << s.t_first_s / 3600.0 << " h, " << s.dv_at_to << " m/s at "
+        << s.t_last_s / 3600.0 << " h (max " << s.dv_max_seen << " m/s)\n"
+        << "  exit face: radial " << s.exit_counts[0] << ", intrack " << s.exit_counts[1] << ", crosstrack "
+        << s.exit_counts[2] << " points\n";
+    if (settings.restitution)
+      log << "  with the return" << (settings.optimise_total ? " (avoidance burn minimising the total)" : "")
+          << ": dv_total = " << s.total_at_from << " m/s at " << s.t_first_s / 3600.0 << " h, " << s.total_at_to
+          << " m/s at " << s.t_last_s / 3600.0 << " h\n";
+    if (settings.uses_nlopt()) {
+      log << "  nlopt: " << s.nlopt_certified << "/" << s.points << " certified";
+      if (s.nlopt_certified > 0)
+        log << ", worst |dv_nlopt/dv_min - 1| = " << s.worst_gap;
+      else
+        log << " (no certified point, so no gap to report)";
+      if (s.nlopt_unreachable > 0)
+        log << "; " << s.nlopt_unreachable << " points have no manoeuvre within --dv-max-mps";
+      log << "\n";
     }
   }
-  output.commit();
+}
 
-  if (!in.quiet) {
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const Summary& s = summaries[i];
-      const auto& c = cases[i];
-      log << c.regime << ": a = " << c.orbit.semi_major_axis_m / 1e3 << " km, box " << c.box.half_size_m(0) / 1e3 << "/"
-          << c.box.half_size_m(1) / 1e3 << "/" << c.box.half_size_m(2) / 1e3 << " km, " << s.points
-          << " burn times from " << in.from_h << " h to " << in.to_h << " h before TCA\n"
-          << "  dv_min = " << s.dv_at_from << " m/s at " << s.t_first_s / 3600.0 << " h, " << s.dv_at_to << " m/s at "
-          << s.t_last_s / 3600.0 << " h (max " << s.dv_max_seen << " m/s)\n"
-          << "  exit face: radial " << s.exit_counts[0] << ", intrack " << s.exit_counts[1] << ", crosstrack "
-          << s.exit_counts[2] << " points\n";
-      if (settings.restitution)
-        log << "  with the return" << (settings.optimise_total ? " (avoidance burn minimising the total)" : "")
-            << ": dv_total = " << s.total_at_from << " m/s at " << s.t_first_s / 3600.0 << " h, " << s.total_at_to
-            << " m/s at " << s.t_last_s / 3600.0 << " h\n";
-      if (settings.uses_nlopt()) {
-        log << "  nlopt: " << s.nlopt_certified << "/" << s.points << " certified";
-        if (s.nlopt_certified > 0)
-          log << ", worst |dv_nlopt/dv_min - 1| = " << s.worst_gap;
-        else
-          log << " (no certified point, so no gap to report)";
-        if (s.nlopt_unreachable > 0)
-          log << "; " << s.nlopt_unreachable << " points have no manoeuvre within --dv-max-mps";
-        log << "\n";
-      }
-    }
-    if (in.out != "-") log << "wrote " << in.out << "\n";
-  }
-  // Every regime's warning, then the status.
+/// Every regime's warning on standard error; returns whether any point is uncertified.
+bool warn_uncertified(const Inputs& in, const Options& o, const std::vector<cavoid::SweepCase>& cases,
+                      const std::vector<Summary>& summaries) {
+  const cavoid::SweepSettings& settings = in.settings;
   bool uncertified = false;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Summary& s = summaries[i];
@@ -287,55 +298,69 @@ int run(Inputs& in, const Options& o) {
                 << cavoid::cli::typed_value(o.dv_max, settings.dv_max_mps) << " m/s (dv_min is above the bound)";
     std::cerr << "\n";
   }
-  return uncertified ? cavoid::cli::exit_uncertified : cavoid::cli::exit_ok;
+  return uncertified;
 }
 
-}  // namespace
+int run(Inputs& in, const Options& o) {
+  const std::vector<cavoid::SweepCase> cases = prepare(in, o);
+  std::ostream& log = in.out == "-" ? std::cerr : std::cout;
+  const bool show_progress = !in.quiet && ::isatty(STDERR_FILENO);
+  cavoid::AtomicOutputFile output(in.out);  // fails now, before any work, if it cannot be written
+  cavoid::write_sweep_csv_header(output.stream(), in.settings);
+  const std::vector<Summary> summaries = sweep_cases(cases, in.settings, show_progress, output);
+  // Nothing is written when there is no solution (the output is not committed).
+  if (in.settings.uses_nlopt()) check_reachable(in, o, cases, summaries);
+  output.commit();
+  if (!in.quiet) {
+    print_summaries(log, in, cases, summaries);
+    if (in.out != "-") log << "wrote " << in.out << "\n";
+  }
+  // Every regime's warning, then the status.
+  return warn_uncertified(in, o, cases, summaries) ? cavoid::cli::exit_uncertified : cavoid::cli::exit_ok;
+}
 
-int main(int argc, char** argv) {
-  CLI::App app{
-      "cavoid-sweep: minimum impulsive delta-v that puts a spacecraft outside its proximity box at the\n"
-      "time of closest approach (TCA), for burns from --from-h to --to-h hours before TCA.\n"
-      "Model: Clohessy-Wiltshire relative motion about a circular orbit (Gavigan 2013, Eq. 1); the box\n"
-      "exit condition is Eq. 4. dv_min_mps is exact (closed form); with --method nlopt|both an NLopt\n"
-      "multistart solve is run at every point and checked against it (nlopt_rel_gap, nlopt_status).\n"
-      "Frame: radial / in-track / cross-track at the burn. Units: CSV columns carry them.\n"
-      "Defaults reproduce the memo: LEO 800 km altitude, box 0.2,1,1 km; GEO 35786 km, box 10,10,10 km;\n"
-      "Earth equatorial radius 6378.137 km; mu = 3.986004356e5 km^3/s^2 (the memo's value).\n\n"
-      "CSV columns: regime,t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,\n"
-      "exit_axis,dv_intrack_theory_mps (memo Eq. 6, in-track only; empty where in-track thrust cannot\n"
-      "reach the face),ddv_dt_mps_per_h (d dv_min / d t_before_tca; negative: waiting costs delta-v),\n"
-      "then with NLopt dv_nlopt_mps,nlopt_rel_gap (dv_nlopt/dv_min - 1; both empty when NLopt failed),\n"
-      "nlopt_status (ok|uncertified|failed), then with --thruster propellant_kg.\n"
-      "With --restitution-after-h A --restitution-within-h W, the two-impulse CW return that brings\n"
-      "the relative state back to zero (first burn no earlier than A h after TCA, second no later\n"
-      "than A + W h after TCA, both chosen to minimise |dv_return_1| + |dv_return_2|): columns\n"
-      "t_return_1_after_tca_s,dv_return_1_radial_mps,dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,\n"
-      "t_return_2_after_tca_s,dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,\n"
-      "dv_return_total_mps,dv_total_mps (avoidance + return),return_status (ok|uncertified), then with\n"
-      "--thruster propellant_total_kg. Return impulses are in the CW frame at each burn. Transfer times\n"
-      "at which the CW return is singular (whole orbits, tan(nT/2) = 3nT/8; half orbits out of plane)\n"
-      "are never chosen. --optimise-total makes the avoidance burn the one that minimises\n"
-      "avoidance + return (still leaving the box at TCA): the avoidance columns then describe that\n"
-      "burn, ddv_dt_mps_per_h is empty, nlopt_rel_gap still compares with the minimum-delta-v exit.\n"
-      "The impulse shown exits through the + face of exit_axis; its negative costs the same.\n"
-      "Every number written is finite; rows are written as they are computed.\n\n"
-      "Limits (input errors, exit 2, checked before any work): at most 10000000 rows in all (burn\n"
-      "times x regimes); --altitude-km <= 384400 (the Moon's mean distance); --earth-radius-km <=\n"
-      "695700 and --mu-km3ps2 <= 1.3271244e11 (the Sun's radius and GM); box half sizes below the orbit\n"
-      "radius (CW is linear); orbit phase n t <= 1e9 rad at --from-h (n t keeps 2e-7 rad precision);\n"
-      "dv_min below the speed of light at --to-h. --altitude-km and --box-km need one --regime (leo or\n"
-      "geo); --mass-kg needs --thruster; --dv-max-mps, --seed and --starts need --method nlopt|both.\n\n" +
-          std::string(cavoid::cli::exit_status_help()) +
-          "\nFor cavoid-sweep: 4 when, with NLopt, no burn time can leave the box within --dv-max-mps;\n"
-          "3 when NLopt is not ok at some point, including points with no manoeuvre within --dv-max-mps\n"
-          "(nlopt_status failed: the warning counts them separately), or the return search is not\n"
-          "certified at some point (return_status).",
-      "cavoid-sweep"};
-  app.set_version_flag("--version", CAVOID_VERSION_STRING);
+std::string app_description() {
+  return "cavoid-sweep: minimum impulsive delta-v that puts a spacecraft outside its proximity box at the\n"
+         "time of closest approach (TCA), for burns from --from-h to --to-h hours before TCA.\n"
+         "Model: Clohessy-Wiltshire relative motion about a circular orbit (Gavigan 2013, Eq. 1); the box\n"
+         "exit condition is Eq. 4. dv_min_mps is exact (closed form); with --method nlopt|both an NLopt\n"
+         "multistart solve is run at every point and checked against it (nlopt_rel_gap, nlopt_status).\n"
+         "Frame: radial / in-track / cross-track at the burn. Units: CSV columns carry them.\n"
+         "Defaults reproduce the memo: LEO 800 km altitude, box 0.2,1,1 km; GEO 35786 km, box 10,10,10 km;\n"
+         "Earth equatorial radius 6378.137 km; mu = 3.986004356e5 km^3/s^2 (the memo's value).\n\n"
+         "CSV columns: regime,t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,\n"
+         "exit_axis,dv_intrack_theory_mps (memo Eq. 6, in-track only; empty where in-track thrust cannot\n"
+         "reach the face),ddv_dt_mps_per_h (d dv_min / d t_before_tca; negative: waiting costs delta-v),\n"
+         "then with NLopt dv_nlopt_mps,nlopt_rel_gap (dv_nlopt/dv_min - 1; both empty when NLopt failed),\n"
+         "nlopt_status (ok|uncertified|failed), then with --thruster propellant_kg.\n"
+         "With --restitution-after-h A --restitution-within-h W, the two-impulse CW return that brings\n"
+         "the relative state back to zero (first burn no earlier than A h after TCA, second no later\n"
+         "than A + W h after TCA, both chosen to minimise |dv_return_1| + |dv_return_2|): columns\n"
+         "t_return_1_after_tca_s,dv_return_1_radial_mps,dv_return_1_intrack_mps,dv_return_1_crosstrack_mps,\n"
+         "t_return_2_after_tca_s,dv_return_2_radial_mps,dv_return_2_intrack_mps,dv_return_2_crosstrack_mps,\n"
+         "dv_return_total_mps,dv_total_mps (avoidance + return),return_status (ok|uncertified), then with\n"
+         "--thruster propellant_total_kg. Return impulses are in the CW frame at each burn. Transfer times\n"
+         "at which the CW return is singular (whole orbits, tan(nT/2) = 3nT/8; half orbits out of plane)\n"
+         "are never chosen. --optimise-total makes the avoidance burn the one that minimises\n"
+         "avoidance + return (still leaving the box at TCA): the avoidance columns then describe that\n"
+         "burn, ddv_dt_mps_per_h is empty, nlopt_rel_gap still compares with the minimum-delta-v exit.\n"
+         "The impulse shown exits through the + face of exit_axis; its negative costs the same.\n"
+         "Every number written is finite; rows are written as they are computed.\n\n"
+         "Limits (input errors, exit 2, checked before any work): at most 10000000 rows in all (burn\n"
+         "times x regimes); --altitude-km <= 384400 (the Moon's mean distance); --earth-radius-km <=\n"
+         "695700 and --mu-km3ps2 <= 1.3271244e11 (the Sun's radius and GM); box half sizes below the orbit\n"
+         "radius (CW is linear); orbit phase n t <= 1e9 rad at --from-h (n t keeps 2e-7 rad precision);\n"
+         "dv_min below the speed of light at --to-h. --altitude-km and --box-km need one --regime (leo or\n"
+         "geo); --mass-kg needs --thruster; --dv-max-mps, --seed and --starts need --method nlopt|both.\n\n" +
+         std::string(cavoid::cli::exit_status_help()) +
+         "\nFor cavoid-sweep: 4 when, with NLopt, no burn time can leave the box within --dv-max-mps;\n"
+         "3 when NLopt is not ok at some point, including points with no manoeuvre within --dv-max-mps\n"
+         "(nlopt_status failed: the warning counts them separately), or the return search is not\n"
+         "certified at some point (return_status).";
+}
 
-  Inputs in;
-  Options o{};
+/// The options, into `in`; `o` keeps the ones whose typed text messages quote.
+void add_options(CLI::App& app, Inputs& in, Options& o) {
   o.regime = app.add_option("--regime", in.regime, "Orbit case: leo, geo or both (default both); sets altitude and box")
                  ->check(CLI::IsMember({"leo", "geo", "both"}));
   o.altitude = app.add_option("--altitude-km", in.altitude_km,
@@ -388,7 +413,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cavoid::cli::add_restitution_options(app, in.restitution);
   app.add_flag("--quiet", in.quiet, "No progress or summary");
+}
 
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{app_description(), "cavoid-sweep"};
+  app.set_version_flag("--version", CAVOID_VERSION_STRING);
+  Inputs in;
+  Options o{};
+  add_options(app, in, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
