@@ -236,6 +236,96 @@ double integrand_mode(const Frame& frame, int& evaluations) {
   return fa > fb ? a : b;
 }
 
+/// The integrand of integrate_around_peak, scaled by exp(-log_scale): (g, g dmx, g dmy).
+struct ScaledIntegrand {
+  const Frame& frame;
+  double log_scale;
+  Eigen::Vector3d operator()(double theta) const {
+    const Node n = frame.at(theta);
+    const double v = std::exp(n.log_g - log_scale);
+    return Eigen::Vector3d(v, v > 0.0 ? v * n.dmx : 0.0, v > 0.0 ? v * n.dmy : 0.0);
+  }
+};
+
+/// One G10-K21 piece of [-pi/2, pi/2].
+struct Piece {
+  double lo, hi;
+  QuadratureResult<Eigen::Vector3d> q;
+};
+
+/// The pieces of integrate_around_peak, counting evaluations.
+struct PeakPieces {
+  const ScaledIntegrand& integrand;
+  int& evaluations;
+  std::vector<Piece> pieces;
+  double tail_bound = 0.0;  ///< the neglected tails, bounded by g(edge) * (distance to the end)
+
+  Piece integrate_piece(double lo, double hi) {
+    Piece p{lo, hi, gauss_kronrod<detail::GaussKronrod21>(integrand, lo, hi)};
+    evaluations += p.q.evaluations;
+    return p;
+  }
+  void sums(Eigen::Vector3d& value, double& error) const {
+    value.setZero();
+    error = tail_bound;
+    for (const Piece& p : pieces) value += p.q.value, error += p.q.error(0);
+  }
+  bool non_finite() const {
+    bool any = false;
+    for (const Piece& p : pieces) any = any || p.q.status == QuadratureStatus::non_finite;
+    return any;
+  }
+};
+
+/// Break points at peak -+ width (2^k - 1) on each side out to -+pi/2, stopping early where
+/// the remaining tail is bounded far below the tolerance.
+void place_pieces(PeakPieces& pp, double peak, double width, double tolerance) {
+  constexpr double half_pi = constants::pi / 2;
+  double total = 0.0;
+  for (const double side : {-1.0, 1.0}) {
+    const double end = side * half_pi;
+    double edge = peak;
+    for (int k = 0; edge != end; ++k) {
+      double next = peak + side * width * (std::ldexp(1.0, k + 1) - 1.0);
+      if (side * (next - end) >= 0.0 || k > 1100) next = end;
+      pp.pieces.push_back(side < 0 ? pp.integrate_piece(next, edge) : pp.integrate_piece(edge, next));
+      total += pp.pieces.back().q.value(0);
+      edge = next;
+      if (edge == end) break;
+      // Beyond edge, g decreases monotonically to the end: the remainder is at most
+      // g(edge) |end - edge|. Stop when that is far below the tolerance.
+      const double bound = pp.integrand(edge)(0) * std::abs(end - edge);
+      ++pp.evaluations;
+      if (bound <= 1e-3 * tolerance * total) {
+        pp.tail_bound += bound;
+        break;
+      }
+    }
+  }
+}
+
+/// Global adaptive bisection of the piece with the largest error until the error meets the
+/// tolerance, the pieces run out, a piece is not finite (returns true) or no double is left.
+bool bisect_worst(PeakPieces& pp, double tolerance, int max_intervals, Eigen::Vector3d& value, double& error) {
+  pp.sums(value, error);
+  bool non_finite = pp.non_finite();
+  std::vector<Piece>& pieces = pp.pieces;
+  while (!non_finite && !(error <= tolerance * value(0)) && static_cast<int>(pieces.size()) < max_intervals) {
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+      if (pieces[i].q.error(0) > pieces[worst].q.error(0)) worst = i;
+    const Piece old = pieces[worst];
+    const double mid = 0.5 * (old.lo + old.hi);
+    if (!(mid > old.lo && mid < old.hi)) break;  // no double left inside: the best there is
+    pieces[worst] = pp.integrate_piece(old.lo, mid);
+    pieces.push_back(pp.integrate_piece(mid, old.hi));
+    non_finite = pieces[worst].q.status == QuadratureStatus::non_finite ||
+                 pieces.back().q.status == QuadratureStatus::non_finite;
+    pp.sums(value, error);
+  }
+  return non_finite;
+}
+
 /// Pc by Gauss-Kronrod (numerics/quadrature.hpp's G10-K21 rule) on pieces placed around the
 /// integrand's peak: break points at theta* -+ w (2^k - 1), w the narrowest feature, so
 /// that a peak narrower than the disk (HBR >> sigma: width sigma / R) is always resolved
@@ -243,7 +333,6 @@ double integrand_mode(const Frame& frame, int& evaluations) {
 /// The tails beyond the last piece on each side are bounded (g is monotone there) and
 /// counted in the error estimate rather than integrated when negligible.
 void integrate_around_peak(const Frame& frame, const Pc2dOptions& options, const Matrix2d& axes, Pc2dResult& result) {
-  constexpr double half_pi = constants::pi / 2;
   const double peak = integrand_mode(frame, result.evaluations);
   const Node peak_node = frame.at(peak);
   const double log_scale = peak_node.log_g;
@@ -256,68 +345,12 @@ void integrate_around_peak(const Frame& frame, const Pc2dOptions& options, const
     result.relative_error_estimate = std::numeric_limits<double>::infinity();
     return;
   }
-  auto integrand = [&](double theta) {
-    const Node n = frame.at(theta);
-    const double v = std::exp(n.log_g - log_scale);
-    return Eigen::Vector3d(v, v > 0.0 ? v * n.dmx : 0.0, v > 0.0 ? v * n.dmy : 0.0);
-  };
-  using Rule = detail::GaussKronrod21;
-  struct Piece {
-    double lo, hi;
-    QuadratureResult<Eigen::Vector3d> q;
-  };
-  std::vector<Piece> pieces;
-  auto integrate_piece = [&](double lo, double hi) {
-    Piece p{lo, hi, gauss_kronrod<Rule>(integrand, lo, hi)};
-    result.evaluations += p.q.evaluations;
-    return p;
-  };
-  double total = 0.0;
-  double tail_bound = 0.0;  // the neglected tails, bounded by g(edge) * (distance to the end)
-  const double width = std::max(narrowest_feature(frame), 1e-14);
-  for (const double side : {-1.0, 1.0}) {
-    const double end = side * half_pi;
-    double edge = peak;
-    for (int k = 0; edge != end; ++k) {
-      double next = peak + side * width * (std::ldexp(1.0, k + 1) - 1.0);
-      if (side * (next - end) >= 0.0 || k > 1100) next = end;
-      pieces.push_back(side < 0 ? integrate_piece(next, edge) : integrate_piece(edge, next));
-      total += pieces.back().q.value(0);
-      edge = next;
-      if (edge == end) break;
-      // Beyond edge, g decreases monotonically to the end: the remainder is at most
-      // g(edge) |end - edge|. Stop when that is far below the tolerance.
-      const double bound = integrand(edge)(0) * std::abs(end - edge);
-      ++result.evaluations;
-      if (bound <= 1e-3 * tolerance * total) {
-        tail_bound += bound;
-        break;
-      }
-    }
-  }
-  auto sums = [&](Eigen::Vector3d& value, double& error) {
-    value.setZero();
-    error = tail_bound;
-    for (const Piece& p : pieces) value += p.q.value, error += p.q.error(0);
-  };
+  const ScaledIntegrand integrand{frame, log_scale};
+  PeakPieces pp{integrand, result.evaluations, {}};
+  place_pieces(pp, peak, std::max(narrowest_feature(frame), 1e-14), tolerance);
   Eigen::Vector3d value;
   double error = 0.0;
-  sums(value, error);
-  bool non_finite = false;
-  for (const Piece& p : pieces) non_finite = non_finite || p.q.status == QuadratureStatus::non_finite;
-  while (!non_finite && !(error <= tolerance * value(0)) && static_cast<int>(pieces.size()) < options.max_intervals) {
-    std::size_t worst = 0;
-    for (std::size_t i = 1; i < pieces.size(); ++i)
-      if (pieces[i].q.error(0) > pieces[worst].q.error(0)) worst = i;
-    const Piece old = pieces[worst];
-    const double mid = 0.5 * (old.lo + old.hi);
-    if (!(mid > old.lo && mid < old.hi)) break;  // no double left inside: the best there is
-    pieces[worst] = integrate_piece(old.lo, mid);
-    pieces.push_back(integrate_piece(mid, old.hi));
-    non_finite = pieces[worst].q.status == QuadratureStatus::non_finite ||
-                 pieces.back().q.status == QuadratureStatus::non_finite;
-    sums(value, error);
-  }
+  const bool non_finite = bisect_worst(pp, tolerance, options.max_intervals, value, error);
   if (non_finite || !(value(0) > 0.0)) {
     result.converged = false;
     result.relative_error_estimate = std::numeric_limits<double>::infinity();
