@@ -30,11 +30,9 @@ auto at_point(const std::string& where, F&& plan) {
   }
 }
 
-}  // namespace
-
-void sweep_impact_parameter(const TwoCraftState& base, const ChargedPair& pair, const ScheduleRequest& request,
-                            double d_min_m, double d_max_m, int points, const std::vector<double>& q_multiples,
-                            const std::function<void(const ImpactParameterPoint&)>& sink) {
+/// The preconditions of sweep_impact_parameter (see its header).
+void check_impact_sweep(const ChargedPair& pair, const ScheduleRequest& request, double d_min_m, double d_max_m,
+                        int points, const std::vector<double>& q_multiples) {
   pair.validate();
   ScheduleRequest checked = request;
   checked.branch = ScheduleBranch::circular;  // the sweep sets mu_I and the branch itself
@@ -51,6 +49,14 @@ void sweep_impact_parameter(const TwoCraftState& base, const ChargedPair& pair, 
     detail::throw_invalid("d_max_m", d_max_m, "must exceed d_min_m for more than one point");
   for (double k : q_multiples)
     if (!std::isfinite(k) || !(k >= 1.0)) detail::throw_invalid("Q_I multiple", k, "must be finite and >= 1");
+}
+
+}  // namespace
+
+void sweep_impact_parameter(const TwoCraftState& base, const ChargedPair& pair, const ScheduleRequest& request,
+                            double d_min_m, double d_max_m, int points, const std::vector<double>& q_multiples,
+                            const std::function<void(const ImpactParameterPoint&)>& sink) {
+  check_impact_sweep(pair, request, d_min_m, d_max_m, points, q_multiples);
   const KeplerState rel = base.relative();
   const Vector3d v_hat = rel.v_mps.normalized();
   const Vector3d along = rel.r_m.dot(v_hat) * v_hat;
