@@ -65,6 +65,7 @@ add_library(cavoid
   src/conjunction/encounter_geometry.cpp
   src/conjunction/hard_body_radius.cpp
   src/conjunction/nc3d.cpp
+  src/conjunction/nc3d_passages.cpp
   src/conjunction/nc2d.cpp
   src/conjunction/pc_2d.cpp
   src/conjunction/pc_dilution.cpp

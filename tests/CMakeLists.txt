@@ -21,6 +21,7 @@ add_executable(cavoid_tests
   avoidance/exact_avoidance.test.cpp
   avoidance/multi_conjunction_avoidance.test.cpp
   conjunction/nc3d.test.cpp
+  conjunction/nc3d_passages.test.cpp
   conjunction/nc2d.test.cpp
   conjunction/pc_2d.test.cpp
   conjunction/pc_dilution.test.cpp

@@ -12,6 +12,7 @@
 #include "cavoid/core/errors.hpp"
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/quadrature.hpp"
+#include "nc3d_passages.hpp"
 
 namespace cavoid {
 namespace {
@@ -211,34 +212,62 @@ RateSamples sample_range(RateOfTime& rate, double a0, double a1, int n, bool inc
   return s;
 }
 
-/// The times [a, b] the window must cover: a coarse scan of the whole encounter segment
-/// (options.samples points); when its largest rate exceeds the initial window's, [a, b] is the
-/// run of scan points around that maximum whose rate exceeds edge_fraction of it, one scan
-/// point more on each side (else empty: the window's own widening finds its peak's run).
-/// Without it, widening from Coppola's window stops in a valley of the rate when the rate near
-/// TCA is a far tail and the encounter's peak is elsewhere in the segment (000048901...: peak
-/// 1500 s before TCA, rate near TCA ~1e-160 of it), and Nc jumped by 160 decades for a state
-/// moved by 10 m. Only the run of the largest peak is added: a separate, weaker passage in the
-/// segment (Alfano cases 6, 7) stays out, as in CARA's window. The threshold moves the window
-/// only where the rate is below edge_fraction of its peak, so Nc stays continuous to about
-/// that, except where two separate passages have nearly equal peaks.
+/// The times [a, b] the window must cover beyond [lo, hi], the largest rate found, and the
+/// rate samples taken there. The segment is scanned for passages of the mean relative
+/// position through the combined position uncertainty (nc3d_passages.hpp: the widened
+/// Mahalanobis distance md2 within 2 ln(1 / edge_fraction) + 20 of its minimum, i.e. where
+/// the widened Gaussian density is within edge_fraction e^-10 of its largest value); the
+/// rate is evaluated at the scan points of each passage outside [lo, hi], and those that
+/// carry rate are covered. A passage that runs into an end of the segment is the tail of
+/// the neighbouring close approach, cut by the separation maximum, and is left out (Alfano
+/// cases 6 and 7: passages half an orbit from TCA, ~1e-4/s like TCA's own; CARA's Nc3D
+/// counts only TCA's). A passage inside the segment is part of this encounter: Alfano cases
+/// 1 and 2 (GEO, 0.014 m/s) have a second one 9500-12500 s after TCA that carries 31 % and
+/// 60 % of Nc; a 101-point rate scan (1430 s spacing) missed it; 000048901...'s peak 1500 s
+/// before TCA is another. The scan spacing (segment / 2000, 72 s for Alfano 2) resolves md2,
+/// which varies by ~10 over 200 s near those peaks, well within the reach of 61.
 struct ScanCover {
   double a = std::numeric_limits<double>::infinity(), b = -std::numeric_limits<double>::infinity();
   double peak = 0.0;
+  RateSamples samples;
 };
-ScanCover scan_segment(RateOfTime& rate, const Nc3dOptions& options, const Nc3dResult& out, double window_peak) {
-  const RateSamples scan = sample_range(rate, out.segment_begin_s, out.segment_end_s, options.samples - 1, true);
+ScanCover scan_segment(RateOfTime& rate, const Nc3dOptions& options, const Nc3dResult& out, double lo, double hi,
+                       double window_peak) {
+  constexpr int scan_points = 2001;
+  const double reach = 2.0 * std::log(1.0 / options.edge_fraction) + 20.0;
+  const auto passages = nc3d_detail::scan_passages(rate.g1, rate.g2, rate.hbr_m, rate.mu, out.segment_begin_s,
+                                                   out.segment_end_s, scan_points, reach);
   ScanCover c;
-  const auto top = std::max_element(scan.rs.begin(), scan.rs.end());
-  c.peak = std::max(window_peak, *top);
-  if (!(*top > window_peak)) return c;
-  const double cut = options.edge_fraction * *top;
-  std::size_t i0 = static_cast<std::size_t>(top - scan.rs.begin()), i1 = i0;
-  while (i0 > 0 && scan.rs[i0] > cut) --i0;
-  while (i1 + 1 < scan.rs.size() && scan.rs[i1] > cut) ++i1;
-  c.a = scan.ts[i0];
-  c.b = scan.ts[i1];
+  c.peak = window_peak;
+  for (const auto& p : passages) {
+    if (p.touches_segment_end) continue;
+    for (const double t : p.times_s) {
+      if (t >= lo && t <= hi) continue;
+      const double r = rate(t);
+      c.samples.ts.push_back(t);
+      c.samples.rs.push_back(r);
+      if (!(r > 0.0)) continue;
+      c.peak = std::max(c.peak, r);
+      c.a = std::min(c.a, t);
+      c.b = std::max(c.b, t);
+    }
+  }
   return c;
+}
+
+/// The samples of b merged into a (both ascending; equal times once).
+void merge_samples(RateSamples& a, const RateSamples& b) {
+  std::vector<std::pair<double, double>> all;
+  for (std::size_t i = 0; i < a.ts.size(); ++i) all.emplace_back(a.ts[i], a.rs[i]);
+  for (std::size_t i = 0; i < b.ts.size(); ++i) all.emplace_back(b.ts[i], b.rs[i]);
+  std::sort(all.begin(), all.end());
+  a.ts.clear();
+  a.rs.clear();
+  for (const auto& [t, r] : all) {
+    if (!a.ts.empty() && t == a.ts.back()) continue;
+    a.ts.push_back(t);
+    a.rs.push_back(r);
+  }
 }
 
 /// Step 3: sample [lo, hi] with options.samples points, and widen while an end carries a
@@ -249,7 +278,7 @@ RateSamples sample_and_widen(RateOfTime& rate, double lo, double hi, const Nc3dO
   RateSamples s = sample_range(rate, lo, hi, options.samples - 1, true);
   std::vector<double>& ts = s.ts;
   std::vector<double>& rs = s.rs;
-  const ScanCover cover = scan_segment(rate, options, out, *std::max_element(rs.begin(), rs.end()));
+  const ScanCover cover = scan_segment(rate, options, out, lo, hi, *std::max_element(rs.begin(), rs.end()));
   // Each widening samples its new stretch at the initial spacing, but with at most half the
   // initial number of samples (the stretches double: a long tail is not sampled finely).
   const double spacing0 = (hi - lo) / (options.samples - 1);
@@ -278,6 +307,7 @@ RateSamples sample_and_widen(RateOfTime& rate, double lo, double hi, const Nc3dO
       rs.insert(rs.end(), n.rs.begin() + 1, n.rs.end());
     }
   }
+  merge_samples(s, cover.samples);
   return s;
 }
 

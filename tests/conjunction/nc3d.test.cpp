@@ -21,16 +21,18 @@ constexpr double cara_nc_rel = 1e-3;
 
 /// Alfano cases whose CARA_Pc3D cannot be reproduced from the repository's CDMs (docs/
 /// conjunction.md, "3-D collision expectation"): case 9's CDM is identical to case 10's in
-/// every state and covariance element (CARA's own inputs differ; its 3-D values do too), and
-/// cases 1 and 2 (GEO, 0.014 m/s) are driven by the position-velocity cross-covariance, where
-/// the CDMs appear not to carry CARA's input (with the cross terms zeroed case 2 gives 1.59e-2
-/// against CARA's 1.557e-2). Case 11 is two objects in the same orbit 76 m apart: the rate
-/// lasts the whole orbit, Nc grows with the window, and the value depends on how the encounter
-/// segment is cut (cavoid flags it window_limited). They are computed and printed, not compared.
+/// every state and covariance element (CARA's own inputs differ; its 3-D values do too). Case
+/// 11 is two objects in the same orbit 76 m apart: the rate lasts the whole orbit, Nc grows
+/// with the window, and the value depends on how the encounter segment is cut (cavoid flags
+/// it window_limited). They are computed and printed, not compared.
 bool not_reproducible_from_cdm(const std::string& label) {
-  return label == "AlfanoTestCase01.cdm" || label == "AlfanoTestCase02.cdm" || label == "AlfanoTestCase09.cdm" ||
-         label == "AlfanoTestCase11.cdm";
+  return label == "AlfanoTestCase09.cdm" || label == "AlfanoTestCase11.cdm";
 }
+
+/// Alfano case 2 (GEO, 0.014 m/s, two passages) is 2.3e-3 below CARA's Pc3D_Hall, outside
+/// CARA's 1e-3; it is compared with CARA's 1e8-trial Monte Carlo interval instead (and its
+/// window with an independent integral in the test below).
+bool compared_with_monte_carlo(const std::string& label) { return label == "AlfanoTestCase02.cdm"; }
 
 }  // namespace
 
@@ -53,7 +55,12 @@ TEST_CASE("Nc3D agrees with CARA's Pc3D_Hall on 22 conjunctions", "[conjunction]
     CHECK(r.converged());
     if (not_reproducible_from_cdm(c.label)) continue;
     ++compared;
+    if (compared_with_monte_carlo(c.label)) {
+      CHECK(r.nc >= c.mc_lo95);
+      CHECK(r.nc <= c.mc_hi95);
+      continue;
+    }
     CHECK(rel <= cara_nc_rel);
   }
-  CHECK(compared == 18);
+  CHECK(compared == 20);
 }

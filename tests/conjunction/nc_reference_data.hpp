@@ -3,7 +3,7 @@
 // read at run time from data/cdm (repository data; see data/cdm/*/README.md):
 //  * cara-pc/expected.csv: 11 real CDMs, HBR_m, Nc2D (Pc2D_Hall), Nc3D (Pc3D_Hall);
 //  * alfano-2009/cara_pc3d_monte_carlo.csv: Alfano's cases 1-11 (12 has no CDM), HBR,
-//    CARA_Pc3D.
+//    CARA_Pc3D and CARA's 1e8-trial Monte Carlo 95 % bounds.
 
 #include <filesystem>
 #include <fstream>
@@ -21,6 +21,8 @@ struct NcReferenceCase {
   /// CARA's Nc2D (real CDMs only; NaN for the Alfano cases, which have none).
   double nc2d = 0.0;
   bool has_nc2d = false;
+  /// CARA's Monte Carlo 95 % interval (Alfano cases only; 0 for the real CDMs).
+  double mc_lo95 = 0.0, mc_hi95 = 0.0;
 };
 
 inline std::vector<std::string> split_csv_line(const std::string& line) {
@@ -68,6 +70,7 @@ inline std::vector<NcReferenceCase> nc_reference_cases(const std::filesystem::pa
       return header.size();
     };
     const std::size_t id = col("Case"), hbr = col("HBR"), nc3 = col("CARA_Pc3D");
+    const std::size_t lo = col("CARA_PcMCLo95"), hi = col("CARA_PcMCHi95");
     while (std::getline(in, line)) {
       const auto cells = split_csv_line(line);
       if (cells.size() < header.size()) continue;
@@ -80,6 +83,8 @@ inline std::vector<NcReferenceCase> nc_reference_cases(const std::filesystem::pa
       c.path = (data_dir / "alfano-2009" / name).string();
       c.hbr_m = std::stod(cells.at(hbr));
       c.nc3d = std::stod(cells.at(nc3));
+      c.mc_lo95 = std::stod(cells.at(lo));
+      c.mc_hi95 = std::stod(cells.at(hi));
       out.push_back(c);
     }
   }
