@@ -8,11 +8,13 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
-#include "cavoid/astro/equinoctial_state.hpp"
+#include "cavoid/astro/equinoctial.hpp"
 #include "cavoid/astro/universal_kepler.hpp"
+#include "cavoid/conjunction/collision_rate.hpp"
 #include "cavoid/conjunction/encounter_duration.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/constants.hpp"
@@ -92,26 +94,27 @@ class NormalSource {
 };
 
 /// One object's sampling data: the inertial mean state and a factor F with F F^T = the
-/// covariance, in Cartesian coordinates or (equinoctial) in elements about their mean.
+/// covariance, in Cartesian coordinates or (equinoctial) in Hall's elements (n, af, ag, chi,
+/// psi, lambda_M) about their mean, in the frame `turn` maps the inertial one to.
 struct ObjectSampler {
   Vector6d mean;
   Matrix6d factor;
   bool equinoctial = false;
-  double fr = 1.0, mu = 0.0;
+  double mu = 0.0;
   Vector6d element_mean;
+  Matrix6d turn = Matrix6d::Identity();
 
-  /// The state for standard normals z; false if the elements drawn are not an ellipse or
-  /// their Kepler solve failed.
+  /// The state for standard normals z; false if the elements drawn are not an ellipse.
   bool draw(const double* z, Vector6d& x) const {
     const Vector6d d = factor * Eigen::Map<const Vector6d>(z);
     if (!equinoctial) {
       x = mean + d;
       return true;
     }
-    Vector3d r = Vector3d::Zero(), v = Vector3d::Zero();
-    const bool ok = cartesian_from_equinoctial(element_mean + d, mu, fr, r, v);
-    x << r, v;
-    return ok;
+    const Vector6d e = element_mean + d;
+    if (!(e(0) > 0.0 && e(1) * e(1) + e(2) * e(2) < 1.0)) return false;
+    x = turn.transpose() * cartesian_from_equinoctial<double>(e, mu);
+    return x.allFinite();
   }
 };
 
@@ -120,7 +123,29 @@ Matrix6d symmetric_factor(const Matrix6d& c) {
   return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
 }
 
-ObjectSampler make_sampler(const ConjunctionObject& o, double mu, bool equinoctial) {
+/// The frame turn (x, y, z) -> (y, z, x) of nc3d.cpp, applied when either orbit is within 1e-6
+/// of retrograde-equatorial (1 + h_z / |h|), where Hall's prograde elements are singular (as
+/// CARA's RetrogradeReorientation); identity otherwise.
+Matrix6d retrograde_turn(const Conjunction& c) {
+  auto measure = [](const ConjunctionObject& o) {
+    const Vector3d h = o.r_m.cross(o.v_mps);
+    return 1.0 + h.z() / h.norm();
+  };
+  if (!(measure(c.object1) < 1e-6 || measure(c.object2) < 1e-6)) return Matrix6d::Identity();
+  Matrix3d m3;
+  m3 << 0, 1, 0, 0, 0, 1, 1, 0, 0;
+  Matrix6d t = Matrix6d::Zero();
+  t.topLeftCorner<3, 3>() = m3;
+  t.bottomRightCorner<3, 3>() = m3;
+  return t;
+}
+
+/// Equinoctial sampling uses the Gaussian of Nc2D and Nc3D (collision_rate.hpp's
+/// equinoctial_gaussian: Hall's elements with the mean motion, in the turned frame), so that the
+/// Monte Carlo checks the PDF those methods integrate, as CARA's does. (An earlier version used
+/// the semi-major-axis set of astro/equinoctial_state.hpp; its Gaussian differs at second order
+/// and gave 4.01e-3 +-3 % for Alfano 6 against 4.30e-3 with this one and CARA's 4.32e-3.)
+ObjectSampler make_sampler(const ConjunctionObject& o, double mu, bool equinoctial, const Matrix6d& turn) {
   const Matrix3d m = rtn_to_inertial(o.r_m, o.v_mps);
   Matrix6d rot = Matrix6d::Zero();
   rot.topLeftCorner<3, 3>() = m;
@@ -130,15 +155,16 @@ ObjectSampler make_sampler(const ConjunctionObject& o, double mu, bool equinocti
   ObjectSampler s;
   s.mean << o.r_m, o.v_mps;
   s.mu = mu;
-  s.equinoctial = equinoctial && (2.0 / o.r_m.norm() - o.v_mps.squaredNorm() / mu) > 0.0;
+  const auto g = equinoctial ? equinoctial_gaussian(turn * s.mean, turn * c * turn.transpose(), mu)
+                             : std::optional<EquinoctialGaussian>();
+  s.equinoctial = g.has_value();
   if (!s.equinoctial) {
     s.factor = symmetric_factor(c);
     return s;
   }
-  s.fr = o.r_m.cross(o.v_mps).z() >= 0.0 ? 1.0 : -1.0;
-  s.element_mean = equinoctial_from_cartesian(o.r_m, o.v_mps, mu, s.fr);
-  const Matrix6d jac = equinoctial_jacobian(o.r_m, o.v_mps, mu, s.fr);
-  s.factor = symmetric_factor(jac * c * jac.transpose());
+  s.turn = turn;
+  s.element_mean = g->mean;
+  s.factor = symmetric_factor(g->covariance);
   return s;
 }
 
@@ -454,8 +480,9 @@ Setup window_setup(const Conjunction& c, double hbr_m, const PcMonteCarloOptions
   Setup s;
   s.hbr = hbr_m;
   s.mu = options.mu_m3ps2;
-  s.s1 = make_sampler(c.object1, s.mu, options.sample_equinoctial);
-  s.s2 = make_sampler(c.object2, s.mu, options.sample_equinoctial);
+  const Matrix6d turn = retrograde_turn(c);
+  s.s1 = make_sampler(c.object1, s.mu, options.sample_equinoctial, turn);
+  s.s2 = make_sampler(c.object2, s.mu, options.sample_equinoctial, turn);
   double seg_a = 0.0, seg_b = 0.0;
   monte_carlo_windows(c, hbr_m, s.mu, seg_a, seg_b, s.has_core, s.core_a, s.core_b);
   if (options.window_start_s) {

@@ -74,10 +74,11 @@ struct PcMonteCarloOptions {
   /// Use the conservative rejection test (false: every trial takes the exact two-body step;
   /// for tests: with the same seed the hits must be identical).
   bool rejection_test = true;
-  /// Draw each bound orbit's state as Gaussian in equinoctial elements (astro/equinoctial_state.hpp),
-  /// the covariance mapped by the Jacobian at the mean (the curvilinear uncertainty Hall's Nc2D
-  /// and Nc3D assume; it differs from a Cartesian Gaussian when the in-track spread is a
-  /// noticeable arc of the orbit). false, or an unbound orbit: Gaussian in Cartesian coordinates.
+  /// Draw each bound orbit's state as Gaussian in Hall's equinoctial elements (n, af, ag, chi,
+  /// psi, lambda_M; collision_rate.hpp's equinoctial_gaussian, with nc3d's frame turn for
+  /// retrograde-equatorial orbits), the covariance mapped by the Jacobian at the mean (the
+  /// curvilinear uncertainty Hall's Nc2D and Nc3D assume; it differs from a Cartesian Gaussian when the in-track spread
+  /// is a noticeable arc of the orbit). false, or an unbound orbit: Gaussian in Cartesian coordinates.
   bool sample_equinoctial = true;
   /// A part of a fixed-size run, for splitting one run over processes or machines
   /// (cavoid.batch.monte_carlo): with block_count > 0, only blocks [first_block, first_block +
