@@ -13,6 +13,7 @@
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/quadrature.hpp"
 #include "nc3d_passages.hpp"
+#include "orbit_pair_inputs.hpp"
 
 namespace cavoid {
 namespace {
@@ -31,12 +32,6 @@ double erfc_inverse(double y) {
     if (std::abs(step) <= 1e-15 * std::max(1.0, std::abs(x))) break;
   }
   return x;
-}
-
-/// 1 + h_z / |h| for the orbit of (r, v): 0 for a retrograde-equatorial orbit.
-double retrograde_measure(const Vector6d& x) {
-  const Vector3d h = x.head<3>().cross(x.tail<3>());
-  return 1.0 + h.z() / h.norm();
 }
 
 }  // namespace
@@ -101,35 +96,12 @@ namespace {
 /// The preconditions of nc3d (see its header).
 void check_nc3d_inputs(const Vector6d& x1, const Matrix6d& p1, const Vector6d& x2, const Matrix6d& p2, double hbr_m,
                        const Nc3dOptions& options) {
-  for (int i = 0; i < 6; ++i) {
-    detail::require_finite("object 1 state component", x1(i));
-    detail::require_finite("object 2 state component", x2(i));
-  }
-  for (int i = 0; i < 36; ++i) {
-    detail::require_finite("object 1 covariance element", p1(i));
-    detail::require_finite("object 2 covariance element", p2(i));
-  }
+  detail::require_finite_orbit_pair(x1, p1, x2, p2);
   detail::require_positive("hbr_m", hbr_m);
   detail::require_positive("mu_m3ps2", options.mu_m3ps2);
   if (!(options.gamma > 0.0 && options.gamma < 1.0)) detail::throw_invalid("gamma", options.gamma, "must be in (0, 1)");
   if (options.samples < 5) detail::throw_invalid("samples", options.samples, "must be >= 5");
   detail::require_positive("relative_tolerance", options.relative_tolerance);
-}
-
-/// The prograde equinoctial set is singular at i = 180 deg: turn the axes (x, y, z) ->
-/// (y, z, x) when either orbit is near it (the physics is frame-independent; the Gaussian
-/// in elements differs from the unrotated one only at second order in the angle spreads).
-/// Returns whether it turned them.
-bool rotate_off_retrograde(Vector6d& x1, Matrix6d& p1, Vector6d& x2, Matrix6d& p2) {
-  if (!(retrograde_measure(x1) < 1e-6 || retrograde_measure(x2) < 1e-6)) return false;
-  Matrix3d m;
-  m << 0, 1, 0, 0, 0, 1, 1, 0, 0;
-  Matrix6d big = Matrix6d::Zero();
-  big.topLeftCorner<3, 3>() = m;
-  big.bottomRightCorner<3, 3>() = m;
-  x1 = big * x1, x2 = big * x2;
-  p1 = big * p1 * big.transpose(), p2 = big * p2 * big.transpose();
-  return true;
 }
 
 /// Step 2, the encounter segment: the maxima of the mean separation bracketing TCA (and
@@ -363,7 +335,7 @@ Nc3dResult nc3d(const Vector6d& x1_in, const Matrix6d& p1_in, const Vector6d& x2
   Nc3dResult out;
   Vector6d x1 = x1_in, x2 = x2_in;
   Matrix6d p1 = p1_in, p2 = p2_in;
-  if (rotate_off_retrograde(x1, p1, x2, p2)) out.frame_rotated = true;
+  if (detail::rotate_off_retrograde(x1, p1, x2, p2)) out.frame_rotated = true;
   const double mu = options.mu_m3ps2;
   const auto g1 = equinoctial_gaussian(x1, p1, mu);
   const auto g2 = equinoctial_gaussian(x2, p2, mu);

@@ -1,6 +1,6 @@
 #pragma once
 // Private to src/conjunction: the checks and the frame turn shared by the curvilinear
-// expectations of two orbits (nc2d.cpp; nc3d.cpp has the same pieces and can use these).
+// expectations of two orbits (nc2d.cpp, nc3d.cpp).
 
 #include "cavoid/core/eigen_types.hpp"
 #include "cavoid/core/errors.hpp"
