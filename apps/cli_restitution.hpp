@@ -69,7 +69,7 @@ inline ReturnWindow checked_return_window(const RestitutionOptionInputs& in) {
 inline void check_return_grid(const RestitutionOptionInputs& in, const CircularOrbit& orbit, const ReturnWindow& w,
                               const ReturnSearchOptions& search, const std::string& what = "") {
   // The same phase limit as the burns (max_burn_phase_rad): beyond it n t has no precision
-  // (issue 17: --restitution-after-h 1e9 returned at 0.73 c; the sweep's return phase
+  // (without it --restitution-after-h 1e9 returned at 0.73 c; the sweep's return phase
   // exceeded its own limit).
   const double end_phase = orbit.mean_motion_radps() * w.end_after_tca_s;
   if (!(end_phase <= max_burn_phase_rad))

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Throughput of `cavoid-cdm pc` on a directory of CDMs (issue 21): the bundled CDMs whose 2-D
+# Throughput of `cavoid-cdm pc` on a directory of CDMs: the bundled CDMs whose 2-D
 # usage checks do not call for Nc3D (the flagged ones spend 0.3 to 36 s each in Nc3D, which
 # would measure Nc3D, not the batch) copied N times into a temporary directory, then the whole
 # process timed with --jobs 1 and --jobs 2; prints us per CDM (wall clock) and the speed-up.

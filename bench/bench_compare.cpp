@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     std::printf(", ");
     print_array("r_E", {r.at_E.r_m(0), r.at_E.r_m(1), r.at_E.r_m(2)});
     std::printf(", \"steps\": %ld}\n", r.steps);
-    // The same schedule by quadrature (issue 10): no ODE.
+    // The same schedule by quadrature: no ODE.
     ShieldedFlight q = fly_schedule_shielded(s, 50.0);
     const int q_inner = 2000;
     const double tq = median_seconds(reps, [&] {

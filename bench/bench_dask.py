@@ -1,4 +1,4 @@
-"""Dask overhead of cavoid.batch.screen (issue 21): the same CDMs screened here (no client,
+"""Dask overhead of cavoid.batch.screen: the same CDMs screened here (no client,
 --jobs 1 and 2) and on a distributed.LocalCluster of 2 single-threaded worker processes at
 several partition sizes; prints seconds, us per file, and Dask's overhead per file and per task
 against the local run with the same two cores.

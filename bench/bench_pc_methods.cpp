@@ -1,4 +1,4 @@
-// Timings of the collision-probability methods per conjunction (issue 19): the 2-D Pc, Nc2D and
+// Timings of the collision-probability methods per conjunction: the 2-D Pc, Nc2D and
 // Nc3D on the 11 real CDMs of DIR/cara-pc (CPU time, median of 3 below a second), the Monte
 // Carlo's trials per second on 000038771... (one thread, a fixed number of trials), and a burn
 // sized on Nc3D for 000048901... (whose 2-D Pc needs no burn). Prints Markdown; not a test.

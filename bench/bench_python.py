@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Overhead of the Python bindings (issue 11): a vectorised 1e5-point box-exit sweep
+"""Overhead of the Python bindings: a vectorised 1e5-point box-exit sweep
 against the same C++ loop timed inside the extension, and the cost of single calls.
 
     python bench/bench_python.py          # with cavoid importable (pip install .)

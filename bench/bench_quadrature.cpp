@@ -1,5 +1,5 @@
 // Timings of the exact (quadrature) flight of a three-phase charge schedule under Debye
-// shielding (issue 10 target: the whole manoeuvre <= 5 us at lambda_d = 50 m, the paper's
+// shielding (target: the whole manoeuvre <= 5 us at lambda_d = 50 m, the paper's
 // Eq. (64)-(65) case with the default cavoid-charge plan inputs), beside the CVODE flight of
 // the same schedule. Medians of repetitions, wall-clock and process CPU time (the CPU time
 // is the figure to read on a loaded machine); answers are checked against a tight CVODE

@@ -1,4 +1,4 @@
-// Timings of restitution (issue 12: a two-impulse return <= 1 us; the optimum return over
+// Timings of restitution (targets: a two-impulse return <= 1 us; the optimum return over
 // the windows <= 1 ms per lead time). Also times the joint avoidance + return optimum,
 // which has no target, for the box (memo) and the Pc criterion (a cara-pc CDM). Prints
 // medians; checks answers so that a fast wrong result fails.

@@ -6,7 +6,7 @@ prints a table of medians, ratios (peer / cavoid) and accuracy, writes the same 
 docs/performance.md, and exits non-zero if cavoid gets any answer wrong or an
 integrator's final error exceeds its plausibility bound (speed is reported, never judged).
 
-The section "Collision probability and Pc-sized manoeuvres" (issue 9) compares cavoid's 2-D
+The section "Collision probability and Pc-sized manoeuvres" compares cavoid's 2-D
 Pc and minimum-dv planner with Orekit's 2-D Pc methods (bench/orekit_pc.py, skipped with a
 note when orekit-jpype or Java is missing) and a scipy formulation (bench/scipy_min_dv.py).
 
@@ -144,7 +144,7 @@ def timed(f, reps):
     return statistics.median(samples), value
 
 
-# ---- issue 9: 2-D Pc and Pc-sized manoeuvres ------------------------------------------------
+# ---- 2-D Pc and Pc-sized manoeuvres ------------------------------------------------
 BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
 PLAN_CDM = "000038771_conj_000030802_20201216_182131_20201215_171306.cdm"
 PC_TARGET_S, PLAN_TARGET_S, SWEEP_TARGET_S, NLOPT_TARGET_S = 2e-6, 50e-6, 0.3, 500e-6
@@ -567,7 +567,7 @@ def main():
     add(case, "Python + scipy SLSQP x20 starts", statistics.median(peer_s), "per run (1 run)", peer_note,
         ratio_to=("cavoid-sweep",))
 
-    # ---- issue 9: Pc and Pc-sized manoeuvres (its own section) ----------------------------
+    # ---- Pc and Pc-sized manoeuvres (its own section) ----------------------------
     conjunction_md = conjunction_section(args.build, args.quick, problems)
 
     # ---- table ----------------------------------------------------------------------------

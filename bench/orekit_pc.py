@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Orekit's 2-D Pc methods on the same encounter-plane inputs as cavoid (issue 9 "Speed").
+"""Orekit's 2-D Pc methods on the same encounter-plane inputs as cavoid (docs/performance.md).
 
 Reads cavoid's JSON lines (`cavoid-bench-conjunction --json`: one "pc" object per CDM of
 cara-pc and alfano-2009, with the miss vector and standard deviations in the eigenframe of

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The benchmark against scipy and heyoka (issue 4), and against Orekit's 2-D Pc methods
-# (issue 9): builds cavoid in Release, installs the peers from PyPI into a local virtual
+# The benchmark against scipy and heyoka, and against Orekit's 2-D Pc methods:
+# builds cavoid in Release, installs the peers from PyPI into a local virtual
 # environment (build/bench-venv), runs every case alternately and writes docs/performance.md.
 # Options go to bench/compare.py (--reps N, --quick). Takes several minutes: the scipy sweep
 # alone is ~2-5 minutes. Orekit (orekit-jpype, needs a Java runtime) is optional: without it

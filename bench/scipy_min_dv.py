@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The Pc-sized minimum-dv problem of issue 9 formulated with scipy, beside cavoid's exact plan.
+"""The Pc-sized minimum-dv problem (docs/conjunction.md) formulated with scipy, beside cavoid's exact plan.
 
 At a fixed burn time t before TCA the burn dv [m/s] (manoeuvring object's RTN frame) moves the
 encounter-plane miss vector to m0 + A(t) dv. Minimise |dv| subject to Pc(m0 + A dv) <= max_pc,

@@ -1,4 +1,4 @@
-// Validation of planned burns against an independent truth (issue 20 "Done when"): for each
+// Validation of planned burns against an independent truth (docs/dynamics.md): for each
 // CDM (the 11 bundled CARA CDMs, HBR from their COMMENT HBR, plus 4 constructed eccentric /
 // GEO conjunctions) and each lead time, cavoid plans the burn with --dynamics cw and j2 (j2:
 // linear plan, then verification and refinement); the truth below propagates both objects

@@ -265,7 +265,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(pc_user_hbr 0 ",user" pc --hbr-m 15 ${cdm_alfano})
   cdm_cli_test(plan_columns 0 "t_before_tca_s,dv_min_mps,dv_radial_mps,dv_intrack_mps,dv_crosstrack_mps,pc_before,pc_after,miss_before_m,miss_after_m,status,propellant_kg" plan ${cdm_real} --from-h 6 --to-h 6 --thruster monopropellant --mass-kg 500)
   cdm_cli_test(plan_one_row_ok 0 ",ok" plan ${cdm_real} --from-h 6 --to-h 6)
-  # --pc-method (issue 19 item 7): 2d where the 2-D Pc holds; 000048901... (2-D Pc 4e-168) sized on Nc3D.
+  # --pc-method: 2d where the 2-D Pc holds; 000048901... (2-D Pc 4e-168) sized on Nc3D.
   set(cdm_48901 ${CAVOID_CDM_DATA_DIR}/cara-pc/000048901_conj_000048903_20211220_012535_20211215_145954.cdm)
   cdm_cli_test(plan_pc_method_auto_2d 0 ",ok,j2,9.99" plan ${cdm_real} --from-h 6 --to-h 6)
   cdm_cli_test(plan_pc_method_auto_2d_column 0 ",2d\n" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw)
@@ -339,7 +339,7 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --max-pc 0.01 --from-h 2 --to-h 2 ${cdm_return})
   # Without the options the output is what it was (no return columns).
   cdm_cli_test(plan_without_restitution 0 "miss_before_m,miss_after_m,status,pc_method\n21600," plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw)
-  # ---- --dynamics (issue 20): j2 by default, its verification columns appended ----
+  # ---- --dynamics: j2 by default, its verification columns appended ----
   set(dynamics_columns "status,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations,pc_method\n21600,")
   cdm_cli_test(plan_dynamics_default_j2 0 "${dynamics_columns}" plan ${cdm_real} --from-h 6 --to-h 6)
   cdm_cli_test(plan_dynamics_j2_row 0 ",ok,j2,9.99" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics j2)
@@ -355,7 +355,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_oem_one_burn 0 ",ok,j2," plan ${cdm_real} --from-h 2 --to-h 2 --oem plan.oem)
   cdm_cli_test(plan_oem_needs_dynamics 2 "--oem needs --dynamics kepler or j2" plan ${cdm_real} --from-h 2 --to-h 2 --dynamics cw --oem plan.oem)
   cdm_cli_test(plan_oem_one_row 2 "--oem writes one burn" plan ${cdm_real} --from-h 3 --to-h 2 --oem plan.oem)
-  # ---- the burn's execution error in the Pc (issue 22 item 2): uncertified, exit 3 ----
+  # ---- the burn's execution error in the Pc: uncertified, exit 3 ----
   set(exec_options --execution-error-pct 5 --pointing-error-deg 1)
   function(cdm_cli_uncertified_test name expect_text)
     add_test(NAME cli.cavoid-cdm.${name}
@@ -447,7 +447,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_directory 0 "21600,0.004418073583" plan ${plan_dir} --from-h 6 --to-h 6)
   cdm_cli_test(plan_files_from_then_file 0 "21600,0.004418073583" plan --files-from ${CMAKE_CURRENT_BINARY_DIR}/cli/plan_list.txt ${cdm_several}/second_secondary.cdm --from-h 6 --to-h 6)
   cdm_cli_keeps_output(plan_empty_directory 2 "no CDM in" plan ${CMAKE_CURRENT_BINARY_DIR}/cli/empty_cdm_dir --out @OUT@)
-  # Operational constraints (issue 22): trigger and target, blackouts, fixed axis, aggregate Pc.
+  # Operational constraints: trigger and target, blackouts, fixed axis, aggregate Pc.
   cdm_cli_test(plan_trigger_not_needed 0 "not_needed" plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --trigger-pc 2.3e-3)
   cdm_cli_test(plan_target_above_trigger 2 "--max-pc 1e-3 is above --trigger-pc 1e-4" plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-3 --trigger-pc 1e-4)
   cdm_cli_test(plan_blackout_rows 0 "28800,,,,,0.00155914399226" plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --dynamics cw --blackout-h 8,4)

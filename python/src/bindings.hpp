@@ -79,7 +79,7 @@ inline std::vector<py::ssize_t> mapped_shape(const DoubleArray& t, std::vector<p
   return shape;
 }
 
-/// A cancellation point for C++ loops that run without the GIL (issue 17: Ctrl-C waited for a
+/// A cancellation point for C++ loops that run without the GIL (without them Ctrl-C waited for a
 /// long call to return). Every `period`-th call takes the GIL and runs the Python signal
 /// handlers (PyErr_CheckSignals); a pending KeyboardInterrupt (or any exception a handler
 /// raises) is thrown as py::error_already_set, which unwinds the C++ loop and reaches Python.

@@ -26,7 +26,7 @@ void ImpulsiveProblem::validate() const {
 }
 
 void NloptOptions::validate() const {
-  // Upper bounds too (issue 17: huge starts_per_branch ran unbounded): each start is an SLSQP
+  // Upper bounds too (without them a huge starts_per_branch ran unbounded): each start is an SLSQP
   // solve of up to max_evaluations_per_start evaluations, so these caps bound one call's work
   // to about 1e4 starts x 1e6 evaluations per branch.
   if (starts_per_branch < 1 || starts_per_branch > nlopt_max_starts)

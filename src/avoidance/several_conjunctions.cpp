@@ -35,7 +35,7 @@ SeveralConjunctions several_conjunctions(const std::vector<Conjunction>& conjunc
     }
   }
   // The same manoeuvring object in every conjunction: by its OBJECT_DESIGNATOR, or where that
-  // is empty by its OBJECT_NAME; with neither, refused (issue 17: different primaries with
+  // is empty by its OBJECT_NAME; with neither, refused (without the check, different primaries with
   // empty designators were planned as one object).
   const auto object = [&](const Conjunction& c) -> const ConjunctionObject& {
     return manoeuvring_object == 1 ? c.object1 : c.object2;

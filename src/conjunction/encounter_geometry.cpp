@@ -44,7 +44,7 @@ void check_object(const ConjunctionObject& o, const char* which_name) {
   }
   for (int i = 0; i < 36; ++i) detail::require_finite((which + " RTN covariance element").c_str(), o.covariance_rtn(i));
   // Physical limits: a state inside the Earth (below its polar radius, at any latitude) or
-  // faster than light is not an orbiting object (issue 17: such states were planned).
+  // faster than light is not an orbiting object (such states were once planned).
   if (!(r >= constants::earth_polar_radius_m))
     detail::throw_invalid(which + " distance from the Earth's centre |r| [m]", r,
                           "must be >= the Earth's polar radius 6356752 m (the object would be inside the Earth)");
@@ -86,7 +86,7 @@ EncounterGeometry encounter_geometry(const Conjunction& c) {
   g.relative_speed_mps = g.relative_velocity_mps.norm();
   // The encounter plane is perpendicular to v1 - v2, which carries the rounding of the two
   // velocities, eps max(|v1|, |v2|): below 1e4 times that its direction is not known to 1e-4
-  // rad (1.7e-8 m/s at 7.5 km/s; issue 17: a 1e-9 m/s encounter was accepted).
+  // rad (1.7e-8 m/s at 7.5 km/s; without the floor a 1e-9 m/s encounter was accepted).
   const double speed_floor = min_relative_speed_rounding_multiple * std::numeric_limits<double>::epsilon() *
                              std::max(c.object1.v_mps.norm(), c.object2.v_mps.norm());
   if (!(g.relative_speed_mps > speed_floor))

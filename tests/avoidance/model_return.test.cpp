@@ -15,8 +15,8 @@ using namespace cavoid;
 
 namespace {
 
-/// Independent truth: RK4 (0.5 s steps) of point mass + J2 typed again here (issue 20's
-/// constants; j2 = 0 for two-body), each burn applied in the RTN frame of the RK4 state.
+/// Independent truth: RK4 (0.5 s steps) of point mass + J2 typed again here (the
+/// library's constants; j2 = 0 for two-body), each burn applied in the RTN frame of the RK4 state.
 struct Rk4Here {
   double j2 = 1.08262668e-3;
   Vector3d accel(const Vector3d& r) const {

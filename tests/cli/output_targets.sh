@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI tests of where --out writes (issue 8, class 1): usage
+# CLI tests of where --out writes: usage
 #   output_targets.sh EXE WORK_DIR CASE
 # runs the real cavoid-sweep against one kind of output target in a fresh WORK_DIR and
 # checks the exit status, the message and what is left on disk. Exit 0 pass, 1 fail,

@@ -90,7 +90,7 @@ TEST_CASE("physical limits of a conjunction: inside the Earth, faster than light
   c = base;
   c.object1.v_mps *= 3e8 / c.object1.v_mps.norm();
   CHECK_THROWS_WITH(encounter_geometry(c), Contains("speed of light"));
-  // A 1e-9 m/s encounter: the plane's direction is rounding (issue 17).
+  // A 1e-9 m/s encounter: the plane's direction is rounding.
   c = base;
   c.object2.v_mps = c.object1.v_mps + Vector3d(1e-9, 0, 0);
   CHECK_THROWS_WITH(encounter_geometry(c), Contains("gap.cdm: relative speed"));

@@ -1,5 +1,5 @@
-// The XML reader reads the whole text of a value and only well-formed documents (issue 17,
-// class 5), and CDM input is bounded (class 6): size limit, special files refused without
+// The XML reader reads the whole text of a value and only well-formed documents, and CDM
+// input is bounded: size limit, special files refused without
 // blocking. With a seeded XML-specific fuzz: read or throw invalid_argument, never crash or hang.
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -14,8 +14,8 @@ using namespace cavoid;
 
 namespace {
 
-/// Independent truth: RK4 (0.5 s steps) of point mass + J2 typed again here (issue 20's
-/// constants), its own RTN frame for the burn.
+/// Independent truth: RK4 (0.5 s steps) of point mass + J2 typed again here (the
+/// library's constants), its own RTN frame for the burn.
 Vector3d accel_here(const Vector3d& r) {
   const double mu = 3.986004418e14, j2 = 1.08262668e-3, re = 6378137.0;
   const double rn = r.norm(), z2 = r(2) * r(2) / (rn * rn), f = -1.5 * j2 * mu * re * re / std::pow(rn, 5);

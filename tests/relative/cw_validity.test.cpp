@@ -1,4 +1,4 @@
-// The CW model's eccentricity limit (issue 17, class 4): the drift error it is derived from,
+// The CW model's eccentricity limit: the drift error it is derived from,
 // checked against two-body motion, and its use where the CW model is chosen for a conjunction.
 #include "cavoid/relative/cw_validity.hpp"
 

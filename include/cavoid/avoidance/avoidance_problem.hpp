@@ -107,7 +107,7 @@ class AvoidanceProblem {
   }
   /// Throws cavoid::invalid_argument unless t_before_tca_s is finite, >= 0 and its orbit phase
   /// n t (n of reference_orbit()) is at most max_burn_phase_rad (1e9 rad, box_exit.hpp):
-  /// beyond it n t has no precision (issue 17: --from-h 1e300 planned dv inf or 0, status ok).
+  /// beyond it n t has no precision (without it --from-h 1e300 planned dv inf or 0, status ok).
   void check_burn_time(double t_before_tca_s) const;
   /// s M_k D(t) (dimensionless): change of the relative velocity at TCA (object 1 - object 2,
   /// inertial frame) [m/s] per burn [m/s] t seconds before TCA; for a Pc that follows the

@@ -1,7 +1,7 @@
 #pragma once
 /// @file model_return.hpp
 /// The two-impulse return to the nominal trajectory under the kepler / j2 dynamics
-/// (docs/dynamics.md; issue 20 What 5): from the manoeuvred state at the CDM's TCA (the
+/// (docs/dynamics.md): from the manoeuvred state at the CDM's TCA (the
 /// avoidance burn propagated nonlinearly, BurnVerifier), burns t_1 and t_2 seconds after TCA
 /// after which the object is back on its nominal trajectory (the one through the CDM's TCA
 /// state), under the same gravity (point mass, or point mass + J2).

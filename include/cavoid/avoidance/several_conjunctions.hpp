@@ -16,7 +16,7 @@ namespace cavoid {
 /// Largest span between the TCAs of conjunctions planned with one burn [s]: 10 days. The
 /// CW burn-to-TCA lever holds for lead times of hours to a few days (docs/conjunction.md,
 /// section 3), and screening issues CDMs for conjunctions up to 7 days ahead; TCAs 1000 years
-/// apart were accepted (issue 17).
+/// apart were accepted before this limit.
 inline constexpr double several_conjunctions_max_tca_span_s = 10.0 * 86400.0;
 
 struct SeveralConjunctions {

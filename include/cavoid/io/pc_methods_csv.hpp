@@ -1,6 +1,6 @@
 #pragma once
 /// @file pc_methods_csv.hpp
-/// The columns `cavoid-cdm pc` appends after its 2-D ones (issue 19): the recommended method
+/// The columns `cavoid-cdm pc` appends after its 2-D ones: the recommended method
 /// and Pc, Nc2D and Nc3D, the 2-D usage flags, the dilution analysis, and with --monte-carlo
 /// the Monte Carlo estimate. One schema, in one place.
 ///
