@@ -24,6 +24,78 @@ double range_rate(const Eigen::Ref<const Eigen::VectorXd>& y) {
   return (y.segment<3>(0) - y.segment<3>(6)).dot(y.segment<3>(3) - y.segment<3>(9));
 }
 
+/// The manoeuvring object's deviation d = x - x_ref at the CDM's TCA after the burn dv_rtn t
+/// seconds before it: d(-t) = (0, M_b dv), carried with d'' = g(x_ref + d_r) - g(x_ref)
+/// (nonlinear in d, exact), first by variation of constants over the stored nodes
+/// (deviation_propagation.hpp; agrees with the integration to < 0.1 mm where it converges,
+/// tests/astro/deviation_propagation), else by CVODE on d alone (integrate_deviation: the
+/// reference's position from its C3 septic Hermite, 3e-6 m in LEO; the cubic interpolant's
+/// 2 cm error biased d by 5 cm at 72 h; integrating the reference alongside at the deviation's
+/// tolerance would let its along-track error grow to metres in 3 days and bias d through the
+/// gravity gradient, seen: 2 m at 72 h at rtol 1e-9). `passes` is the quadrature's, 0 when
+/// CVODE ran.
+Vector6d deviation_at_tca(const ReferenceTrajectory& reference, const VerificationOptions& options, double t,
+                          const Vector3d& dv_rtn, int& passes) {
+  const KeplerState burn = reference.interpolated_state(-t);
+  const Matrix3d m_b = rtn_to_inertial(burn.r_m, burn.v_mps);
+  Vector6d d0;
+  d0 << Vector3d::Zero(), m_b * dv_rtn;
+  if (options.deviation_by_quadrature && t <= reference.t_back_s()) {
+    const DeviationResult q = propagate_deviation(reference, -t, d0, options.deviation);
+    if (q.converged) {
+      passes = q.passes;
+      return q.d;
+    }
+  }
+  return integrate_deviation(reference, options.gravity, d0, -t, 0.0, options.deviation_relative_tolerance,
+                             options.deviation_absolute_tolerance_m);
+}
+
+/// Both objects (y: object 1 then 2, position and velocity) from the CDM's TCA to the root of
+/// the range rate within max_tca_shift_s; y and shift_s become the state and time there. false
+/// (with `message`) when there is no root in that span.
+bool advance_to_closest_approach(const VerificationOptions& options, Eigen::VectorXd& y, double& shift_s,
+                                 std::string& message) {
+  const double g0 = range_rate(y);
+  if (g0 == 0.0) return true;
+  const GravityModel g = options.gravity;
+  CvodeOptions co;
+  co.relative_tolerance = options.propagation.relative_tolerance;
+  co.absolute_tolerance = options.propagation.absolute_tolerance;
+  CvodeIntegrator ode(
+      [g](double, const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> ds) { both_rhs(g, s, ds); },
+      y, 0.0, co);
+  ode.set_root_functions(1, [](double, const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> r) {
+    r(0) = range_rate(s);
+  });
+  // g > 0: separating, the closest approach is in the past.
+  const double limit = g0 > 0.0 ? -options.max_tca_shift_s : options.max_tca_shift_s;
+  if (!ode.advance_to_root_or(limit)) {
+    message = "no closest approach within " + detail::format_value(options.max_tca_shift_s) + " s of the CDM's TCA";
+    return false;
+  }
+  shift_s = ode.time();
+  y = ode.state();
+  return true;
+}
+
+/// The encounter at the new TCA: miss, 2-D Pc and the requirement's violation (ln of the
+/// ratio: min_miss / miss, or Pc / max_pc).
+void score_encounter(VerifiedEncounter& out, double hbr_m, const AvoidanceRequirement& requirement) {
+  const EncounterGeometry geo = encounter_geometry(out.at_new_tca);
+  out.miss_m = geo.miss_m;
+  out.miss_distance_m = geo.miss_distance_m;
+  const Pc2dResult pc = pc_2d(geo.miss_m, geo.covariance_m2, hbr_m);
+  out.pc = pc.pc;
+  out.log_pc = pc.log_pc;
+  if (requirement.kind == AvoidanceRequirement::Kind::min_miss) {
+    const double d = geo.miss_m.norm();
+    out.violation = d > 0.0 ? std::log(requirement.min_miss_m / d) : std::numeric_limits<double>::infinity();
+  } else {
+    out.violation = pc.log_pc - std::log(requirement.max_pc);
+  }
+}
+
 }  // namespace
 
 BurnVerifier::BurnVerifier(const Conjunction& conjunction, double hbr_m, const AvoidanceRequirement& requirement,
@@ -52,83 +124,23 @@ VerifiedEncounter BurnVerifier::evaluate(double t, const Vector3d& dv_rtn) const
   VerifiedEncounter out;
   const ConjunctionObject& mine = object_ == 1 ? conjunction_.object1 : conjunction_.object2;
   const ConjunctionObject& other = object_ == 1 ? conjunction_.object2 : conjunction_.object1;
-  // The manoeuvring object: the difference d = x - x_ref from its reference trajectory,
-  // d(-t) = (0, M_b dv), integrated with d'' = g(x_ref + d_r) - g(x_ref) (nonlinear in d, exact)
-  // to the CDM's TCA, where x_ref is the CDM state: x = x_cdm + d(0). The reference enters
-  // only through the gravity difference (and the error control acts on d itself).
+  // The manoeuvring object at the CDM's TCA, x = x_cdm + d(0): the reference (the CDM state
+  // propagated back) enters only through the gravity difference.
   KeplerState at_tca{mine.r_m, mine.v_mps};
   if (t > 0.0 && dv_rtn.squaredNorm() > 0.0) {
-    const KeplerState burn = reference_->interpolated_state(-t);
-    const Matrix3d m_b = rtn_to_inertial(burn.r_m, burn.v_mps);
-    Vector6d d0;
-    d0 << Vector3d::Zero(), m_b * dv_rtn;
-    Vector6d d = Vector6d::Zero();
-    if (options_.deviation_by_quadrature && t <= reference_->t_back_s()) {
-      // Variation of constants over the stored nodes (deviation_propagation.hpp); agrees with
-      // the integration below to < 0.1 mm where it converges (tests/astro/deviation_propagation).
-      const DeviationResult q = propagate_deviation(*reference_, -t, d0, options_.deviation);
-      if (q.converged) {
-        out.deviation_passes = q.passes;
-        d = q.d;
-      }
-    }
-    if (out.deviation_passes == 0) {
-      // d alone, the reference's position from the stored trajectory (the C3 septic Hermite of
-      // ReferenceTrajectory::smooth_position, 3e-6 m in LEO; the cubic interpolant's 2 cm error
-      // biased d by 5 cm at 72 h): integrating the reference alongside at the deviation's
-      // tolerance would let its along-track error grow to metres in 3 days and bias d through
-      // the gravity gradient (seen: 2 m at 72 h at rtol 1e-9).
-      const ReferenceTrajectory* ref = reference_.get();
-      const GravityModel g = options_.gravity;
-      CvodeOptions co;
-      co.relative_tolerance = options_.deviation_relative_tolerance;
-      co.absolute_tolerance = options_.deviation_absolute_tolerance_m;
-      const Eigen::VectorXd y0 = d0;
-      CvodeIntegrator ode(
-          [ref, g](double tau, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dy) {
-            const Vector3d r = ref->smooth_position(tau);
-            dy.head<3>() = y.tail<3>();
-            dy.tail<3>() = gravity_acceleration(g, r + y.head<3>()) - gravity_acceleration(g, r);
-          },
-          y0, -t, co);
-      ode.advance_to(0.0);
-      d = ode.state();
-    }
+    const Vector6d d = deviation_at_tca(*reference_, options_, t, dv_rtn, out.deviation_passes);
     at_tca.r_m += d.head<3>();
     at_tca.v_mps += d.tail<3>();
   }
   out.manoeuvred_at_cdm_tca = at_tca;
-  // Both objects from the CDM's TCA to the root of the range rate.
-  Eigen::VectorXd y0(12);
+  Eigen::VectorXd y(12);
   if (object_ == 1) {
-    y0 << at_tca.r_m, at_tca.v_mps, other.r_m, other.v_mps;
+    y << at_tca.r_m, at_tca.v_mps, other.r_m, other.v_mps;
   } else {
-    y0 << other.r_m, other.v_mps, at_tca.r_m, at_tca.v_mps;
+    y << other.r_m, other.v_mps, at_tca.r_m, at_tca.v_mps;
   }
-  const double g0 = range_rate(y0);
   double shift = 0.0;
-  Eigen::VectorXd y = y0;
-  if (g0 != 0.0) {
-    const GravityModel g = options_.gravity;
-    CvodeOptions co;
-    co.relative_tolerance = options_.propagation.relative_tolerance;
-    co.absolute_tolerance = options_.propagation.absolute_tolerance;
-    CvodeIntegrator ode(
-        [g](double, const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> ds) { both_rhs(g, s, ds); },
-        y0, 0.0, co);
-    ode.set_root_functions(1, [](double, const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> r) {
-      r(0) = range_rate(s);
-    });
-    // g > 0: separating, the closest approach is in the past.
-    const double limit = g0 > 0.0 ? -options_.max_tca_shift_s : options_.max_tca_shift_s;
-    if (!ode.advance_to_root_or(limit)) {
-      out.message =
-          "no closest approach within " + detail::format_value(options_.max_tca_shift_s) + " s of the CDM's TCA";
-      return out;
-    }
-    shift = ode.time();
-    y = ode.state();
-  }
+  if (!advance_to_closest_approach(options_, y, shift, out.message)) return out;
   out.found = true;
   out.tca_shift_s = shift;
   out.at_new_tca = conjunction_;
@@ -136,18 +148,7 @@ VerifiedEncounter BurnVerifier::evaluate(double t, const Vector3d& dv_rtn) const
   out.at_new_tca.object1.v_mps = y.segment<3>(3);
   out.at_new_tca.object2.r_m = y.segment<3>(6);
   out.at_new_tca.object2.v_mps = y.segment<3>(9);
-  const EncounterGeometry geo = encounter_geometry(out.at_new_tca);
-  out.miss_m = geo.miss_m;
-  out.miss_distance_m = geo.miss_distance_m;
-  const Pc2dResult pc = pc_2d(geo.miss_m, geo.covariance_m2, hbr_m_);
-  out.pc = pc.pc;
-  out.log_pc = pc.log_pc;
-  if (requirement_.kind == AvoidanceRequirement::Kind::min_miss) {
-    const double d = geo.miss_m.norm();
-    out.violation = d > 0.0 ? std::log(requirement_.min_miss_m / d) : std::numeric_limits<double>::infinity();
-  } else {
-    out.violation = pc.log_pc - std::log(requirement_.max_pc);
-  }
+  score_encounter(out, hbr_m_, requirement_);
   return out;
 }
 

@@ -50,4 +50,16 @@ struct DeviationResult {
 DeviationResult propagate_deviation(const ReferenceTrajectory& reference, double tau0_s, const Vector6d& d0,
                                     const DeviationOptions& options = {});
 
+/// The deviation at tau1_s of the trajectory whose deviation at tau0_s is d0 (seconds from the
+/// reference's zero time, both within its span; position [m], velocity [m/s], inertial), by
+/// integrating the full nonlinear difference d'' = g(r + d_r) - g(r) with CVODE on d itself,
+/// r the reference's C3 septic position (ReferenceTrajectory::smooth_position, 3e-6 m in LEO),
+/// under `gravity`. The integration of d alone keeps the reference's own along-track error out
+/// of d: propagating both states absolutely leaves each with the integrator's error (measured
+/// 0.4 m over 7 h at rtol 1e-12), which does not cancel. tau1_s == tau0_s returns d0. Used by
+/// BurnVerifier (before TCA, where propagate_deviation has not converged) and by
+/// ModelReturnPlanner (after TCA). Throws what CvodeIntegrator throws.
+Vector6d integrate_deviation(const ReferenceTrajectory& reference, const GravityModel& gravity, const Vector6d& d0,
+                             double tau0_s, double tau1_s, double relative_tolerance, double absolute_tolerance_m);
+
 }  // namespace cavoid
