@@ -9,9 +9,11 @@
 #include <sstream>
 #include <vector>
 
+#include "cavoid/astro/deviation_propagation.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
+#include "nlopt_from_origin.hpp"
 
 namespace cavoid {
 
@@ -87,29 +89,13 @@ double time_objective(unsigned, const double* z, double*, void* data) {
   return static_cast<const TimeRefinement*>(data)->total(z);
 }
 
-/// The deviation d = x - x_nominal advanced from tau_0 to tau_1 (seconds after TCA) with the full
-/// nonlinear difference d'' = g(r + d_r) - g(r), r the nominal's C3 septic position
-/// (ReferenceTrajectory::smooth_position), integrated by CVODE on d itself, as BurnVerifier does
-/// before TCA: propagating both states absolutely instead leaves each with the integrator's
-/// along-track error (measured 0.4 m over 7 h at rtol 1e-12), which does not cancel.
+/// The deviation d = x - x_nominal advanced from tau_0 to tau_1 (seconds after TCA) under the
+/// full nonlinear difference, by CVODE on d itself as BurnVerifier does before TCA
+/// (integrate_deviation, deviation_propagation.hpp).
 Vector6d advance_deviation(const ReferenceTrajectory& ref, const ModelReturnOptions& o, const Vector6d& d0,
                            double tau_0, double tau_1) {
-  if (tau_1 == tau_0) return d0;
-  const ReferenceTrajectory* r = &ref;
-  const GravityModel g = ref.gravity();
-  CvodeOptions co;
-  co.relative_tolerance = o.deviation_relative_tolerance;
-  co.absolute_tolerance = o.deviation_absolute_tolerance_m;
-  const Eigen::VectorXd y0 = d0;
-  CvodeIntegrator ode(
-      [r, g](double tau, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dy) {
-        const Vector3d p = r->smooth_position(tau);
-        dy.head<3>() = y.tail<3>();
-        dy.tail<3>() = gravity_acceleration(g, p + y.head<3>()) - gravity_acceleration(g, p);
-      },
-      y0, tau_0, co);
-  ode.advance_to(tau_1);
-  return ode.state();
+  return integrate_deviation(ref, ref.gravity(), d0, tau_0, tau_1, o.deviation_relative_tolerance,
+                             o.deviation_absolute_tolerance_m);
 }
 
 /// The object's state at tau from the nominal's and the deviation.
@@ -131,15 +117,7 @@ std::pair<double, double> refine_times(const TimeRefinement& ctx, const ReturnWi
   opt.set_initial_step(0.25);
   opt.set_xtol_abs(1e-9);
   opt.set_maxeval(400);
-  std::vector<double> z{0.0, 0.0};
-  const double start = ctx.total(z.data());
-  double f = start;
-  try {
-    opt.optimize(z, f);
-  } catch (const std::exception&) {  // roundoff_limited and friends: NLopt keeps its best point in z
-    f = ctx.total(z.data());
-  }
-  if (!(f <= start)) z = {0.0, 0.0};
+  const std::vector<double> z = detail::minimise_from_origin(opt, [&](const double* x) { return ctx.total(x); });
   return {ctx.t_1 + z[0] * ctx.h, ctx.t_2 + z[1] * ctx.h};
 }
 
@@ -166,26 +144,66 @@ ModelReturnPlanner::ModelReturnPlanner(const GravityModel& g, const KeplerState&
   for (int k = 0; k <= intervals_; ++k) reference_.interpolated_state(window_.start_after_tca_s + k * h, &phi_[k]);
 }
 
+namespace {
+
+/// Step 1: the grid pair (i < j) of least linear cost, {-1, -1} when every transfer is singular.
+std::pair<int, int> best_on_grid(const std::vector<Matrix6d>& phi, int intervals, const Vector6d& d) {
+  double best = infinity;
+  int best_i = -1, best_j = -1;
+  for (int i = 0; i < intervals; ++i)
+    for (int j = i + 1; j <= intervals; ++j) {
+      const double c = linear_return(phi[i], phi[j], d).cost;
+      if (c < best) best = c, best_i = i, best_j = j;
+    }
+  return {best_i, best_j};
+}
+
+/// Step 3: Newton on the nonlinear position error at t_2 (Jacobian Phi_rv(t_2, t_1)) from the
+/// linear return `lin`; fills out's manoeuvre (dv in each burn's own RTN frame), iterations and
+/// arrival error. Throws where the propagation fails.
+void newton_on_arrival(const ReferenceTrajectory& reference, const ModelReturnOptions& options, const Vector6d& d,
+                       double t_1, double t_2, const LinearReturn& lin, ModelReturn& out) {
+  const Vector6d d_1 = advance_deviation(reference, options, d, 0.0, t_1);
+  const Eigen::FullPivLU<Matrix3d> lu(lin.phi_rv);
+  Vector3d dv_1 = lin.dv_1;
+  Vector6d d_2;
+  for (;;) {
+    Vector6d after_1 = d_1;
+    after_1.tail<3>() += dv_1;
+    d_2 = advance_deviation(reference, options, after_1, t_1, t_2);
+    out.arrival_position_error_m = d_2.head<3>().norm();
+    if (out.arrival_position_error_m <= options.position_tolerance_m ||
+        out.newton_iterations >= options.max_newton_iterations)
+      break;
+    dv_1 -= lu.solve(Vector3d(d_2.head<3>()));
+    ++out.newton_iterations;
+  }
+  const Vector3d dv_2 = -d_2.tail<3>();
+  const KeplerState before_1 = with_deviation(reference, t_1, d_1);
+  const KeplerState before_2 = with_deviation(reference, t_2, d_2);
+  CwReturn& m = out.manoeuvre;
+  m.t_1_after_tca_s = t_1;
+  m.t_2_after_tca_s = t_2;
+  m.dv_1_mps = rtn_to_inertial(before_1.r_m, before_1.v_mps).transpose() * dv_1;
+  m.dv_2_mps = rtn_to_inertial(before_2.r_m, before_2.v_mps).transpose() * dv_2;
+  m.dv_total_mps = dv_1.norm() + dv_2.norm();
+}
+
+}  // namespace
+
 ModelReturn ModelReturnPlanner::plan(const KeplerState& manoeuvred) const {
   ModelReturn out;
   Vector6d d;
   d << manoeuvred.r_m - nominal_.r_m, manoeuvred.v_mps - nominal_.v_mps;
-  CwReturn& m = out.manoeuvre;
   if (d.squaredNorm() == 0.0) {
-    m = {window_.start_after_tca_s, window_.end_after_tca_s, Vector3d::Zero(), Vector3d::Zero(), 0.0};
+    out.manoeuvre = {window_.start_after_tca_s, window_.end_after_tca_s, Vector3d::Zero(), Vector3d::Zero(), 0.0};
     out.status = SolveStatus::ok;
     out.message = "no deviation from the nominal trajectory: no return burns";
     return out;
   }
   // 1. The linear cost on the (t_1, t_2) grid.
   const double h = window_.length_s() / intervals_;
-  double best = infinity;
-  int best_i = -1, best_j = -1;
-  for (int i = 0; i < intervals_; ++i)
-    for (int j = i + 1; j <= intervals_; ++j) {
-      const double c = linear_return(phi_[i], phi_[j], d).cost;
-      if (c < best) best = c, best_i = i, best_j = j;
-    }
+  const auto [best_i, best_j] = best_on_grid(phi_, intervals_, d);
   if (best_i < 0) {
     out.message = "no usable transfer on the return-time grid (every Phi_rv(t_2, t_1) singular)";
     return out;
@@ -199,31 +217,9 @@ ModelReturn ModelReturnPlanner::plan(const KeplerState& manoeuvred) const {
   reference_.interpolated_state(t_2, &phi_2);
   const LinearReturn lin = linear_return(phi_1, phi_2, d);
   out.linear_total_mps = lin.cost;
-  // 3. Newton on the nonlinear position error at t_2 (Jacobian Phi_rv(t_2, t_1)).
+  // 3. Newton on the nonlinear arrival.
   try {
-    const Vector6d d_1 = advance_deviation(reference_, options_, d, 0.0, t_1);
-    const Eigen::FullPivLU<Matrix3d> lu(lin.phi_rv);
-    Vector3d dv_1 = lin.dv_1;
-    Vector6d d_2;
-    for (;;) {
-      Vector6d after_1 = d_1;
-      after_1.tail<3>() += dv_1;
-      d_2 = advance_deviation(reference_, options_, after_1, t_1, t_2);
-      out.arrival_position_error_m = d_2.head<3>().norm();
-      if (out.arrival_position_error_m <= options_.position_tolerance_m ||
-          out.newton_iterations >= options_.max_newton_iterations)
-        break;
-      dv_1 -= lu.solve(Vector3d(d_2.head<3>()));
-      ++out.newton_iterations;
-    }
-    const Vector3d dv_2 = -d_2.tail<3>();
-    const KeplerState before_1 = with_deviation(reference_, t_1, d_1);
-    const KeplerState before_2 = with_deviation(reference_, t_2, d_2);
-    m.t_1_after_tca_s = t_1;
-    m.t_2_after_tca_s = t_2;
-    m.dv_1_mps = rtn_to_inertial(before_1.r_m, before_1.v_mps).transpose() * dv_1;
-    m.dv_2_mps = rtn_to_inertial(before_2.r_m, before_2.v_mps).transpose() * dv_2;
-    m.dv_total_mps = dv_1.norm() + dv_2.norm();
+    newton_on_arrival(reference_, options_, d, t_1, t_2, lin, out);
   } catch (const std::exception& e) {
     out.message = std::string("the nonlinear propagation of the return failed: ") + e.what();
     return out;

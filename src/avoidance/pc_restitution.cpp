@@ -18,6 +18,7 @@
 #include "cavoid/core/errors.hpp"
 #include "cavoid/numerics/burn_time_search.hpp"
 #include "cavoid/numerics/roots.hpp"
+#include "nlopt_from_origin.hpp"
 
 namespace cavoid {
 
@@ -184,15 +185,7 @@ RefinedBurn refine(JointRefinement ctx, const ReturnWindow& window, int max_eval
     opt.set_xtol_abs(1e-10);
     opt.set_ftol_rel(1e-15);
     opt.set_maxeval(max_evaluations);
-    std::vector<double> z{0.0, 0.0, 0.0, 0.0};
-    const double start = ctx.total(z.data());
-    double f = start;
-    try {
-      opt.optimize(z, f);
-    } catch (const std::exception&) {  // roundoff_limited and friends: NLopt keeps its best point in z
-      f = ctx.total(z.data());
-    }
-    if (!(f <= start)) z = {0.0, 0.0, 0.0, 0.0};
+    const std::vector<double> z = detail::minimise_from_origin(opt, [&](const double* x) { return ctx.total(x); });
     // On the neighbourhood's edge where that edge is not the window's: re-centre and go on.
     const auto at_edge = [&](double value, double lo, double hi) {
       return (lo == -w && value <= lo + edge_tolerance_steps) || (hi == w && value >= hi - edge_tolerance_steps);
@@ -325,44 +318,27 @@ std::vector<std::pair<double, int>> grid_minima(const JointGrid& g, int angles) 
   return minima;
 }
 
-}  // namespace
+struct RefinementOutcome {
+  int refined = 0;
+  bool best_on_edge = false;  ///< the chosen refinement still on its neighbourhood's edge
+};
 
-PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, double t_before_tca_s,
-                                        const ReturnWindow& window, const PcRestitutionOptions& options) {
-  check_inputs(t_before_tca_s, window);
-  options.validate();
-  const double t = t_before_tca_s;
-  const AvoidanceProblem& problem = planner.problem();
+/// Refines the best grid minima (at most options.refinements); each refined burn is re-checked
+/// and finished with its full return, and replaces `best` when its total is lower.
+RefinementOutcome refine_grid_minima(const AvoidanceProblem& problem, const SetBoundary& boundary,
+                                     const BurnGeometry& geometry, const Vector2d& m0, double t,
+                                     const BoundaryCircle& circle, const JointGrid& grid,
+                                     const std::vector<std::pair<double, int>>& minima, const ReturnWindow& window,
+                                     const PcRestitutionOptions& options, PcRestitutionPlan& best) {
   const CircularOrbit& orbit = problem.reference_orbit();
   const double n = orbit.mean_motion_radps();
   const auto& search = options.return_search;
-
-  PcRestitutionPlan best = plan_pc_avoidance_then_return(planner, t, window, search);
-  if (best.burn.status == AvoidanceStatus::not_needed || best.status == SolveStatus::failed) return best;
-  const BurnGeometry geometry(problem.miss_from_impulse(t));
-  if (geometry.rank_one) {
-    best.status = worse_status(best.status, PlanStatus::uncertified);
-    best.message =
-        "rank-1 miss map at this burn time (a whole number of orbits): joint search not done, the "
-        "minimum-|dv| burn and its return; " +
-        best.message;
-    return best;
-  }
-  const double j_0 = best.dv_total_mps;
-  const Vector2d m0 = problem.miss_before_m();
-  const SetBoundary boundary(problem);
-  const BoundaryCircle circle = boundary_circle(boundary, geometry, m0, j_0, options.boundary_angles);
   const double dalpha = 2.0 * constants::pi / circle.angles;
-  const JointGrid grid = joint_grid(circle, geometry, m0, n, t, j_0, best.burn.dv_norm_mps, orbit, window, options);
-  const std::vector<std::pair<double, int>> minima = grid_minima(grid, circle.angles);
-
-  // Refine the best grid minima; each refined burn is re-checked and finished with its full return.
   const int intervals = return_grid_intervals(orbit, window, search);
   const double h = window.length_s() / intervals;
   const int nulls = grid.nulls;
-  bool best_on_edge = false;
-  int refined = 0;
-  for (std::size_t c = 0; c < minima.size() && c < static_cast<std::size_t>(options.refinements); ++c, ++refined) {
+  RefinementOutcome out;
+  for (std::size_t c = 0; c < minima.size() && c < static_cast<std::size_t>(options.refinements); ++c, ++out.refined) {
     const int k = minima[c].second / nulls, l = minima[c].second % nulls;
     const auto [t_1, t_2] = grid.times[static_cast<std::size_t>(minima[c].second)];
     const JointRefinement ctx{&boundary,
@@ -386,21 +362,63 @@ PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, do
     PcRestitutionPlan plan = with_return(problem, burn, window, search);
     if (plan.status != SolveStatus::failed && plan.dv_total_mps < best.dv_total_mps) {
       best = std::move(plan);
-      best_on_edge = r.on_edge;
+      out.best_on_edge = r.on_edge;
     }
   }
+  return out;
+}
+
+/// The joint search's resolution and counts on `best`, and its message in front of the plan's.
+void describe_joint_search(PcRestitutionPlan& best, const JointGrid& grid, double dalpha, std::size_t minima,
+                           const RefinementOutcome& r) {
   best.grid_candidates = grid.candidates;
   best.alpha_step_rad = dalpha;
   best.zeta_step_mps = grid.dzeta;
   std::ostringstream why;
-  why << "joint search: " << grid.candidates << " boundary candidates (angles of " << dalpha << " rad x " << nulls
-      << " null offsets of " << grid.dzeta << " m/s), " << minima.size() << " grid minima, " << refined << " refined";
-  if (best_on_edge) {
+  why << "joint search: " << grid.candidates << " boundary candidates (angles of " << dalpha << " rad x " << grid.nulls
+      << " null offsets of " << grid.dzeta << " m/s), " << minima << " grid minima, " << r.refined << " refined";
+  if (r.best_on_edge) {
     best.status = worse_status(best.status, PlanStatus::uncertified);
     why << "; the chosen refinement is still on its neighbourhood's edge after " << max_recentrings
         << " re-centrings: raise boundary_angles or null_points";
   }
   best.message = why.str() + "; " + best.message;
+}
+
+}  // namespace
+
+PcRestitutionPlan plan_pc_minimum_total(const ExactAvoidancePlanner& planner, double t_before_tca_s,
+                                        const ReturnWindow& window, const PcRestitutionOptions& options) {
+  check_inputs(t_before_tca_s, window);
+  options.validate();
+  const double t = t_before_tca_s;
+  const AvoidanceProblem& problem = planner.problem();
+  const CircularOrbit& orbit = problem.reference_orbit();
+  const double n = orbit.mean_motion_radps();
+
+  PcRestitutionPlan best = plan_pc_avoidance_then_return(planner, t, window, options.return_search);
+  if (best.burn.status == AvoidanceStatus::not_needed || best.status == SolveStatus::failed) return best;
+  const BurnGeometry geometry(problem.miss_from_impulse(t));
+  if (geometry.rank_one) {
+    best.status = worse_status(best.status, PlanStatus::uncertified);
+    best.message =
+        "rank-1 miss map at this burn time (a whole number of orbits): joint search not done, the "
+        "minimum-|dv| burn and its return; " +
+        best.message;
+    return best;
+  }
+  // The grid stage: boundary points, the alpha x zeta grid of totals and its local minima.
+  const double j_0 = best.dv_total_mps;
+  const Vector2d m0 = problem.miss_before_m();
+  const SetBoundary boundary(problem);
+  const BoundaryCircle circle = boundary_circle(boundary, geometry, m0, j_0, options.boundary_angles);
+  const double dalpha = 2.0 * constants::pi / circle.angles;
+  const JointGrid grid = joint_grid(circle, geometry, m0, n, t, j_0, best.burn.dv_norm_mps, orbit, window, options);
+  const std::vector<std::pair<double, int>> minima = grid_minima(grid, circle.angles);
+  // The refinement stage.
+  const RefinementOutcome r =
+      refine_grid_minima(problem, boundary, geometry, m0, t, circle, grid, minima, window, options, best);
+  describe_joint_search(best, grid, dalpha, minima.size(), r);
   return best;
 }
 
