@@ -2,8 +2,11 @@
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <utility>
 
 #include "cavoid/core/errors.hpp"
 
@@ -71,6 +74,48 @@ FixedAxisPlanner::FixedAxisPlanner(std::shared_ptr<const AvoidanceProblem> probl
     detail::throw_invalid("FixedAxisOptions::max_doublings", options_.max_doublings, "must be in 1..1000");
 }
 
+namespace {
+
+/// The ends s_plus > 0 > s_minus of {s : v(m0 + s a) > 0} along the axis (a = A axis, the miss
+/// per m/s along it), bracketed from the encounter's length scale [m] (the miss, the
+/// covariance's size and the HBR) over |a|: the s that moves the miss by that much.
+std::pair<RootResult, RootResult> violating_interval_ends(const AvoidanceProblem& p, const Vector2d& m0,
+                                                          const Vector2d& a, double v0,
+                                                          const FixedAxisOptions& options) {
+  const Matrix2d& cov = p.geometry().covariance_m2;
+  const double scale_m = std::max({m0.norm(), std::sqrt(std::abs(cov.trace())), 1.0});
+  const double s0 = scale_m / a.norm();
+  const auto g = [&](double s) { return p.violation(m0 + s * a); };
+  const RootResult plus = detail::line_boundary(g, v0, +1, s0, options.root, options.max_doublings);
+  const RootResult minus = detail::line_boundary(g, v0, -1, s0, options.root, options.max_doublings);
+  return {plus, minus};
+}
+
+/// The burn at the nearer converged end: dv, miss, Pc, violation, status and message. Exact
+/// when both ends were found (the nearer is the minimum); with one only, the other side was not
+/// bracketed within 2^max_doublings of the scale: the minimum if that side's end is farther,
+/// which is all that can be said (uncertified).
+void burn_at_nearer_end(FixedAxisBurn& out, const AvoidanceProblem& p, const Vector3d& axis, const Vector2d& m0,
+                        const Vector2d& a, const RootResult& plus, const RootResult& minus) {
+  const bool take_plus = plus.converged() && (!minus.converged() || plus.x <= -minus.x);
+  out.s_mps = take_plus ? plus.x : minus.x;
+  out.dv_rtn_mps = (out.s_mps * axis).array() + 0.0;  // + 0: no -0 components in the output
+  out.dv_norm_mps = std::abs(out.s_mps);
+  out.miss_after_m = m0 + out.s_mps * a;
+  const Pc2dResult pc = p.pc(out.miss_after_m);
+  out.pc_after = pc.pc;
+  out.log_pc_after = pc.log_pc;
+  out.violation_after = p.violation(out.miss_after_m);
+  out.status = plus.converged() && minus.converged() ? PlanStatus::ok : PlanStatus::uncertified;
+  std::ostringstream msg;
+  msg << "fixed axis: the nearer end of the violating interval (" << format_shortest(out.s_minus_mps) << ", "
+      << format_shortest(out.s_plus_mps) << ") m/s along the axis";
+  if (out.status != PlanStatus::ok) msg << "; one end was not bracketed";
+  out.message = msg.str();
+}
+
+}  // namespace
+
 FixedAxisBurn FixedAxisPlanner::plan_at(double t) const {
   const AvoidanceProblem& p = *problem_;
   const Matrix23d a_full = p.miss_from_impulse(t);  // validates t
@@ -93,14 +138,7 @@ FixedAxisBurn FixedAxisPlanner::plan_at(double t) const {
           "(the axis is in the null space of the linear map)";
       return out;
     }
-    // The encounter's length scale [m]: the miss, the covariance's size and the HBR; over |a|
-    // it is the s that moves the miss by that much, the start of the bracketing.
-    const Matrix2d& cov = p.geometry().covariance_m2;
-    const double scale_m = std::max({m0.norm(), std::sqrt(std::abs(cov.trace())), 1.0});
-    const double s0 = scale_m / a.norm();
-    const auto g = [&](double s) { return p.violation(m0 + s * a); };
-    const RootResult plus = detail::line_boundary(g, v0, +1, s0, options_.root, options_.max_doublings);
-    const RootResult minus = detail::line_boundary(g, v0, -1, s0, options_.root, options_.max_doublings);
+    const auto [plus, minus] = violating_interval_ends(p, m0, a, v0, options_);
     out.s_plus_mps = plus.converged() ? plus.x : std::numeric_limits<double>::quiet_NaN();
     out.s_minus_mps = minus.converged() ? minus.x : std::numeric_limits<double>::quiet_NaN();
     if (!plus.converged() && !minus.converged()) {
@@ -109,24 +147,7 @@ FixedAxisBurn FixedAxisPlanner::plan_at(double t) const {
                     root_status_name(plus.status) + ", " + root_status_name(minus.status) + ")";
       return out;
     }
-    const bool take_plus = plus.converged() && (!minus.converged() || plus.x <= -minus.x);
-    out.s_mps = take_plus ? plus.x : minus.x;
-    out.dv_rtn_mps = (out.s_mps * axis_).array() + 0.0;  // + 0: no -0 components in the output
-    out.dv_norm_mps = std::abs(out.s_mps);
-    out.miss_after_m = m0 + out.s_mps * a;
-    const Pc2dResult pc = p.pc(out.miss_after_m);
-    out.pc_after = pc.pc;
-    out.log_pc_after = pc.log_pc;
-    out.violation_after = p.violation(out.miss_after_m);
-    // Exact when both ends were found (the nearer is the minimum); with one only, the other
-    // side was not bracketed within 2^max_doublings of the scale: the minimum if that side's
-    // end is farther, which is all that can be said.
-    out.status = plus.converged() && minus.converged() ? PlanStatus::ok : PlanStatus::uncertified;
-    std::ostringstream msg;
-    msg << "fixed axis: the nearer end of the violating interval (" << format_shortest(out.s_minus_mps) << ", "
-        << format_shortest(out.s_plus_mps) << ") m/s along the axis";
-    if (out.status != PlanStatus::ok) msg << "; one end was not bracketed";
-    out.message = msg.str();
+    burn_at_nearer_end(out, p, axis_, m0, a, plus, minus);
   } catch (const convergence_error& e) {
     out = FixedAxisBurn{};
     out.t_before_tca_s = t;
