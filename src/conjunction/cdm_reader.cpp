@@ -90,87 +90,110 @@ std::string byte_hex(unsigned char c) {
 
 // ---- KVN -----------------------------------------------------------------------------
 
+/// The line endings seen so far (LF, CRLF, CR): mixed ones are accepted with a warning.
+struct LineEndings {
+  bool lf = false, crlf = false, cr = false;
+  int kinds() const { return int(lf) + int(crlf) + int(cr); }
+};
+
+/// The line starting at pos (without its ending); pos moves past the ending (LF, CRLF or CR).
+std::string_view next_line(std::string_view text, std::size_t& pos, LineEndings& seen) {
+  std::size_t end = pos;
+  while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+  const std::string_view raw = text.substr(pos, end - pos);
+  if (end < text.size()) {
+    if (text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') {
+      seen.crlf = true;
+      pos = end + 2;
+    } else {
+      (text[end] == '\r' ? seen.cr : seen.lf) = true;
+      pos = end + 1;
+    }
+  } else {
+    pos = end;
+  }
+  return raw;
+}
+
+/// Control bytes (other than tab) make the text not a KVN CDM. Non-ASCII bytes are judged by
+/// the builder, which knows the keyword's kind: a warning in free text, an error in a number,
+/// date, keyword or unit.
+void check_kvn_bytes(std::string_view line, int line_no, bool is_comment, Reporter& rep) {
+  for (unsigned char c : line) {
+    if ((c < 0x20 && c != '\t') || c == 0x7F) {
+      // Name the keyword if the line starts with one.
+      std::string_view key = is_comment ? std::string_view("COMMENT") : trim(line.substr(0, line.find('=')));
+      if (key.size() > 64 || !std::all_of(key.begin(), key.end(), [](char k) {
+            return std::isupper(static_cast<unsigned char>(k)) || std::isdigit(static_cast<unsigned char>(k)) ||
+                   k == '_';
+          })) {
+        key = "";
+      }
+      rep.fail(line_no, key, "binary data (byte " + byte_hex(c) + "): not a KVN CDM");
+    }
+  }
+}
+
+/// A COMMENT line's token: the text after the keyword (an '=' kept, with a warning).
+Token kvn_comment(std::string_view line, int line_no, Reporter& rep) {
+  Token tok;
+  tok.line = line_no;
+  tok.comment = true;
+  std::string_view rest = trim(line.substr(7));
+  if (!rest.empty() && rest[0] == '=') {
+    rep.warn(line_no, "COMMENT",
+             "written as 'COMMENT = text' (the standard has 'COMMENT text'); the text is kept with its '='");
+  }
+  tok.value = std::string(rest);
+  return tok;
+}
+
+/// A `KEYWORD = value [unit]` line's token.
+Token kvn_entry(std::string_view line, int line_no, Reporter& rep) {
+  Token tok;
+  tok.line = line_no;
+  const std::size_t eq = line.find('=');
+  if (eq == std::string_view::npos) {
+    const std::string_view word = line.substr(0, std::min(line.find_first_of(" \t"), line.size()));
+    rep.fail(line_no, word.substr(0, 64), "no '=' on this line (expected KEYWORD = value [unit])");
+  }
+  const std::string_view key = trim(line.substr(0, eq));
+  if (key.empty()) rep.fail(line_no, "", "a line starts with '=' (no keyword)");
+  tok.key = std::string(key);
+  std::string_view rest = trim(line.substr(eq + 1));
+  if (!rest.empty() && rest.back() == ']') {
+    const std::size_t open = rest.rfind('[');
+    if (open == std::string_view::npos) rep.fail(line_no, key, "']' without '[' around the unit");
+    tok.unit = std::string(trim(rest.substr(open + 1, rest.size() - open - 2)));
+    tok.has_unit = true;
+    const std::string_view before = rest.substr(0, open);
+    if (!before.empty() && before.back() != ' ' && before.back() != '\t') {
+      rep.warn(line_no, key, "no blank between the value and its [unit]");
+    }
+    rest = trim(before);
+  } else if (rest.find('[') != std::string_view::npos) {
+    rep.fail(line_no, key, "'[' without a closing ']' (truncated unit?)");
+  }
+  tok.value = std::string(rest);
+  return tok;
+}
+
 std::vector<Token> tokenize_kvn(std::string_view text, Reporter& rep) {
   std::vector<Token> tokens;
-  // Split into lines on LF, CRLF or CR; note mixed endings.
   int line_no = 0;
   std::size_t pos = 0;
-  bool seen_lf = false, seen_crlf = false, seen_cr = false;
+  LineEndings endings;
   while (pos < text.size()) {
-    std::size_t end = pos;
-    while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
-    std::string_view raw = text.substr(pos, end - pos);
+    const std::string_view raw = next_line(text, pos, endings);
     ++line_no;
-    if (end < text.size()) {
-      if (text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') {
-        seen_crlf = true;
-        pos = end + 2;
-      } else {
-        (text[end] == '\r' ? seen_cr : seen_lf) = true;
-        pos = end + 1;
-      }
-    } else {
-      pos = end;
-    }
     const std::string_view line = trim(raw);
     if (line.empty()) continue;
     const bool is_comment = line.size() >= 7 && line.substr(0, 7) == "COMMENT" &&
                             (line.size() == 7 || line[7] == ' ' || line[7] == '\t' || line[7] == '=');
-    for (unsigned char c : line) {
-      // Non-ASCII bytes are judged by the builder, which knows the keyword's kind: a warning
-      // in free text, an error in a number, date, keyword or unit.
-      if ((c < 0x20 && c != '\t') || c == 0x7F) {
-        // Name the keyword if the line starts with one.
-        std::string_view key = is_comment ? std::string_view("COMMENT") : trim(line.substr(0, line.find('=')));
-        if (key.size() > 64 || !std::all_of(key.begin(), key.end(), [](char k) {
-              return std::isupper(static_cast<unsigned char>(k)) || std::isdigit(static_cast<unsigned char>(k)) ||
-                     k == '_';
-            })) {
-          key = "";
-        }
-        rep.fail(line_no, key, "binary data (byte " + byte_hex(c) + "): not a KVN CDM");
-      }
-    }
-    Token tok;
-    tok.line = line_no;
-    if (is_comment) {
-      tok.comment = true;
-      std::string_view rest = trim(line.substr(7));
-      if (!rest.empty() && rest[0] == '=') {
-        rep.warn(line_no, "COMMENT",
-                 "written as 'COMMENT = text' (the standard has 'COMMENT text'); the text is kept with its '='");
-      }
-      tok.value = std::string(rest);
-      tokens.push_back(std::move(tok));
-      continue;
-    }
-    const std::size_t eq = line.find('=');
-    if (eq == std::string_view::npos) {
-      const std::string_view word = line.substr(0, std::min(line.find_first_of(" \t"), line.size()));
-      rep.fail(line_no, word.substr(0, 64), "no '=' on this line (expected KEYWORD = value [unit])");
-    }
-    const std::string_view key = trim(line.substr(0, eq));
-    if (key.empty()) rep.fail(line_no, "", "a line starts with '=' (no keyword)");
-    tok.key = std::string(key);
-    std::string_view rest = trim(line.substr(eq + 1));
-    if (!rest.empty() && rest.back() == ']') {
-      const std::size_t open = rest.rfind('[');
-      if (open == std::string_view::npos) rep.fail(line_no, key, "']' without '[' around the unit");
-      tok.unit = std::string(trim(rest.substr(open + 1, rest.size() - open - 2)));
-      tok.has_unit = true;
-      const std::string_view before = rest.substr(0, open);
-      if (!before.empty() && before.back() != ' ' && before.back() != '\t') {
-        rep.warn(line_no, key, "no blank between the value and its [unit]");
-      }
-      rest = trim(before);
-    } else if (rest.find('[') != std::string_view::npos) {
-      rep.fail(line_no, key, "'[' without a closing ']' (truncated unit?)");
-    }
-    tok.value = std::string(rest);
-    tokens.push_back(std::move(tok));
+    check_kvn_bytes(line, line_no, is_comment, rep);
+    tokens.push_back(is_comment ? kvn_comment(line, line_no, rep) : kvn_entry(line, line_no, rep));
   }
-  const int endings = int(seen_lf) + int(seen_crlf) + int(seen_cr);
-  if (endings > 1) rep.warn(1, "", "mixed line endings (LF, CRLF, CR): each accepted");
+  if (endings.kinds() > 1) rep.warn(1, "", "mixed line endings (LF, CRLF, CR): each accepted");
   return tokens;
 }
 
@@ -265,6 +288,56 @@ std::string_view local_name(const char* name) {
   return colon == std::string_view::npos ? n : n.substr(colon + 1);
 }
 
+/// A container (an element with element children, or one of the CDM's container names) is
+/// walked into; anything else is a leaf holding a value.
+bool is_container(const pugi::xml_node& element, std::string_view name) {
+  bool has_elements = false;
+  for (pugi::xml_node g = element.first_child(); g; g = g.next_sibling()) {
+    if (g.type() == pugi::node_element) has_elements = true;
+  }
+  static constexpr std::array<std::string_view, 15> containers = {"header",
+                                                                  "body",
+                                                                  "relativeMetadataData",
+                                                                  "relativeStateVector",
+                                                                  "segment",
+                                                                  "metadata",
+                                                                  "data",
+                                                                  "odParameters",
+                                                                  "additionalParameters",
+                                                                  "stateVector",
+                                                                  "covarianceMatrix",
+                                                                  "xyzCovarianceMatrix",
+                                                                  "sig3EigVec3CovarianceMatrix",
+                                                                  "additionalCovarianceMetadata",
+                                                                  "userDefinedParameters"};
+  return has_elements || std::find(containers.begin(), containers.end(), name) != containers.end();
+}
+
+/// The token of a leaf element: a COMMENT, or a keyword with its value and units attribute.
+Token xml_leaf(const pugi::xml_node& element, std::string_view name, int line, Reporter& rep) {
+  Token tok;
+  tok.line = line;
+  const std::string whole = element_text(element);
+  const std::string value(trim_space(whole));
+  for (unsigned char c : value) {
+    if ((c < 0x20 && c != '\t') || c == 0x7F) {
+      rep.fail(line, name, "control character " + byte_hex(c) + " in the value");
+    }
+  }
+  if (name == "COMMENT") {
+    tok.comment = true;
+    tok.value = value;
+  } else {
+    tok.key = std::string(name);
+    tok.value = value;
+    if (const pugi::xml_attribute units = element.attribute("units")) {
+      tok.unit = std::string(trim_space(units.value()));
+      tok.has_unit = true;
+    }
+  }
+  return tok;
+}
+
 void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep, std::vector<Token>& tokens,
               int depth) {
   if (depth > 16) rep.fail(lines.line_of(node.offset_debug()), "", "XML nested too deep for a CDM");
@@ -281,67 +354,18 @@ void walk_xml(const pugi::xml_node& node, const LineIndex& lines, Reporter& rep,
     const int line = lines.line_of(child.offset_debug());
     const std::string_view name = local_name(child.name());
     check_unique_attributes(child, lines, rep);
-    bool has_elements = false;
-    for (pugi::xml_node g = child.first_child(); g; g = g.next_sibling()) {
-      if (g.type() == pugi::node_element) has_elements = true;
-    }
-    static constexpr std::array<std::string_view, 15> containers = {"header",
-                                                                    "body",
-                                                                    "relativeMetadataData",
-                                                                    "relativeStateVector",
-                                                                    "segment",
-                                                                    "metadata",
-                                                                    "data",
-                                                                    "odParameters",
-                                                                    "additionalParameters",
-                                                                    "stateVector",
-                                                                    "covarianceMatrix",
-                                                                    "xyzCovarianceMatrix",
-                                                                    "sig3EigVec3CovarianceMatrix",
-                                                                    "additionalCovarianceMetadata",
-                                                                    "userDefinedParameters"};
-    if (has_elements || std::find(containers.begin(), containers.end(), name) != containers.end()) {
+    if (is_container(child, name)) {
       walk_xml(child, lines, rep, tokens, depth + 1);
       continue;
     }
-    Token tok;
-    tok.line = line;
-    const std::string whole = element_text(child);
-    const std::string value(trim_space(whole));
-    for (unsigned char c : value) {
-      if ((c < 0x20 && c != '\t') || c == 0x7F) {
-        rep.fail(line, name, "control character " + byte_hex(c) + " in the value");
-      }
-    }
-    if (name == "COMMENT") {
-      tok.comment = true;
-      tok.value = value;
-    } else {
-      tok.key = std::string(name);
-      tok.value = value;
-      if (const pugi::xml_attribute units = child.attribute("units")) {
-        tok.unit = std::string(trim_space(units.value()));
-        tok.has_unit = true;
-      }
-    }
-    tokens.push_back(std::move(tok));
+    tokens.push_back(xml_leaf(child, name, line, rep));
   }
 }
 
-std::vector<Token> tokenize_xml(std::string_view text, Reporter& rep) {
-  const LineIndex lines(text);
-  check_character_references(text, lines, rep);
-  pugi::xml_document doc;
-  // parse_default keeps PCDATA and CDATA (concatenated by element_text); comments and
-  // processing instructions are dropped. parse_fragment keeps text at the document level
-  // (otherwise silently dropped) so that the check below sees it; it also lets several or no
-  // root elements through, which the check below refuses.
-  const pugi::xml_parse_result parsed =
-      doc.load_buffer(text.data(), text.size(),
-                      pugi::parse_default | pugi::parse_declaration | pugi::parse_doctype | pugi::parse_fragment);
-  if (!parsed) rep.fail(lines.line_of(parsed.offset), "", std::string("not well-formed XML: ") + parsed.description());
-  // Well-formed: exactly one root element, and nothing but a declaration, a DOCTYPE,
-  // comments, processing instructions and white space around it (XML 1.0, 2.1 "document").
+/// The document's one root element; refuses a second one and text outside it (XML 1.0, 2.1
+/// "document": nothing but a declaration, a DOCTYPE, comments, processing instructions and
+/// white space around it). Null when there is none.
+pugi::xml_node single_root(const pugi::xml_document& doc, const LineIndex& lines, Reporter& rep) {
   pugi::xml_node root;
   for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
     if (c.type() == pugi::node_element) {
@@ -356,24 +380,43 @@ std::vector<Token> tokenize_xml(std::string_view text, Reporter& rep) {
                  std::string(root ? "content after" : "content before") + " the root element: not well-formed XML");
     }
   }
-  if (root) check_unique_attributes(root, lines, rep);
-  if (root && local_name(root.name()) == "ndm") {
-    // One message per file, as in KVN (where a second CCSDS_CDM_VERS is a repeated keyword):
-    // an <ndm> holding several <cdm> is refused with their count, not read in part.
-    pugi::xml_node cdm;
-    int count = 0;
-    for (pugi::xml_node c = root.first_child(); c; c = c.next_sibling()) {
-      if (c.type() == pugi::node_element && local_name(c.name()) == "cdm") {
-        ++count;
-        if (!cdm) cdm = c;
-      }
+  return root;
+}
+
+/// The <cdm> inside an <ndm> root. One message per file, as in KVN (where a second
+/// CCSDS_CDM_VERS is a repeated keyword): an <ndm> holding several <cdm> is refused with their
+/// count, not read in part.
+pugi::xml_node cdm_in_ndm(const pugi::xml_node& ndm, const LineIndex& lines, Reporter& rep) {
+  pugi::xml_node cdm;
+  int count = 0;
+  for (pugi::xml_node c = ndm.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_element && local_name(c.name()) == "cdm") {
+      ++count;
+      if (!cdm) cdm = c;
     }
-    if (count > 1)
-      rep.fail(lines.line_of(root.offset_debug()), "ndm",
-               "holds " + std::to_string(count) +
-                   " <cdm> messages: cavoid reads one CDM per file (KVN and XML); split them into files");
-    root = cdm;
   }
+  if (count > 1)
+    rep.fail(lines.line_of(ndm.offset_debug()), "ndm",
+             "holds " + std::to_string(count) +
+                 " <cdm> messages: cavoid reads one CDM per file (KVN and XML); split them into files");
+  return cdm;
+}
+
+std::vector<Token> tokenize_xml(std::string_view text, Reporter& rep) {
+  const LineIndex lines(text);
+  check_character_references(text, lines, rep);
+  pugi::xml_document doc;
+  // parse_default keeps PCDATA and CDATA (concatenated by element_text); comments and
+  // processing instructions are dropped. parse_fragment keeps text at the document level
+  // (otherwise silently dropped) so that single_root sees it; it also lets several or no
+  // root elements through, which single_root refuses.
+  const pugi::xml_parse_result parsed =
+      doc.load_buffer(text.data(), text.size(),
+                      pugi::parse_default | pugi::parse_declaration | pugi::parse_doctype | pugi::parse_fragment);
+  if (!parsed) rep.fail(lines.line_of(parsed.offset), "", std::string("not well-formed XML: ") + parsed.description());
+  pugi::xml_node root = single_root(doc, lines, rep);
+  if (root) check_unique_attributes(root, lines, rep);
+  if (root && local_name(root.name()) == "ndm") root = cdm_in_ndm(root, lines, rep);
   if (!root || local_name(root.name()) != "cdm") {
     rep.fail(lines.line_of(root ? root.offset_debug() : 0), root ? local_name(root.name()).substr(0, 64) : "",
              "the XML root is not <cdm> (CCSDS NDM/XML CDM)");
@@ -667,22 +710,9 @@ class Builder {
   }
 
   void store(const Token& t, const KeywordSpec& spec, CdmBlock& block) {
-    const std::string& k = t.key;
     switch (spec.block) {
       case Block::header:
-        if (k == "CCSDS_CDM_VERS") {
-          set_version(t);
-        } else if (k == "CREATION_DATE") {
-          cdm_.creation_date = t.value;
-        } else if (k == "ORIGINATOR") {
-          cdm_.originator = t.value;
-        } else if (k == "MESSAGE_FOR") {
-          cdm_.message_for = t.value;
-        } else if (k == "MESSAGE_ID") {
-          cdm_.message_id = t.value;
-        } else {
-          block.entries.push_back(entry(t));
-        }
+        store_header(t, block);
         return;
       case Block::relative:
         store_relative(t, block);
@@ -691,41 +721,68 @@ class Builder {
         store_metadata(t, block);
         return;
       case Block::additional_parameters:
-        if (k == "HBR") {
-          const double hbr = number(t);
-          if (hbr < 0.0) rep_.fail(t.line, k, "negative hard-body radius " + t.value);
-          object().hbr_m = hbr;
-        } else {
-          block.entries.push_back(entry(t));
-        }
+        store_additional_parameter(t, block);
         return;
-      case Block::state_vector: {
-        const auto it = std::find(state_keys.begin(), state_keys.end(), k);
-        const auto i = static_cast<int>(it - state_keys.begin());
-        const double x = number(t);
-        if (i < 3) {
-          object().position_km[i] = x;
-        } else {
-          object().velocity_kmps[i - 3] = x;
-        }
-        progress_[current_object_].state_line[i] = t.line;
+      case Block::state_vector:
+        store_state(t);
         return;
-      }
-      case Block::covariance: {
-        int row = 0, col = 0;
-        cdm_detail::parse_covariance_key(k, row, col);
-        const double c = number(t);
-        if (row == col && c < 0.0) rep_.fail(t.line, k, "negative variance " + t.value);
-        object().covariance(row, col) = c;
-        object().covariance(col, row) = c;
-        progress_[current_object_].cov_line[row][col] = t.line;
+      case Block::covariance:
+        store_covariance(t);
         return;
-      }
       case Block::od_parameters:
       case Block::covariance_extra:
         block.entries.push_back(entry(t));
         return;
     }
+  }
+
+  void store_header(const Token& t, CdmBlock& block) {
+    const std::string& k = t.key;
+    if (k == "CCSDS_CDM_VERS") {
+      set_version(t);
+    } else if (k == "CREATION_DATE") {
+      cdm_.creation_date = t.value;
+    } else if (k == "ORIGINATOR") {
+      cdm_.originator = t.value;
+    } else if (k == "MESSAGE_FOR") {
+      cdm_.message_for = t.value;
+    } else if (k == "MESSAGE_ID") {
+      cdm_.message_id = t.value;
+    } else {
+      block.entries.push_back(entry(t));
+    }
+  }
+
+  void store_additional_parameter(const Token& t, CdmBlock& block) {
+    if (t.key == "HBR") {
+      const double hbr = number(t);
+      if (hbr < 0.0) rep_.fail(t.line, t.key, "negative hard-body radius " + t.value);
+      object().hbr_m = hbr;
+    } else {
+      block.entries.push_back(entry(t));
+    }
+  }
+
+  void store_state(const Token& t) {
+    const auto it = std::find(state_keys.begin(), state_keys.end(), t.key);
+    const auto i = static_cast<int>(it - state_keys.begin());
+    const double x = number(t);
+    if (i < 3) {
+      object().position_km[i] = x;
+    } else {
+      object().velocity_kmps[i - 3] = x;
+    }
+    progress_[current_object_].state_line[i] = t.line;
+  }
+
+  void store_covariance(const Token& t) {
+    int row = 0, col = 0;
+    cdm_detail::parse_covariance_key(t.key, row, col);
+    const double c = number(t);
+    if (row == col && c < 0.0) rep_.fail(t.line, t.key, "negative variance " + t.value);
+    object().covariance(row, col) = c;
+    object().covariance(col, row) = c;
+    progress_[current_object_].cov_line[row][col] = t.line;
   }
 
   static CdmEntry entry(const Token& t) { return CdmEntry{t.key, t.value, t.unit, t.line}; }
