@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -90,11 +91,8 @@ ConjunctionObject convert(const Cdm& cdm, const CdmObject& o, FrameKind kind, cd
   return out;
 }
 
-}  // namespace
-
-Conjunction conjunction_from_cdm(const Cdm& cdm) {
-  cdm_detail::Reporter rep(cdm.source);
-  // The states are geocentric: cavoid's frames and mu are the Earth's (CDM 2.0 ORBIT_CENTER).
+/// The states are geocentric: cavoid's frames and mu are the Earth's (CDM 2.0 ORBIT_CENTER).
+void check_orbit_centres(const Cdm& cdm, cdm_detail::Reporter& rep) {
   for (const CdmObject* o : {&cdm.object1, &cdm.object2}) {
     if (const CdmEntry* centre = o->metadata.find("ORBIT_CENTER");
         centre && !cdm_detail::iequal(centre->value, "EARTH"))
@@ -102,6 +100,53 @@ Conjunction conjunction_from_cdm(const Cdm& cdm) {
           centre->line, "ORBIT_CENTER",
           "'" + centre->value.substr(0, 40) + "' (" + o->object + "): cavoid reads geocentric states only (EARTH)");
   }
+}
+
+/// The message's RELATIVE_POSITION/VELOCITY_R/T/N (object 2 relative to object 1, in object
+/// 1's RTN, `to_rtn`) against the states' `inertial` difference: a warning beyond abs + 1e-3
+/// relative, naming the opposite sign when that is what it is.
+void check_relative_rtn(const Cdm& cdm, const Matrix3d& to_rtn, const std::optional<Vector3d>& given,
+                        const Vector3d& inertial, double abs, double rel, const char* key, const char* unit,
+                        cdm_detail::Reporter& rep) {
+  if (!given) return;
+  const Vector3d computed = to_rtn * inertial;
+  const double tol = abs + rel * computed.norm();
+  if ((*given - computed).norm() <= tol) return;
+  std::string what = "(" + fmt((*given)[0]) + ", " + fmt((*given)[1]) + ", " + fmt((*given)[2]) + ") " + unit +
+                     ", but the states give (" + fmt(computed[0]) + ", " + fmt(computed[1]) + ", " + fmt(computed[2]) +
+                     ")";
+  if ((*given + computed).norm() <= tol) what += ": the opposite sign (object 1 relative to object 2)";
+  rep.warn(cdm.tca_line, key, what + "; the states are used");
+}
+
+/// The message's own relative data against the states: a disagreement means a frame or unit
+/// problem somewhere. The message rounds MISS_DISTANCE (CARA: to the metre) and the states;
+/// 1 m (0.5 m/s) + 1e-3 relative covers that, not a wrong unit or sign.
+void check_relative_data(const Cdm& cdm, const Conjunction& c, cdm_detail::Reporter& rep) {
+  constexpr double miss_abs_m = 1.0, speed_abs_mps = 0.5, consistency_rel = 1e-3;
+  const double miss = (c.object2.r_m - c.object1.r_m).norm();
+  const double speed = (c.object2.v_mps - c.object1.v_mps).norm();
+  if (cdm.miss_distance_m && std::abs(miss - *cdm.miss_distance_m) > miss_abs_m + consistency_rel * miss) {
+    rep.warn(cdm.tca_line, "MISS_DISTANCE",
+             fmt(*cdm.miss_distance_m) + " m, but the states give " + fmt(miss) + " m: the states are used");
+  }
+  if (cdm.relative_speed_mps && std::abs(speed - *cdm.relative_speed_mps) > speed_abs_mps + consistency_rel * speed) {
+    rep.warn(cdm.tca_line, "RELATIVE_SPEED",
+             fmt(*cdm.relative_speed_mps) + " m/s, but the states give " + fmt(speed) + " m/s: the states are used");
+  }
+  const Matrix3d to_rtn = inertial_to_rtn(c.object1);
+  check_relative_rtn(cdm, to_rtn, cdm.relative_position_rtn_m, c.object2.r_m - c.object1.r_m, miss_abs_m,
+                     consistency_rel, "RELATIVE_POSITION_R/T/N", "m", rep);
+  constexpr double rtn_velocity_abs_mps = 0.1;  // CARA prints the components to 0.1 m/s
+  check_relative_rtn(cdm, to_rtn, cdm.relative_velocity_rtn_mps, c.object2.v_mps - c.object1.v_mps,
+                     rtn_velocity_abs_mps, consistency_rel, "RELATIVE_VELOCITY_R/T/N", "m/s", rep);
+}
+
+}  // namespace
+
+Conjunction conjunction_from_cdm(const Cdm& cdm) {
+  cdm_detail::Reporter rep(cdm.source);
+  check_orbit_centres(cdm, rep);
   const FrameKind k1 = frame_kind(cdm, cdm.object1, rep);
   const FrameKind k2 = frame_kind(cdm, cdm.object2, rep);
   // Frame names compare without case (eme2000 is EME2000: the standard's values are
@@ -120,40 +165,7 @@ Conjunction conjunction_from_cdm(const Cdm& cdm) {
   c.object2 = convert(cdm, cdm.object2, k2, rep);
   c.hbr_comment_m = cdm.hbr_comment_m;
   c.warnings = cdm.warnings;
-
-  // The message's own relative data against the states: a disagreement means a frame or
-  // unit problem somewhere. The message rounds MISS_DISTANCE (CARA: to the metre) and the
-  // states; 1 m (0.5 m/s) + 1e-3 relative covers that, not a wrong unit or sign.
-  constexpr double miss_abs_m = 1.0, speed_abs_mps = 0.5, consistency_rel = 1e-3;
-  const double miss = (c.object2.r_m - c.object1.r_m).norm();
-  const double speed = (c.object2.v_mps - c.object1.v_mps).norm();
-  if (cdm.miss_distance_m && std::abs(miss - *cdm.miss_distance_m) > miss_abs_m + consistency_rel * miss) {
-    rep.warn(cdm.tca_line, "MISS_DISTANCE",
-             fmt(*cdm.miss_distance_m) + " m, but the states give " + fmt(miss) + " m: the states are used");
-  }
-  if (cdm.relative_speed_mps && std::abs(speed - *cdm.relative_speed_mps) > speed_abs_mps + consistency_rel * speed) {
-    rep.warn(cdm.tca_line, "RELATIVE_SPEED",
-             fmt(*cdm.relative_speed_mps) + " m/s, but the states give " + fmt(speed) + " m/s: the states are used");
-  }
-  // RELATIVE_POSITION/VELOCITY_R/T/N: object 2 relative to object 1, in object 1's RTN.
-  const Matrix3d to_rtn = inertial_to_rtn(c.object1);
-  const auto check_relative = [&](const std::optional<Vector3d>& given, const Vector3d& inertial, double abs,
-                                  const char* key, const char* unit) {
-    if (!given) return;
-    const Vector3d computed = to_rtn * inertial;
-    const double tol = abs + consistency_rel * computed.norm();
-    if ((*given - computed).norm() <= tol) return;
-    std::string what = "(" + fmt((*given)[0]) + ", " + fmt((*given)[1]) + ", " + fmt((*given)[2]) + ") " + unit +
-                       ", but the states give (" + fmt(computed[0]) + ", " + fmt(computed[1]) + ", " +
-                       fmt(computed[2]) + ")";
-    if ((*given + computed).norm() <= tol) what += ": the opposite sign (object 1 relative to object 2)";
-    rep.warn(cdm.tca_line, key, what + "; the states are used");
-  };
-  check_relative(cdm.relative_position_rtn_m, c.object2.r_m - c.object1.r_m, miss_abs_m, "RELATIVE_POSITION_R/T/N",
-                 "m");
-  constexpr double rtn_velocity_abs_mps = 0.1;  // CARA prints the components to 0.1 m/s
-  check_relative(cdm.relative_velocity_rtn_mps, c.object2.v_mps - c.object1.v_mps, rtn_velocity_abs_mps,
-                 "RELATIVE_VELOCITY_R/T/N", "m/s");
+  check_relative_data(cdm, c, rep);
   for (auto& w : rep.take_warnings()) c.warnings.push_back(std::move(w));
   return c;
 }
