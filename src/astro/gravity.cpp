@@ -120,40 +120,27 @@ KeplerState propagate_gravity(const GravityModel& g, const KeplerState& initial,
   return {sc.length * y.head<3>(), sc.speed * y.tail<3>()};
 }
 
-ReferenceTrajectory::ReferenceTrajectory(const GravityModel& g, const KeplerState& at_zero, double t_back_s,
-                                         double t_forward_s, double node_step_s, const PropagationOptions& options)
-    : gravity_(g),
-      at_zero_(at_zero),
-      t_back_(t_back_s),
-      t_forward_(t_forward_s),
-      step_(node_step_s),
-      options_(options) {
+namespace {
+
+void check_reference_inputs(const GravityModel& g, const KeplerState& at_zero, double t_back_s, double t_forward_s,
+                            double node_step_s) {
   g.validate();
   check_state(at_zero);
   detail::require_non_negative("t_back_s", t_back_s);
   detail::require_non_negative("t_forward_s", t_forward_s);
-  if (!(t_back_s + t_forward_s <= max_span_s)) {
+  if (!(t_back_s + t_forward_s <= ReferenceTrajectory::max_span_s)) {
     throw invalid_argument(
         "reference trajectory span t_back_s + t_forward_s = " + detail::format_value(t_back_s + t_forward_s) +
-        " s is beyond the " + detail::format_value(max_span_s / 86400.0) + " days cavoid stores");
+        " s is beyond the " + detail::format_value(ReferenceTrajectory::max_span_s / 86400.0) + " days cavoid stores");
   }
-  detail::require_non_negative("t_back_s", t_back_s);
-  detail::require_non_negative("t_forward_s", t_forward_s);
   detail::require_positive("node_step_s", node_step_s);
-  n_back_ = static_cast<int>(std::ceil(t_back_s / node_step_s));
-  const int n_forward = static_cast<int>(std::ceil(t_forward_s / node_step_s));
-  y_.assign(n_back_ + n_forward + 1, Eigen::Matrix<double, 42, 1>::Zero());
-  dy_ = y_;
-  // Integrated in scaled units (Scale: the state and Phi~ = S^-1 Phi S, S = diag(L, L/T), all
-  // O(1) to O(n t)), so that the absolute tolerance does not swamp Phi's small velocity-per-
-  // position entries (~1e-6 1/s in SI); stored in SI with y' = f(y) for the Hermite interpolant.
-  const Scale sc(g, at_zero.r_m.norm());
-  Eigen::VectorXd y0(42);
-  y0.head<3>() = at_zero.r_m / sc.length;
-  y0.segment<3>(3) = at_zero.v_mps / sc.speed;
-  Eigen::Map<Matrix6d>(y0.data() + 6).setIdentity();
-  const GravityModel* gp = &gravity_;
-  const auto rhs = [gp, sc](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dy) {
+}
+
+/// The state and variational equations (42 ODEs) in scaled units: the state and
+/// Phi~ = S^-1 Phi S, S = diag(L, L/T), all O(1) to O(n t), so that the absolute tolerance does
+/// not swamp Phi's small velocity-per-position entries (~1e-6 1/s in SI).
+auto scaled_variational_rhs(const GravityModel* gp, const Scale& sc) {
+  return [gp, sc](double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dy) {
     const Vector3d r = sc.length * y.head<3>();
     double a[3];
     acceleration(*gp, r.data(), a);
@@ -165,16 +152,46 @@ ReferenceTrajectory::ReferenceTrajectory(const GravityModel& g, const KeplerStat
     dphi.topRows<3>() = phi.bottomRows<3>();
     dphi.bottomRows<3>() = grad * phi.topRows<3>();
   };
+}
+
+/// A scaled node (state and Phi~) back in SI.
+Eigen::Matrix<double, 42, 1> node_in_si(const Scale& sc, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  Eigen::Matrix<double, 42, 1> out;
+  out.head<3>() = sc.length * y.head<3>();
+  out.segment<3>(3) = sc.speed * y.segment<3>(3);
+  Eigen::Map<const Matrix6d> phi_scaled(y.data() + 6);
+  Matrix6d phi = phi_scaled;
+  phi.topRightCorner<3, 3>() *= sc.time;
+  phi.bottomLeftCorner<3, 3>() /= sc.time;
+  Eigen::Map<Matrix6d>(out.data() + 6) = phi;
+  return out;
+}
+
+}  // namespace
+
+ReferenceTrajectory::ReferenceTrajectory(const GravityModel& g, const KeplerState& at_zero, double t_back_s,
+                                         double t_forward_s, double node_step_s, const PropagationOptions& options)
+    : gravity_(g),
+      at_zero_(at_zero),
+      t_back_(t_back_s),
+      t_forward_(t_forward_s),
+      step_(node_step_s),
+      options_(options) {
+  check_reference_inputs(g, at_zero, t_back_s, t_forward_s, node_step_s);
+  n_back_ = static_cast<int>(std::ceil(t_back_s / node_step_s));
+  const int n_forward = static_cast<int>(std::ceil(t_forward_s / node_step_s));
+  y_.assign(n_back_ + n_forward + 1, Eigen::Matrix<double, 42, 1>::Zero());
+  dy_ = y_;
+  // Integrated in scaled units, stored in SI with y' = f(y) for the Hermite interpolant.
+  const Scale sc(g, at_zero.r_m.norm());
+  Eigen::VectorXd y0(42);
+  y0.head<3>() = at_zero.r_m / sc.length;
+  y0.segment<3>(3) = at_zero.v_mps / sc.speed;
+  Eigen::Map<Matrix6d>(y0.data() + 6).setIdentity();
+  const auto rhs = scaled_variational_rhs(&gravity_, sc);
   const auto store = [&](int k, const Eigen::Ref<const Eigen::VectorXd>& y) {
-    Eigen::Matrix<double, 42, 1>& out = y_[k];
-    out.head<3>() = sc.length * y.head<3>();
-    out.segment<3>(3) = sc.speed * y.segment<3>(3);
-    Eigen::Map<const Matrix6d> phi_scaled(y.data() + 6);
-    Matrix6d phi = phi_scaled;
-    phi.topRightCorner<3, 3>() *= sc.time;
-    phi.bottomLeftCorner<3, 3>() /= sc.time;
-    Eigen::Map<Matrix6d>(out.data() + 6) = phi;
-    gravity_variational_rhs(gravity_, out.data(), dy_[k].data());
+    y_[k] = node_in_si(sc, y);
+    gravity_variational_rhs(gravity_, y_[k].data(), dy_[k].data());
   };
   store(n_back_, y0);
   CvodeIntegrator back(rhs, y0, 0.0, cvode_options(options));
