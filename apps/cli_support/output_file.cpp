@@ -338,6 +338,67 @@ struct AtomicOutputFile::State {
     if (slot < 0) throw io_error("too many outputs open at once (" + std::to_string(temporary_slot_count) + ")");
   }
 
+  /// Follows symlinks one hop at a time from `current` (the link stays, what it points to is
+  /// written): `current` becomes the path to write, `st` its lstat and `exists` false when it
+  /// is missing. A descriptor alias (/dev/stdout, /dev/fd/N) on the way is returned instead.
+  std::optional<int> follow_links(std::string& current, struct stat& st, bool& exists) const {
+    for (int hop = 0;; ++hop) {
+      if (const auto alias = descriptor_alias(current)) return alias;
+      if (hop == max_symlink_hops) throw_io(cannot_open(), ELOOP);
+      if (::lstat(current.c_str(), &st) != 0) {
+        // A missing file is created; anything else fails now, before any work: a name longer
+        // than the file system allows (ENAMETOOLONG), a file used as a directory (ENOTDIR)...
+        if (errno != ENOENT) throw_io(cannot_open(), errno);
+        return std::nullopt;
+      }
+      if (!S_ISLNK(st.st_mode)) {
+        exists = true;
+        return std::nullopt;
+      }
+      std::vector<char> link(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : PATH_MAX) + 1);
+      const ssize_t length = ::readlink(current.c_str(), link.data(), link.size());
+      if (length < 0) throw_io(cannot_open(), errno);
+      const std::string destination(link.data(), static_cast<std::size_t>(length));
+      current =
+          !destination.empty() && destination.front() == '/' ? destination : directory_of(current) + "/" + destination;
+    }
+  }
+
+  /// An open descriptor given as a path: written from a spool file at commit.
+  void open_on_descriptor(int descriptor) {
+    const int flags = ::fcntl(descriptor, F_GETFL);
+    if (flags < 0) throw_io(cannot_open(), errno);
+    if ((flags & O_ACCMODE) == O_RDONLY) throw_io(cannot_open(), EBADF);
+    mode = Mode::spool_to_fd;
+    target_fd = descriptor;
+    open_spool(spool_directory(), "; set TMPDIR to a writable directory");
+  }
+
+  /// The mode for what `current` is: a device or FIFO is written into, a file with several
+  /// links written in place, anything else replaced by a rename.
+  void open_on_path(const std::string& current, const struct stat& st, bool exists) {
+    if (name_of(current).empty() || (exists && S_ISDIR(st.st_mode))) throw_io(cannot_open(), EISDIR);
+    if (exists && S_ISSOCK(st.st_mode)) throw_io(cannot_open(), ENXIO);  // open(2) would say so at commit
+    if (exists && !S_ISREG(st.st_mode)) {
+      // A device or FIFO is written into, never replaced.
+      if (::access(current.c_str(), W_OK) != 0) throw_io(cannot_open(), errno);
+      mode = Mode::spool_to_path;
+      target = current;
+      open_spool(spool_directory(), "; set TMPDIR to a writable directory");
+    } else if (exists && st.st_nlink > 1) {
+      // Replacing one name would silently detach it from the other links: write in place.
+      mode = Mode::copy_in_place;
+      target = current;
+      target_fd = ::open(current.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+      if (target_fd < 0) throw_io(cannot_open(), errno);
+      open_spool(directory_of(current), "");
+    } else {
+      if (exists && ::faccessat(AT_FDCWD, current.c_str(), W_OK, AT_EACCESS) != 0) throw_io(cannot_open(), errno);
+      mode = Mode::replace;
+      open_replacement(current);
+    }
+  }
+
   std::string cannot_write() const {
     if (!temporary.empty())
       return "cannot write output " + quoted(given) + " (temporary file " + quoted(temporary) + ")";
@@ -399,60 +460,13 @@ AtomicOutputFile::AtomicOutputFile(std::string path) : state_(std::make_unique<S
   State& s = *state_;
   s.given = std::move(path);
   if (s.given.empty()) throw invalid_argument("output path is empty");
-
-  // Follow symlinks one hop at a time: the link stays, what it points to is written.
   std::string current = s.given;
   struct stat st {};
   bool exists = false;
-  for (int hop = 0;; ++hop) {
-    if (const auto fd = descriptor_alias(current)) {
-      const int flags = ::fcntl(*fd, F_GETFL);
-      if (flags < 0) throw_io(s.cannot_open(), errno);
-      if ((flags & O_ACCMODE) == O_RDONLY) throw_io(s.cannot_open(), EBADF);
-      s.mode = Mode::spool_to_fd;
-      s.target_fd = *fd;
-      s.open_spool(spool_directory(), "; set TMPDIR to a writable directory");
-      s.buffer.attach(s.fd);
-      return;
-    }
-    if (hop == max_symlink_hops) throw_io(s.cannot_open(), ELOOP);
-    if (::lstat(current.c_str(), &st) != 0) {
-      // A missing file is created; anything else fails now, before any work: a name longer
-      // than the file system allows (ENAMETOOLONG), a file used as a directory (ENOTDIR)...
-      if (errno != ENOENT) throw_io(s.cannot_open(), errno);
-      break;
-    }
-    if (!S_ISLNK(st.st_mode)) {
-      exists = true;
-      break;
-    }
-    std::vector<char> link(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : PATH_MAX) + 1);
-    const ssize_t length = ::readlink(current.c_str(), link.data(), link.size());
-    if (length < 0) throw_io(s.cannot_open(), errno);
-    const std::string destination(link.data(), static_cast<std::size_t>(length));
-    current =
-        !destination.empty() && destination.front() == '/' ? destination : directory_of(current) + "/" + destination;
-  }
-
-  if (name_of(current).empty() || (exists && S_ISDIR(st.st_mode))) throw_io(s.cannot_open(), EISDIR);
-  if (exists && S_ISSOCK(st.st_mode)) throw_io(s.cannot_open(), ENXIO);  // open(2) would say so at commit
-  if (exists && !S_ISREG(st.st_mode)) {
-    // A device or FIFO is written into, never replaced.
-    if (::access(current.c_str(), W_OK) != 0) throw_io(s.cannot_open(), errno);
-    s.mode = Mode::spool_to_path;
-    s.target = current;
-    s.open_spool(spool_directory(), "; set TMPDIR to a writable directory");
-  } else if (exists && st.st_nlink > 1) {
-    // Replacing one name would silently detach it from the other links: write in place.
-    s.mode = Mode::copy_in_place;
-    s.target = current;
-    s.target_fd = ::open(current.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-    if (s.target_fd < 0) throw_io(s.cannot_open(), errno);
-    s.open_spool(directory_of(current), "");
+  if (const std::optional<int> fd = s.follow_links(current, st, exists)) {
+    s.open_on_descriptor(*fd);
   } else {
-    if (exists && ::faccessat(AT_FDCWD, current.c_str(), W_OK, AT_EACCESS) != 0) throw_io(s.cannot_open(), errno);
-    s.mode = Mode::replace;
-    s.open_replacement(current);
+    s.open_on_path(current, st, exists);
   }
   s.buffer.attach(s.fd);
 }
