@@ -29,6 +29,22 @@ inline ReturnWindow cdm_return_window(const RestitutionOptionInputs& in, const C
   return w;
 }
 
+/// The return cells of a plan row (restitution_csv.hpp), CW or kepler / j2 alike; a plan without
+/// a burn gets empty cells and return_status failed.
+inline void write_return_cells(CsvWriter& csv, const PcRestitutionPlan& p,
+                               const std::optional<PropellantModel>& propellant) {
+  if (p.status == SolveStatus::failed) {
+    for (std::size_t k = 0; k + 1 < restitution_csv_columns(false).size(); ++k) csv.empty();
+    csv.field(std::string(status_name(SolveStatus::failed)));
+    if (propellant) csv.empty();
+    return;
+  }
+  std::optional<double> propellant_total;
+  if (propellant) propellant_total = propellant->propellant_kg(p.dv_total_mps);
+  write_restitution_csv_cells(csv, p.return_optimum.manoeuvre, p.dv_total_mps, p.status, propellant_total,
+                              "t_before_tca_s = " + format_shortest(p.burn.t_before_tca_s));
+}
+
 /// The return columns of one plan row (restitution_csv.hpp), and the row's plan.
 class CdmRestitutionRows {
  public:
@@ -56,18 +72,7 @@ class CdmRestitutionRows {
   }
 
   /// Appends the return cells; a plan without a burn gets empty cells and return_status failed.
-  void write_cells(CsvWriter& csv, const PcRestitutionPlan& p) const {
-    if (p.status == SolveStatus::failed) {
-      for (std::size_t k = 0; k + 1 < restitution_csv_columns(false).size(); ++k) csv.empty();
-      csv.field(std::string(status_name(SolveStatus::failed)));
-      if (propellant_) csv.empty();
-      return;
-    }
-    std::optional<double> propellant_total;
-    if (propellant_) propellant_total = propellant_->propellant_kg(p.dv_total_mps);
-    write_restitution_csv_cells(csv, p.return_optimum.manoeuvre, p.dv_total_mps, p.status, propellant_total,
-                                "t_before_tca_s = " + format_shortest(p.burn.t_before_tca_s));
-  }
+  void write_cells(CsvWriter& csv, const PcRestitutionPlan& p) const { write_return_cells(csv, p, propellant_); }
 
  private:
   PcRestitutionPlan checked(PcRestitutionPlan p) const {
@@ -120,18 +125,7 @@ class CdmModelReturnRows {
   }
 
   /// The return cells of a row (as CdmRestitutionRows::write_cells).
-  void write_cells(CsvWriter& csv, const PcRestitutionPlan& p) const {
-    if (p.status == SolveStatus::failed) {
-      for (std::size_t k = 0; k + 1 < restitution_csv_columns(false).size(); ++k) csv.empty();
-      csv.field(std::string(status_name(SolveStatus::failed)));
-      if (propellant_) csv.empty();
-      return;
-    }
-    std::optional<double> propellant_total;
-    if (propellant_) propellant_total = propellant_->propellant_kg(p.dv_total_mps);
-    write_restitution_csv_cells(csv, p.return_optimum.manoeuvre, p.dv_total_mps, p.status, propellant_total,
-                                "t_before_tca_s = " + format_shortest(p.burn.t_before_tca_s));
-  }
+  void write_cells(CsvWriter& csv, const PcRestitutionPlan& p) const { write_return_cells(csv, p, propellant_); }
 
  private:
   static KeplerState nominal(const Conjunction& c, int object) {
