@@ -21,3 +21,19 @@ macro(cli_run_and_check)
     message(FATAL_ERROR "output lacks '${EXPECT_TEXT}':\n${all}")
   endif()
 endmacro()
+
+# Checks the CSV on standard output (`out`, after cli_run_and_check): no nan or inf anywhere
+# and at least one data row under the header. Leaves its lines (the final newline dropped) in
+# `lines`.
+macro(cli_csv_lines)
+  string(TOLOWER "${out}" lower)
+  if(lower MATCHES "nan|inf")
+    message(FATAL_ERROR "non-finite number in the CSV:\n${out}")
+  endif()
+  string(REGEX REPLACE "\n$" "" trimmed "${out}")
+  string(REPLACE "\n" ";" lines "${trimmed}")
+  list(LENGTH lines line_count)
+  if(line_count LESS 2)
+    message(FATAL_ERROR "no data row:\n${all}")
+  endif()
+endmacro()
