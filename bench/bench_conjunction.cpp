@@ -28,21 +28,9 @@
 #include "cavoid/io/csv_writer.hpp"
 
 using namespace cavoid;
+using cavoid::bench::median_cpu_seconds;
 
 namespace {
-
-/// Median process CPU time [s] of `repetitions` calls.
-template <class F>
-double median_cpu_seconds(int repetitions, F&& f) {
-  std::vector<double> samples;
-  for (int r = 0; r < repetitions; ++r) {
-    const std::clock_t t0 = std::clock();
-    f();
-    samples.push_back(static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC);
-  }
-  std::sort(samples.begin(), samples.end());
-  return samples[samples.size() / 2];
-}
 
 /// A LEO crossing of object 1 (circular, 7000 km, at +x along +y) with object 2 offset by
 /// offset_rtn_m and its velocity turned by crossing_deg; diagonal RTN position sigmas. The

@@ -21,20 +21,7 @@
 #include "cavoid/relative/kepler_transition_model.hpp"
 
 using namespace cavoid;
-
-namespace {
-template <class F>
-double median_cpu_seconds(int repetitions, F&& f) {
-  std::vector<double> samples;
-  for (int r = 0; r < repetitions; ++r) {
-    const std::clock_t t0 = std::clock();
-    f();
-    samples.push_back(double(std::clock() - t0) / CLOCKS_PER_SEC);
-  }
-  std::sort(samples.begin(), samples.end());
-  return samples[samples.size() / 2];
-}
-}  // namespace
+using cavoid::bench::median_cpu_seconds;
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : CAVOID_CDM_DATA_DIR;

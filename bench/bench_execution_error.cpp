@@ -9,26 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "bench_timing.hpp"
 #include "cavoid/avoidance/execution_error_planner.hpp"
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/hard_body_radius.hpp"
 #include "cavoid/core/constants.hpp"
 
 using namespace cavoid;
-
-namespace {
-template <class F>
-double median_cpu_seconds(int repetitions, F&& f) {
-  std::vector<double> samples;
-  for (int r = 0; r < repetitions; ++r) {
-    const std::clock_t t0 = std::clock();
-    f();
-    samples.push_back(static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC);
-  }
-  std::sort(samples.begin(), samples.end());
-  return samples[samples.size() / 2];
-}
-}  // namespace
+using cavoid::bench::median_cpu_seconds;
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : CAVOID_CDM_DATA_DIR;

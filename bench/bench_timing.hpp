@@ -2,6 +2,7 @@
 // Timing helpers shared by the benchmark programs.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 namespace cavoid::bench {
@@ -14,6 +15,20 @@ double median_seconds(int repetitions, F&& f) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
     samples.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(samples.begin(), samples.end());
+  return samples[samples.size() / 2];
+}
+
+/// Median process CPU time [s] of `repetitions` calls of f (the machine is shared: wall time
+/// under load says more about the neighbours than about the code).
+template <class F>
+double median_cpu_seconds(int repetitions, F&& f) {
+  std::vector<double> samples;
+  for (int r = 0; r < repetitions; ++r) {
+    const std::clock_t t0 = std::clock();
+    f();
+    samples.push_back(static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC);
   }
   std::sort(samples.begin(), samples.end());
   return samples[samples.size() / 2];
