@@ -47,6 +47,10 @@ add_library(cavoid
   src/avoidance/nlopt_planner.cpp
   src/avoidance/pc_manoeuvre.cpp
   src/avoidance/pc_method_manoeuvre.cpp
+  src/avoidance/pc_method_steps.cpp
+  src/avoidance/pc_method_axis_burn.cpp
+  src/avoidance/pc_method_execution_error.cpp
+  src/avoidance/pc_method_constraints.cpp
   src/avoidance/model_return.cpp
   src/avoidance/pc_restitution.cpp
   src/avoidance/restitution.cpp

@@ -32,6 +32,7 @@ add_executable(cavoid_tests
   conjunction/pc_validation.test.cpp
   avoidance/tca_criterion.test.cpp
   avoidance/pc_method_manoeuvre.test.cpp
+  avoidance/pc_method_constraints.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
   electrostatic/charge_schedule_property.test.cpp
@@ -370,6 +371,25 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw ${exec_options})
   cdm_cli_test(plan_execution_error_zero 0 "miss_before_m,miss_after_m,status,pc_method\n21600,"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --execution-error-pct 0 --pointing-error-deg 0)
+  # Issue 22's constraints under --pc-method nc2d/nc3d (pc_method_constraints.hpp), on
+  # 000020580... (Nc2D 4.73e-5, 2-D Pc 1.86e-5): the trigger decides on Nc2D.
+  set(cdm_20580 ${CAVOID_CDM_DATA_DIR}/cara-pc/000020580_conj_000002017_20230613_001923_20230608_063715.cdm)
+  set(nc2d_plan plan ${cdm_20580} --pc-method nc2d --max-pc 1e-5 --from-h 1 --to-h 1)
+  cdm_cli_test(plan_pc_method_trigger_not_needed 0 ",4.730358468003154e-05,12303.331537651538,12303.331537651538,not_needed,nc2d"
+    ${nc2d_plan} --trigger-pc 5e-5)
+  cdm_cli_uncertified_test(plan_pc_method_trigger_fires ",uncertified,nc2d\n" ${nc2d_plan} --trigger-pc 4e-5)
+  cdm_cli_test(plan_pc_method_blackout_all 4 "(3600 s to 3600 s before TCA) is inside a blackout window"
+    ${nc2d_plan} --blackout-h 0.5,2 --out plan.csv)
+  cdm_cli_uncertified_test(plan_pc_method_blackout_elsewhere ",uncertified,nc2d\n" ${nc2d_plan} --blackout-h 2,3)
+  cdm_cli_test(plan_pc_method_target_above_trigger 2 "the target --max-pc 1e-5 is above --trigger-pc 5e-6"
+    ${nc2d_plan} --trigger-pc 5e-6 --out plan.csv)
+  cdm_cli_uncertified_test(plan_pc_method_axis "nc2d burn along the axis" ${nc2d_plan} --thrust-axis intrack)
+  cdm_cli_test(plan_pc_method_zero_axis 2 "--thrust-axis" ${nc2d_plan} --thrust-axis 0,0,0 --out plan.csv)
+  cdm_cli_uncertified_test(plan_pc_method_execution_error
+    "execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_method\n3600,"
+    ${nc2d_plan} --execution-error-pct 30 --pointing-error-deg 11.459)
+  cdm_cli_uncertified_test(plan_pc_method_all_constraints ",uncertified,10,2,"
+    ${nc2d_plan} --trigger-pc 4e-5 --blackout-h 2,3 --thrust-axis radial --execution-error-pct 10 --pointing-error-deg 2)
   cdm_cli_test(plan_execution_error_negative 2 "--execution-error-pct: '-1' is not >= 0" plan ${cdm_real} --execution-error-pct -1 --out plan.csv)
   cdm_cli_test(plan_pointing_error_nan 2 "--pointing-error-deg: 'nan' is not finite" plan ${cdm_real} --pointing-error-deg nan --out plan.csv)
   cdm_cli_test(plan_pointing_error_too_large 2 "--pointing-error-deg = 40 is invalid" plan ${cdm_real} --pointing-error-deg 40 --out plan.csv)

@@ -36,7 +36,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanInputs& in) {
       ->add_option("--pc-method", in.pc_method,
                    "The Pc the burn is sized on: auto (the recommended one, as cavoid-cdm pc's pc_method), 2d,\n"
                    "nc2d or nc3d. nc2d and nc3d plan one burn time (--from-h = --to-h), under the linear model,\n"
-                   "not verified by propagation; pc_before and pc_after are then that method's values")
+                   "not verified by propagation; pc_before and pc_after are then that method's values. They take\n"
+                   "--trigger-pc (on that method's Pc), --blackout-h, --thrust-axis and the execution error, in\n"
+                   "any combination (status uncertified, exit 3; docs/conjunction.md section 9); one FILE only")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "2d", "nc2d", "nc3d"}));
   add_restitution_options(*plan_cmd, in.restitution);

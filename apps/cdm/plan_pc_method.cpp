@@ -5,6 +5,7 @@
 
 #include "cavoid/cavoid.hpp"
 #include "cdm/common.hpp"
+#include "cdm/plan_operations.hpp"
 #include "cli_exit.hpp"
 #include "output_file.hpp"
 
@@ -19,11 +20,10 @@ PcMethod plan_pc_method(const std::string& name, const Conjunction& c, double hb
   return assess_pc(c, hbr_m, pc_2d).recommendation.method;
 }
 
-int run_plan_on_method(const PlanInputs& in, PcMethod method, const Conjunction& c, const AvoidanceProblem& problem) {
-  const std::string what =
-      std::string("--pc-method ") + in.pc_method +
-      (in.pc_method == "auto" ? std::string(" (") + pc_method_name(method) + " for this CDM)" : "");
-  const BurnWindow w = window(in);
+namespace {
+
+/// The refusals of a plan sized on Nc2D / Nc3D (`what` names the method as chosen).
+void check_method_plan(const PlanInputs& in, const BurnWindow& w, PcMethod method, const std::string& what) {
   if (w.t_min_before_tca_s != w.t_max_before_tca_s)
     throw invalid_argument(what + " plans one burn time (each costs tens of " + pc_method_name(method) +
                            " evaluations): give --from-h equal to --to-h, or --pc-method 2d");
@@ -31,36 +31,62 @@ int run_plan_on_method(const PlanInputs& in, PcMethod method, const Conjunction&
   if (!in.oem.empty()) throw invalid_argument("--oem needs --pc-method 2d (" + what + ")");
   if (in.restitution.requested())
     throw invalid_argument("a return (--restitution-*) needs --pc-method 2d (" + what + ")");
-  if (in.execution_error_pct != 0.0 || in.pointing_error_deg != 0.0)
-    throw invalid_argument("--execution-error-pct/--pointing-error-deg need --pc-method 2d (" + what + ")");
-  if (in.operations.any())
-    throw invalid_argument("--trigger-pc, --blackout-h, --thrust-axis and --aggregate-pc need --pc-method 2d (" + what +
-                           ")");
-  std::optional<PropellantModel> propellant;
-  if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
-  const PcMethodBurn b = plan_pc_method_burn(problem, c, method, w.t_max_before_tca_s);
+}
+
+/// The plan's one row: the common columns (pc_before, pc_after under the method), with an
+/// execution error its columns (pc_after includes it), then pc_method.
+void write_method_row(const PlanInputs& in, const AvoidanceProblem& problem, const PcMethodBurn& b,
+                      const ExecutionError& error, const std::optional<PropellantModel>& propellant) {
   AvoidanceBurn burn = b.burn;
   burn.pc_after = b.pc_after;  // the chosen method's value (the 2-D one stays in b.burn)
   std::optional<double> prop;
-  if (propellant && burn.status != AvoidanceStatus::failed) prop = propellant->propellant_kg(burn.dv_norm_mps);
-
+  if (propellant && plan_has_burn(burn.status)) prop = propellant->propellant_kg(burn.dv_norm_mps);
   AtomicOutputFile file(in.out);
   CsvWriter csv(file.stream());
   PlanCsvLayout layout;
   layout.propellant = propellant.has_value();
   for (const auto& col : plan_csv_columns(layout)) csv.field(col);
+  if (!error.none())
+    for (const auto& col : execution_error_csv_columns()) csv.field(col);
   csv.field("pc_method");
   csv.end_row();
   write_plan_csv_cells(csv, layout, burn, b.pc_before, problem.miss_before_m().norm(), prop);
-  csv.field(pc_method_name(method));
+  if (!error.none()) {
+    ExecutionErrorBurn e;
+    static_cast<AvoidanceBurn&>(e) = burn;
+    e.pc_after_without_error = b.pc_after_without_error;
+    write_execution_error_csv_cells(csv, error, e);
+  }
+  csv.field(pc_method_name(b.method));
   csv.end_row();
   file.commit();
+}
+
+}  // namespace
+
+int run_plan_on_method(const PlanInputs& in, PcMethod method, const Conjunction& c, const AvoidanceProblem& problem,
+                       const ExecutionError& error) {
+  const std::string what =
+      std::string("--pc-method ") + in.pc_method +
+      (in.pc_method == "auto" ? std::string(" (") + pc_method_name(method) + " for this CDM)" : "");
+  const BurnWindow w = window(in);
+  check_method_plan(in, w, method, what);
+  PcMethodConstraints constraints;
+  constraints.operations = operational_constraints(in.operations, problem.requirement(), 1);
+  constraints.axis = thrust_axis(in.operations);
+  constraints.error = error;
+  // One burn time: a blacked-out one is every burn time blacked out, exit 4 (no file).
+  check_blackouts(constraints.operations, w, in.step_s, program);
+  std::optional<PropellantModel> propellant;
+  if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
+  const PcMethodBurn b = plan_pc_method_constrained_burn(problem, c, method, w.t_max_before_tca_s, constraints);
+  write_method_row(in, problem, b, error, propellant);
   std::cerr << program << ": note: the burn is sized on " << pc_method_name(method)
             << " under the linear model, not verified by propagation; 2-D Pc after it " << b.burn.pc_after << " ("
             << b.evaluations << " evaluations)\n";
-  if (burn.status == AvoidanceStatus::failed || burn.status == AvoidanceStatus::uncertified) {
-    std::cerr << program << ": t = " << burn.t_before_tca_s << " s: " << plan_status_name(burn.status) << ": "
-              << burn.message << "\n";
+  if (b.burn.status == AvoidanceStatus::failed || b.burn.status == AvoidanceStatus::uncertified) {
+    std::cerr << program << ": t = " << b.burn.t_before_tca_s << " s: " << plan_status_name(b.burn.status) << ": "
+              << b.burn.message << "\n";
     return exit_uncertified;
   }
   return exit_ok;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/execution_error.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/pc_method.hpp"
 #include "cdm/plan_options.hpp"
@@ -16,8 +17,11 @@ PcMethod plan_pc_method(const std::string& name, const Conjunction& c, double hb
                         const AvoidanceRequirement& requirement);
 
 /// plan sized on Nc2D or Nc3D: one burn time (--from-h = --to-h), the linear model, no
-/// verification, no --nlopt, --oem or return; writes the plan CSV's common columns (pc_before,
-/// pc_after under `method`) and pc_method. Returns the exit status.
-int run_plan_on_method(const PlanInputs& in, PcMethod method, const Conjunction& c, const AvoidanceProblem& problem);
+/// verification, no --nlopt, --oem or return; with --trigger-pc, --blackout-h, --thrust-axis
+/// and the execution error `error` (pc_method_constraints.hpp). Writes the plan CSV's common
+/// columns (pc_before, pc_after under `method`), with an error its columns, and pc_method.
+/// Returns the exit status.
+int run_plan_on_method(const PlanInputs& in, PcMethod method, const Conjunction& c, const AvoidanceProblem& problem,
+                       const ExecutionError& error);
 
 }  // namespace cavoid::cli::cdm

@@ -98,7 +98,7 @@ int run_plan_of_one(const PlanInputs& in) {
   if (!exec_error.none()) exec.emplace(planner.shared_problem(), exec_error);
   const Pc2dResult before = problem.pc(problem.miss_before_m());
   const PcMethod method = plan_pc_method(in.pc_method, c, hbr, before.pc, req);
-  if (method != PcMethod::pc2d) return run_plan_on_method(in, method, c, problem);
+  if (method != PcMethod::pc2d) return run_plan_on_method(in, method, c, problem, exec_error);
   // kepler, j2: every burn verified by nonlinear propagation and refined (docs/dynamics.md).
   std::unique_ptr<BurnVerifier> verifier;
   if (dynamics != Dynamics::cw)

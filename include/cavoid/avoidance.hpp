@@ -26,6 +26,7 @@
 #include "cavoid/avoidance/operational_constraints.hpp"
 #include "cavoid/avoidance/pc_criterion.hpp"
 #include "cavoid/avoidance/pc_manoeuvre.hpp"
+#include "cavoid/avoidance/pc_method_constraints.hpp"
 #include "cavoid/avoidance/pc_method_manoeuvre.hpp"
 #include "cavoid/avoidance/pc_restitution.hpp"
 #include "cavoid/avoidance/plan_status.hpp"

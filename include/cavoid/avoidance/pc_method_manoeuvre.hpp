@@ -21,6 +21,7 @@
 /// below jump_fraction max_pc (a jump across the threshold). Status: uncertified (feasible,
 /// minimality not proven), not_needed, or failed.
 
+#include <limits>
 #include <string>
 
 #include "cavoid/avoidance/avoidance_problem.hpp"
@@ -57,7 +58,15 @@ struct PcMethodBurn {
   double pc_after = 0.0;
   /// Evaluations of the method's Pc (0 for the 2-D method, which the exact planner sizes).
   int evaluations = 0;
+  /// With an execution error (pc_method_constraints.hpp): the method's Pc at the burn without
+  /// it (pc_after includes it); NaN otherwise.
+  double pc_after_without_error = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// Nc2D or Nc3D (options.nc2d / options.nc3d) of inertial states and covariances at TCA; sets
+/// *converged (if non-null). Throws cavoid::invalid_argument for pc2d (no states there).
+double method_pc_of_states(PcMethod method, const Vector6d& x1, const Matrix6d& p1, const Vector6d& x2,
+                           const Matrix6d& p2, double hbr_m, const PcMethodManoeuvreOptions& options, bool* converged);
 
 /// The conjunction's inertial states after a burn dv_rtn_mps at t_before_tca_s under the
 /// problem's model: object 1 and 2 states [m, m/s] at TCA (only the manoeuvring one moves).
