@@ -51,6 +51,7 @@ add_library(cavoid
   src/avoidance/pc_method_axis_burn.cpp
   src/avoidance/pc_method_execution_error.cpp
   src/avoidance/pc_method_constraints.cpp
+  src/avoidance/pc_method_several.cpp
   src/avoidance/model_return.cpp
   src/avoidance/pc_restitution.cpp
   src/avoidance/restitution.cpp

@@ -33,6 +33,7 @@ add_executable(cavoid_tests
   avoidance/tca_criterion.test.cpp
   avoidance/pc_method_manoeuvre.test.cpp
   avoidance/pc_method_constraints.test.cpp
+  avoidance/pc_method_several.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
   electrostatic/charge_schedule_property.test.cpp
