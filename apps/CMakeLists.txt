@@ -28,7 +28,8 @@ add_executable(
   cdm/run_plan_several.cpp
   cdm/tradespace_options.cpp
   cdm/run_tradespace.cpp
-  cdm/plan_pc_method.cpp)
+  cdm/plan_pc_method.cpp
+  cdm/plan_pc_method_several.cpp)
 target_include_directories(cavoid-cdm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cavoid-cdm PRIVATE cavoid::cavoid cavoid_cli CLI11::CLI11)
 cavoid_target_options(cavoid-cdm)

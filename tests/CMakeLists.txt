@@ -454,6 +454,18 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_several_other_primary 2 "has OBJECT_DESIGNATOR '000038771' but ${cdm_several}/other_primary.cdm has '000038772'" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out plan.csv)
   cdm_cli_test(plan_several_window_at_tca 2 "--to-h" plan ${cdm_pair} --from-h 1 --to-h 0 --out plan.csv)
   cdm_cli_test(plan_several_nlopt 2 "--nlopt takes one FILE" plan ${cdm_pair} --nlopt --out plan.csv)
+  # Several FILEs sized on Nc2D (pc_method_several.hpp): one burn time, uncertified, the columns.
+  cdm_cli_uncertified_test(plan_several_nc2d_columns
+    "certified_global,dv_lower_bound_mps,pc_after_1,pc_after_2,pc_method\n21600,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d)
+  cdm_cli_uncertified_test(plan_several_nc2d_row ",uncertified,false,,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d)
+  cdm_cli_uncertified_test(plan_several_nc2d_aggregate "pc_after_2,pc_aggregate_after,pc_method\n"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --aggregate-pc)
+  cdm_cli_test(plan_several_nc2d_window 2 "plans one burn time"
+    plan ${cdm_pair} --from-h 7 --to-h 6 --pc-method nc2d --out plan.csv)
+  cdm_cli_test(plan_several_nc2d_axis 2 "--thrust-axis take one FILE"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --thrust-axis radial --out plan.csv)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
   # Several FILEs under kepler / j2 (the default): the burn verified per conjunction (docs/dynamics.md).
   cdm_cli_test(plan_several_j2_columns 0 "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations" plan ${cdm_pair} --from-h 6 --to-h 6)

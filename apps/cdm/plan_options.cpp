@@ -38,7 +38,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanInputs& in) {
                    "nc2d or nc3d. nc2d and nc3d plan one burn time (--from-h = --to-h), under the linear model,\n"
                    "not verified by propagation; pc_before and pc_after are then that method's values. They take\n"
                    "--trigger-pc (on that method's Pc), --blackout-h, --thrust-axis and the execution error, in\n"
-                   "any combination (status uncertified, exit 3; docs/conjunction.md section 9); one FILE only")
+                   "any combination (status uncertified, exit 3; docs/conjunction.md section 9). Several FILEs:\n"
+                   "one burn time, the 2-D several-file plan's direction scaled until every FILE's (or with\n"
+                   "--aggregate-pc the aggregate) method Pc meets --max-pc; auto there stays the 2-D Pc")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "2d", "nc2d", "nc3d"}));
   add_restitution_options(*plan_cmd, in.restitution);

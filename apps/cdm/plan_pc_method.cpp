@@ -20,9 +20,6 @@ PcMethod plan_pc_method(const std::string& name, const Conjunction& c, double hb
   return assess_pc(c, hbr_m, pc_2d).recommendation.method;
 }
 
-namespace {
-
-/// The refusals of a plan sized on Nc2D / Nc3D (`what` names the method as chosen).
 void check_method_plan(const PlanInputs& in, const BurnWindow& w, PcMethod method, const std::string& what) {
   if (w.t_min_before_tca_s != w.t_max_before_tca_s)
     throw invalid_argument(what + " plans one burn time (each costs tens of " + pc_method_name(method) +
@@ -32,6 +29,8 @@ void check_method_plan(const PlanInputs& in, const BurnWindow& w, PcMethod metho
   if (in.restitution.requested())
     throw invalid_argument("a return (--restitution-*) needs --pc-method 2d (" + what + ")");
 }
+
+namespace {
 
 /// The plan's one row: the common columns (pc_before, pc_after under the method), with an
 /// execution error its columns (pc_after includes it), then pc_method.

@@ -7,6 +7,7 @@
 #include "cavoid/avoidance/execution_error.hpp"
 #include "cavoid/conjunction/conjunction.hpp"
 #include "cavoid/conjunction/pc_method.hpp"
+#include "cavoid/core/burn_window.hpp"
 #include "cdm/plan_options.hpp"
 
 namespace cavoid::cli::cdm {
@@ -15,6 +16,17 @@ namespace cavoid::cli::cdm {
 /// (the 2-D Pc where its usage checks hold) for a Pc requirement, the 2-D Pc for a miss one.
 PcMethod plan_pc_method(const std::string& name, const Conjunction& c, double hbr_m, double pc_2d,
                         const AvoidanceRequirement& requirement);
+
+/// The refusals of a plan sized on Nc2D / Nc3D (`what` names the method as chosen): more than
+/// one burn time, --nlopt, --oem, a return.
+void check_method_plan(const PlanInputs& in, const BurnWindow& w, PcMethod method, const std::string& what);
+
+/// plan of several FILEs sized on Nc2D or Nc3D (`method` for every FILE;
+/// pc_method_several.hpp): one burn time, each conjunction's linear map of the --dynamics
+/// model, not verified; --aggregate-pc taken, the other operational constraints refused. The
+/// several-file CSV (pc_before, pc_after, pc_after_1..N the method's; pc_aggregate_after with
+/// --aggregate-pc), then pc_method. Returns the exit status.
+int run_plan_several_on_method(const PlanInputs& in, PcMethod method);
 
 /// plan sized on Nc2D or Nc3D: one burn time (--from-h = --to-h), the linear model, no
 /// verification, no --nlopt, --oem or return; with --trigger-pc, --blackout-h, --thrust-axis

@@ -24,8 +24,10 @@ namespace {
 int run_plan_of_several(const PlanInputs& in) {
   if (in.execution_error_pct != 0.0 || in.pointing_error_deg != 0.0)
     throw invalid_argument("--execution-error-pct and --pointing-error-deg take one FILE (plan was given several)");
+  // nc2d, nc3d: one burn time along the 2-D plan's direction (plan_pc_method.hpp); auto (the
+  // default) stays the 2-D several-file plan.
   if (in.pc_method == "nc2d" || in.pc_method == "nc3d")
-    throw invalid_argument("--pc-method " + in.pc_method + " takes one FILE (plan was given several)");
+    return run_plan_several_on_method(in, in.pc_method == "nc2d" ? PcMethod::nc2d : PcMethod::nc3d);
   if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
   std::optional<PropellantModel> prop;
   if (!in.thruster.empty()) prop = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
