@@ -32,6 +32,8 @@ add_executable(cavoid_tests
   conjunction/pc_validation.test.cpp
   avoidance/tca_criterion.test.cpp
   avoidance/pc_method_manoeuvre.test.cpp
+  avoidance/pc_method_constraints.test.cpp
+  avoidance/pc_method_several.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
   electrostatic/charge_schedule_property.test.cpp
@@ -370,6 +372,25 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw ${exec_options})
   cdm_cli_test(plan_execution_error_zero 0 "miss_before_m,miss_after_m,status,pc_method\n21600,"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --execution-error-pct 0 --pointing-error-deg 0)
+  # Issue 22's constraints under --pc-method nc2d/nc3d (pc_method_constraints.hpp), on
+  # 000020580... (Nc2D 4.73e-5, 2-D Pc 1.86e-5): the trigger decides on Nc2D.
+  set(cdm_20580 ${CAVOID_CDM_DATA_DIR}/cara-pc/000020580_conj_000002017_20230613_001923_20230608_063715.cdm)
+  set(nc2d_plan plan ${cdm_20580} --pc-method nc2d --max-pc 1e-5 --from-h 1 --to-h 1)
+  cdm_cli_test(plan_pc_method_trigger_not_needed 0 ",4.730358468003154e-05,12303.331537651538,12303.331537651538,not_needed,nc2d"
+    ${nc2d_plan} --trigger-pc 5e-5)
+  cdm_cli_uncertified_test(plan_pc_method_trigger_fires ",uncertified,nc2d\n" ${nc2d_plan} --trigger-pc 4e-5)
+  cdm_cli_test(plan_pc_method_blackout_all 4 "(3600 s to 3600 s before TCA) is inside a blackout window"
+    ${nc2d_plan} --blackout-h 0.5,2 --out plan.csv)
+  cdm_cli_uncertified_test(plan_pc_method_blackout_elsewhere ",uncertified,nc2d\n" ${nc2d_plan} --blackout-h 2,3)
+  cdm_cli_test(plan_pc_method_target_above_trigger 2 "the target --max-pc 1e-5 is above --trigger-pc 5e-6"
+    ${nc2d_plan} --trigger-pc 5e-6 --out plan.csv)
+  cdm_cli_uncertified_test(plan_pc_method_axis "nc2d burn along the axis" ${nc2d_plan} --thrust-axis intrack)
+  cdm_cli_test(plan_pc_method_zero_axis 2 "--thrust-axis" ${nc2d_plan} --thrust-axis 0,0,0 --out plan.csv)
+  cdm_cli_uncertified_test(plan_pc_method_execution_error
+    "execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_method\n3600,"
+    ${nc2d_plan} --execution-error-pct 30 --pointing-error-deg 11.459)
+  cdm_cli_uncertified_test(plan_pc_method_all_constraints ",uncertified,10,2,"
+    ${nc2d_plan} --trigger-pc 4e-5 --blackout-h 2,3 --thrust-axis radial --execution-error-pct 10 --pointing-error-deg 2)
   cdm_cli_test(plan_execution_error_negative 2 "--execution-error-pct: '-1' is not >= 0" plan ${cdm_real} --execution-error-pct -1 --out plan.csv)
   cdm_cli_test(plan_pointing_error_nan 2 "--pointing-error-deg: 'nan' is not finite" plan ${cdm_real} --pointing-error-deg nan --out plan.csv)
   cdm_cli_test(plan_pointing_error_too_large 2 "--pointing-error-deg = 40 is invalid" plan ${cdm_real} --pointing-error-deg 40 --out plan.csv)
@@ -433,6 +454,18 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_several_other_primary 2 "has OBJECT_DESIGNATOR '000038771' but ${cdm_several}/other_primary.cdm has '000038772'" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out plan.csv)
   cdm_cli_test(plan_several_window_at_tca 2 "--to-h" plan ${cdm_pair} --from-h 1 --to-h 0 --out plan.csv)
   cdm_cli_test(plan_several_nlopt 2 "--nlopt takes one FILE" plan ${cdm_pair} --nlopt --out plan.csv)
+  # Several FILEs sized on Nc2D (pc_method_several.hpp): one burn time, uncertified, the columns.
+  cdm_cli_uncertified_test(plan_several_nc2d_columns
+    "certified_global,dv_lower_bound_mps,pc_after_1,pc_after_2,pc_method\n21600,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d)
+  cdm_cli_uncertified_test(plan_several_nc2d_row ",uncertified,false,,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d)
+  cdm_cli_uncertified_test(plan_several_nc2d_aggregate "pc_after_2,pc_aggregate_after,pc_method\n"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --aggregate-pc)
+  cdm_cli_test(plan_several_nc2d_window 2 "plans one burn time"
+    plan ${cdm_pair} --from-h 7 --to-h 6 --pc-method nc2d --out plan.csv)
+  cdm_cli_test(plan_several_nc2d_axis 2 "--thrust-axis take one FILE"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --thrust-axis radial --out plan.csv)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
   # Several FILEs under kepler / j2 (the default): the burn verified per conjunction (docs/dynamics.md).
   cdm_cli_test(plan_several_j2_columns 0 "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations" plan ${cdm_pair} --from-h 6 --to-h 6)
