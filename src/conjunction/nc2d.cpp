@@ -146,14 +146,22 @@ struct Stencil {
   double t = 0.0, delta = 0.0;
 };
 
-/// Step 2: Newton on Q with central differences at +- sigma_T (the curvature is measured over
-/// the encounter's own time scale, not locally), from (t, sigma).
+/// Half-width of the slope stencil of newton_refine, as a fraction of sigma_T.
+constexpr double slope_stencil_fraction = 0.05;
+
+/// Step 2: Newton on Q, the curvature by central differences at +- sigma_T (measured over the
+/// encounter's own time scale, not locally), from (t, sigma). The slope comes from a narrower
+/// stencil, +- 0.05 sigma_T: the wide one's slope is Q' + Q''' sigma_T^2 / 6, whose zero is
+/// not the minimum of Q where Q is not quadratic (000048901..., Q(T) = 773: 1.6 s = 0.055
+/// sigma_T from it, which changed Nc2D by 3.2e-3); the narrow one's bias is 0.05^2 of that.
 Nc2dStatus newton_refine(const QSampler& sample, const Nc2dOptions& options, double t, double sigma, Stencil& st) {
   double delta = sigma;
   for (int it = 0; it < options.max_iterations; ++it) {
     st.lo = sample(t - delta), st.mid = sample(t), st.hi = sample(t + delta);
-    if (!st.lo.ok || !st.mid.ok || !st.hi.ok) return Nc2dStatus::overlap_not_converged;
-    const double qdot = (st.hi.q - st.lo.q) / (2.0 * delta);
+    const double eps = slope_stencil_fraction * delta;
+    const QSample slo = sample(t - eps), shi = sample(t + eps);
+    if (!st.lo.ok || !st.mid.ok || !st.hi.ok || !slo.ok || !shi.ok) return Nc2dStatus::overlap_not_converged;
+    const double qdot = (shi.q - slo.q) / (2.0 * eps);
     const double qddot = (st.hi.q - 2.0 * st.mid.q + st.lo.q) / (delta * delta);
     if (!(qddot > 0.0)) break;
     const double step = -qdot / qddot;

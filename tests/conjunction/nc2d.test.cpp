@@ -3,6 +3,7 @@
 // synthetic encounters, where the time expansion of Nc2D is exact to second order.
 #include "cavoid/conjunction/nc2d.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "cavoid/conjunction/cdm.hpp"
+#include "cavoid/conjunction/collision_rate.hpp"
 #include "cavoid/conjunction/nc3d.hpp"
 #include "cavoid/core/errors.hpp"
 #include "conjunction/nc_reference_data.hpp"
@@ -25,12 +27,12 @@ const fs::path data_dir(CAVOID_CDM_DATA_DIR);
 /// CARA's own unit tests accept Pc2D_Hall to 1e-3 relative (issue 19).
 constexpr double cara_nc_rel = 1e-3;
 
-/// 000048901...: Q(T) = 760 (Nc2D ~ 6e-166), where a relative difference eps of Nc means a
-/// difference 2 eps in Q. CARA's MD2MinRefine accepts its time refinement once Q at T +- delta
-/// is within 1e-3 (relative) of Q(T), i.e. up to ~0.8 in Q here, so CARA's own value carries
-/// that; 1e-2 (0.02 in Q) is well inside it. cavoid gives +3.4e-3.
-constexpr double extreme_q_rel = 1e-2;
-constexpr double extreme_q = 700.0;
+/// Q(t) = r_u^T A^-1 r_u + ln det A near its minimum T, with Q'' = 2 / sigma_T^2, rises by k^2
+/// at T +- k sigma_T: 4e-4 at k = 0.02, against Q's smoothness of ~3e-8 (rms residual of a
+/// degree-6 fit over +-16 s about T for 000048901...). A T off the minimum by d has
+/// Q(T -+ k sigma_T) - Q(T) = k^2 - 2 k d / sigma_T on one side: negative for d > 0.01 sigma_T
+/// (before the fix cavoid's T was 0.055 sigma_T off).
+constexpr double minimum_probe = 0.02;
 
 /// Nc2D against Nc3D for a short, fast encounter: both integrate the same rate, Nc3D by
 /// adaptive quadrature in time to 1e-6, Nc2D by a second-order expansion of Q in time about
@@ -54,10 +56,46 @@ TEST_CASE("Nc2D agrees with CARA's Pc2D_Hall on the 11 real CDMs", "[conjunction
                 nc2d_status_name(r.status), r.frame_rotated ? " rotated" : "");
     INFO(c.label << ": CARA " << c.nc2d << ", cavoid " << r.nc << " (" << nc2d_status_name(r.status) << ")");
     CHECK(r.converged());
-    CHECK(std::abs(rel) <= (r.q_min > extreme_q ? extreme_q_rel : cara_nc_rel));
+    CHECK(std::abs(rel) <= cara_nc_rel);
     ++compared;
   }
   CHECK(compared == 11);
+}
+
+TEST_CASE("Nc2D expands about the minimum of Q(t), also far in the tail", "[conjunction][nc2d]") {
+  // 000048901...: Q(T) = 773, sigma_T = 30 s, Q far from quadratic over +-sigma_T. Q is
+  // evaluated here directly from the peak-overlap linearisation at T and T +- k sigma_T.
+  const Conjunction conj = read_conjunction(
+      (data_dir / "cara-pc" / "000048901_conj_000048903_20211220_012535_20211215_145954.cdm").string());
+  const double hbr = 2.0;
+  const Nc2dResult r = nc2d(conj, hbr);
+  REQUIRE(r.converged());
+  REQUIRE_FALSE(r.frame_rotated);
+  Vector6d x1, x2;
+  x1 << conj.object1.r_m, conj.object1.v_mps;
+  x2 << conj.object2.r_m, conj.object2.v_mps;
+  const Nc2dOptions o;
+  const auto g1 = equinoctial_gaussian(x1, covariance_rtn_to_inertial(conj.object1), o.mu_m3ps2);
+  const auto g2 = equinoctial_gaussian(x2, covariance_rtn_to_inertial(conj.object2), o.mu_m3ps2);
+  REQUIRE(g1);
+  REQUIRE(g2);
+  auto q_at = [&](double t) {
+    const LinearisedEncounter lin = linearise_encounter(t, *g1, *g2, hbr, o.mu_m3ps2, o.overlap);
+    REQUIRE(lin.converged);
+    Eigen::SelfAdjointEigenSolver<Matrix3d> es(
+        0.5 * (lin.relative_covariance + lin.relative_covariance.transpose()).topLeftCorner<3, 3>());
+    const Vector3d l = es.eigenvalues().cwiseMax(std::pow(o.overlap.clip_factor * hbr, 2));
+    const Matrix3d ainv = es.eigenvectors() * l.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+    const Vector3d ru = lin.relative_mean.head<3>();
+    return ru.dot(ainv * ru) + std::log(l.prod());
+  };
+  const double q0 = q_at(r.t_min_s);
+  const double q_lo = q_at(r.t_min_s - minimum_probe * r.sigma_t_s);
+  const double q_hi = q_at(r.t_min_s + minimum_probe * r.sigma_t_s);
+  INFO("T " << r.t_min_s << " s, sigma_T " << r.sigma_t_s << " s; Q(T) " << q0 << ", Q(T -+ probe) - Q(T) " << q_lo - q0
+            << ", " << q_hi - q0);
+  CHECK(q_lo > q0);
+  CHECK(q_hi > q0);
 }
 
 TEST_CASE("Nc2D equals Nc3D on short synthetic encounters", "[conjunction][nc2d]") {
