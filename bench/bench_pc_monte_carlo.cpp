@@ -2,8 +2,10 @@
 // and Alfano's 11 cases against CARA's own Monte Carlo intervals, and the trials/s/core line.
 // Prints; not a test (the low-Pc cases need 1e9+ trials).
 //   cavoid-bench-pc-monte-carlo [--accuracy A] [--threads T] [--max-trials N] [--only SUBSTRING]
-//                               [--no-rejection] [--nc3d-window] [DIR]
-// --nc3d-window: propagate over Nc3D's integration window (nc3d.hpp t_begin_s, t_end_s) instead of the default.
+//                               [--no-rejection] [--segment-window] [DIR]
+// The window is the library's default, Nc3D's integration window (PcMonteCarloOptions::nc3d_window);
+// --segment-window: the nominal encounter segment instead (nc3d_window = false). --nc3d-window
+// (the default now) is accepted and does nothing. The time column includes the nc3d() call.
 //   cavoid-bench-pc-monte-carlo --usage [DIR]     cost of the usage checks and the dilution analysis
 // DIR defaults to the repository's data/cdm. Columns: case, HBR, cavoid's estimate and 95 %
 // interval, CARA's value and interval, whether the intervals overlap, trials, hits, the share of
@@ -18,7 +20,6 @@
 #include <vector>
 
 #include "cavoid/conjunction/cdm.hpp"
-#include "cavoid/conjunction/nc3d.hpp"
 #include "cavoid/conjunction/pc_dilution.hpp"
 #include "cavoid/conjunction/pc_monte_carlo.hpp"
 #include "cavoid/conjunction/pc_usage.hpp"
@@ -71,7 +72,6 @@ int main(int argc, char** argv) {
   PcMonteCarloOptions options;
   std::string dir = CAVOID_CDM_DATA_DIR, only;
   bool usage_only = false;
-  bool nc3d_window = false;  // --nc3d-window: the window is Nc3D's integration window
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--accuracy" && i + 1 < argc) {
@@ -84,8 +84,10 @@ int main(int argc, char** argv) {
       usage_only = true;
     } else if (a == "--no-rejection") {
       options.rejection_test = false;
+    } else if (a == "--segment-window") {
+      options.nc3d_window = false;
     } else if (a == "--nc3d-window") {
-      nc3d_window = true;
+      options.nc3d_window = true;
     } else if (a == "--only" && i + 1 < argc) {
       only = argv[++i];
     } else {
@@ -121,11 +123,6 @@ int main(int argc, char** argv) {
     if (!only.empty() && k.name.find(only) == std::string::npos) continue;
     const Conjunction c = read_conjunction(k.path);
     PcMonteCarloOptions o = options;
-    if (nc3d_window) {
-      const Nc3dResult n = nc3d(c, k.hbr_m);
-      o.window_start_s = n.t_begin_s;
-      o.window_end_s = n.t_end_s;
-    }
     const auto t0 = std::chrono::steady_clock::now();
     const PcMonteCarloResult r = pc_monte_carlo(c, k.hbr_m, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

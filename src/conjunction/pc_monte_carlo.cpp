@@ -17,6 +17,7 @@
 #include "cavoid/conjunction/collision_rate.hpp"
 #include "cavoid/conjunction/encounter_duration.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
+#include "cavoid/conjunction/nc3d.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/numerics/binomial_interval.hpp"
@@ -173,6 +174,7 @@ struct Setup {
   ObjectSampler s1, s2;
   double hbr = 0.0, mu = 0.0;
   double ta = 0.0, tb = 0.0;
+  bool from_nc3d = false;  // [ta, tb] is Nc3D's integration window
   // Core window (where the straight-line test applies; has_core false: none) and the outer
   // test's nominal distance floor over window minus core, with its deviation factors.
   bool has_core = false;
@@ -452,10 +454,27 @@ double nominal_distance_floor(const Conjunction& c, double mu, double a, double 
 
 }  // namespace
 
+namespace {
+
+/// Nc3D's integration window [a, b] [s from TCA]; false (a, b untouched) where Nc3D did not
+/// converge.
+bool nc3d_integration_window(const Conjunction& c, double hbr_m, double mu, double& a, double& b) {
+  Nc3dOptions o;
+  o.mu_m3ps2 = mu;
+  const Nc3dResult n = nc3d(c, hbr_m, o);
+  if (!n.converged() || !(n.t_begin_s < n.t_end_s)) return false;
+  a = n.t_begin_s;
+  b = n.t_end_s;
+  return true;
+}
+
+}  // namespace
+
 void default_monte_carlo_window(const Conjunction& c, double hbr_m, double mu, double& start_s, double& end_s) {
   bool core = false;
   double core_a = 0.0, core_b = 0.0;
   monte_carlo_windows(c, hbr_m, mu, start_s, end_s, core, core_a, core_b);
+  nc3d_integration_window(c, hbr_m, mu, start_s, end_s);
 }
 
 namespace {
@@ -494,6 +513,7 @@ Setup window_setup(const Conjunction& c, double hbr_m, const PcMonteCarloOptions
   } else {
     s.ta = seg_a;
     s.tb = seg_b;
+    if (options.nc3d_window) s.from_nc3d = nc3d_integration_window(c, hbr_m, s.mu, s.ta, s.tb);
   }
   if (s.has_core) {
     s.core_a = std::max(s.core_a, s.ta);
@@ -601,6 +621,7 @@ PcMonteCarloResult pc_monte_carlo(const Conjunction& c, double hbr_m, const PcMo
   PcMonteCarloResult result;
   result.window_start_s = s.ta;
   result.window_end_s = s.tb;
+  result.window_from_nc3d = s.from_nc3d;
   const std::uint64_t blocks_in_run = (options.max_trials + options.block_trials - 1) / options.block_trials;
   // A part of the run (block_count > 0): its blocks in one round, no stopping rule.
   const bool part = options.block_count > 0;

@@ -8,6 +8,7 @@
 
 #include "cavoid/conjunction/cdm.hpp"
 #include "cavoid/conjunction/collision_probability.hpp"
+#include "cavoid/conjunction/nc3d.hpp"
 #include "cavoid/core/errors.hpp"
 #include "conjunction/synthetic_conjunction.hpp"
 
@@ -85,6 +86,25 @@ TEST_CASE("Monte Carlo: the result does not depend on the number of threads", "[
   o.seed = 12346;
   const PcMonteCarloResult other = pc_monte_carlo(c, 10.0, o);
   CHECK(other.hits != one.hits);  // a different seed draws other samples
+}
+
+TEST_CASE("Monte Carlo: the default window is Nc3D's integration window", "[conjunction][monte_carlo]") {
+  const Conjunction c =
+      read_conjunction(data_dir + "/cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm");
+  PcMonteCarloOptions o;
+  o.max_trials = 8192;
+  o.threads = 1;
+  const PcMonteCarloResult r = pc_monte_carlo(c, 10.0, o);
+  const Nc3dResult n = nc3d(c, 10.0);
+  REQUIRE(n.converged());
+  CHECK(r.window_from_nc3d);
+  CHECK(r.window_start_s == n.t_begin_s);
+  CHECK(r.window_end_s == n.t_end_s);
+  o.nc3d_window = false;  // the nominal encounter segment: +-~1520 s here, against Nc3D's [-0.1, 0.5] s
+  const PcMonteCarloResult seg = pc_monte_carlo(c, 10.0, o);
+  CHECK_FALSE(seg.window_from_nc3d);
+  CHECK(seg.window_start_s < -1000.0);
+  CHECK(seg.window_end_s > 1000.0);
 }
 
 TEST_CASE("Monte Carlo: the rejection test never rejects a hit", "[conjunction][monte_carlo]") {

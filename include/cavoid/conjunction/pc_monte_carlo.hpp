@@ -62,12 +62,19 @@ struct PcMonteCarloOptions {
   unsigned blocks_per_round = 64;
   /// Gravitational parameter [m^3/s^2].
   double mu_m3ps2 = constants::wgs84_earth_mu_m3ps2;
-  /// Propagation window [s from TCA]. Default (both unset): Coppola's bounds [tau0, tau1]
-  /// (gamma 1e-16, encounter_duration.hpp) about their midpoint, widened to three times their
-  /// length and at least 180 s (CARA's choice for Pc_SDMC from its Nc3D bounds), and clipped to
-  /// the nominal encounter segment (between the maxima of the nominal relative distance
-  /// around TCA, searched within half the shorter orbital period).
+  /// Propagation window [s from TCA]. Default (both unset): see nc3d_window. (The rejection
+  /// test's core window is Coppola's bounds [tau0, tau1] (gamma 1e-16, encounter_duration.hpp)
+  /// about their midpoint, widened to three times their length and at least 180 s, within
+  /// the window.)
   std::optional<double> window_start_s, window_end_s;
+  /// With no window given: true, Nc3D's integration window (nc3d.hpp: t_begin_s, t_end_s, the
+  /// span of its rate samples, which covers every stretch of the encounter segment where the
+  /// collision rate exceeds 1e-9 of its peak, except passages that run into a segment end);
+  /// CARA's Pc_SDMC likewise takes its span from the Nc3D conjunction limits of Pc3D_Hall
+  /// (CARA_Analysis_Tools, default_params_Pc_SDMC.m, span_days). Costs one nc3d() per call.
+  /// Where Nc3D does not converge, or false: the nominal encounter segment (between the
+  /// maxima of the nominal relative distance around TCA, within half the shorter period).
+  bool nc3d_window = true;
   /// Grid for bracketing the range rate in the exact step: at most this long [s] per interval
   /// and at most 1/32 of the shorter period.
   double bracket_step_s = 600.0;
@@ -107,6 +114,8 @@ struct PcMonteCarloResult {
   /// best distance found is above HBR; reported so that the caller can judge).
   std::uint64_t unconverged_trials = 0;
   unsigned threads = 1;
+  /// The window was Nc3D's (PcMonteCarloOptions::nc3d_window).
+  bool window_from_nc3d = false;
 };
 
 /// Monte Carlo Pc of the conjunction for combined hard-body radius hbr_m [m]. Throws
@@ -116,7 +125,8 @@ struct PcMonteCarloResult {
 PcMonteCarloResult pc_monte_carlo(const Conjunction& conjunction, double hbr_m,
                                   const PcMonteCarloOptions& options = {});
 
-/// The default window of pc_monte_carlo [s from TCA] (see PcMonteCarloOptions).
+/// The default window of pc_monte_carlo [s from TCA] with nc3d_window = true (see
+/// PcMonteCarloOptions).
 void default_monte_carlo_window(const Conjunction& conjunction, double hbr_m, double mu_m3ps2, double& start_s,
                                 double& end_s);
 
