@@ -104,7 +104,9 @@ add_library(cavoid
   src/astro/deviation_propagation.cpp
   src/avoidance/several_verification.cpp
   src/avoidance/execution_error.cpp
+  src/avoidance/direction_search.cpp
   src/avoidance/execution_error_planner.cpp
+  src/avoidance/several_execution_error.cpp
   src/avoidance/fixed_axis_execution_error.cpp
   src/avoidance/execution_error_verification.cpp
   src/io/execution_error_csv.cpp)
