@@ -84,7 +84,7 @@ const char* plan_operations_help() {
 }
 
 const char* plan_execution_error_help() {
-  return "--execution-error-pct P and/or --pointing-error-deg D (1-sigma; one FILE, a Pc threshold): the\n"
+  return "--execution-error-pct P and/or --pointing-error-deg D (1-sigma; a Pc threshold): the\n"
          "burn's own covariance, (P/100 |dv|)^2 along it and (D |dv|)^2 on each axis across it, is mapped to\n"
          "TCA by the burn's transition map and added to the encounter-plane covariance, and the burn meets\n"
          "--max-pc with it included: pc_after includes it, and the row ends with execution_error_pct,\n"
@@ -92,7 +92,12 @@ const char* plan_execution_error_help() {
          "over burn directions, not certified: status uncertified, exit 3 (docs/conjunction.md, section 10).\n"
          "With kepler|j2 the verified Pc includes the burn covariance too. P = D = 0: the plan without them.\n"
          "With --thrust-axis: the first crossing of each sign along the axis (1-D; uncertified too).\n"
-         "--trigger-pc and --blackout-h apply as without the error.";
+         "--trigger-pc and --blackout-h apply as without the error.\n"
+         "Several FILEs (--dynamics cw only; kepler and j2, the default, are exit 2): the burn covariance\n"
+         "is mapped to each conjunction's TCA by its own map and added to its Pc_i; each Pc_i <= --max-pc\n"
+         "(or the aggregate with --aggregate-pc); the several-FILE columns, then execution_error_pct,\n"
+         "pointing_error_deg, pc_after_without_execution_error (largest Pc_i without the error term) and\n"
+         "with --aggregate-pc pc_aggregate_after_without_execution_error. Uncertified, exit 3.";
 }
 
 const char* plan_several_help() {

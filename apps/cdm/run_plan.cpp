@@ -12,6 +12,7 @@
 #include "cdm/plan_pc_method.hpp"
 #include "cdm/plan_restitution.hpp"
 #include "cdm/plan_several.hpp"
+#include "cdm/plan_several_execution_error.hpp"
 #include "cli_exit.hpp"
 #include "output_file.hpp"
 #include "output_guard.hpp"
@@ -19,30 +20,6 @@
 namespace cavoid::cli::cdm {
 
 namespace {
-
-/// plan with several FILEs: the options checked, then run_plan_several.
-int run_plan_of_several(const PlanInputs& in) {
-  if (in.execution_error_pct != 0.0 || in.pointing_error_deg != 0.0)
-    throw invalid_argument("--execution-error-pct and --pointing-error-deg take one FILE (plan was given several)");
-  if (in.pc_method == "nc2d" || in.pc_method == "nc3d")
-    throw invalid_argument("--pc-method " + in.pc_method + " takes one FILE (plan was given several)");
-  if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
-  std::optional<PropellantModel> prop;
-  if (!in.thruster.empty()) prop = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
-  // j2 by default, with or without the operational constraints (run_plan_several_operations).
-  const Dynamics dynamics = plan_dynamics(in, false, "");
-  check_from_h_for(dynamics, in);
-  if (!in.oem.empty()) throw invalid_argument("--oem takes one FILE (plan was given several)");
-  if (in.operations.any()) {
-    const AvoidanceRequirement req = requirement(in);
-    return run_plan_several_operations({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
-                                        prop, operational_constraints(in.operations, req, in.files.size()),
-                                        in.operations.aggregate_pc, thrust_axis(in.operations), dynamics},
-                                       program);
-  }
-  return run_plan_several(
-      {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, in.best, prop, dynamics});
-}
 
 /// --execution-error-pct, --pointing-error-deg as the library's ExecutionError, checked with
 /// the options' names, and refused with what they do not combine with.
@@ -65,6 +42,42 @@ ExecutionError execution_error(const PlanInputs& in) {
       throw invalid_argument("a return (--restitution-*) does not take --execution-error-pct/--pointing-error-deg");
   }
   return e;
+}
+
+/// plan with several FILEs: the options checked, then run_plan_several.
+int run_plan_of_several(const PlanInputs& in) {
+  const ExecutionError exec_error = execution_error(in);
+  if (in.pc_method == "nc2d" || in.pc_method == "nc3d")
+    throw invalid_argument("--pc-method " + in.pc_method + " takes one FILE (plan was given several)");
+  if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
+  std::optional<PropellantModel> prop;
+  if (!in.thruster.empty()) prop = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
+  // j2 by default, with or without the operational constraints (run_plan_several_operations).
+  const Dynamics dynamics = plan_dynamics(in, false, "");
+  check_from_h_for(dynamics, in);
+  if (!in.oem.empty()) throw invalid_argument("--oem takes one FILE (plan was given several)");
+  if (!exec_error.none()) {
+    // CW only: SeveralBurnVerifier does not carry the burn's covariance (docs/conjunction.md).
+    if (dynamics != Dynamics::cw)
+      throw invalid_argument("--execution-error-pct/--pointing-error-deg with several FILEs: --dynamics " +
+                             std::string(dynamics_name(dynamics)) + (in.dynamics.empty() ? " (the default)" : "") +
+                             " is not implemented (the several-FILE verification does not carry the burn's "
+                             "covariance): give --dynamics cw");
+    const AvoidanceRequirement req = requirement(in);
+    return run_plan_several_execution_error({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
+                                             prop, operational_constraints(in.operations, req, in.files.size()),
+                                             in.operations.aggregate_pc, thrust_axis(in.operations), dynamics},
+                                            exec_error);
+  }
+  if (in.operations.any()) {
+    const AvoidanceRequirement req = requirement(in);
+    return run_plan_several_operations({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
+                                        prop, operational_constraints(in.operations, req, in.files.size()),
+                                        in.operations.aggregate_pc, thrust_axis(in.operations), dynamics},
+                                       program);
+  }
+  return run_plan_several(
+      {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, in.best, prop, dynamics});
 }
 
 /// plan with one FILE.
