@@ -54,6 +54,7 @@ add_executable(cavoid_tests
   avoidance/fixed_axis_burn.test.cpp
   avoidance/fixed_axis_execution_error.test.cpp
   avoidance/several_execution_error.test.cpp
+  avoidance/several_execution_error_verification.test.cpp
   avoidance/aggregate_pc.test.cpp
   avoidance/operations_combined.test.cpp
   impulsive/thrusters.test.cpp

@@ -28,21 +28,25 @@ Pc2dResult verified_pc_with_execution_error(const VerifiedEncounter& encounter, 
   return r;
 }
 
+void include_execution_error(VerifiedEncounter& e, const AvoidanceProblem& problem, double t, const Vector3d& dv,
+                             const ExecutionError& error) {
+  const Pc2dResult pc = verified_pc_with_execution_error(e, problem, t, dv, error);
+  e.pc = pc.pc;
+  e.log_pc = pc.log_pc;
+  e.violation = pc.log_pc - std::log(problem.requirement().max_pc);
+}
+
 RefinedBurn refine_with_execution_error(const BurnVerifier& verifier, const AvoidanceProblem& problem, double t,
                                         const Vector3d& dv_plan, const ExecutionError& error, double linear_slope) {
   if (error.none()) return verifier.refine(t, dv_plan, linear_slope);
   const VerificationOptions& options = verifier.options();
-  const double log_max = std::log(problem.requirement().max_pc);
   RefinedBurn out;
   out.dv_rtn_mps = dv_plan;
   // The encounter at s dv_plan with its Pc and violation replaced by the ones with the error.
   auto at = [&](double s, VerifiedEncounter& e) -> bool {
     e = verifier.evaluate(t, s * dv_plan);
     if (!e.found) return false;
-    const Pc2dResult pc = verified_pc_with_execution_error(e, problem, t, s * dv_plan, error);
-    e.pc = pc.pc;
-    e.log_pc = pc.log_pc;
-    e.violation = pc.log_pc - log_max;
+    include_execution_error(e, problem, t, s * dv_plan, error);
     return true;
   };
   try {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "cavoid/avoidance/aggregate_pc.hpp"
+#include "cavoid/avoidance/execution_error_verification.hpp"
 #include "cavoid/core/errors.hpp"
 
 namespace cavoid {
@@ -46,17 +47,28 @@ SeveralBurnVerifier::SeveralBurnVerifier(Dynamics dynamics, const std::vector<Co
 }
 
 RefinedSeveralBurn SeveralBurnVerifier::refine(double t, const Vector3d& dv_plan) const {
-  return refine_on(t, dv_plan, [](const std::vector<VerifiedEncounter>& encounters) {
+  return refine_with_execution_error(t, dv_plan, ExecutionError{});
+}
+
+RefinedSeveralBurn SeveralBurnVerifier::refine_aggregate(double t, const Vector3d& dv_plan, double max_pc) const {
+  return refine_aggregate_with_execution_error(t, dv_plan, max_pc, ExecutionError{});
+}
+
+RefinedSeveralBurn SeveralBurnVerifier::refine_with_execution_error(double t, const Vector3d& dv_plan,
+                                                                    const ExecutionError& error) const {
+  return refine_on(t, dv_plan, error, [](const std::vector<VerifiedEncounter>& encounters) {
     double worst = -std::numeric_limits<double>::infinity();
     for (const auto& e : encounters) worst = std::max(worst, e.violation);
     return worst;
   });
 }
 
-RefinedSeveralBurn SeveralBurnVerifier::refine_aggregate(double t, const Vector3d& dv_plan, double max_pc) const {
+RefinedSeveralBurn SeveralBurnVerifier::refine_aggregate_with_execution_error(double t, const Vector3d& dv_plan,
+                                                                              double max_pc,
+                                                                              const ExecutionError& error) const {
   detail::require_positive("max_pc", max_pc);
   const double log_max = std::log(max_pc);
-  return refine_on(t, dv_plan, [log_max](const std::vector<VerifiedEncounter>& encounters) {
+  return refine_on(t, dv_plan, error, [log_max](const std::vector<VerifiedEncounter>& encounters) {
     std::vector<double> pc;
     for (const auto& e : encounters) pc.push_back(e.pc);
     return std::log(aggregate_pc(pc)) - log_max;  // ln(Pc_agg / max_pc), aggregate_pc.hpp
@@ -64,8 +76,12 @@ RefinedSeveralBurn SeveralBurnVerifier::refine_aggregate(double t, const Vector3
 }
 
 RefinedSeveralBurn SeveralBurnVerifier::refine_on(
-    double t, const Vector3d& dv_plan,
+    double t, const Vector3d& dv_plan, const ExecutionError& error,
     const std::function<double(const std::vector<VerifiedEncounter>&)>& combined_violation) const {
+  if (!error.none())
+    for (const auto& p : problems_)
+      if (p.requirement().kind != AvoidanceRequirement::Kind::max_pc)
+        throw invalid_argument("SeveralBurnVerifier: the execution error needs a Pc requirement (max_pc)");
   RefinedSeveralBurn out;
   out.dv_rtn_mps = dv_plan;
   std::string failure;
@@ -75,6 +91,9 @@ RefinedSeveralBurn SeveralBurnVerifier::refine_on(
     for (std::size_t i = 0; i < verifiers_.size(); ++i) {
       try {
         encounters.push_back(verifiers_[i]->evaluate(t + offsets_[i], s * dv_plan));
+        // With the error: Pc_i with the burn's covariance, the one-FILE step.
+        if (encounters.back().found && !error.none())
+          include_execution_error(encounters.back(), problems_[i], t + offsets_[i], s * dv_plan, error);
       } catch (const std::exception& e) {
         failure = "conjunction " + std::to_string(i + 1) + ": verification failed: " + e.what();
         return false;

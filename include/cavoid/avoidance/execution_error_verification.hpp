@@ -20,6 +20,12 @@ Pc2dResult verified_pc_with_execution_error(const VerifiedEncounter& encounter, 
                                             double t_before_tca_s, const Vector3d& dv_rtn_mps,
                                             const ExecutionError& error);
 
+/// `encounter` (found) with its pc, log_pc and violation (ln(Pc / max_pc), the problem's max_pc)
+/// replaced by verified_pc_with_execution_error's: the step shared by the one-FILE refinement
+/// below and SeveralBurnVerifier (several_verification.hpp). Throws as that function.
+void include_execution_error(VerifiedEncounter& encounter, const AvoidanceProblem& problem, double t_before_tca_s,
+                             const Vector3d& dv_rtn_mps, const ExecutionError& error);
+
 /// BurnVerifier::refine with the verified violation ln(Pc / max_pc) taken from
 /// verified_pc_with_execution_error: the burn scaled along its direction, dv = s dv_plan, s by
 /// secant steps (the first a 10 % step) until |Pc / max_pc - 1| <= the verifier's

@@ -9,6 +9,12 @@
 /// plan), until |max_i Pc_i / max_pc - 1| (or the miss ratio) is within the tolerance: every
 /// conjunction then meets its requirement under the nonlinear dynamics and the binding one
 /// holds it within the tolerance.
+///
+/// With the burn's execution error (execution_error.hpp; a max_pc requirement), each verified
+/// Pc_i includes the burn's covariance mapped to conjunction i's TCA by its own problem's
+/// transition map at its own lead t + offset_i, carried to the new TCA and projected into the
+/// new encounter plane (include_execution_error, execution_error_verification.hpp, the step of
+/// the one-FILE verification), and the scaling above runs on those Pc_i (or their aggregate).
 
 #include <functional>
 #include <memory>
@@ -17,6 +23,7 @@
 
 #include "cavoid/avoidance/burn_verification.hpp"
 #include "cavoid/avoidance/dynamics.hpp"
+#include "cavoid/avoidance/execution_error.hpp"
 #include "cavoid/avoidance/several_conjunctions.hpp"
 
 namespace cavoid {
@@ -56,10 +63,17 @@ class SeveralBurnVerifier {
   /// |Pc_agg / max_pc - 1| is within the tolerance (for a plan with --aggregate-pc).
   RefinedSeveralBurn refine_aggregate(double t_before_first_tca_s, const Vector3d& dv_plan_rtn_mps,
                                       double max_pc) const;
+  /// refine and refine_aggregate with the burn's execution error in every verified Pc_i (see
+  /// the file comment); error none() gives them exactly. Throws cavoid::invalid_argument for
+  /// an error with a requirement other than max_pc.
+  RefinedSeveralBurn refine_with_execution_error(double t_before_first_tca_s, const Vector3d& dv_plan_rtn_mps,
+                                                 const ExecutionError& error) const;
+  RefinedSeveralBurn refine_aggregate_with_execution_error(double t_before_first_tca_s, const Vector3d& dv_plan_rtn_mps,
+                                                           double max_pc, const ExecutionError& error) const;
 
  private:
   RefinedSeveralBurn refine_on(
-      double t, const Vector3d& dv_plan,
+      double t, const Vector3d& dv_plan, const ExecutionError& error,
       const std::function<double(const std::vector<VerifiedEncounter>&)>& combined_violation) const;
 
   std::vector<std::unique_ptr<BurnVerifier>> verifiers_;
