@@ -387,12 +387,17 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --trigger-pc 2.3e-3 ${exec_options})
   cdm_cli_keeps_output(plan_execution_error_blackout_everything 4 "inside a blackout window"
     plan ${cdm_real} --from-h 9 --to-h 3 --dynamics cw --blackout-h 2,10 ${exec_options} --out @OUT@)
-  # Several FILEs with the execution error (each Pc_i or the aggregate; CW only): uncertified, exit 3.
+  # Several FILEs with the execution error (each Pc_i or the aggregate): uncertified, exit 3;
+  # kepler / j2 verified with the burn covariance in each Pc_i (the several-FILE j2 columns).
   set(exec_pair ${cdm_real} ${CAVOID_CDM_DATA_DIR}/fixtures/several/second_secondary.cdm)
-  cdm_cli_keeps_output(plan_execution_error_several_j2_refused 2 "--dynamics j2 (the default) is not implemented"
-    plan ${exec_pair} --from-h 6 --to-h 6 ${exec_options} --out @OUT@)
-  cdm_cli_keeps_output(plan_execution_error_several_kepler_refused 2 "give --dynamics cw"
-    plan ${exec_pair} --from-h 6 --to-h 6 --dynamics kepler ${exec_options} --out @OUT@)
+  cdm_cli_uncertified_test(plan_execution_error_several_j2_columns "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations,execution_error_pct,pointing_error_deg,pc_after_without_execution_error\n21600,"
+    plan ${exec_pair} --from-h 6 --to-h 6 --max-pc 1e-5 ${exec_options})
+  cdm_cli_uncertified_test(plan_execution_error_several_kepler_aggregate_columns "pc_aggregate_after,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations,pc_aggregate_after_verified,execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_aggregate_after_without_execution_error\n21600,"
+    plan ${exec_pair} --from-h 6 --to-h 6 --max-pc 1e-5 --aggregate-pc --dynamics kepler ${exec_options})
+  cdm_cli_uncertified_test(plan_execution_error_several_kepler_axis_blackout ",blackout,false,0,,,kepler,,,,,5,1,\n"
+    plan ${exec_pair} --from-h 6 --to-h 4 --step-s 3600 --max-pc 1e-5 --trigger-pc 1e-4 --thrust-axis intrack --blackout-h 4.5,5.5 --dynamics kepler ${exec_options})
+  cdm_cli_keeps_output(plan_execution_error_several_j2_blackout_everything 4 "inside a blackout window"
+    plan ${exec_pair} --from-h 9 --to-h 3 --blackout-h 2,10 ${exec_options} --out @OUT@)
   cdm_cli_uncertified_test(plan_execution_error_several_columns "pc_after_2,execution_error_pct,pointing_error_deg,pc_after_without_execution_error\n21600,"
     plan ${exec_pair} --from-h 6 --to-h 6 --max-pc 1e-5 --dynamics cw ${exec_options})
   cdm_cli_uncertified_test(plan_execution_error_several_says "in every Pc of 2 conjunctions: the best local minimum over burn directions"

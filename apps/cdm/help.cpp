@@ -93,9 +93,10 @@ const char* plan_execution_error_help() {
          "With kepler|j2 the verified Pc includes the burn covariance too. P = D = 0: the plan without them.\n"
          "With --thrust-axis: the first crossing of each sign along the axis (1-D; uncertified too).\n"
          "--trigger-pc and --blackout-h apply as without the error.\n"
-         "Several FILEs (--dynamics cw only; kepler and j2, the default, are exit 2): the burn covariance\n"
-         "is mapped to each conjunction's TCA by its own map and added to its Pc_i; each Pc_i <= --max-pc\n"
-         "(or the aggregate with --aggregate-pc); the several-FILE columns, then execution_error_pct,\n"
+         "Several FILEs: the burn covariance is mapped to each conjunction's TCA by its own map and added\n"
+         "to its Pc_i; each Pc_i <= --max-pc (or the aggregate with --aggregate-pc); with kepler|j2 (j2 the\n"
+         "default) each verified Pc_i includes it too; the several-FILE columns (with kepler|j2 the\n"
+         "verification ones), then execution_error_pct,\n"
          "pointing_error_deg, pc_after_without_execution_error (largest Pc_i without the error term) and\n"
          "with --aggregate-pc pc_aggregate_after_without_execution_error. Uncertified, exit 3.";
 }

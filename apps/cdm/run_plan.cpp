@@ -57,12 +57,7 @@ int run_plan_of_several(const PlanInputs& in) {
   check_from_h_for(dynamics, in);
   if (!in.oem.empty()) throw invalid_argument("--oem takes one FILE (plan was given several)");
   if (!exec_error.none()) {
-    // CW only: SeveralBurnVerifier does not carry the burn's covariance (docs/conjunction.md).
-    if (dynamics != Dynamics::cw)
-      throw invalid_argument("--execution-error-pct/--pointing-error-deg with several FILEs: --dynamics " +
-                             std::string(dynamics_name(dynamics)) + (in.dynamics.empty() ? " (the default)" : "") +
-                             " is not implemented (the several-FILE verification does not carry the burn's "
-                             "covariance): give --dynamics cw");
+    // kepler, j2: verified with the burn covariance (SeveralBurnVerifier, docs/conjunction.md).
     const AvoidanceRequirement req = requirement(in);
     return run_plan_several_execution_error({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
                                              prop, operational_constraints(in.operations, req, in.files.size()),
