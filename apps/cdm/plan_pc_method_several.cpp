@@ -52,6 +52,9 @@ int run_plan_several_on_method(const PlanInputs& in, PcMethod method) {
   if (in.operations.trigger_pc || !in.operations.blackout_h.empty() || !in.operations.thrust_axis.empty())
     throw invalid_argument("--trigger-pc, --blackout-h and --thrust-axis take one FILE with " + what +
                            " (--aggregate-pc is taken)");
+  if (in.execution_error_pct != 0.0 || in.pointing_error_deg != 0.0)
+    throw invalid_argument("--execution-error-pct and --pointing-error-deg take one FILE with " + what +
+                           " (or --pc-method 2d with several FILEs)");
   refuse_output_over_inputs(in.out, in.files);
   const AvoidanceRequirement req = requirement(in);
   const Dynamics dynamics = plan_dynamics(in, false, "");
