@@ -492,6 +492,8 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_pair} --from-h 7 --to-h 6 --pc-method nc2d --out plan.csv)
   cdm_cli_test(plan_several_nc2d_axis 2 "--thrust-axis take one FILE"
     plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --thrust-axis radial --out plan.csv)
+  cdm_cli_test(plan_several_nc2d_execution_error 2 "--pointing-error-deg take one FILE"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --execution-error-pct 5 --out plan.csv)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
   # Several FILEs under kepler / j2 (the default): the burn verified per conjunction (docs/dynamics.md).
   cdm_cli_test(plan_several_j2_columns 0 "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations" plan ${cdm_pair} --from-h 6 --to-h 6)
