@@ -375,10 +375,10 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_execution_error_zero 0 "miss_before_m,miss_after_m,status,pc_method\n21600,"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --execution-error-pct 0 --pointing-error-deg 0)
   # Issue 22's constraints under --pc-method nc2d/nc3d (pc_method_constraints.hpp), on
-  # 000020580... (Nc2D 4.73e-5, 2-D Pc 1.86e-5): the trigger decides on Nc2D.
+  # 000020580... (Nc2D 4.73e-5, 2-D Pc 1.86e-5): the trigger decides on Nc2D (its value checked against CARA in nc2d.test.cpp).
   set(cdm_20580 ${CAVOID_CDM_DATA_DIR}/cara-pc/000020580_conj_000002017_20230613_001923_20230608_063715.cdm)
   set(nc2d_plan plan ${cdm_20580} --pc-method nc2d --max-pc 1e-5 --from-h 1 --to-h 1)
-  cdm_cli_test(plan_pc_method_trigger_not_needed 0 ",4.730358468003154e-05,12303.331537651538,12303.331537651538,not_needed,nc2d"
+  cdm_cli_test(plan_pc_method_trigger_not_needed 0 ",12303.331537651538,12303.331537651538,not_needed,nc2d"
     ${nc2d_plan} --trigger-pc 5e-5)
   cdm_cli_uncertified_test(plan_pc_method_trigger_fires ",uncertified,nc2d\n" ${nc2d_plan} --trigger-pc 4e-5)
   cdm_cli_test(plan_pc_method_blackout_all 4 "(3600 s to 3600 s before TCA) is inside a blackout window"
