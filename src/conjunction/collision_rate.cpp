@@ -46,6 +46,112 @@ double flux_factor(double s) {
   return h > 0.0 ? h : 0.0;  // rounding for large s, where H ~ exp(-s^2) / (2 s^2)
 }
 
+/// The fixed-point iteration's state for both objects (H21 Sec. IV): the expansion centres
+/// (epoch elements), the state at t and dX(t)/dE0 there, and the linearised mean state and
+/// covariance at t about them.
+struct Expansion {
+  const EquinoctialGaussian* objects[2];
+  EquinoctialElements centre[2];
+  Vector6d xs[2];
+  Matrix6d js[2];
+  Vector6d xu[2];
+  Matrix6d ps[2];
+};
+
+/// Step 1: the expansion centres at the means.
+Expansion mean_expansion(const EquinoctialGaussian& object1, const EquinoctialGaussian& object2, double t_s,
+                         double mu_m3ps2) {
+  Expansion x{{&object1, &object2}, {}, {}, {}, {}, {}};
+  for (int i = 0; i < 2; ++i) {
+    x.centre[i] = x.objects[i]->mean;
+    const EquinoctialPropagation p = propagate_equinoctial(x.centre[i], t_s, mu_m3ps2);
+    x.xs[i] = p.state;
+    x.js[i] = p.jacobian;
+  }
+  return x;
+}
+
+/// The mean state and covariance of each object at t, linearised about its centre:
+/// x_u = x_s + J_s (E_mean - E_s), P_s = J_s Q J_s^T.
+void linearise(Expansion& x) {
+  for (int i = 0; i < 2; ++i) {
+    Vector6d de = x.objects[i]->mean - x.centre[i];
+    de(5) = angle_difference(x.objects[i]->mean(5), x.centre[i](5));
+    x.xu[i] = x.xs[i] + x.js[i] * de;
+    x.ps[i] = symmetrised(x.js[i] * x.objects[i]->covariance * x.js[i].transpose());
+  }
+}
+
+/// The peak of the product of the two position PDFs (H21 Sec. IV), its covariance, and each
+/// object's conditional mean velocity there.
+struct OverlapPeak {
+  Matrix3d overlap;
+  Vector3d peak;
+  Vector3d vp[2];
+};
+
+/// Step 2: the peak, averaged with the previous one when damped, and the conditional mean
+/// velocities v_u + B A^-1 (r_p - r_u).
+OverlapPeak overlap_peak(const Expansion& x, double floor, bool damped, const Vector3d& previous) {
+  ClippedInverse ai[2];
+  for (int i = 0; i < 2; ++i) ai[i] = clipped_inverse(x.ps[i].topLeftCorner<3, 3>(), floor);
+  OverlapPeak op;
+  op.overlap = (ai[0].inverse + ai[1].inverse).inverse();
+  op.peak = op.overlap * (ai[0].inverse * x.xu[0].head<3>() + ai[1].inverse * x.xu[1].head<3>());
+  if (damped) op.peak = 0.5 * (op.peak + previous);
+  for (int i = 0; i < 2; ++i)
+    op.vp[i] = x.xu[i].tail<3>() + x.ps[i].bottomLeftCorner<3, 3>() * ai[i].inverse * (op.peak - x.xu[i].head<3>());
+  return op;
+}
+
+/// Both conditional states at the peak have negative two-body energy.
+bool bound(const OverlapPeak& op, double mu_m3ps2) {
+  for (int i = 0; i < 2; ++i)
+    if (!(0.5 * op.vp[i].squaredNorm() - mu_m3ps2 / op.peak.norm() < 0.0)) return false;
+  return true;
+}
+
+/// Step 3 (from the second iteration): the peak's step, in the metric of the overlap
+/// covariance widened by R^2 I, is below the tolerance, or a two-cycle has closed.
+bool peak_settled(const OverlapPeak& op, const Matrix3d& widen, const Vector3d& previous,
+                  const Vector3d& before_previous, int iteration, const PeakOverlapOptions& options) {
+  const Matrix3d metric = (op.overlap + widen).inverse();
+  const Vector3d step = op.peak - previous;
+  const double md2 = step.dot(metric * step);
+  // The tolerance relaxes from md2_tolerance to 1e-3 between 25 and 35 iterations, so a
+  // slowly creeping fixed point ends with a point good to a fraction of the HBR sphere.
+  double tol = options.md2_tolerance;
+  if (iteration > 25)
+    tol = std::exp(std::log(options.md2_tolerance) +
+                   std::min(1.0, (iteration - 25) / 10.0) * (std::log(1e-3) - std::log(options.md2_tolerance)));
+  if (md2 <= tol) return true;
+  if (iteration > 15) {
+    const Vector3d cycle = op.peak - before_previous;  // a two-cycle: take the point
+    if (cycle.dot(metric * cycle) <= options.md2_tolerance) return true;
+  }
+  return false;
+}
+
+/// Step 4: new expansion centres, the peak with each object's conditional velocity, mapped
+/// to epoch elements (lambda_M moved back by n t). False for an unbound state.
+bool recentre(Expansion& x, const OverlapPeak& op, double t_s, double mu_m3ps2) {
+  for (int i = 0; i < 2; ++i) {
+    const auto e = equinoctial_from_cartesian(op.peak, op.vp[i], mu_m3ps2);
+    if (!e) return false;
+    x.centre[i] = *e;
+    x.centre[i](5) = wrap_two_pi((*e)(5) - (*e)(0) * t_s);
+    x.xs[i] << op.peak, op.vp[i];
+    x.js[i] = propagate_equinoctial(x.centre[i], t_s, mu_m3ps2).jacobian;
+  }
+  return true;
+}
+
+LinearisedEncounter& failed(LinearisedEncounter& out, const char* why, int iteration) {
+  out.failure = why;
+  out.iterations = iteration;
+  return out;
+}
+
 }  // namespace
 
 std::optional<EquinoctialGaussian> equinoctial_gaussian(const Vector6d& state, const Matrix6d& covariance_inertial,
@@ -64,101 +170,30 @@ std::optional<EquinoctialGaussian> equinoctial_gaussian(const Vector6d& state, c
 LinearisedEncounter linearise_encounter(double t_s, const EquinoctialGaussian& object1,
                                         const EquinoctialGaussian& object2, double hbr_m, double mu_m3ps2,
                                         const PeakOverlapOptions& options) {
-  const EquinoctialGaussian* objects[2] = {&object1, &object2};
-  // Expansion centres: epoch elements, the state at t and dX(t)/dE0 there. First the means.
-  EquinoctialElements centre[2];
-  Vector6d xs[2];
-  Matrix6d js[2];
-  for (int i = 0; i < 2; ++i) {
-    centre[i] = objects[i]->mean;
-    const EquinoctialPropagation p = propagate_equinoctial(centre[i], t_s, mu_m3ps2);
-    xs[i] = p.state;
-    js[i] = p.jacobian;
-  }
+  Expansion x = mean_expansion(object1, object2, t_s, mu_m3ps2);
   const double floor = std::pow(options.clip_factor * hbr_m, 2);
   const Matrix3d widen = hbr_m * hbr_m * Matrix3d::Identity();
-
-  // The mean state and covariance of each object at t, linearised about its centre:
-  // x_u = x_s + J_s (E_mean - E_s), P_s = J_s Q J_s^T.
-  Vector6d xu[2];
-  Matrix6d ps[2];
-  auto linearise = [&] {
-    for (int i = 0; i < 2; ++i) {
-      Vector6d de = objects[i]->mean - centre[i];
-      de(5) = angle_difference(objects[i]->mean(5), centre[i](5));
-      xu[i] = xs[i] + js[i] * de;
-      ps[i] = symmetrised(js[i] * objects[i]->covariance * js[i].transpose());
-    }
-  };
-
   LinearisedEncounter out;
   Vector3d previous = Vector3d::Zero(), before_previous = Vector3d::Zero();
   for (int iteration = 0;; ++iteration) {
-    linearise();
-    ClippedInverse ai[2];
-    for (int i = 0; i < 2; ++i) ai[i] = clipped_inverse(ps[i].topLeftCorner<3, 3>(), floor);
-    // Peak of the product of the two position PDFs (H21 Sec. IV).
-    const Matrix3d overlap = (ai[0].inverse + ai[1].inverse).inverse();
-    Vector3d peak = overlap * (ai[0].inverse * xu[0].head<3>() + ai[1].inverse * xu[1].head<3>());
-    if (iteration > options.damping_after) peak = 0.5 * (peak + previous);
-    // Conditional mean velocities at the peak: v_u + B A^-1 (r_p - r_u).
-    Vector3d vp[2];
-    for (int i = 0; i < 2; ++i)
-      vp[i] = xu[i].tail<3>() + ps[i].bottomLeftCorner<3, 3>() * ai[i].inverse * (peak - xu[i].head<3>());
-    for (int i = 0; i < 2; ++i)
-      if (!(0.5 * vp[i].squaredNorm() - mu_m3ps2 / peak.norm() < 0.0)) {
-        out.failure = "unbound orbit";
-        out.iterations = iteration;
-        return out;
-      }
-    bool converged = false;
-    if (iteration > 0) {
-      const Matrix3d metric = (overlap + widen).inverse();
-      const Vector3d step = peak - previous;
-      const double md2 = step.dot(metric * step);
-      // The tolerance relaxes from md2_tolerance to 1e-3 between 25 and 35 iterations, so a
-      // slowly creeping fixed point ends with a point good to a fraction of the HBR sphere.
-      double tol = options.md2_tolerance;
-      if (iteration > 25)
-        tol = std::exp(std::log(options.md2_tolerance) +
-                       std::min(1.0, (iteration - 25) / 10.0) * (std::log(1e-3) - std::log(options.md2_tolerance)));
-      if (md2 <= tol) {
-        converged = true;
-      } else if (iteration > 15) {
-        const Vector3d cycle = peak - before_previous;  // a two-cycle: take the point
-        if (cycle.dot(metric * cycle) <= options.md2_tolerance) converged = true;
-      }
-      if (!converged && iteration >= options.max_iterations) {
-        out.failure = "no convergence";
-        out.iterations = iteration;
-        return out;
-      }
-    }
-    // New expansion centres: the peak with each object's conditional velocity, mapped to
-    // epoch elements (lambda_M moved back by n t).
-    for (int i = 0; i < 2; ++i) {
-      const auto e = equinoctial_from_cartesian(peak, vp[i], mu_m3ps2);
-      if (!e) {
-        out.failure = "unbound orbit";
-        out.iterations = iteration;
-        return out;
-      }
-      centre[i] = *e;
-      centre[i](5) = wrap_two_pi((*e)(5) - (*e)(0) * t_s);
-      xs[i] << peak, vp[i];
-      js[i] = propagate_equinoctial(centre[i], t_s, mu_m3ps2).jacobian;
-    }
+    linearise(x);
+    const OverlapPeak op = overlap_peak(x, floor, iteration > options.damping_after, previous);
+    if (!bound(op, mu_m3ps2)) return failed(out, "unbound orbit", iteration);
+    const bool converged = iteration > 0 && peak_settled(op, widen, previous, before_previous, iteration, options);
+    if (iteration > 0 && !converged && iteration >= options.max_iterations)
+      return failed(out, "no convergence", iteration);
+    if (!recentre(x, op, t_s, mu_m3ps2)) return failed(out, "unbound orbit", iteration);
     if (converged) {
-      linearise();
+      linearise(x);
       out.converged = true;
       out.iterations = iteration;
-      out.overlap_point_m = peak;
-      out.relative_mean = xu[1] - xu[0];
-      out.relative_covariance = ps[0] + ps[1];
+      out.overlap_point_m = op.peak;
+      out.relative_mean = x.xu[1] - x.xu[0];
+      out.relative_covariance = x.ps[0] + x.ps[1];
       return out;
     }
     before_previous = previous;
-    previous = peak;
+    previous = op.peak;
   }
 }
 
