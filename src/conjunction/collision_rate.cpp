@@ -10,6 +10,7 @@
 
 #include "cavoid/core/constants.hpp"
 #include "cavoid/numerics/quadrature.hpp"
+#include "sphere_azimuth.hpp"
 
 namespace cavoid {
 namespace {
@@ -152,6 +153,89 @@ LinearisedEncounter& failed(LinearisedEncounter& out, const char* why, int itera
   return out;
 }
 
+/// The relative Gaussian's pieces in the flux integral (H21 Eqs. 14-20): r_u, v_u, the
+/// clipped A^-1, B A^-1, the conditional velocity covariance C - B A^-1 B^T and
+/// ln N3's normalisation.
+struct FluxTerms {
+  double r_hbr;
+  Vector3d ru, vu;
+  ClippedInverse ai;
+  Matrix3d bs, csp;
+  double log_norm;
+};
+
+FluxTerms flux_terms(const Vector6d& mean, const Matrix6d& covariance, double r_hbr, double clip_factor) {
+  const Matrix6d p = symmetrised(covariance);
+  const ClippedInverse ai = clipped_inverse(p.topLeftCorner<3, 3>(), std::pow(clip_factor * r_hbr, 2));
+  const Matrix3d b = p.bottomLeftCorner<3, 3>();  // cov(v, r)
+  const Matrix3d bs = b * ai.inverse;
+  Matrix3d csp = p.bottomRightCorner<3, 3>() - bs * b.transpose();
+  csp = 0.5 * (csp + csp.transpose());
+  const double log_norm = -0.5 * std::log(std::pow(two_pi, 3) * ai.determinant);
+  return {r_hbr, mean.head<3>(), mean.tail<3>(), ai, bs, csp, log_norm};
+}
+
+/// A lower bound of the Mahalanobis distance over the sphere (triangle inequality in the
+/// metric A^-1), squared: the exponent is referred to it so that the integrand stays O(1).
+double md2_lower_bound(const FluxTerms& f, double md2) {
+  const double md = std::sqrt(md2), reach = f.r_hbr / std::sqrt(f.ai.min_eigenvalue);
+  return md > reach ? (md - reach) * (md - reach) : 0.0;
+}
+
+/// nu(r_hat) N3(R r_hat - r_u; A) without N3's normalisation, times exp(md2_floor / 2).
+struct FluxIntegrand {
+  const FluxTerms& f;
+  double md2_floor;
+  int& evaluations;
+
+  double operator()(const Vector3d& rh) const {
+    ++evaluations;
+    const Vector3d dr = f.r_hbr * rh - f.ru;
+    const double m = dr.dot(f.ai.inverse * dr);
+    const double sig2 = rh.dot(f.csp * rh);
+    const double nu0 = rh.dot(f.vu + f.bs * dr);
+    double nu;
+    if (sig2 > 0.0) {
+      const double sig = std::sqrt(sig2);
+      nu = sig / std::sqrt(two_pi) * flux_factor(nu0 / (sig * std::sqrt(2.0)));
+    } else {
+      nu = std::max(0.0, -nu0);  // the sigma -> 0 limit (Coppola 2012a Eq. 39)
+    }
+    return nu * std::exp(-0.5 * (m - md2_floor));
+  }
+};
+
+struct SphereIntegral {
+  double value;
+  bool converged;
+};
+
+/// The integral over the unit sphere: Gauss-Kronrod in u = cos(theta), the trapezoid rule in
+/// the azimuth. Two pieces: for the kink pole the inward half first (u < 0: r_hat against the
+/// relative velocity), then the other with an absolute tolerance from the first; for the
+/// peak pole the peak's cap first.
+SphereIntegral sphere_integral(const FluxIntegrand& integrand, const detail::SpherePole& pole,
+                               double relative_tolerance) {
+  const double inner_tol = 0.1 * relative_tolerance;
+  bool inner_converged = true;
+  auto azimuth_integral = [&](double u) {
+    return detail::azimuth_trapezoid(integrand, pole, u, inner_tol, inner_converged);
+  };
+  QuadratureTolerance tol;
+  tol.relative = relative_tolerance;
+  tol.max_subintervals = 200;
+  const bool at_peak = pole.at_peak;
+  const double split = at_peak ? std::max(-1.0, 1.0 - 20.0 / pole.kappa) : 0.0;
+  const double first_lo = at_peak ? split : -1.0, first_hi = at_peak ? 1.0 : split;
+  const double second_lo = at_peak ? -1.0 : split, second_hi = at_peak ? split : 1.0;
+  const auto inward = integrate_adaptive<detail::GaussKronrod21>(azimuth_integral, first_lo, first_hi, tol);
+  tol.absolute = relative_tolerance * std::abs(inward.value);
+  const auto outward = second_lo < second_hi
+                           ? integrate_adaptive<detail::GaussKronrod21>(azimuth_integral, second_lo, second_hi, tol)
+                           : QuadratureResult<double>{0.0, 0.0, 0, 0, QuadratureStatus::converged};
+  return {inward.value + outward.value, inward.converged() && outward.converged() && inner_converged};
+}
+
 }  // namespace
 
 std::optional<EquinoctialGaussian> equinoctial_gaussian(const Vector6d& state, const Matrix6d& covariance_inertial,
@@ -199,103 +283,20 @@ LinearisedEncounter linearise_encounter(double t_s, const EquinoctialGaussian& o
 
 CollisionRate collision_rate(const Vector6d& mean, const Matrix6d& covariance, double hbr_m,
                              const CollisionRateOptions& options) {
-  const double r_hbr = hbr_m;
-  const Vector3d ru = mean.head<3>(), vu = mean.tail<3>();
-  const Matrix6d p = symmetrised(covariance);
-  const ClippedInverse ai = clipped_inverse(p.topLeftCorner<3, 3>(), std::pow(options.clip_factor * r_hbr, 2));
-  const Matrix3d b = p.bottomLeftCorner<3, 3>();  // cov(v, r)
-  const Matrix3d bs = b * ai.inverse;
-  Matrix3d csp = p.bottomRightCorner<3, 3>() - bs * b.transpose();
-  csp = 0.5 * (csp + csp.transpose());
-  const double log_norm = -0.5 * std::log(std::pow(two_pi, 3) * ai.determinant);
-
+  const FluxTerms f = flux_terms(mean, covariance, hbr_m, options.clip_factor);
   CollisionRate out;
-  out.md2 = ru.dot(ai.inverse * ru);
-  out.small_hbr_rate_per_s = constants::pi * r_hbr * r_hbr * std::exp(log_norm - 0.5 * out.md2) * vu.norm();
-  // A lower bound of the Mahalanobis distance over the sphere (triangle inequality in the
-  // metric A^-1): the exponent is referred to it so that the integrand stays O(1).
-  const double md = std::sqrt(out.md2), reach = r_hbr / std::sqrt(ai.min_eigenvalue);
-  const double md2_floor = md > reach ? (md - reach) * (md - reach) : 0.0;
+  out.md2 = f.ru.dot(f.ai.inverse * f.ru);
+  out.small_hbr_rate_per_s = constants::pi * f.r_hbr * f.r_hbr * std::exp(f.log_norm - 0.5 * out.md2) * f.vu.norm();
+  const double md2_floor = md2_lower_bound(f, out.md2);
   // exp(-md2 / 2) underflows for md2 > 1491 (CARA's cut): no rate is representable.
-  if (0.5 * md2_floor - log_norm > 750.0) return out;
-
-  // The integrand has two features: a near-kink of nu where nu0 changes sign (angular width
-  // ~ sigma / |v_u - B A^-1 r_u|, about the great circle perpendicular to that vector), and
-  // the Gaussian's peak towards A^-1 r_u (angular width ~ 1 / sqrt(R |A^-1 r_u|)). The pole
-  // goes along the sharper one: the kink then lies on the equator u = 0, where the integral
-  // is split, or the peak at u = 1, where a break point is put at its width.
-  Vector3d w = vu - bs * ru;
-  const Vector3d g = ai.inverse * ru;
-  const double kappa = r_hbr * g.norm();
-  const double sigma_typical = std::sqrt(std::max(0.0, csp.trace() / 3.0));
-  const double kink_width = w.norm() > 0.0 ? sigma_typical / w.norm() : std::numeric_limits<double>::infinity();
-  const bool pole_at_peak = kappa > 1.0 && 1.0 / std::sqrt(kappa) < kink_width;
-  if (pole_at_peak) w = g;
-  if (!(w.norm() > 0.0)) w = Vector3d::UnitZ();
-  w.normalize();
-  Vector3d e1 = std::abs(w.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
-  e1 = (e1 - e1.dot(w) * w).normalized();
-  const Vector3d e2 = w.cross(e1);
-
+  if (0.5 * md2_floor - f.log_norm > 750.0) return out;
+  const detail::SpherePole pole = detail::sphere_pole(f.vu - f.bs * f.ru, f.ai.inverse * f.ru, f.r_hbr, f.csp);
   int evaluations = 0;
-  auto integrand = [&](const Vector3d& rh) {
-    ++evaluations;
-    const Vector3d dr = r_hbr * rh - ru;
-    const double m = dr.dot(ai.inverse * dr);
-    const double sig2 = rh.dot(csp * rh);
-    const double nu0 = rh.dot(vu + bs * dr);
-    double nu;
-    if (sig2 > 0.0) {
-      const double sig = std::sqrt(sig2);
-      nu = sig / std::sqrt(two_pi) * flux_factor(nu0 / (sig * std::sqrt(2.0)));
-    } else {
-      nu = std::max(0.0, -nu0);  // the sigma -> 0 limit (Coppola 2012a Eq. 39)
-    }
-    return nu * std::exp(-0.5 * (m - md2_floor));
-  };
-  const double inner_tol = 0.1 * options.relative_tolerance;
-  bool inner_converged = true;
-  // Periodic trapezoid rule in the azimuth, doubling the nodes until two levels agree.
-  auto azimuth_integral = [&](double u) {
-    const double s = std::sqrt(std::max(0.0, 1.0 - u * u));
-    auto at = [&](double phi) { return integrand(u * w + s * (std::cos(phi) * e1 + std::sin(phi) * e2)); };
-    int n = 16;
-    double sum = 0.0;
-    for (int k = 0; k < n; ++k) sum += at(two_pi * k / n);
-    double value = two_pi * sum / n;
-    while (true) {
-      double added = 0.0;
-      for (int k = 0; k < n; ++k) added += at(two_pi * (k + 0.5) / n);
-      sum += added;
-      n *= 2;
-      const double refined = two_pi * sum / n;
-      const bool settled = std::abs(refined - value) <= inner_tol * std::abs(refined);
-      value = refined;
-      if (settled || refined == 0.0) break;
-      if (n >= 4096) {
-        inner_converged = false;
-        break;
-      }
-    }
-    return value;
-  };
-  QuadratureTolerance tol;
-  tol.relative = options.relative_tolerance;
-  tol.max_subintervals = 200;
-  // Two pieces: for the kink pole the inward half first (u < 0: r_hat against the relative
-  // velocity), then the other with an absolute tolerance from the first; for the peak pole
-  // the peak's cap first.
-  const double split = pole_at_peak ? std::max(-1.0, 1.0 - 20.0 / kappa) : 0.0;
-  const double first_lo = pole_at_peak ? split : -1.0, first_hi = pole_at_peak ? 1.0 : split;
-  const double second_lo = pole_at_peak ? -1.0 : split, second_hi = pole_at_peak ? split : 1.0;
-  const auto inward = integrate_adaptive<detail::GaussKronrod21>(azimuth_integral, first_lo, first_hi, tol);
-  tol.absolute = options.relative_tolerance * std::abs(inward.value);
-  const auto outward = second_lo < second_hi
-                           ? integrate_adaptive<detail::GaussKronrod21>(azimuth_integral, second_lo, second_hi, tol)
-                           : QuadratureResult<double>{0.0, 0.0, 0, 0, QuadratureStatus::converged};
-  out.converged = inward.converged() && outward.converged() && inner_converged;
+  const FluxIntegrand integrand{f, md2_floor, evaluations};
+  const SphereIntegral s = sphere_integral(integrand, pole, options.relative_tolerance);
+  out.converged = s.converged;
   out.evaluations = evaluations;
-  out.rate_per_s = r_hbr * r_hbr * (inward.value + outward.value) * std::exp(log_norm - 0.5 * md2_floor);
+  out.rate_per_s = f.r_hbr * f.r_hbr * s.value * std::exp(f.log_norm - 0.5 * md2_floor);
   return out;
 }
 

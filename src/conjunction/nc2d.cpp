@@ -11,6 +11,7 @@
 #include "cavoid/numerics/minimise_1d.hpp"
 #include "cavoid/numerics/quadrature.hpp"
 #include "orbit_pair_inputs.hpp"
+#include "sphere_azimuth.hpp"
 
 namespace cavoid {
 namespace {
@@ -261,65 +262,19 @@ struct SphereIntegrand {
   }
 };
 
-/// The pole w of the sphere's coordinates (e1, e2 complete the frame), along the sharper
-/// feature, as collision_rate does: the kink of nu (about the great circle perpendicular to
-/// v_u - B A^-1 r_u) or the Gaussian's peak towards A^-1 r_u (then at_peak).
-struct SpherePole {
-  Vector3d w, e1, e2;
-  double kappa = 0.0;
-  bool at_peak = false;
-};
-SpherePole sphere_pole(const SphereIntegrand& f) {
+/// The pole of the sphere's coordinates, as collision_rate chooses it (sphere_azimuth.hpp).
+detail::SpherePole sphere_pole(const SphereIntegrand& f) {
   const TimeExpansion& e = f.e;
-  SpherePole p;
-  Vector3d w = e.vu - e.bs * e.ru;
-  p.w = w;
-  p.kappa = f.r_hbr * f.a_ru.norm();
-  const double sigma_typical = std::sqrt(std::max(0.0, e.csp.trace() / 3.0));
-  const double kink_width = p.w.norm() > 0.0 ? sigma_typical / p.w.norm() : std::numeric_limits<double>::infinity();
-  p.at_peak = p.kappa > 1.0 && 1.0 / std::sqrt(p.kappa) < kink_width;
-  if (p.at_peak) p.w = f.a_ru;
-  if (!(p.w.norm() > 0.0)) p.w = Vector3d::UnitZ();
-  p.w.normalize();
-  p.e1 = std::abs(p.w.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
-  p.e1 = (p.e1 - p.e1.dot(p.w) * p.w).normalized();
-  p.e2 = p.w.cross(p.e1);
-  return p;
-}
-
-/// The azimuth integral at cos(theta) = u by the periodic trapezoid rule, doubled from 16
-/// points until it settles to `tol` (clears `converged` at 4096 points without).
-double azimuth_integral(const SphereIntegrand& f, const SpherePole& p, double u, double tol, bool& converged) {
-  const double s = std::sqrt(std::max(0.0, 1.0 - u * u));
-  auto at = [&](double phi) { return f(u * p.w + s * (std::cos(phi) * p.e1 + std::sin(phi) * p.e2)); };
-  int n = 16;
-  double sum = 0.0;
-  for (int k = 0; k < n; ++k) sum += at(two_pi * k / n);
-  double value = two_pi * sum / n;
-  while (true) {
-    double added = 0.0;
-    for (int k = 0; k < n; ++k) added += at(two_pi * (k + 0.5) / n);
-    sum += added;
-    n *= 2;
-    const double refined = two_pi * sum / n;
-    const bool settled = std::abs(refined - value) <= tol * std::abs(refined);
-    value = refined;
-    if (settled || refined == 0.0) break;
-    if (n >= 4096) {
-      converged = false;
-      break;
-    }
-  }
-  return value;
+  return detail::sphere_pole(e.vu - e.bs * e.ru, f.a_ru, f.r_hbr, e.csp);
 }
 
 /// Step 4: the sphere integral, Gauss-Kronrod in cos(theta) split at the peak's cap (or the
 /// equator), into out.nc and out.status.
 void sphere_integral(const SphereIntegrand& f, const Nc2dOptions& options, Nc2dResult& out) {
-  const SpherePole p = sphere_pole(f);
+  const detail::SpherePole p = sphere_pole(f);
   const double inner_tol = 0.1 * options.relative_tolerance;
   bool inner_converged = true;
-  auto in_azimuth = [&](double u) { return azimuth_integral(f, p, u, inner_tol, inner_converged); };
+  auto in_azimuth = [&](double u) { return detail::azimuth_trapezoid(f, p, u, inner_tol, inner_converged); };
   QuadratureTolerance tol;
   tol.relative = options.relative_tolerance;
   tol.max_subintervals = 200;
