@@ -243,6 +243,235 @@ AggregateAvoidanceBurn AggregatePcPlanner::unburnt(double t) const {
   return b;
 }
 
+namespace {
+
+/// h(dv) > 0 where the requirement fails: ln(Pc_agg / T), or the largest per-conjunction violation.
+using Violation = std::function<double(const Vector3d&)>;
+
+/// {s : ln Pc_i(s u) - ln c > 0} for conjunction i along the unit axis u (lnT = ln max_pc).
+Interval axis_interval(const Maps& maps, std::size_t i, const Vector3d& u, double lnT, double log_c) {
+  const FixedAxisOptions fo;
+  const AvoidanceProblem& p = maps.m.problem(i);
+  const Vector2d m0 = p.miss_before_m(), a = maps.a[i] * u;
+  Interval r;
+  if (!(a.norm() > 0.0)) {
+    if (p.violation(m0) + lnT - log_c > 0.0) r = {-inf, inf, false};
+    return r;
+  }
+  const auto g = [&](double s) { return p.violation(m0 + s * a) + lnT - log_c; };
+  // The peak of the concave g: near the Mahalanobis-closest point of the line to 0.
+  const Matrix2d ci = p.geometry().covariance_m2.inverse();
+  const double w = a.dot(ci * a);
+  const double s_star = -a.dot(ci * m0) / w, sigma_s = 1.0 / std::sqrt(w);
+  const double reach = 40.0 * sigma_s + (std::sqrt(std::abs(p.geometry().covariance_m2.trace())) + 1.0) / a.norm();
+  MinimiseTolerance mt;
+  mt.relative_x = 1e-12;
+  mt.absolute_x = 1e-12 * sigma_s;
+  const MinimiseResult peak =
+      golden_section_minimise([&](double s) { return -g(s); }, s_star - reach, s_star + reach, mt);
+  const double s_peak = peak.x, g_peak = -peak.f;
+  if (!(g_peak > 0.0)) return r;
+  const auto gs = [&](double ds) { return g(s_peak + ds); };
+  const double s0 = (std::sqrt(std::abs(p.geometry().covariance_m2.trace())) + 1.0) / a.norm();
+  const RootResult hi = detail::line_boundary(gs, g_peak, +1, s0, fo.root, fo.max_doublings);
+  const RootResult lo = detail::line_boundary(gs, g_peak, -1, s0, fo.root, fo.max_doublings);
+  if (!hi.converged() || !lo.converged())
+    throw convergence_error("an end of conjunction " + std::to_string(i + 1) +
+                            "'s interval along the axis was not bracketed");
+  return Interval{s_peak + lo.x, s_peak + hi.x, false};
+}
+
+/// The first s of an n-point scan from s_lb (h > 0) to s_ub (sufficient) with hs(s) <= 0,
+/// refined by bisection to 1e-13 relative; s_ub if no scan point is feasible.
+template <class HS>
+double scan_between(HS&& hs, double s_lb, double s_ub, int n) {
+  double prev = s_lb;
+  for (int k = 1; k <= n; ++k) {
+    const double sk = s_lb + (s_ub - s_lb) * k / n;
+    if (hs(sk) <= 0.0) {
+      double lo = prev, hi = sk;  // h(lo) > 0 >= h(hi)
+      while (std::abs(hi - lo) > 1e-13 * std::abs(hi)) {
+        const double mid = 0.5 * (lo + hi);
+        (hs(mid) <= 0.0 ? hi : lo) = mid;
+      }
+      return hi;
+    }
+    prev = sk;
+  }
+  return s_ub;
+}
+
+/// The fixed-axis plan: intervals of s along the line u (see the file comment).
+AggregateAvoidanceBurn plan_along_axis(const Maps& maps, const Violation& h, double max_pc, double t_eq,
+                                       const AggregatePcOptions& options, AggregateAvoidanceBurn out) {
+  const Vector3d u = *options.axis;
+  const double lnT = std::log(max_pc);
+  std::vector<Interval> at_t, at_eq;
+  for (std::size_t i = 0; i < maps.m.size(); ++i) at_t.push_back(axis_interval(maps, i, u, lnT, lnT));
+  if (options.aggregate)
+    for (std::size_t i = 0; i < maps.m.size(); ++i) at_eq.push_back(axis_interval(maps, i, u, lnT, std::log(t_eq)));
+  const auto hs = [&](double s) { return h(s * u); };
+  double best_s = inf, lb_side = inf;
+  for (int side : {+1, -1}) {
+    // Outside every T-interval: necessary (Pc_agg >= Pc_i), and sufficient for each Pc_i <= T.
+    const double s_lb = first_outside(at_t, side);
+    lb_side = std::min(lb_side, std::abs(s_lb));
+    if (!std::isfinite(s_lb)) continue;
+    double s = s_lb;
+    if (options.aggregate && !(hs(s_lb) <= 0.0)) {
+      // Outside every T_eq-interval: sufficient for Pc_agg <= T. Scan between the two.
+      const double s_ub = first_outside(at_eq, side);
+      if (!std::isfinite(s_ub)) continue;
+      s = scan_between(hs, s_lb, s_ub, options.line_scan_points);
+    }
+    if (std::abs(s) < std::abs(best_s)) best_s = s;
+  }
+  if (!std::isfinite(best_s)) {
+    out.status = PlanStatus::failed;
+    out.message = "no burn along the thrust axis meets the requirement at this burn time";
+    return out;
+  }
+  fill_after(maps, (best_s * u).array() + 0.0, out);  // + 0: no -0 components in the output
+  out.lower_bound_mps = lb_side;
+  out.certified_global = out.dv_norm_mps <= lb_side * (1.0 + options.certificate_gap);
+  out.status = PlanStatus::ok;
+  out.message = std::string(options.aggregate ? "aggregate Pc" : "each Pc") + " along the thrust axis: " +
+                (out.certified_global ? "exact" : "first feasible point of the scan between the bounds");
+  return out;
+}
+
+/// Rays: the first feasible point of each of direction_starts directions (Fibonacci sphere)
+/// within reach, on a scan of ray_points; the best slsqp_starts of them (the feasible set is not
+/// convex: several local minima, one per way round each conjunction's high-Pc set).
+std::vector<Vector3d> ray_starts(const Violation& h, double reach, const AggregatePcOptions& options) {
+  std::vector<std::pair<double, Vector3d>> rays;
+  const int n = options.direction_starts, pts = options.ray_points;
+  const double golden = 3.141592653589793 * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < n; ++k) {
+    const double z = 1.0 - 2.0 * (k + 0.5) / n, r = std::sqrt(1.0 - z * z);
+    const Vector3d u(r * std::cos(golden * k), r * std::sin(golden * k), z);
+    for (int j = 1; j <= pts; ++j) {
+      const double sj = reach * j / pts;
+      if (h(sj * u) <= 0.0) {
+        rays.emplace_back(sj, sj * u);
+        break;
+      }
+    }
+  }
+  std::sort(rays.begin(), rays.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Vector3d> starts;
+  for (std::size_t k = 0; k < rays.size() && k < static_cast<std::size_t>(options.slsqp_starts); ++k)
+    starts.push_back(rays[k].second);
+  return starts;
+}
+
+/// The shortest feasible point among every start and its SLSQP end, each stretched into the
+/// feasible set if needed; NaN if none.
+Vector3d refine(const Violation& h, const ViolationWithGradient& hg, const std::vector<Vector3d>& starts,
+                const AggregatePcOptions& options) {
+  Vector3d best = Vector3d::Constant(nan);
+  for (const Vector3d& x0 : starts) {
+    for (const Vector3d& cand : {x0, slsqp(hg, x0, options)}) {
+      Vector3d x = cand;
+      if (!x.allFinite()) continue;
+      if (!(h(x) <= 0.0)) {
+        const double k = stretch_into(h, x);
+        if (!std::isfinite(k)) continue;
+        x *= k;
+      }
+      if (!best.allFinite() || x.norm() < best.norm()) best = x;
+    }
+  }
+  return best;
+}
+
+/// Fills out for the burn best: the first-order (KKT) residual decides ok / uncertified, the
+/// lower bound lb certifies the global minimum.
+void certify(const Maps& maps, const ViolationWithGradient& hg, const Vector3d& best, double lb,
+             const AggregatePcOptions& options, AggregateAvoidanceBurn& out) {
+  fill_after(maps, best, out);
+  out.lower_bound_mps = lb;
+  Vector3d g;
+  hg(best, &g);
+  const double kkt = (best.normalized() + g.normalized()).norm();
+  out.certified_global = out.dv_norm_mps <= lb * (1.0 + options.certificate_gap);
+  out.status = kkt <= options.kkt_tolerance ? PlanStatus::ok : PlanStatus::uncertified;
+  std::ostringstream msg;
+  msg << "aggregate Pc: SLSQP between the bounds " << format_shortest(lb) << " and "
+      << format_shortest(out.upper_bound_mps) << " m/s; first-order residual " << format_shortest(kkt)
+      << (out.certified_global ? "; attains the lower bound: certified global"
+                               : "; local minimum, not certified global");
+  out.message = msg.str();
+}
+
+/// Each Pc_i <= T in a free direction: the several-conjunction plan itself, with the aggregates.
+AggregateAvoidanceBurn each_pc_plan(const MultiAvoidanceBurn& lower, AggregateAvoidanceBurn out) {
+  static_cast<MultiAvoidanceBurn&>(out) = lower;
+  std::vector<double> before, after;
+  for (const auto& o : lower.conjunctions) before.push_back(o.pc_before), after.push_back(o.pc_after);
+  out.pc_aggregate_before = aggregate_pc(before);
+  out.pc_aggregate_after = plan_has_burn(lower.status) ? aggregate_pc(after) : nan;
+  return out;
+}
+
+/// The starts of the aggregate search: the plan with every Pc_i <= T_eq (also the upper bound,
+/// stored in out), the lower plan stretched into the feasible set, and the rays.
+std::vector<Vector3d> boundary_candidates(const Violation& h, const MultiAvoidanceBurn& lower,
+                                          const MultiAvoidanceBurn& upper, const AggregatePcOptions& options,
+                                          AggregateAvoidanceBurn& out) {
+  std::vector<Vector3d> starts;
+  if (plan_has_burn(upper.status)) {
+    out.upper_bound_mps = upper.dv_norm_mps;
+    starts.push_back(upper.dv_rtn_mps);
+  }
+  if (lower.dv_norm_mps > 0.0) {
+    const double k = stretch_into(h, lower.dv_rtn_mps);
+    if (std::isfinite(k)) starts.push_back(k * lower.dv_rtn_mps);
+  }
+  const double reach = std::isfinite(out.upper_bound_mps) ? out.upper_bound_mps : 2.0 * lower.dv_norm_mps;
+  if (options.direction_starts > 0 && reach > 0.0)
+    for (const Vector3d& x : ray_starts(h, reach, options)) starts.push_back(x);
+  return starts;
+}
+
+/// The free-direction plan: between the lower bound (each Pc_i <= T) and the upper bound (each
+/// Pc_i <= T_eq), SLSQP from several starts.
+AggregateAvoidanceBurn plan_free(const Maps& maps, const Violation& h, double t, double max_pc,
+                                 const MultiConjunctionPlanner& each, const MultiConjunctionPlanner* equal,
+                                 const AggregatePcOptions& options, AggregateAvoidanceBurn out) {
+  const MultiAvoidanceBurn lower = each.plan_at(t);
+  if (!options.aggregate) return each_pc_plan(lower, std::move(out));
+  if (!plan_has_burn(lower.status)) {
+    out.status = PlanStatus::failed;
+    out.message = "the several-conjunction plan with each Pc <= max_pc (the lower bound) failed: " + lower.message;
+    return out;
+  }
+  const double lb = lower.certified_global ? lower.dv_norm_mps : lower.lower_bound_mps;
+  out.lower_bound_mps = lb;
+  if (h(lower.dv_rtn_mps) <= 0.0 && lower.certified_global) {
+    fill_after(maps, lower.dv_rtn_mps, out);
+    out.lower_bound_mps = lb;
+    out.certified_global = true;
+    out.status = lower.status;
+    out.message = "the minimum with each Pc <= max_pc also meets the aggregate: certified global";
+    return out;
+  }
+  const ViolationWithGradient hg = [&](const Vector3d& dv, Vector3d* g) {
+    return maps.aggregate_violation(dv, max_pc, g);
+  };
+  const std::vector<Vector3d> starts = boundary_candidates(h, lower, equal->plan_at(t), options, out);
+  const Vector3d best = refine(h, hg, starts, options);
+  if (!best.allFinite()) {
+    out.status = PlanStatus::failed;
+    out.message = "no burn meeting the aggregate Pc was found";
+    return out;
+  }
+  certify(maps, hg, best, lb, options, out);
+  return out;
+}
+
+}  // namespace
+
 AggregateAvoidanceBurn AggregatePcPlanner::plan_at(double t) const {
   if (!(t > 0.0)) detail::throw_invalid("t_before_first_tca_s", t, "must be > 0 (a burn before the earliest TCA)");
   AggregateAvoidanceBurn out;
@@ -250,191 +479,16 @@ AggregateAvoidanceBurn AggregatePcPlanner::plan_at(double t) const {
   out.upper_bound_mps = nan;
   try {
     const Maps maps(impl_->each, t);
-    const double lnT = std::log(max_pc_);
-    const auto h = [&](const Vector3d& dv) {
+    const Violation h = [&](const Vector3d& dv) {
       if (options_.aggregate) return maps.aggregate_violation(dv, max_pc_, nullptr);
       double w = -inf;
       for (std::size_t i = 0; i < maps.m.size(); ++i) w = std::max(w, maps.m.problem(i).violation(maps.miss(i, dv)));
       return w;
     };
     if (!(h(Vector3d::Zero()) > 0.0)) return unburnt(t);
-    if (options_.axis) {
-      // ---- Fixed axis: intervals of s along the line (see the file comment).
-      const Vector3d u = *options_.axis;
-      FixedAxisOptions fo;
-      // {s : ln Pc_i(s) - ln c > 0} for conjunction i.
-      const auto interval = [&](std::size_t i, double log_c) {
-        const AvoidanceProblem& p = maps.m.problem(i);
-        const Vector2d m0 = p.miss_before_m(), a = maps.a[i] * u;
-        Interval r;
-        if (!(a.norm() > 0.0)) {
-          if (p.violation(m0) + lnT - log_c > 0.0) r = {-inf, inf, false};
-          return r;
-        }
-        const auto g = [&](double s) { return p.violation(m0 + s * a) + lnT - log_c; };
-        // The peak of the concave g: near the Mahalanobis-closest point of the line to 0.
-        const Matrix2d ci = p.geometry().covariance_m2.inverse();
-        const double w = a.dot(ci * a);
-        const double s_star = -a.dot(ci * m0) / w, sigma_s = 1.0 / std::sqrt(w);
-        const double reach =
-            40.0 * sigma_s + (std::sqrt(std::abs(p.geometry().covariance_m2.trace())) + 1.0) / a.norm();
-        MinimiseTolerance mt;
-        mt.relative_x = 1e-12;
-        mt.absolute_x = 1e-12 * sigma_s;
-        const MinimiseResult peak =
-            golden_section_minimise([&](double s) { return -g(s); }, s_star - reach, s_star + reach, mt);
-        const double s_peak = peak.x, g_peak = -peak.f;
-        if (!(g_peak > 0.0)) return r;
-        const auto gs = [&](double ds) { return g(s_peak + ds); };
-        const double s0 = (std::sqrt(std::abs(p.geometry().covariance_m2.trace())) + 1.0) / a.norm();
-        const RootResult hi = detail::line_boundary(gs, g_peak, +1, s0, fo.root, fo.max_doublings);
-        const RootResult lo = detail::line_boundary(gs, g_peak, -1, s0, fo.root, fo.max_doublings);
-        if (!hi.converged() || !lo.converged())
-          throw convergence_error("an end of conjunction " + std::to_string(i + 1) +
-                                  "'s interval along the axis was not bracketed");
-        return Interval{s_peak + lo.x, s_peak + hi.x, false};
-      };
-      std::vector<Interval> at_t, at_eq;
-      for (std::size_t i = 0; i < maps.m.size(); ++i) at_t.push_back(interval(i, lnT));
-      if (options_.aggregate)
-        for (std::size_t i = 0; i < maps.m.size(); ++i) at_eq.push_back(interval(i, std::log(impl_->t_eq)));
-      const auto hs = [&](double s) { return h(s * u); };
-      double best_s = inf, lb_side = inf;
-      for (int side : {+1, -1}) {
-        // Outside every T-interval: necessary (Pc_agg >= Pc_i), and sufficient for each Pc_i <= T.
-        const double s_lb = first_outside(at_t, side);
-        lb_side = std::min(lb_side, std::abs(s_lb));
-        if (!std::isfinite(s_lb)) continue;
-        double s = s_lb;
-        if (options_.aggregate && !(hs(s_lb) <= 0.0)) {
-          // Outside every T_eq-interval: sufficient for Pc_agg <= T. Scan between the two.
-          const double s_ub = first_outside(at_eq, side);
-          if (!std::isfinite(s_ub)) continue;
-          const int n = options_.line_scan_points;
-          double prev = s_lb;
-          s = s_ub;
-          for (int k = 1; k <= n; ++k) {
-            const double sk = s_lb + (s_ub - s_lb) * k / n;
-            if (hs(sk) <= 0.0) {
-              double lo = prev, hi = sk;  // h(lo) > 0 >= h(hi)
-              while (std::abs(hi - lo) > 1e-13 * std::abs(hi)) {
-                const double mid = 0.5 * (lo + hi);
-                (hs(mid) <= 0.0 ? hi : lo) = mid;
-              }
-              s = hi;
-              break;
-            }
-            prev = sk;
-          }
-        }
-        if (std::abs(s) < std::abs(best_s)) best_s = s;
-      }
-      if (!std::isfinite(best_s)) {
-        out.status = PlanStatus::failed;
-        out.message = "no burn along the thrust axis meets the requirement at this burn time";
-        return out;
-      }
-      fill_after(maps, (best_s * u).array() + 0.0, out);  // + 0: no -0 components in the output
-      out.lower_bound_mps = lb_side;
-      out.certified_global = out.dv_norm_mps <= lb_side * (1.0 + options_.certificate_gap);
-      out.status = PlanStatus::ok;
-      out.message = std::string(options_.aggregate ? "aggregate Pc" : "each Pc") + " along the thrust axis: " +
-                    (out.certified_global ? "exact" : "first feasible point of the scan between the bounds");
-      return out;
-    }
-    // ---- Free direction.
-    const MultiAvoidanceBurn lower = impl_->each.plan_at(t);
-    if (!options_.aggregate) {  // each Pc_i <= T: the several-conjunction plan itself
-      static_cast<MultiAvoidanceBurn&>(out) = lower;
-      std::vector<double> before, after;
-      for (const auto& o : lower.conjunctions) before.push_back(o.pc_before), after.push_back(o.pc_after);
-      out.pc_aggregate_before = aggregate_pc(before);
-      out.pc_aggregate_after = plan_has_burn(lower.status) ? aggregate_pc(after) : nan;
-      return out;
-    }
-    if (!plan_has_burn(lower.status)) {
-      out.status = PlanStatus::failed;
-      out.message = "the several-conjunction plan with each Pc <= max_pc (the lower bound) failed: " + lower.message;
-      return out;
-    }
-    const double lb = lower.certified_global ? lower.dv_norm_mps : lower.lower_bound_mps;
-    out.lower_bound_mps = lb;
-    if (h(lower.dv_rtn_mps) <= 0.0 && lower.certified_global) {
-      fill_after(maps, lower.dv_rtn_mps, out);
-      out.lower_bound_mps = lb;
-      out.certified_global = true;
-      out.status = lower.status;
-      out.message = "the minimum with each Pc <= max_pc also meets the aggregate: certified global";
-      return out;
-    }
-    const ViolationWithGradient hg = [&](const Vector3d& dv, Vector3d* g) {
-      return maps.aggregate_violation(dv, max_pc_, g);
-    };
-    std::vector<Vector3d> starts;
-    const MultiAvoidanceBurn upper = impl_->equal->plan_at(t);
-    if (plan_has_burn(upper.status)) {
-      out.upper_bound_mps = upper.dv_norm_mps;
-      starts.push_back(upper.dv_rtn_mps);
-    }
-    if (lower.dv_norm_mps > 0.0) {
-      const double k = stretch_into(h, lower.dv_rtn_mps);
-      if (std::isfinite(k)) starts.push_back(k * lower.dv_rtn_mps);
-    }
-    // Rays: the first feasible point of each of direction_starts directions (Fibonacci sphere)
-    // within the upper bound, on a scan of ray_points; the best slsqp_starts of them start SLSQP
-    // too (the feasible set is not convex: several local minima, one per way round each
-    // conjunction's high-Pc set).
-    const double reach = std::isfinite(out.upper_bound_mps) ? out.upper_bound_mps : 2.0 * lower.dv_norm_mps;
-    if (options_.direction_starts > 0 && reach > 0.0) {
-      std::vector<std::pair<double, Vector3d>> rays;
-      const int n = options_.direction_starts, pts = options_.ray_points;
-      const double golden = 3.141592653589793 * (3.0 - std::sqrt(5.0));
-      for (int k = 0; k < n; ++k) {
-        const double z = 1.0 - 2.0 * (k + 0.5) / n, r = std::sqrt(1.0 - z * z);
-        const Vector3d u(r * std::cos(golden * k), r * std::sin(golden * k), z);
-        for (int j = 1; j <= pts; ++j) {
-          const double sj = reach * j / pts;
-          if (h(sj * u) <= 0.0) {
-            rays.emplace_back(sj, sj * u);
-            break;
-          }
-        }
-      }
-      std::sort(rays.begin(), rays.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (std::size_t k = 0; k < rays.size() && k < static_cast<std::size_t>(options_.slsqp_starts); ++k)
-        starts.push_back(rays[k].second);
-    }
-    Vector3d best = Vector3d::Constant(nan);
-    for (const Vector3d& x0 : starts) {
-      for (const Vector3d& cand : {x0, slsqp(hg, x0, options_)}) {
-        Vector3d x = cand;
-        if (!x.allFinite()) continue;
-        if (!(h(x) <= 0.0)) {
-          const double k = stretch_into(h, x);
-          if (!std::isfinite(k)) continue;
-          x *= k;
-        }
-        if (!best.allFinite() || x.norm() < best.norm()) best = x;
-      }
-    }
-    if (!best.allFinite()) {
-      out.status = PlanStatus::failed;
-      out.message = "no burn meeting the aggregate Pc was found";
-      return out;
-    }
-    fill_after(maps, best, out);
-    out.lower_bound_mps = lb;
-    Vector3d g;
-    hg(best, &g);
-    const double kkt = (best.normalized() + g.normalized()).norm();
-    out.certified_global = out.dv_norm_mps <= lb * (1.0 + options_.certificate_gap);
-    out.status = kkt <= options_.kkt_tolerance ? PlanStatus::ok : PlanStatus::uncertified;
-    std::ostringstream msg;
-    msg << "aggregate Pc: SLSQP between the bounds " << format_shortest(lb) << " and "
-        << format_shortest(out.upper_bound_mps) << " m/s; first-order residual " << format_shortest(kkt)
-        << (out.certified_global ? "; attains the lower bound: certified global"
-                                 : "; local minimum, not certified global");
-    out.message = msg.str();
+    if (options_.axis) return plan_along_axis(maps, h, max_pc_, impl_->t_eq, options_, std::move(out));
+    const MultiConjunctionPlanner* equal = impl_->equal ? &*impl_->equal : nullptr;
+    return plan_free(maps, h, t, max_pc_, impl_->each, equal, options_, std::move(out));
   } catch (const convergence_error& e) {
     out = AggregateAvoidanceBurn{};
     out.t_before_tca_s = t;
