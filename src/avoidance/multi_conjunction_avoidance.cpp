@@ -191,27 +191,11 @@ struct MultiConjunctionPlanner::Impl {
       }
       return false;
     }
-    if (!c.by_pc) {
-      const double r = c.p->requirement().min_miss_m * std::exp(c.margin);
-      const double zc = -q.dot(d) / d2;
-      const double dist2 = (q + zc * d).squaredNorm();
-      if (!(dist2 < r * r)) return false;
-      const double half = std::sqrt((r * r - dist2) / d2);
-      // Widen by a few ulps so the ends are outside the disk after rounding.
-      const double pad = 8.0 * std::numeric_limits<double>::epsilon() * (std::abs(zc) + half);
-      lo = zc - half - pad, hi = zc + half + pad;
-      return true;
-    }
+    if (!c.by_pc) return disk_interval(c, q, d, d2, lo, hi);
     const Vector2d qw = c.l_inv * q, dw = c.l_inv * d;
     const double dw2 = dw.squaredNorm();
     const double zc = -qw.dot(dw) / dw2;
-    // Rejection: Pc(m) <= (disk area) x (largest density on the disk), and in whitened
-    // coordinates the disk lies within hbr / sigma_min of m, so
-    // ln Pc <= ln(R^2 / (2 sigma_x sigma_y)) - max(0, |w| - R / sigma_min)^2 / 2.
-    const double dist_w = (qw + zc * dw).norm();
-    const double gap = std::max(0.0, dist_w - c.hbr_whitened);
-    const double log_max_pc = std::min(0.0, c.log_area_term) - 0.5 * gap * gap;
-    if (log_max_pc - std::log(c.p->requirement().max_pc) + c.margin <= 0.0) return false;
+    if (pc_rejected(c, qw, dw, zc)) return false;
     auto fd = [&](double z) {
       Vector2d g;
       const double f = phi(c, q + z * d, &g);
@@ -219,8 +203,44 @@ struct MultiConjunctionPlanner::Impl {
     };
     const double h = 1.0 / std::sqrt(dw2);  // one whitened sigma along the line
     if (polygon_interval(c, qw, dw, fd, lo, hi) == Polygon::done) return lo < hi;
-    // phi is concave along the line (ln Pc is concave): its maximum is where phi' = 0.
     double zmax = zc;
+    if (!line_peak(fd, zc, h, zmax)) return false;
+    const double fmax = fd(zmax).first;
+    if (!(fmax > 0.0)) return false;
+    interval_ends(fd, zmax, h, lo, hi);
+    return true;
+  }
+
+  /// covered_interval for a miss-distance requirement: the line through the disk of radius
+  /// min_miss e^margin, in closed form.
+  static bool disk_interval(const Conj& c, const Vector2d& q, const Vector2d& d, double d2, double& lo, double& hi) {
+    const double r = c.p->requirement().min_miss_m * std::exp(c.margin);
+    const double zc = -q.dot(d) / d2;
+    const double dist2 = (q + zc * d).squaredNorm();
+    if (!(dist2 < r * r)) return false;
+    const double half = std::sqrt((r * r - dist2) / d2);
+    // Widen by a few ulps so the ends are outside the disk after rounding.
+    const double pad = 8.0 * std::numeric_limits<double>::epsilon() * (std::abs(zc) + half);
+    lo = zc - half - pad, hi = zc + half + pad;
+    return true;
+  }
+
+  /// Rejection: Pc(m) <= (disk area) x (largest density on the disk), and in whitened
+  /// coordinates the disk lies within hbr / sigma_min of m, so
+  /// ln Pc <= ln(R^2 / (2 sigma_x sigma_y)) - max(0, |w| - R / sigma_min)^2 / 2.
+  /// True when that bound shows the whitened line qw + zeta dw misses S_j.
+  static bool pc_rejected(const Conj& c, const Vector2d& qw, const Vector2d& dw, double zc) {
+    const double dist_w = (qw + zc * dw).norm();
+    const double gap = std::max(0.0, dist_w - c.hbr_whitened);
+    const double log_max_pc = std::min(0.0, c.log_area_term) - 0.5 * gap * gap;
+    return log_max_pc - std::log(c.p->requirement().max_pc) + c.margin <= 0.0;
+  }
+
+  /// phi is concave along the line (ln Pc is concave): its maximum is where phi' = 0, found
+  /// from zc (bracket by doubling steps of h, then Illinois), into zmax. False if phi(zc) is
+  /// not finite.
+  template <class FD>
+  static bool line_peak(FD&& fd, double zc, double h, double& zmax) {
     const auto [f0, g0] = fd(zc);
     if (!std::isfinite(f0)) return false;
     if (g0 != 0.0) {
@@ -233,8 +253,13 @@ struct MultiConjunctionPlanner::Impl {
       const RootResult r = illinois([&](double z) { return fd(z).second; }, a, g0, b, gb, tol);
       zmax = r.x;
     }
-    const double fmax = fd(zmax).first;
-    if (!(fmax > 0.0)) return false;
+    return true;
+  }
+
+  /// The two ends of the interval around the peak zmax (phi(zmax) > 0): bracket by doubling
+  /// steps of h, safeguarded Newton to 1e-14, then moved to the feasible side.
+  template <class FD>
+  static void interval_ends(FD&& fd, double zmax, double h, double& lo, double& hi) {
     RootTolerance tol;
     tol.relative_x = 1e-14;
     tol.absolute_x = 1e-14 * h;
@@ -249,7 +274,6 @@ struct MultiConjunctionPlanner::Impl {
       }
       (dir > 0 ? hi : lo) = to_feasible_side(fd, r.x, dir);
     }
-    return true;
   }
 
   /// A point of the boundary of C_i of each conjunction: the several-conjunction candidates
