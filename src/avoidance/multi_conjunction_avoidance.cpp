@@ -472,6 +472,20 @@ struct MultiConjunctionPlanner::Impl {
       }
     }
   };
+
+  /// The single-conjunction minima at one burn time: their largest norm is a lower bound on
+  /// the several-conjunction minimum (certified when every one is ok), and the shortest of
+  /// them that meets every requirement is a first candidate (with lower_bound_shortcut).
+  struct LowerBound {
+    double lower = 0.0;
+    bool certified = true;
+    double best = inf;
+    Vector3d best_dv = Vector3d::Zero();
+  };
+  static bool start_burn(const MultiConjunctionPlanner& pl, double t0, MultiAvoidanceBurn& burn,
+                         std::vector<BurnMap>& maps);
+  static LowerBound lower_bound(const MultiConjunctionPlanner& pl, double t0, const Search& search);
+  static bool refuse_beyond_escape(const MultiConjunctionPlanner& pl, MultiAvoidanceBurn& burn, Search& search);
 };
 
 namespace {
@@ -625,6 +639,60 @@ void certify(MultiAvoidanceBurn& burn, const std::vector<BurnMap>& maps,
 
 }  // namespace
 
+/// Fills the before-burn fields and the miss maps of every conjunction at burn time t0;
+/// whether any conjunction needs a burn.
+bool MultiConjunctionPlanner::Impl::start_burn(const MultiConjunctionPlanner& pl, double t0, MultiAvoidanceBurn& burn,
+                                               std::vector<BurnMap>& maps) {
+  bool any_needed = false;
+  for (std::size_t i = 0; i < pl.problems_.size(); ++i) {
+    const AvoidanceProblem& p = *pl.problems_[i];
+    auto& o = burn.conjunctions[i];
+    o.t_before_tca_s = t0 + pl.offsets_[i];
+    o.miss_before_m = p.miss_before_m();
+    o.pc_before = p.pc(o.miss_before_m).pc;
+    maps[i] = burn_map(p, o.t_before_tca_s);
+    any_needed = any_needed || p.burn_needed();
+  }
+  return any_needed;
+}
+
+MultiConjunctionPlanner::Impl::LowerBound MultiConjunctionPlanner::Impl::lower_bound(const MultiConjunctionPlanner& pl,
+                                                                                     double t0, const Search& search) {
+  LowerBound lb;
+  for (std::size_t i = 0; i < pl.problems_.size(); ++i) {
+    if (!pl.problems_[i]->burn_needed()) continue;
+    const AvoidanceBurn b = pl.impl_->conj[i].single->plan_at(t0 + pl.offsets_[i]);
+    if (b.status != AvoidanceStatus::ok) {
+      lb.certified = false;
+      if (b.status == AvoidanceStatus::failed) continue;
+    }
+    lb.lower = std::max(lb.lower, b.dv_norm_mps);
+    if (pl.options_.lower_bound_shortcut && b.dv_norm_mps < lb.best && search.feasible(b.dv_rtn_mps))
+      lb.best = b.dv_norm_mps, lb.best_dv = b.dv_rtn_mps;
+  }
+  return lb;
+}
+
+/// The same physical limit as the single-conjunction planner: below the escape margin of
+/// every conjunction's reference orbit of the burning object. True (burn set to failed) when
+/// the burn is at or beyond it.
+bool MultiConjunctionPlanner::Impl::refuse_beyond_escape(const MultiConjunctionPlanner& pl, MultiAvoidanceBurn& burn,
+                                                         Search& search) {
+  double escape_margin = inf;
+  for (const auto& p : pl.problems_) escape_margin = std::min(escape_margin, p->escape_margin_mps());
+  if (burn.dv_norm_mps < escape_margin) return false;
+  std::ostringstream why;
+  why << "the burn needs dv = " << burn.dv_norm_mps << " m/s, at or beyond the escape margin " << escape_margin
+      << " m/s of the orbit ((sqrt 2 - 1) n a): no burn within the model meets every requirement at this time";
+  burn.status = AvoidanceStatus::failed;
+  burn.message = why.str();
+  burn.dv_rtn_mps = Vector3d::Zero();
+  burn.dv_norm_mps = 0.0;
+  burn.certified_global = false;
+  search.evaluate(Vector3d::Zero());
+  return true;
+}
+
 MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s) const {
   if (!std::isfinite(t_before_first_tca_s) || !(t_before_first_tca_s > 0.0))
     detail::throw_invalid("burn time before the earliest TCA [s]", t_before_first_tca_s,
@@ -636,16 +704,7 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
   burn.t_before_tca_s = t0;
   burn.conjunctions.resize(count);
   std::vector<BurnMap> maps(count);
-  bool any_needed = false;
-  for (std::size_t i = 0; i < count; ++i) {
-    const AvoidanceProblem& p = *problems_[i];
-    auto& o = burn.conjunctions[i];
-    o.t_before_tca_s = t0 + offsets_[i];
-    o.miss_before_m = p.miss_before_m();
-    o.pc_before = p.pc(o.miss_before_m).pc;
-    maps[i] = burn_map(p, o.t_before_tca_s);
-    any_needed = any_needed || p.burn_needed();
-  }
+  const bool any_needed = Impl::start_burn(*this, t0, burn, maps);
   Impl::Search search{im, maps, burn.conjunctions, count, options_.refinements};
   if (!any_needed) {
     search.evaluate(Vector3d::Zero());
@@ -655,54 +714,25 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
     return burn;
   }
   // Lower bound and first candidates: the single-conjunction minima.
-  double lower = 0.0;
-  bool lower_certified = true;
-  double best = inf;
-  Vector3d best_dv = Vector3d::Zero();
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!problems_[i]->burn_needed()) continue;
-    const AvoidanceBurn b = im.conj[i].single->plan_at(t0 + offsets_[i]);
-    if (b.status != AvoidanceStatus::ok) {
-      lower_certified = false;
-      if (b.status == AvoidanceStatus::failed) continue;
-    }
-    lower = std::max(lower, b.dv_norm_mps);
-    if (options_.lower_bound_shortcut && b.dv_norm_mps < best && search.feasible(b.dv_rtn_mps))
-      best = b.dv_norm_mps, best_dv = b.dv_rtn_mps;
-  }
-  burn.lower_bound_mps = lower;
+  Impl::LowerBound lb = Impl::lower_bound(*this, t0, search);
+  burn.lower_bound_mps = lb.lower;
   const bool attained =
-      options_.lower_bound_shortcut && lower_certified && best <= lower * (1.0 + options_.certificate_gap);
+      options_.lower_bound_shortcut && lb.certified && lb.best <= lb.lower * (1.0 + options_.certificate_gap);
   if (!attained) {
     std::vector<Impl::Candidate> candidates = search.boundary_candidates();
-    search.refine(candidates, best, best_dv);
+    search.refine(candidates, lb.best, lb.best_dv);
   }
-  if (!std::isfinite(best)) {
+  if (!std::isfinite(lb.best)) {
     burn.status = AvoidanceStatus::failed;
     burn.message = "no burn at this time keeps every conjunction within its requirement";
     search.evaluate(Vector3d::Zero());
     return burn;
   }
-  burn.dv_rtn_mps = best_dv;
-  burn.dv_norm_mps = best_dv.norm();
-  // The same physical limit as the single-conjunction planner: below the escape margin of
-  // every conjunction's reference orbit of the burning object.
-  double escape_margin = inf;
-  for (const auto& p : problems_) escape_margin = std::min(escape_margin, p->escape_margin_mps());
-  if (!(burn.dv_norm_mps < escape_margin)) {
-    std::ostringstream why;
-    why << "the burn needs dv = " << burn.dv_norm_mps << " m/s, at or beyond the escape margin " << escape_margin
-        << " m/s of the orbit ((sqrt 2 - 1) n a): no burn within the model meets every requirement at this time";
-    burn.status = AvoidanceStatus::failed;
-    burn.message = why.str();
-    burn.dv_rtn_mps = Vector3d::Zero();
-    burn.dv_norm_mps = 0.0;
-    burn.certified_global = false;
-    search.evaluate(Vector3d::Zero());
-    return burn;
-  }
-  const double worst = search.evaluate(best_dv);
-  burn.certified_global = lower_certified && burn.dv_norm_mps <= lower * (1.0 + options_.certificate_gap);
+  burn.dv_rtn_mps = lb.best_dv;
+  burn.dv_norm_mps = lb.best_dv.norm();
+  if (Impl::refuse_beyond_escape(*this, burn, search)) return burn;
+  const double worst = search.evaluate(lb.best_dv);
+  burn.certified_global = lb.certified && burn.dv_norm_mps <= lb.lower * (1.0 + options_.certificate_gap);
   if (!(worst <= 0.0)) {
     std::ostringstream msg;
     msg << "the burn leaves a requirement violated (v = " << worst << ")";
@@ -710,7 +740,7 @@ MultiAvoidanceBurn MultiConjunctionPlanner::plan_at(double t_before_first_tca_s)
     burn.message = msg.str();
     return burn;
   }
-  certify(burn, maps, problems_, options_, lower, search.lines);
+  certify(burn, maps, problems_, options_, lb.lower, search.lines);
   return burn;
 }
 
