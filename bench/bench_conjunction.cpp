@@ -1,4 +1,4 @@
-// Timings of the conjunction code (issue 9 "Speed"): 2-D Pc per conjunction, exact minimum-dv
+// Timings of the conjunction code: 2-D Pc per conjunction, exact minimum-dv
 // burn per burn time, a 72 h sweep at 60 s steps, and the NLopt path. Prints; not a test.
 //   cavoid-bench-conjunction [DIR]                 human-readable summary (four CDMs)
 //   cavoid-bench-conjunction --json [--quick] [DIR]

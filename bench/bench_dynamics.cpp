@@ -1,4 +1,4 @@
-// Timings of the dynamics of issue 20, beside CW: one evaluation of the CW, Kepler and J2
+// Timings of the kepler and j2 dynamics, beside CW: one evaluation of the CW, Kepler and J2
 // linear maps; building the J2 model (72 h reference + STM); the nonlinear verification and
 // refinement of one burn at several leads; a 72 h sweep at 60 s with J2 and verification.
 // Medians of process CPU time. Prints; not a test.

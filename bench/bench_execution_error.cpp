@@ -1,4 +1,4 @@
-// Cost of the execution-error plan per burn time (issue 22 item 2) against the exact plan
+// Cost of the execution-error plan per burn time against the exact plan
 // without it, on the CARA CDM of docs/conjunction.md section 4 (38771 vs 30802, HBR 10 m,
 // Pc 1e-4), with the plan's numbers for the worked example. Prints; not a test.
 //   cavoid-bench-execution-error [CDM_DIR]

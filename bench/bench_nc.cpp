@@ -1,4 +1,4 @@
-// Timings and the agreement table of the 3-D collision expectation Nc3D (issue 19): every CDM
+// Timings and the agreement table of the 3-D collision expectation Nc3D: every CDM
 // of DIR/cara-pc and DIR/alfano-2009, cavoid's nc3d() against CARA's Pc3D_Hall value (the
 // repository's expected.csv and cara_pc3d_monte_carlo.csv), CPU time per conjunction, rate
 // evaluations and the integration window. Prints a Markdown table; not a test.

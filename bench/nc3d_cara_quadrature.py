@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Why cavoid's Nc3D and CARA's Pc3D_Hall differ: two quadrature checks on a rate table
-written by cavoid-bench-nc-rate-table (issue 19). Needs numpy and scipy (>= 1.15, for
+written by cavoid-bench-nc-rate-table. Needs numpy and scipy (>= 1.15, for
 scipy.integrate.lebedev_rule); not a test, nothing of it is in the library.
 
 1. Sphere rule: the rate at every tabulated time from the same integrand (H21 Eqs. 14-20,

@@ -103,7 +103,7 @@ int run_plan_of_one(const PlanInputs& in) {
   const AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
   check_from_h(problem, in);
   const ExactAvoidancePlanner planner(problem);
-  // With an execution error: the planner that includes it (issue 22); none: today's plan.
+  // With an execution error: the planner that includes it; none: today's plan.
   std::optional<ExecutionErrorPlanner> exec;
   if (!exec_error.none()) exec.emplace(planner.shared_problem(), exec_error);
   const Pc2dResult before = problem.pc(problem.miss_before_m());

@@ -1,6 +1,6 @@
 #pragma once
 // Internal to nc3d.cpp: the passages of the mean relative position through the combined
-// position uncertainty within the encounter segment (issue 19, Alfano cases 1 and 2).
+// position uncertainty within the encounter segment (Alfano cases 1 and 2).
 #include <vector>
 
 #include "cavoid/conjunction/collision_rate.hpp"

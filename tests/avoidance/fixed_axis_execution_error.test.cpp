@@ -1,4 +1,4 @@
-// The fixed thrust axis with the burn's execution error (issue 22 items 2 + 4), alone and with
+// The fixed thrust axis with the burn's execution error, alone and with
 // the trigger and blackouts.
 #include "cavoid/avoidance/fixed_axis_execution_error.hpp"
 

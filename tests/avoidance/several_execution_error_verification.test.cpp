@@ -1,7 +1,7 @@
 // One burn for several conjunctions with the burn's execution error under kepler / j2: the plan
 // on each conjunction's model map (SeveralExecutionErrorPlanner), verified and refined by
 // SeveralBurnVerifier with the burn's covariance in each verified Pc_i; the refined Pc_i
-// recomputed independently (issue 22, item 6).
+// recomputed independently.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>

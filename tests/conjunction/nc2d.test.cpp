@@ -24,7 +24,7 @@ namespace {
 
 const fs::path data_dir(CAVOID_CDM_DATA_DIR);
 
-/// CARA's own unit tests accept Pc2D_Hall to 1e-3 relative (issue 19).
+/// CARA's own unit tests accept Pc2D_Hall to 1e-3 relative.
 constexpr double cara_nc_rel = 1e-3;
 
 /// Q(t) = r_u^T A^-1 r_u + ln det A near its minimum T, with Q'' = 2 / sigma_T^2, rises by k^2

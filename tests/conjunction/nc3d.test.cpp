@@ -16,7 +16,7 @@ namespace {
 
 const fs::path data_dir(CAVOID_CDM_DATA_DIR);
 
-/// CARA's own unit tests accept Pc3D_Hall to 1e-3 relative (Pc3D_Hall_UnitTest; issue 19).
+/// CARA's own unit tests accept Pc3D_Hall to 1e-3 relative (Pc3D_Hall_UnitTest).
 constexpr double cara_nc_rel = 1e-3;
 
 /// Alfano cases whose CARA_Pc3D cannot be reproduced from the repository's CDMs (docs/

@@ -1,4 +1,4 @@
-// Nc3D of a slightly perturbed conjunction is continuous (issue 19 item 7): a burn that moves
+// Nc3D of a slightly perturbed conjunction is continuous: a burn that moves
 // an object by metres against 000048901...'s 9.4 km miss changes Nc3D a little. The window
 // widening once stopped in a valley of the rate (the rate near TCA a ~1e-160 tail of the peak
 // 1500 s before TCA), so Nc3D fell from 1.2e-5 to 3.6e-155 for the secondary moved by 10 m.

@@ -1,4 +1,4 @@
-// Nc3D's window covers every passage of the encounter segment (issue 19, Alfano cases 1 and
+// Nc3D's window covers every passage of the encounter segment (Alfano cases 1 and
 // 2): checked against an independent integral of the collision rate over the whole segment.
 #include <catch2/catch.hpp>
 #include <cstdio>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file execution_error.hpp
-/// A burn's execution error and what it does to the Pc after the burn (issue 22, item 2).
+/// A burn's execution error and what it does to the Pc after the burn.
 ///
 /// Model: the executed burn is dv + e, e ~ N(0, C_dv), with C_dv (RTN at the burn) [m^2/s^2]
 ///   C_dv = sigma_m^2 u u^T + sigma_p^2 (I - u u^T),  u = dv / |dv|,

@@ -1,7 +1,7 @@
 #pragma once
 /// @file fixed_axis_execution_error.hpp
-/// The least burn along a fixed thrust axis with the burn's execution error in the Pc (issue 22,
-/// items 2 and 4 at once): dv = s u, u the axis (RTN at the burn), s of either sign.
+/// The least burn along a fixed thrust axis with the burn's execution error in the Pc: dv = s u, u the axis (RTN at the
+/// burn), s of either sign.
 ///
 /// Along the axis the problem is 1-D and exact in its model: C_dv(s u) = s^2 C_dv(u)
 /// (execution_error.hpp), so with a = A(t) u and q = A C_dv(u) A^T the Pc after the burn is

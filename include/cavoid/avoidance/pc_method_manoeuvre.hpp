@@ -1,6 +1,6 @@
 #pragma once
 /// @file pc_method_manoeuvre.hpp
-/// A Pc-sized burn under a chosen collision-probability method (issue 19): the 2-D Pc
+/// A Pc-sized burn under a chosen collision-probability method: the 2-D Pc
 /// (the exact planner, exact_avoidance.hpp, unchanged), or the curvilinear Nc2D (nc2d.hpp) or
 /// Nc3D (nc3d.hpp), which see the whole encounter and so also the velocity change of a burn.
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// @file pc_method_several.hpp
-/// One burn for several conjunctions sized on Nc2D / Nc3D (issue 22 item 6): the burn
+/// One burn for several conjunctions sized on Nc2D / Nc3D: the burn
 /// direction of the 2-D several-conjunction plan (MultiConjunctionPlanner::plan_at) at one
 /// burn time, then the first crossing along it of max_i Pc_i(s) <= max_pc (or, aggregate,
 /// 1 - prod_i (1 - Pc_i(s)) <= max_pc, aggregate_pc.hpp), Pc_i conjunction i's method (Nc2D

@@ -1,7 +1,7 @@
 #pragma once
 /// @file several_execution_error.hpp
 /// One burn for several conjunctions of one manoeuvring object with the burn's execution error
-/// in every Pc (issue 22, items 2 and 5 at once; the model of execution_error.hpp).
+/// in every Pc (the execution error and several conjunctions at once; the model of execution_error.hpp).
 ///
 /// Model: the burn dv t seconds before the earliest TCA has the covariance C_dv(dv) (RTN at the
 /// burn). Conjunction i maps it to its own TCA with its own transition map at its own lead time
