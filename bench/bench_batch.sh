@@ -33,11 +33,13 @@ PY
 find "$dir" -name '*.cdm' -exec cat {} + > /dev/null  # page cache warm for both runs
 declare -A us
 TIMEFORMAT='%R %U %S'
+# awk, not bc (not installed on a minimal Debian): x * 1e6 / n.
+per_file_us() { awk -v x="$1" -v n="$2" 'BEGIN { printf "%.6f", x * 1000000 / n }'; }
 for jobs in 1 2; do
   t=$({ time "$exe" pc "$dir" --jobs "$jobs" --out /dev/null 2>/dev/null; } 2>&1)
   read -r real user sys <<<"$t"
-  us[$jobs]=$(echo "$real * 1000000 / $n" | bc -l)
+  us[$jobs]=$(per_file_us "$real" "$n")
   printf 'cavoid-cdm pc, %d files, --jobs %d: %.1f us per CDM wall clock, %.1f us per CDM of CPU (user+sys), load average %s\n' \
-    "$n" "$jobs" "${us[$jobs]}" "$(echo "($user + $sys) * 1000000 / $n" | bc -l)" "$(cut -d' ' -f1 /proc/loadavg)"
+    "$n" "$jobs" "${us[$jobs]}" "$(awk -v u="$user" -v s="$sys" -v n="$n" 'BEGIN { printf "%.6f", (u + s) * 1000000 / n }')" "$(cut -d' ' -f1 /proc/loadavg)"
 done
-printf 'speed-up --jobs 2 / --jobs 1 (wall clock): %.2f\n' "$(echo "${us[1]} / ${us[2]}" | bc -l)"
+printf 'speed-up --jobs 2 / --jobs 1 (wall clock): %.2f\n' "$(awk -v a="${us[1]}" -v b="${us[2]}" 'BEGIN { printf "%.6f", a / b }')"

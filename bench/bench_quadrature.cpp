@@ -5,7 +5,6 @@
 // is the figure to read on a loaded machine); answers are checked against a tight CVODE
 // reference so that a fast wrong result fails.
 #include <cstdio>
-#include <ctime>
 #include <sstream>
 
 #include "bench_timing.hpp"
@@ -13,28 +12,9 @@
 #include "cavoid/electrostatic/shielded_flight.hpp"
 #include "cavoid/io/charge_csv.hpp"
 
+using cavoid::bench::median_cpu_seconds;
 using cavoid::bench::median_seconds;
 using cavoid::bench::sink;
-
-namespace {
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-/// Median over `repetitions` of the CPU time of f.
-template <class F>
-double median_cpu_seconds(int repetitions, F&& f) {
-  std::vector<double> samples;
-  for (int r = 0; r < repetitions; ++r) {
-    const double t0 = cpu_seconds();
-    f();
-    samples.push_back(cpu_seconds() - t0);
-  }
-  std::sort(samples.begin(), samples.end());
-  return samples[samples.size() / 2];
-}
-}  // namespace
 
 int main() {
   using namespace cavoid;

@@ -10,4 +10,5 @@
 #include "cavoid/astro/equinoctial_state.hpp"
 #include "cavoid/astro/gravity.hpp"
 #include "cavoid/astro/kepler_stm.hpp"
+#include "cavoid/astro/symplectic_inverse.hpp"
 #include "cavoid/astro/universal_kepler.hpp"

@@ -7,22 +7,13 @@
 #include <limits>
 #include <vector>
 
+#include "cavoid/astro/symplectic_inverse.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
 
 namespace cavoid {
 
 namespace {
-
-/// Phi^-1 = -J Phi^T J for a symplectic Phi = [A B; C D]: [D^T, -B^T; -C^T, A^T].
-Matrix6d symplectic_inverse(const Matrix6d& p) {
-  Matrix6d inv;
-  inv.topLeftCorner<3, 3>() = p.bottomRightCorner<3, 3>().transpose();
-  inv.topRightCorner<3, 3>() = -p.topRightCorner<3, 3>().transpose();
-  inv.bottomLeftCorner<3, 3>() = -p.bottomLeftCorner<3, 3>().transpose();
-  inv.bottomRightCorner<3, 3>() = p.topLeftCorner<3, 3>().transpose();
-  return inv;
-}
 
 void check_inputs(const ReferenceTrajectory& ref, double tau0, const Vector6d& d0, const DeviationOptions& options) {
   detail::require_finite("tau0_s", tau0);

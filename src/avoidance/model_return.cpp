@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cavoid/astro/deviation_propagation.hpp"
+#include "cavoid/astro/symplectic_inverse.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/constants.hpp"
 #include "cavoid/core/errors.hpp"
@@ -37,16 +38,6 @@ double osculating_period_s(const KeplerState& s, double mu) {
     throw invalid_argument("the manoeuvring object's orbit at TCA is not bound (1/a = " + detail::format_value(inv_a) +
                            " 1/m): no return is planned");
   return 2.0 * constants::pi * std::sqrt(1.0 / (inv_a * inv_a * inv_a) / mu);
-}
-
-/// Phi^-1 of a symplectic 6x6 Phi = [A, B; C, D]: [D^T, -B^T; -C^T, A^T].
-Matrix6d symplectic_inverse(const Matrix6d& p) {
-  Matrix6d q;
-  q.topLeftCorner<3, 3>() = p.bottomRightCorner<3, 3>().transpose();
-  q.topRightCorner<3, 3>() = -p.topRightCorner<3, 3>().transpose();
-  q.bottomLeftCorner<3, 3>() = -p.bottomLeftCorner<3, 3>().transpose();
-  q.bottomRightCorner<3, 3>() = p.topLeftCorner<3, 3>().transpose();
-  return q;
 }
 
 /// The linear return between t_1 and t_2 from Phi(t_1, 0), Phi(t_2, 0) and d at TCA (inertial).

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "cavoid/astro/conic.hpp"
+#include "cavoid/astro/symplectic_inverse.hpp"
 #include "tolerances.hpp"
 
 using namespace cavoid;
@@ -113,6 +114,21 @@ TEST_CASE("Kepler STM: composition Phi(t2,t0) = Phi(t2,t1) Phi(t1,t0) and symple
     CHECK((product - k12.phi).norm() <= composition_rel * k2.phi.norm() * k1.phi.norm());
     const Matrix6d sym = k12.phi.transpose() * j * k12.phi - j;
     CHECK(sym.norm() <= composition_rel * k12.phi.squaredNorm());
+  }
+}
+
+TEST_CASE("symplectic_inverse of a Kepler STM equals its LU inverse", "[kepler][stm]") {
+  // Independent route: Eigen's partial-pivot LU inverse. Both are accurate to rounding times
+  // the growth of Phi's entries, as in the composition test.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ecc(0.0, 0.9), anomaly(-3.1, 3.1), span(-5e4, 5e4);
+  for (int i = 0; i < 50; ++i) {
+    const double e = ecc(rng), a = (6700e3 + 500e3 * e) / (1.0 - e);
+    const Matrix6d phi = kepler_stm(orbit_state(a, e, 0.4, anomaly(rng)), mu, span(rng)).phi;
+    const Matrix6d inv = symplectic_inverse(phi);
+    INFO("e = " << e);
+    CHECK((inv - phi.inverse()).norm() <= composition_rel * phi.squaredNorm() * phi.norm());
+    CHECK((inv * phi - Matrix6d::Identity()).norm() <= composition_rel * phi.squaredNorm());
   }
 }
 
