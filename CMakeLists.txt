@@ -52,6 +52,7 @@ add_library(cavoid
   src/avoidance/pc_method_execution_error.cpp
   src/avoidance/pc_method_constraints.cpp
   src/avoidance/pc_method_several.cpp
+  src/avoidance/pc_method_several_constraints.cpp
   src/avoidance/model_return.cpp
   src/avoidance/pc_restitution.cpp
   src/avoidance/restitution.cpp

@@ -34,6 +34,7 @@ add_executable(cavoid_tests
   avoidance/pc_method_manoeuvre.test.cpp
   avoidance/pc_method_constraints.test.cpp
   avoidance/pc_method_several.test.cpp
+  avoidance/pc_method_several_constraints.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
   electrostatic/charge_schedule_property.test.cpp
@@ -490,10 +491,31 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --aggregate-pc)
   cdm_cli_test(plan_several_nc2d_window 2 "plans one burn time"
     plan ${cdm_pair} --from-h 7 --to-h 6 --pc-method nc2d --out plan.csv)
-  cdm_cli_test(plan_several_nc2d_axis 2 "--thrust-axis take one FILE"
-    plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --thrust-axis radial --out plan.csv)
-  cdm_cli_test(plan_several_nc2d_execution_error 2 "--pointing-error-deg take one FILE"
-    plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --execution-error-pct 5 --out plan.csv)
+  # Issue 22's constraints for several FILEs under Nc2D (pc_method_several_constraints.hpp): the
+  # pair's largest Nc2D before the burn is ~1.6e-3 (pc_method_several_constraints.test.cpp).
+  set(several_nc2d plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d)
+  cdm_cli_test(plan_several_nc2d_trigger_not_needed 0 ",not_needed,false,," ${several_nc2d} --trigger-pc 0.01)
+  cdm_cli_uncertified_test(plan_several_nc2d_trigger_fires ",uncertified,false,,"
+    ${several_nc2d} --trigger-pc 1e-4)
+  cdm_cli_test(plan_several_nc2d_target_above_trigger 2 "is above --trigger-pc"
+    ${several_nc2d} --max-pc 1e-4 --trigger-pc 1e-5 --out plan.csv)
+  cdm_cli_test(plan_several_nc2d_blackout_all 4 "is inside a blackout window"
+    ${several_nc2d} --blackout-h 5,7 --out plan.csv)
+  cdm_cli_uncertified_test(plan_several_nc2d_blackout_elsewhere ",uncertified,false,,"
+    ${several_nc2d} --blackout-h 1,2)
+  cdm_cli_uncertified_test(plan_several_nc2d_axis "burn along the axis sized on the conjunctions' methods"
+    ${several_nc2d} --thrust-axis intrack)
+  cdm_cli_test(plan_several_nc2d_zero_axis 2 "--thrust-axis" ${several_nc2d} --thrust-axis 0,0,0 --out plan.csv)
+  cdm_cli_uncertified_test(plan_several_nc2d_execution_error
+    "pc_after_2,execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_method\n21600,"
+    ${several_nc2d} --execution-error-pct 5)
+  cdm_cli_uncertified_test(plan_several_nc2d_all_constraints
+    "pc_aggregate_after,execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_aggregate_after_without_execution_error,pc_method\n21600,"
+    ${several_nc2d} --aggregate-pc --trigger-pc 1e-4 --blackout-h 1,2 --thrust-axis intrack
+    --execution-error-pct 10 --pointing-error-deg 2)
+  cdm_cli_uncertified_test(plan_several_nc2d_all_constraints_row ",uncertified,false,,"
+    ${several_nc2d} --aggregate-pc --trigger-pc 1e-4 --blackout-h 1,2 --thrust-axis intrack
+    --execution-error-pct 10 --pointing-error-deg 2)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
   # Several FILEs under kepler / j2 (the default): the burn verified per conjunction (docs/dynamics.md).
   cdm_cli_test(plan_several_j2_columns 0 "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations" plan ${cdm_pair} --from-h 6 --to-h 6)

@@ -1,4 +1,5 @@
 // cavoid-cdm plan with several FILEs and --pc-method nc2d / nc3d; see plan_pc_method.hpp.
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <vector>
@@ -16,10 +17,30 @@ namespace cavoid::cli::cdm {
 
 namespace {
 
+/// The execution-error cells of the row, as the 2-D several-file plan writes them
+/// (plan_several_execution_error.cpp): the errors as typed, the largest Pc_i without the error,
+/// with the aggregate its 1 - prod(1 - Pc_i); empty without a burn.
+void write_several_method_error_cells(CsvWriter& csv, const ExecutionError& error,
+                                      const PcMethodSeveralConstrainedBurn& b, bool aggregate) {
+  csv.field(error.magnitude_fraction * 100.0).field(error.pointing_rad * 180.0 / constants::pi);
+  const std::vector<double>& pc = b.pc_after_without_error;
+  const bool has = plan_has_burn(b.burn.status) && !pc.empty();
+  if (has)
+    csv.field(*std::max_element(pc.begin(), pc.end()));
+  else
+    csv.empty();
+  if (aggregate) {
+    if (has)
+      csv.field(aggregate_pc(pc));
+    else
+      csv.empty();
+  }
+}
+
 /// The one row: the several-file columns (pc_* the method's), pc_aggregate_after with
-/// --aggregate-pc, then pc_method.
-void write_several_method_row(const PlanInputs& in, const PcMethodSeveralBurn& b,
-                              const std::optional<PropellantModel>& propellant) {
+/// --aggregate-pc, with an execution error its columns (pc_after includes it), then pc_method.
+void write_several_method_row(const PlanInputs& in, const PcMethodSeveralConstrainedBurn& b,
+                              const ExecutionError& error, const std::optional<PropellantModel>& propellant) {
   std::optional<double> prop;
   if (propellant && plan_has_burn(b.burn.status)) prop = propellant->propellant_kg(b.burn.dv_norm_mps);
   AtomicOutputFile file(in.out);
@@ -29,6 +50,10 @@ void write_several_method_row(const PlanInputs& in, const PcMethodSeveralBurn& b
   layout.propellant = propellant.has_value();
   layout.aggregate = in.operations.aggregate_pc;
   for (const auto& col : plan_csv_columns(layout)) csv.field(col);
+  if (!error.none()) {
+    for (const auto& col : execution_error_csv_columns()) csv.field(col);
+    if (layout.aggregate) csv.field(std::string("pc_aggregate_after_without_execution_error"));
+  }
   csv.field("pc_method");
   csv.end_row();
   write_plan_csv_cells(csv, layout, b.burn, prop);
@@ -38,6 +63,7 @@ void write_several_method_row(const PlanInputs& in, const PcMethodSeveralBurn& b
     a.pc_aggregate_after = b.pc_after;
     write_plan_csv_aggregate_cell(csv, a);
   }
+  if (!error.none()) write_several_method_error_cells(csv, error, b, layout.aggregate);
   csv.field(pc_method_name(b.methods.front()));
   csv.end_row();
   file.commit();
@@ -49,14 +75,14 @@ int run_plan_several_on_method(const PlanInputs& in, PcMethod method) {
   const std::string what = "--pc-method " + in.pc_method + " with several FILEs";
   const BurnWindow w = window(in);
   check_method_plan(in, w, method, what);
-  if (in.operations.trigger_pc || !in.operations.blackout_h.empty() || !in.operations.thrust_axis.empty())
-    throw invalid_argument("--trigger-pc, --blackout-h and --thrust-axis take one FILE with " + what +
-                           " (--aggregate-pc is taken)");
-  if (in.execution_error_pct != 0.0 || in.pointing_error_deg != 0.0)
-    throw invalid_argument("--execution-error-pct and --pointing-error-deg take one FILE with " + what +
-                           " (or --pc-method 2d with several FILEs)");
   refuse_output_over_inputs(in.out, in.files);
   const AvoidanceRequirement req = requirement(in);
+  // --trigger-pc, --blackout-h, --thrust-axis and the execution error (checked by the caller):
+  // pc_method_several_constraints.hpp. One burn time: a blacked-out one is exit 4 (no file).
+  PcMethodSeveralConstraints constraints;
+  constraints.operations = operational_constraints(in.operations, req, in.files.size());
+  constraints.axis = thrust_axis(in.operations);
+  constraints.error = ExecutionError{in.execution_error_pct / 100.0, in.pointing_error_deg * constants::pi / 180.0};
   const Dynamics dynamics = plan_dynamics(in, false, "");
   check_from_h_for(dynamics, in);
   std::vector<Conjunction> conjunctions;
@@ -72,9 +98,10 @@ int run_plan_several_on_method(const PlanInputs& in, PcMethod method) {
   std::optional<PropellantModel> propellant;
   if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
   const std::vector<PcMethod> methods(in.files.size(), method);
-  const PcMethodSeveralBurn b =
-      plan_pc_method_several_burn(planner, conjunctions, methods, w.t_max_before_tca_s, in.operations.aggregate_pc);
-  write_several_method_row(in, b, propellant);
+  check_blackouts(constraints.operations, w, in.step_s, program);
+  const PcMethodSeveralConstrainedBurn b = plan_pc_method_several_constrained_burn(
+      planner, conjunctions, methods, w.t_max_before_tca_s, in.operations.aggregate_pc, constraints);
+  write_several_method_row(in, b, constraints.error, propellant);
   std::cerr << program << ": note: the burn is sized on " << pc_method_name(method) << " of each FILE ("
             << (in.operations.aggregate_pc ? "the aggregate" : "the largest") << ") under each FILE's linear "
             << dynamics_name(dynamics) << " map, not verified by propagation (" << b.evaluations << " evaluations)\n";

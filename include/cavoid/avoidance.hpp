@@ -29,6 +29,7 @@
 #include "cavoid/avoidance/pc_method_constraints.hpp"
 #include "cavoid/avoidance/pc_method_manoeuvre.hpp"
 #include "cavoid/avoidance/pc_method_several.hpp"
+#include "cavoid/avoidance/pc_method_several_constraints.hpp"
 #include "cavoid/avoidance/pc_restitution.hpp"
 #include "cavoid/avoidance/plan_status.hpp"
 #include "cavoid/avoidance/restitution.hpp"
