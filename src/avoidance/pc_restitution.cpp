@@ -206,14 +206,20 @@ PcRestitutionPlan plan_pc_avoidance_then_return(const ExactAvoidancePlanner& pla
                                                 const ReturnWindow& window, const ReturnSearchOptions& options) {
   check_inputs(t_before_tca_s, window);
   options.validate();
-  const AvoidanceBurn burn = planner.plan_at(t_before_tca_s);
-  if (burn.status == AvoidanceStatus::failed) {
+  return plan_pc_return_after_burn(planner.problem(), planner.plan_at(t_before_tca_s), window, options);
+}
+
+PcRestitutionPlan plan_pc_return_after_burn(const AvoidanceProblem& problem, const AvoidanceBurn& burn,
+                                            const ReturnWindow& window, const ReturnSearchOptions& options) {
+  check_inputs(burn.t_before_tca_s, window);
+  options.validate();
+  if (!plan_has_burn(burn.status)) {
     PcRestitutionPlan plan;
     plan.burn = burn;
     plan.message = "no avoidance burn: " + burn.message;
     return plan;
   }
-  return with_return(planner.problem(), burn, window, options);
+  return with_return(problem, burn, window, options);
 }
 
 namespace {

@@ -87,6 +87,17 @@ struct PcRestitutionPlan {
 PcRestitutionPlan plan_pc_avoidance_then_return(const ExactAvoidancePlanner& planner, double t_before_tca_s,
                                                 const ReturnWindow& window, const ReturnSearchOptions& options = {});
 
+/// The optimal return in `window` after a given avoidance burn of `problem` (one the caller
+/// planned, e.g. along a fixed axis, fixed_axis_burn.hpp, or under operational constraints):
+/// the burn's CW state at TCA (cw_state_at_tca_after_impulse about the problem's reference
+/// orbit), then optimise_return; the plan's status is the return's, worsened by an uncertified
+/// burn, failed when the burn leaves the requirement violated at TCA. A not_needed burn is no
+/// impulse (a zero return); a failed or blackout burn gives a failed plan. The return burns are free in
+/// direction. plan_pc_avoidance_then_return is this after the planner's minimum-|dv| burn.
+/// Throws cavoid::invalid_argument for burn.t_before_tca_s <= 0 or a bad window or options.
+PcRestitutionPlan plan_pc_return_after_burn(const AvoidanceProblem& problem, const AvoidanceBurn& burn,
+                                            const ReturnWindow& window, const ReturnSearchOptions& options = {});
+
 /// The avoidance burn at t_before_tca_s that minimises the total avoidance + return among the
 /// burns meeting the requirement, and its return (see the file comment for why the search is
 /// over the boundary dv(alpha, zeta)).
