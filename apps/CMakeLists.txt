@@ -24,6 +24,7 @@ add_executable(
   cdm/run_pc.cpp
   cdm/plan_options.cpp
   cdm/run_plan.cpp
+  cdm/plan_one_rows.cpp
   cdm/plan_oem.cpp
   cdm/run_plan_several.cpp
   cdm/plan_several_execution_error.cpp

@@ -357,6 +357,30 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --restitution-after-h 1 --restitution-within-h 6)
   cdm_cli_csv_test(plan_dynamics_kepler_return "dv_return_total_mps,pc_after_verified" dynamics kepler
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics kepler --restitution-after-h 1 --restitution-within-h 6 --best)
+  # A return with the operational constraints (one FILE): after the constrained burn; a row with
+  # no burn (not_needed under --trigger-pc, blackout) has empty return cells and return_status
+  # repeating its status; --optimise-total does not combine (exit 2).
+  cdm_cli_test(plan_restitution_trigger_not_needed 0 ",not_needed,,,,,,,,,,,not_needed,2d\n"
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --trigger-pc 2.3e-3 ${cdm_return})
+  cdm_cli_test(plan_restitution_blackout_rows 0 ",blackout,,,,,,,,,,,blackout,2d\n"
+    plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --dynamics cw --max-pc 1e-5 --blackout-h 8,4 ${cdm_return})
+  cdm_cli_test(plan_restitution_blackout_rows_j2 0 ",blackout,,,,,,,,,,,blackout,j2,,,,,2d\n"
+    plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --max-pc 1e-5 --trigger-pc 1e-4 --blackout-h 8,4 --thrust-axis intrack ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_axis_cw "${return_columns}" dv_intrack_mps 0
+    plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --dynamics cw --thrust-axis radial ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_axis_j2 "${return_columns},pc_after_verified" dv_radial_mps 0
+    plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --thrust-axis intrack ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_axis_kepler_best "${return_columns},pc_after_verified" dv_crosstrack_mps 0
+    plan ${cdm_real} --from-h 9 --to-h 3 --best --dynamics kepler --thrust-axis intrack --blackout-h 9,7 ${cdm_return})
+  # The unconstrained best time is 9 h (the window's edge): blacked out, --best picks another.
+  cdm_cli_csv_test(plan_restitution_best_blackout "${return_columns}" status ok
+    plan ${cdm_real} --from-h 9 --to-h 3 --best --dynamics cw --max-pc 1e-5 --blackout-h 9,7 ${cdm_return})
+  cdm_cli_test(plan_restitution_optimise_total_axis 2 "--optimise-total (the joint avoidance + return optimum) with --trigger-pc, --blackout-h or --thrust-axis is not implemented"
+    plan ${cdm_real} --from-h 1 --to-h 1 --dynamics cw --thrust-axis radial --optimise-total ${cdm_return} --out plan.csv)
+  cdm_cli_test(plan_restitution_blackout_everything 4 "inside a blackout window"
+    plan ${cdm_real} --from-h 9 --to-h 3 --dynamics cw --blackout-h 2,10 ${cdm_return} --out plan.csv)
+  cdm_cli_test(plan_restitution_execution_error_refused 2 "a return (--restitution-*) does not take --execution-error-pct"
+    plan ${cdm_real} --from-h 1 --to-h 1 --thrust-axis radial --execution-error-pct 5 ${cdm_return} --out plan.csv)
   cdm_cli_test(plan_oem_one_burn 0 ",ok,j2," plan ${cdm_real} --from-h 2 --to-h 2 --oem plan.oem)
   cdm_cli_test(plan_oem_needs_dynamics 2 "--oem needs --dynamics kepler or j2" plan ${cdm_real} --from-h 2 --to-h 2 --dynamics cw --oem plan.oem)
   cdm_cli_test(plan_oem_one_row 2 "--oem writes one burn" plan ${cdm_real} --from-h 3 --to-h 2 --oem plan.oem)

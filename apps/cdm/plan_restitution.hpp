@@ -45,6 +45,15 @@ inline void write_return_cells(CsvWriter& csv, const PcRestitutionPlan& p,
                               "t_before_tca_s = " + format_shortest(p.burn.t_before_tca_s));
 }
 
+/// The return cells of a row with no burn under the operational constraints (status
+/// not_needed from --trigger-pc, or blackout): nothing to return from, so every cell is empty
+/// but return_status, which repeats the row's status.
+inline void write_no_return_cells(CsvWriter& csv, PlanStatus status, const std::optional<PropellantModel>& propellant) {
+  for (std::size_t k = 0; k + 1 < restitution_csv_columns(false).size(); ++k) csv.empty();
+  csv.field(std::string(plan_status_name(status)));
+  if (propellant) csv.empty();
+}
+
 /// The return columns of one plan row (restitution_csv.hpp), and the row's plan.
 class CdmRestitutionRows {
  public:
@@ -69,6 +78,12 @@ class CdmRestitutionRows {
       return checked(plan_pc_avoidance_then_return(planner_, planner_.best_in(window, step_s).t_before_tca_s, window_));
     const PcRestitutionPlan by_total = plan_pc_best_time_by_total(planner_, window, step_s, window_);
     return plan_at(by_total.burn.t_before_tca_s);
+  }
+
+  /// The return after `burn`, a burn the caller planned (along --thrust-axis, under the
+  /// operational constraints): plan_pc_return_after_burn, checked as plan_at's.
+  PcRestitutionPlan after(const AvoidanceBurn& burn) const {
+    return checked(plan_pc_return_after_burn(planner_.problem(), burn, window_));
   }
 
   /// Appends the return cells; a plan without a burn gets empty cells and return_status failed.

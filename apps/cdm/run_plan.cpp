@@ -8,6 +8,7 @@
 #include "cavoid/cavoid.hpp"
 #include "cdm/common.hpp"
 #include "cdm/plan_oem.hpp"
+#include "cdm/plan_one_rows.hpp"
 #include "cdm/plan_operations.hpp"
 #include "cdm/plan_pc_method.hpp"
 #include "cdm/plan_restitution.hpp"
@@ -77,48 +78,45 @@ int run_plan_of_several(const PlanInputs& in) {
       {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, in.best, prop, dynamics});
 }
 
-/// plan with one FILE.
-int run_plan_of_one(const PlanInputs& in) {
-  const ExecutionError exec_error = execution_error(in);
-  const bool best = in.best;
-  const bool with_nlopt = in.nlopt;
-  const auto req = requirement(in);
-  const auto w = window(in);
-  detail::require_positive("--step-s", in.step_s);
-  const OperationalConstraints constraints = operational_constraints(in.operations, req, in.files.size());
-  const std::optional<Vector3d> axis = thrust_axis(in.operations);
-  if (in.operations.any() && in.restitution.requested())
-    throw invalid_argument(
-        "--trigger-pc, --blackout-h and --thrust-axis with a return (--restitution-*) are not "
-        "implemented");
-  if (axis && with_nlopt) throw invalid_argument("--nlopt checks a free direction: not with --thrust-axis");
+/// The one-FILE plan's options that need no CDM, checked in the order they are refused.
+struct OnePlanOptions {
+  ExecutionError exec_error;
+  AvoidanceRequirement req;
+  BurnWindow w;
+  OperationalConstraints constraints;
+  std::optional<Vector3d> axis;
   std::optional<PropellantModel> propellant;
-  if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
-  const Conjunction c = read(in.files[0]);
-  const double hbr = resolve_hbr(c, in.hbr_m);
-  // A return takes kepler/j2 (CdmModelReturnRows); the joint optimum (--optimise-total) is CW only.
-  const Dynamics dynamics = plan_dynamics(in, in.restitution.requested() && in.restitution.optimise_total,
-                                          "--optimise-total (the joint avoidance + return optimum)");
-  check_from_h_for(dynamics, in);
-  const AvoidanceProblem problem = make_problem(c, hbr, req, in.object, dynamics, w);
-  check_from_h(problem, in);
-  const ExactAvoidancePlanner planner(problem);
-  // With an execution error: the planner that includes it; none: today's plan.
-  std::optional<ExecutionErrorPlanner> exec;
-  if (!exec_error.none()) exec.emplace(planner.shared_problem(), exec_error);
-  const Pc2dResult before = problem.pc(problem.miss_before_m());
-  const PcMethod method = plan_pc_method(in.pc_method, c, hbr, before.pc, req);
-  if (method != PcMethod::pc2d) return run_plan_on_method(in, method, c, problem, exec_error);
-  // kepler, j2: every burn verified by nonlinear propagation and refined (docs/dynamics.md).
+};
+
+OnePlanOptions one_plan_options(const PlanInputs& in) {
+  OnePlanOptions o;
+  o.exec_error = execution_error(in);
+  o.req = requirement(in);
+  o.w = window(in);
+  detail::require_positive("--step-s", in.step_s);
+  o.constraints = operational_constraints(in.operations, o.req, in.files.size());
+  o.axis = thrust_axis(in.operations);
+  if (in.operations.any() && in.restitution.requested() && in.restitution.optimise_total)
+    throw invalid_argument(
+        "--optimise-total (the joint avoidance + return optimum) with --trigger-pc, --blackout-h or --thrust-axis "
+        "is not implemented: without --optimise-total the return is planned after the constrained burn");
+  if (o.axis && in.nlopt) throw invalid_argument("--nlopt checks a free direction: not with --thrust-axis");
+  if (!in.thruster.empty()) o.propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
+  return o;
+}
+
+/// kepler, j2: every burn verified by nonlinear propagation and refined (docs/dynamics.md);
+/// nullptr under cw. With the checks of --oem and the warning on burns beyond 72 h.
+std::unique_ptr<BurnVerifier> one_plan_verifier(const PlanInputs& in, Dynamics dynamics, const Conjunction& c,
+                                                double hbr, const OnePlanOptions& o, const AvoidanceProblem& problem) {
   std::unique_ptr<BurnVerifier> verifier;
   if (dynamics != Dynamics::cw)
-    verifier = make_verifier(dynamics, c, hbr, req, in.object, w.t_max_before_tca_s, problem.shared_model());
+    verifier = make_verifier(dynamics, c, hbr, o.req, in.object, o.w.t_max_before_tca_s, problem.shared_model());
   if (!in.oem.empty()) {
     if (!verifier) throw invalid_argument("--oem needs --dynamics kepler or j2 (the ephemeris is propagated)");
-    if (!best && w.t_min_before_tca_s != w.t_max_before_tca_s)
+    if (!in.best && o.w.t_min_before_tca_s != o.w.t_max_before_tca_s)
       throw invalid_argument("--oem writes one burn: give --best or --from-h equal to --to-h");
   }
-  std::optional<AvoidanceBurn> oem_burn;  // the row's refined burn, for --oem
   // The dynamics are verified to 72 h (docs/dynamics.md); beyond, the CDM's covariance, carried
   // and not propagated, is the larger error of any plan.
   constexpr double covariance_dominates_h = 72.0;
@@ -126,122 +124,96 @@ int run_plan_of_one(const PlanInputs& in) {
     std::cerr << program << ": warning: --from-h " << in.from_h << ": burns more than " << covariance_dominates_h
               << " h before TCA are verified against the dynamics only; the CDM covariance (not propagated) dominates "
                  "the error there (docs/dynamics.md, Limits)\n";
-  std::optional<CdmRestitutionRows> returns;        // cw
-  std::optional<CdmModelReturnRows> model_returns;  // kepler, j2: from the refined burn
-  if (in.restitution.requested()) {
-    const ReturnWindow return_window = cdm_return_window(in.restitution, problem.reference_orbit(), {});
-    if (verifier)
-      model_returns.emplace(dynamics, c, in.object, return_window, propellant);
-    else
-      returns.emplace(planner, return_window, in.restitution.optimise_total, propellant);
-  }
+  return verifier;
+}
 
-  AtomicOutputFile file(in.out);
-  CsvWriter csv(file.stream());
-  PlanCsvLayout layout;
-  layout.propellant = propellant.has_value();
-  layout.nlopt = with_nlopt;
-  layout.restitution = returns.has_value() || model_returns.has_value();
-  layout.verification = verifier != nullptr;
-  for (const auto& col : plan_csv_columns(layout)) csv.field(col);
-  if (exec)
-    for (const auto& col : execution_error_csv_columns()) csv.field(col);
-  csv.field("pc_method");
-  csv.end_row();
-  int exit_status = exit_ok;
-  // exec_burn: the row's plan with its execution error (pc_after includes it), for its columns.
-  auto write = [&](AvoidanceBurn b, std::optional<double> prop, const PcRestitutionPlan* plan,
-                   const ExecutionErrorBurn* exec_burn) {
-    // kepler, j2: dv_* become the refined burn; pc_after and miss_after_m stay the linear model's.
-    std::optional<RefinedBurn> refined;
-    if (verifier && plan_has_burn(b.status)) {
-      const double slope = linear_violation_slope(problem, b.t_before_tca_s, b.dv_rtn_mps);
-      refined = exec
-                    ? refine_with_execution_error(*verifier, problem, b.t_before_tca_s, b.dv_rtn_mps, exec_error, slope)
-                    : verifier->refine(b.t_before_tca_s, b.dv_rtn_mps, slope);
-      if (!refined->converged) {
-        exit_status = exit_uncertified;
-        std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << refined->message << "\n";
-      }
-      b.dv_rtn_mps = refined->dv_rtn_mps;
-      b.dv_norm_mps = refined->dv_rtn_mps.norm();
-      if (propellant) prop = propellant->propellant_kg(b.dv_norm_mps);
-    }
-    // kepler, j2 with a return: the return from the refined burn (no burn: empty cells, failed).
-    std::optional<PcRestitutionPlan> model_plan;
-    if (model_returns) {
-      model_plan = refined ? model_returns->plan(b, *refined) : PcRestitutionPlan{};
-      plan = &*model_plan;
-    }
-    if (plan_has_burn(b.status)) oem_burn = b;
-    if (b.status == AvoidanceStatus::failed || b.status == AvoidanceStatus::uncertified) {
-      exit_status = exit_uncertified;
-      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << plan_status_name(b.status) << ": " << b.message
-                << "\n";
-    }
-    write_plan_csv_cells(csv, layout, b, before.pc, problem.miss_before_m().norm(), prop);
-    if (with_nlopt && b.status == PlanStatus::blackout)
-      csv.empty().field(std::string("blackout"));
-    else if (with_nlopt)
-      write_plan_csv_nlopt_cells(csv, b, solve_avoidance_nlopt(problem, BurnWindow::at(b.t_before_tca_s)));
-    if (plan) {
-      if (model_returns)
-        model_returns->write_cells(csv, *plan);
-      else
-        returns->write_cells(csv, *plan);
-      if (plan->status != SolveStatus::ok) {
-        exit_status = exit_uncertified;
-        std::cerr << program << ": t = " << b.t_before_tca_s << " s: return " << plan_status_name(plan->status) << ": "
-                  << plan->message << "\n";
-      }
-    }
-    if (verifier) write_plan_csv_verification_cells(csv, dynamics_name(dynamics), refined ? &*refined : nullptr);
-    if (exec_burn) write_execution_error_csv_cells(csv, exec_error, *exec_burn);
-    csv.field(pc_method_name(PcMethod::pc2d));
-    csv.end_row();
-  };
-  // With a return: the row's plan, whose burn (the joint one with --optimise-total) the
-  // avoidance columns describe.
-  auto write_with_return = [&](const PcRestitutionPlan& plan) {
-    std::optional<double> prop;
-    if (propellant && plan.burn.status != AvoidanceStatus::failed)
-      prop = propellant->propellant_kg(plan.burn.dv_norm_mps);
-    write(plan.burn, prop, &plan, nullptr);
-  };
+/// The return after each row's burn (--restitution-*): CW from the planner, or kepler / j2
+/// from the refined burn (CdmModelReturnRows).
+void make_returns(OnePlanReturns& returns, const PlanInputs& in, Dynamics dynamics, const Conjunction& c,
+                  const AvoidanceProblem& problem, const ExactAvoidancePlanner& planner,
+                  const std::optional<PropellantModel>& propellant, bool with_verifier) {
+  if (!in.restitution.requested()) return;
+  const ReturnWindow return_window = cdm_return_window(in.restitution, problem.reference_orbit(), {});
+  if (with_verifier)
+    returns.model.emplace(dynamics, c, in.object, return_window, propellant);
+  else
+    returns.cw.emplace(planner, return_window, in.restitution.optimise_total, propellant);
+}
+
+/// The propellant of a planned burn, none when it failed.
+template <class Burn>
+std::optional<double> propellant_of(const std::optional<PropellantModel>& propellant, const Burn& b) {
+  if (propellant && b.status != AvoidanceStatus::failed) return propellant->propellant_kg(b.dv_norm_mps);
+  return std::nullopt;
+}
+
+/// The rows of the one-FILE plan: under the operational constraints, the best time, or the
+/// sweep over the window; each with its return and execution error as asked.
+void write_one_plan_rows(OnePlanRows& rows, const PlanInputs& in, const OnePlanOptions& o,
+                         const AvoidanceProblem& problem, const ExactAvoidancePlanner& planner,
+                         const std::optional<ExecutionErrorPlanner>& exec, const OnePlanReturns& returns) {
   if (in.operations.any()) {
-    plan_one_with_operations(problem, planner, constraints, axis, exec_error, w, in.step_s, best, propellant, program,
+    plan_one_with_operations(problem, planner, o.constraints, o.axis, o.exec_error, o.w, in.step_s, in.best,
+                             o.propellant, program,
                              [&](const AvoidanceBurn& b, std::optional<double> prop, const ExecutionErrorBurn* e) {
-                               write(b, prop, nullptr, e);
+                               rows.write_constrained(b, prop, e);
                              });
-  } else if (best && returns) {
-    write_with_return(returns->best_in(w, in.step_s));
-  } else if (best && exec) {
-    const ExecutionErrorBurn b = exec->best_in(w, in.step_s);
-    std::optional<double> prop;
-    if (propellant && b.status != AvoidanceStatus::failed) prop = propellant->propellant_kg(b.dv_norm_mps);
-    write(b, prop, nullptr, &b);
-  } else if (best) {
-    const AvoidanceBurn b = planner.best_in(w, in.step_s);
-    std::optional<double> prop;
-    if (propellant && b.status != AvoidanceStatus::failed) prop = propellant->propellant_kg(b.dv_norm_mps);
-    write(b, prop, nullptr, nullptr);
+  } else if (in.best && returns.cw) {
+    rows.write_with_return(returns.cw->best_in(o.w, in.step_s));
+  } else if (in.best && exec) {
+    const ExecutionErrorBurn b = exec->best_in(o.w, in.step_s);
+    rows.write(b, propellant_of(o.propellant, b), nullptr, &b);
+  } else if (in.best) {
+    const AvoidanceBurn b = planner.best_in(o.w, in.step_s);
+    rows.write(b, propellant_of(o.propellant, b), nullptr, nullptr);
   } else if (exec) {
-    sweep_plans(*exec, w, in.step_s, propellant, "TCA",
-                [&](const PlanSweepRow<ExecutionErrorBurn>& r) { write(r.burn, r.propellant_kg, nullptr, &r.burn); });
+    sweep_plans(*exec, o.w, in.step_s, o.propellant, "TCA", [&](const PlanSweepRow<ExecutionErrorBurn>& r) {
+      rows.write(r.burn, r.propellant_kg, nullptr, &r.burn);
+    });
   } else {
-    sweep_avoidance(planner, w, in.step_s, propellant, [&](const AvoidanceSweepRow& r) {
-      if (returns)
-        write_with_return(returns->plan_at(r.burn.t_before_tca_s));
+    sweep_avoidance(planner, o.w, in.step_s, o.propellant, [&](const AvoidanceSweepRow& r) {
+      if (returns.cw)
+        rows.write_with_return(returns.cw->plan_at(r.burn.t_before_tca_s));
       else
-        write(r.burn, r.propellant_kg, nullptr, nullptr);
+        rows.write(r.burn, r.propellant_kg, nullptr, nullptr);
     });
   }
+}
+
+/// plan with one FILE: the options, the problem and its planners, then the rows, then --oem.
+int run_plan_of_one(const PlanInputs& in) {
+  const OnePlanOptions o = one_plan_options(in);
+  const Conjunction c = read(in.files[0]);
+  const double hbr = resolve_hbr(c, in.hbr_m);
+  // A return takes kepler/j2 (CdmModelReturnRows); the joint optimum (--optimise-total) is CW only.
+  const Dynamics dynamics = plan_dynamics(in, in.restitution.requested() && in.restitution.optimise_total,
+                                          "--optimise-total (the joint avoidance + return optimum)");
+  check_from_h_for(dynamics, in);
+  const AvoidanceProblem problem = make_problem(c, hbr, o.req, in.object, dynamics, o.w);
+  check_from_h(problem, in);
+  const ExactAvoidancePlanner planner(problem);
+  // With an execution error: the planner that includes it; none: today's plan.
+  std::optional<ExecutionErrorPlanner> exec;
+  if (!o.exec_error.none()) exec.emplace(planner.shared_problem(), o.exec_error);
+  const Pc2dResult before = problem.pc(problem.miss_before_m());
+  const PcMethod method = plan_pc_method(in.pc_method, c, hbr, before.pc, o.req);
+  if (method != PcMethod::pc2d) return run_plan_on_method(in, method, c, problem, o.exec_error);
+  const std::unique_ptr<BurnVerifier> verifier = one_plan_verifier(in, dynamics, c, hbr, o, problem);
+  OnePlanReturns returns;
+  make_returns(returns, in, dynamics, c, problem, planner, o.propellant, verifier != nullptr);
+
+  AtomicOutputFile file(in.out);
+  const OnePlanContext context{problem,          dynamics, verifier.get(),      o.exec_error,
+                               exec.has_value(), in.nlopt, in.operations.any(), o.propellant,
+                               returns,          before.pc};
+  OnePlanRows rows(context, file.stream());
+  write_one_plan_rows(rows, in, o, problem, planner, exec, returns);
   file.commit();
   if (!in.oem.empty()) {
-    if (!oem_burn) throw no_solution("--oem: no burn was found, so there is no manoeuvred trajectory to write");
-    write_oem(in.oem, c, in.object, dynamics, problem, *verifier, *oem_burn);
+    if (!rows.oem_burn()) throw no_solution("--oem: no burn was found, so there is no manoeuvred trajectory to write");
+    write_oem(in.oem, c, in.object, dynamics, problem, *verifier, *rows.oem_burn());
   }
-  return exit_status;
+  return rows.exit_status();
 }
 
 }  // namespace
