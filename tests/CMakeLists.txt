@@ -362,6 +362,14 @@ if(CAVOID_BUILD_APPS)
   # repeating its status; --optimise-total does not combine (exit 2).
   cdm_cli_test(plan_restitution_trigger_not_needed 0 ",not_needed,,,,,,,,,,,not_needed,2d\n"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --trigger-pc 2.3e-3 ${cdm_return})
+  cdm_cli_test(plan_restitution_trigger_not_needed_j2 0 ",not_needed,,,,,,,,,,,not_needed,j2,"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --trigger-pc 2.3e-3 ${cdm_return})
+  # kepler / j2: a not_needed row under the trigger is verified against the trigger (Pc 1.56e-3
+  # between the target 1e-5 and the trigger 2.3e-3 needs no burn): exit 0, not 3.
+  cdm_cli_test(plan_trigger_not_needed_j2 0 ",not_needed,j2,"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --trigger-pc 2.3e-3)
+  cdm_cli_test(plan_trigger_not_needed_execution_error_kepler 0 ",not_needed,kepler,"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --trigger-pc 2.3e-3 --dynamics kepler --execution-error-pct 5 --pointing-error-deg 1)
   cdm_cli_test(plan_restitution_blackout_rows 0 ",blackout,,,,,,,,,,,blackout,2d\n"
     plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --dynamics cw --max-pc 1e-5 --blackout-h 8,4 ${cdm_return})
   cdm_cli_test(plan_restitution_blackout_rows_j2 0 ",blackout,,,,,,,,,,,blackout,j2,,,,,2d\n"

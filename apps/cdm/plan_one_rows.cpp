@@ -26,7 +26,10 @@ std::optional<RefinedBurn> OnePlanRows::refine(AvoidanceBurn& b, std::optional<d
   RefinedBurn refined = c_.with_exec ? refine_with_execution_error(*c_.verifier, c_.problem, b.t_before_tca_s,
                                                                    b.dv_rtn_mps, c_.exec_error, slope)
                                      : c_.verifier->refine(b.t_before_tca_s, b.dv_rtn_mps, slope);
-  if (!refined.converged) {
+  // Under the trigger no burn is needed while the verified Pc is at or below it.
+  const bool trigger_holds = b.status == PlanStatus::not_needed && c_.trigger_pc && refined.encounter.found &&
+                             refined.encounter.pc <= *c_.trigger_pc;
+  if (!refined.converged && !trigger_holds) {
     exit_status_ = exit_uncertified;
     std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << refined.message << "\n";
   }

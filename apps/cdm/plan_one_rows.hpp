@@ -31,6 +31,9 @@ struct OnePlanContext {
   /// Under --trigger-pc, --blackout-h or --thrust-axis: a row with no burn (not_needed,
   /// blackout) has no return (write_no_return_cells).
   bool operations;
+  /// --trigger-pc: a not_needed row is verified against it, not the target (Pc between the two
+  /// needs no burn).
+  std::optional<double> trigger_pc;
   const std::optional<PropellantModel>& propellant;
   const OnePlanReturns& returns;
   double pc_before;

@@ -203,9 +203,17 @@ int run_plan_of_one(const PlanInputs& in) {
   make_returns(returns, in, dynamics, c, problem, planner, o.propellant, verifier != nullptr);
 
   AtomicOutputFile file(in.out);
-  const OnePlanContext context{problem,          dynamics, verifier.get(),      o.exec_error,
-                               exec.has_value(), in.nlopt, in.operations.any(), o.propellant,
-                               returns,          before.pc};
+  const OnePlanContext context{problem,
+                               dynamics,
+                               verifier.get(),
+                               o.exec_error,
+                               exec.has_value(),
+                               in.nlopt,
+                               in.operations.any(),
+                               o.constraints.trigger_pc,
+                               o.propellant,
+                               returns,
+                               before.pc};
   OnePlanRows rows(context, file.stream());
   write_one_plan_rows(rows, in, o, problem, planner, exec, returns);
   file.commit();
