@@ -56,7 +56,10 @@ BurnMap burn_map(const AvoidanceProblem& p, double t) {
 
 double MultiAvoidanceBurn::pc_before_max() const {
   double r = 0.0;
-  for (const auto& c : conjunctions) r = std::max(r, c.pc_before);
+  for (const auto& c : conjunctions) {
+    if (std::isnan(c.pc_before)) return c.pc_before;  // one not known: the largest is not known
+    r = std::max(r, c.pc_before);
+  }
   return r;
 }
 double MultiAvoidanceBurn::pc_after_max() const {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "cavoid/avoidance/aggregate_pc.hpp"
 #include "cavoid/avoidance/execution_error_planner.hpp"
@@ -30,7 +32,8 @@ class SeveralMethodPc {
         aggregate_(aggregate),
         options_(options),
         evaluations_(evaluations),
-        pc(conjunctions.size(), 0.0) {}
+        pc(conjunctions.size(), 0.0),
+        converged(conjunctions.size(), false) {}
 
   double operator()(const Vector3d& dv_rtn_mps) {
     ok = true;
@@ -38,7 +41,8 @@ class SeveralMethodPc {
       detail::MethodPc pc_i(planner_.problem(i), conjunctions_[i], methods_[i], t_ + planner_.tca_offset_s(i), options_,
                             evaluations_);
       pc[i] = pc_i(dv_rtn_mps);
-      ok = ok && pc_i.ok && std::isfinite(pc[i]) && pc[i] >= 0.0 && pc[i] <= 1.0;
+      converged[i] = pc_i.ok && std::isfinite(pc[i]) && pc[i] >= 0.0 && pc[i] <= 1.0;
+      ok = ok && converged[i];
     }
     if (!ok) return std::numeric_limits<double>::quiet_NaN();
     return aggregate_ ? aggregate_pc(pc) : *std::max_element(pc.begin(), pc.end());
@@ -57,6 +61,8 @@ class SeveralMethodPc {
 
  public:
   std::vector<double> pc;
+  /// Whether pc[i] converged (to a value in [0, 1]) at the last call.
+  std::vector<bool> converged;
 };
 
 /// The burn's per-conjunction outcomes at dv: the 2-D miss, log Pc and violation, and the
@@ -82,14 +88,36 @@ void set_outcomes(const MultiConjunctionPlanner& planner, double t, const Vector
   b.certified_global = false;
 }
 
-/// `out` failed at t with `why` (no burn: dv = 0, no outcomes).
-PcMethodSeveralBurn failed(PcMethodSeveralBurn out, double t, const std::string& why) {
+/// `out` failed at t with `why`: no burn (dv = 0), each conjunction's before-burn outcomes
+/// (the 2-D miss; the method Pc before where `pc_before` has it converged, else NaN, which
+/// the CSV writes as an empty cell), as the 2-D several-conjunction plan's failed burn.
+PcMethodSeveralBurn failed(const MultiConjunctionPlanner& planner, PcMethodSeveralBurn out, double t,
+                           const std::vector<double>& pc_before, const std::vector<bool>& converged,
+                           const std::string& why) {
+  std::vector<double> known(planner.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < known.size() && i < pc_before.size() && i < converged.size(); ++i)
+    if (converged[i]) known[i] = pc_before[i];
   out.burn = MultiAvoidanceBurn{};
+  try {
+    set_outcomes(planner, t, Vector3d::Zero(), known, known, out.burn);
+  } catch (const std::exception&) {
+    out.burn.conjunctions.clear();  // the before-burn state itself failed: no outcomes
+  }
   out.burn.t_before_tca_s = t;
   out.burn.status = PlanStatus::failed;
   out.burn.message = why;
   out.burn.lower_bound_mps = std::numeric_limits<double>::quiet_NaN();
   return out;
+}
+
+/// "conjunction 2's nc2d (, ...) did not converge before the burn" (1-based, in order).
+std::string not_converged_before(const std::vector<bool>& converged, const std::vector<PcMethod>& methods) {
+  std::string which;
+  for (std::size_t i = 0; i < converged.size(); ++i)
+    if (!converged[i])
+      which += (which.empty() ? "" : ", ") + std::string("conjunction ") + std::to_string(i + 1) + "'s " +
+               pc_method_name(methods[i]);
+  return which + " did not converge before the burn";
 }
 
 void check_inputs(const MultiConjunctionPlanner& planner, const std::vector<Conjunction>& conjunctions,
@@ -106,9 +134,13 @@ void check_inputs(const MultiConjunctionPlanner& planner, const std::vector<Conj
 PcMethodSeveralBurn search(const MultiConjunctionPlanner& planner, SeveralMethodPc& f, double t, double max_pc,
                            const PcMethodManoeuvreOptions& options, PcMethodSeveralBurn out) {
   const std::vector<double> pc_before = f.pc;
+  const std::vector<bool> converged_before = f.converged;
+  const auto failed_with = [&](const std::string& why) {
+    return failed(planner, out, t, pc_before, converged_before, why);
+  };
   const MultiAvoidanceBurn b2 = planner.plan_at(t);
   if (b2.status == PlanStatus::failed || !(b2.dv_norm_mps > 0.0))
-    return failed(out, t, "the 2-D several-conjunction plan gives no burn direction (" + b2.message + ")");
+    return failed_with("the 2-D several-conjunction plan gives no burn direction (" + b2.message + ")");
   const Vector3d d = b2.dv_rtn_mps / b2.dv_norm_mps;
   double escape = 0.0;
   for (std::size_t i = 0; i < planner.size(); ++i) escape = std::max(escape, planner.problem(i).escape_margin_mps());
@@ -120,15 +152,16 @@ PcMethodSeveralBurn search(const MultiConjunctionPlanner& planner, SeveralMethod
   const RayCrossing r = detail::first_crossing(g, b2.dv_norm_mps * scan.scan_start_fraction, scan.scan_ratio, escape,
                                                options.scale_tolerance);
   if (!r.found)
-    return failed(out, t,
-                  "no burn below the escape margin " + format_shortest(escape) +
-                      " m/s along the 2-D several-conjunction plan's direction meets max_pc " +
-                      format_shortest(max_pc));
+    return failed_with("no burn below the escape margin " + format_shortest(escape) +
+                       " m/s along the 2-D several-conjunction plan's direction meets max_pc " +
+                       format_shortest(max_pc));
   const Vector3d dv = r.s * d;
   out.pc_after = f(dv);  // re-evaluated
-  const std::string refused = detail::refused_pc_after(out.methods.front(), out.pc_after, f.ok, max_pc,
+  // Named by the method of the largest Pc_i (with one method for all, that method).
+  const auto largest = std::max_element(f.pc.begin(), f.pc.end()) - f.pc.begin();
+  const std::string refused = detail::refused_pc_after(out.methods[largest], out.pc_after, f.ok, max_pc,
                                                        std::numeric_limits<double>::quiet_NaN(), r.s, options);
-  if (!refused.empty()) return failed(out, t, refused + " (several conjunctions)");
+  if (!refused.empty()) return failed_with(refused + " (several conjunctions)");
   set_outcomes(planner, t, dv, pc_before, f.pc, out.burn);
   out.burn.status = PlanStatus::uncertified;
   out.burn.message = "burn sized on the conjunctions' methods by the first crossing of max_pc along the 2-D " +
@@ -151,7 +184,7 @@ PcMethodSeveralBurn plan_pc_method_several_burn(const MultiConjunctionPlanner& p
   SeveralMethodPc f(planner, conjunctions, methods, t, aggregate, options, &out.evaluations);
   try {
     out.pc_before = f(Vector3d::Zero());
-    if (!f.ok) return failed(out, t, "a conjunction's Pc method did not converge before the burn");
+    if (!f.ok) return failed(planner, out, t, f.pc, f.converged, not_converged_before(f.converged, methods));
     if (out.pc_before <= max_pc) {
       set_outcomes(planner, t, Vector3d::Zero(), f.pc, f.pc, out.burn);
       out.pc_after = out.pc_before;
@@ -163,7 +196,7 @@ PcMethodSeveralBurn plan_pc_method_several_burn(const MultiConjunctionPlanner& p
     r.evaluations = out.evaluations;  // f counts into out's, search's copy does not see them
     return r;
   } catch (const std::exception& e) {
-    return failed(out, t, std::string("planning failed: ") + e.what());
+    return failed(planner, out, t, {}, {}, std::string("planning failed: ") + e.what());
   }
 }
 

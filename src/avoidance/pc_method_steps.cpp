@@ -1,6 +1,8 @@
 // The steps shared by the burns sized on Nc2D / Nc3D; see pc_method_steps.hpp.
 #include "pc_method_steps.hpp"
 
+#include <limits>
+
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
 #include "cavoid/avoidance/pc_method_constraints.hpp"
 #include "cavoid/core/errors.hpp"
@@ -27,6 +29,8 @@ bool method_pc_before(const AvoidanceProblem& problem, const Conjunction& conjun
                       double t_before_tca_s, const PcMethodManoeuvreOptions& options, PcMethodBurn& out) {
   MethodPc pc_of(problem, conjunction, method, t_before_tca_s, options, &out.evaluations);
   out.pc_before = pc_of(Vector3d::Zero());
+  // Not converged: not known (an empty pc_before cell), not the method's unconverged value.
+  if (!pc_of.ok) out.pc_before = std::numeric_limits<double>::quiet_NaN();
   return pc_of.ok;
 }
 

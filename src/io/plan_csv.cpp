@@ -28,9 +28,11 @@ void common_cells(CsvWriter& csv, const PlanCsvLayout& layout, const Burn& burn,
   } else {
     csv.empty().empty().empty().empty();
   }
-  csv.field(pc_before);
+  // A before-burn value not known (a failed row of a Pc method that did not converge, or no
+  // conjunction outcome) is an empty cell, never nan / inf.
+  optional_cell(csv, std::isfinite(pc_before), pc_before);
   optional_cell(csv, has_burn, pc_after);
-  csv.field(miss_before_m);
+  optional_cell(csv, std::isfinite(miss_before_m), miss_before_m);
   optional_cell(csv, has_burn, miss_after_m);
   csv.field(std::string(plan_status_name(burn.status)));
   if (layout.propellant) optional_cell(csv, propellant_kg.has_value(), propellant_kg.value_or(0.0));
@@ -97,7 +99,10 @@ void write_plan_csv_cells(CsvWriter& csv, const PlanCsvLayout& layout, const Mul
                burn.miss_after_min_m(), propellant_kg);
   csv.field(std::string(has_burn && burn.certified_global ? "true" : "false"));
   optional_cell(csv, std::isfinite(burn.lower_bound_mps), burn.lower_bound_mps);
-  for (const auto& o : burn.conjunctions) optional_cell(csv, has_burn, o.pc_after);
+  // One cell per FILE of the layout, also when a failed burn has no outcomes.
+  for (std::size_t k = 0; k < layout.conjunctions; ++k)
+    optional_cell(csv, has_burn && k < burn.conjunctions.size(),
+                  k < burn.conjunctions.size() ? burn.conjunctions[k].pc_after : 0.0);
 }
 
 void write_plan_csv_aggregate_cell(CsvWriter& csv, const AggregateAvoidanceBurn& burn) {

@@ -95,7 +95,9 @@ struct MultiAvoidanceBurn : Burn {
   /// One entry per conjunction, in the planner's order.
   std::vector<MultiConjunctionOutcome> conjunctions;
 
-  /// Largest pc_before / pc_after and smallest |miss_before| / |miss_after| over the conjunctions.
+  /// Largest pc_before / pc_after and smallest |miss_before| / |miss_after| over the
+  /// conjunctions (pc_before_max NaN when one pc_before is NaN, not known; the miss ones
+  /// +inf with no conjunctions).
   double pc_before_max() const;
   double pc_after_max() const;
   double miss_before_min_m() const;

@@ -54,6 +54,7 @@ struct PcMethodManoeuvreOptions {
 struct PcMethodBurn {
   AvoidanceBurn burn;
   PcMethod method = PcMethod::pc2d;
+  /// NaN (not known) when the method did not converge before the burn (status failed).
   double pc_before = 0.0;
   double pc_after = 0.0;
   /// Evaluations of the method's Pc (0 for the 2-D method, which the exact planner sizes).

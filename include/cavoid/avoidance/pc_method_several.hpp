@@ -25,7 +25,9 @@ namespace cavoid {
 struct PcMethodSeveralBurn {
   /// The burn; conjunctions[i].pc_before / pc_after are conjunction i's METHOD Pc, miss_* and
   /// log_pc_after / violation_after the 2-D model's; lower_bound_mps NaN (none is known for
-  /// Nc2D / Nc3D), certified_global false.
+  /// Nc2D / Nc3D), certified_global false. A failed burn has dv = 0 and every conjunction's
+  /// before-burn outcomes (pc_before NaN where its method did not converge), as the 2-D
+  /// several-conjunction plan's failed burn.
   MultiAvoidanceBurn burn;
   std::vector<PcMethod> methods;
   /// F before and after the burn (the largest Pc_i, or the aggregate).

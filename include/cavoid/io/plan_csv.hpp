@@ -5,7 +5,11 @@
 /// pc_after, miss_before_m, miss_after_m, status, then propellant_kg (with a propellant
 /// model); with several conjunctions certified_global, dv_lower_bound_mps, pc_after_1..N;
 /// with one, dv_nlopt_mps, nlopt_status (with the NLopt check) and the return columns
-/// (restitution_csv.hpp). A failed burn has empty dv, pc_after and miss_after cells.
+/// (restitution_csv.hpp). A failed burn has empty dv, pc_after and miss_after cells (and
+/// pc_after_1..N); a pc_before or miss_before_m not known (NaN / inf, e.g. a Pc method that
+/// did not converge before the burn) is an empty cell. cavoid-cdm appends pc_method
+/// (apps/cdm/plan_pc_method.hpp): the method's name (2d, nc2d, nc3d), or with several FILEs
+/// whose methods differ their names in FILE order joined by ';' (e.g. 2d;nc3d).
 
 #include <cstddef>
 #include <optional>
