@@ -494,6 +494,38 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --thrust-axis radial --out plan.csv)
   cdm_cli_test(plan_several_nc2d_execution_error 2 "--pointing-error-deg take one FILE"
     plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --execution-error-pct 5 --out plan.csv)
+  # --pc-method auto with several FILEs: each FILE's recommended method. other_orbit_nc2d.cdm
+  # (a relabelled copy of CARA 000043613_conj_000049557..., Nc2D recommended) with cdm_real
+  # (2d): the method plan with 2d for FILE 1 (pc_before is its 2-D Pc 0.0015591439922, Nc2D
+  # would be 0.0015591919833) and nc2d for FILE 2, pc_method 2d;nc2d.
+  set(cdm_mixed ${cdm_real} ${cdm_several}/other_orbit_nc2d.cdm)
+  cdm_cli_uncertified_test(plan_several_auto_mixed_column "pc_after_2,pc_method\n21600,"
+    plan ${cdm_mixed} --from-h 6 --to-h 6 --dynamics cw)
+  cdm_cli_uncertified_test(plan_several_auto_mixed_row ",0.0015591439922"
+    plan ${cdm_mixed} --from-h 6 --to-h 6 --dynamics cw)
+  cdm_cli_uncertified_test(plan_several_auto_mixed_methods ",2d;nc2d\n"
+    plan ${cdm_mixed} --from-h 6 --to-h 6 --dynamics cw --aggregate-pc)
+  cdm_cli_test(plan_several_auto_mixed_window 2
+    "--pc-method auto with several FILEs (2d for ${cdm_real}, nc2d for ${cdm_several}/other_orbit_nc2d.cdm) plans one burn time"
+    plan ${cdm_mixed} --from-h 7 --to-h 6 --out plan.csv)
+  cdm_cli_test(plan_several_auto_mixed_nlopt 2 "--nlopt needs --pc-method 2d (--pc-method auto with several FILEs"
+    plan ${cdm_mixed} --from-h 6 --to-h 6 --nlopt --out plan.csv)
+  # --pc-method 2d with that pair: the 2-D several-file plan, no pc_method column.
+  cdm_cli_test(plan_several_auto_mixed_2d 0 ",ok,true,"
+    plan ${cdm_mixed} --from-h 6 --to-h 6 --dynamics cw --pc-method 2d)
+  # A failed row of the method plan (HBR 1e150 m: Nc2D does not converge before the burn): as
+  # wide as the header, no inf / nan (pc_before empty, not known), miss_before_m the 2-D miss.
+  add_test(NAME cli.cavoid-cdm.plan_several_nc2d_failed_row
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:cavoid-cdm> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/cavoid-cdm/plan_several_nc2d_failed_row
+            -DEXPECT_EXIT=3 "-DEXPECT_TEXT=conjunction 1's nc2d, conjunction 2's nc2d did not converge before the burn"
+            -DNONEMPTY=miss_before_m -DVALUE_COLUMN=status -DCOLUMN_VALUE=failed
+            "-DARGS=plan;${cdm_real};${cdm_several}/second_secondary.cdm;--from-h;6;--to-h;6;--dynamics;cw;--pc-method;nc2d;--aggregate-pc;--hbr-m;1e150"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_csv.cmake)
+  cdm_cli_uncertified_test(plan_several_nc2d_failed_miss ",,138.36364240104558,,failed,false,,,,,nc2d\n"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --aggregate-pc --hbr-m 1e150)
+  # The one-FILE method plan's failed row: pc_before empty (Nc2D not converged), not 0.
+  cdm_cli_uncertified_test(plan_nc2d_failed_row ",,,,,,,147.81481867950538,,failed,nc2d\n"
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --hbr-m 1e150)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
   # Several FILEs under kepler / j2 (the default): the burn verified per conjunction (docs/dynamics.md).
   cdm_cli_test(plan_several_j2_columns 0 "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations" plan ${cdm_pair} --from-h 6 --to-h 6)

@@ -40,7 +40,8 @@ CLI::App* add_plan_command(CLI::App& app, PlanInputs& in) {
                    "--trigger-pc (on that method's Pc), --blackout-h, --thrust-axis and the execution error, in\n"
                    "any combination (status uncertified, exit 3; docs/conjunction.md section 9). Several FILEs:\n"
                    "one burn time, the 2-D several-file plan's direction scaled until every FILE's (or with\n"
-                   "--aggregate-pc the aggregate) method Pc meets --max-pc; auto there stays the 2-D Pc")
+                   "--aggregate-pc the aggregate) method Pc meets --max-pc; auto takes each FILE's recommended\n"
+                   "method (every FILE 2d: the 2-D several-file plan), pc_method e.g. 2d;nc3d when they differ")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "2d", "nc2d", "nc3d"}));
   add_restitution_options(*plan_cmd, in.restitution);

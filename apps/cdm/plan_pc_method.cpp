@@ -1,11 +1,16 @@
 #include "cdm/plan_pc_method.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cavoid/cavoid.hpp"
 #include "cdm/common.hpp"
 #include "cdm/plan_operations.hpp"
+#include "cdm/problem_inputs.hpp"
 #include "cli_exit.hpp"
 #include "output_file.hpp"
 
@@ -18,6 +23,38 @@ PcMethod plan_pc_method(const std::string& name, const Conjunction& c, double hb
   if (name == "nc3d") return PcMethod::nc3d;
   if (requirement.kind != AvoidanceRequirement::Kind::max_pc) return PcMethod::pc2d;
   return assess_pc(c, hbr_m, pc_2d).recommendation.method;
+}
+
+std::vector<PcMethod> plan_pc_methods_several(const PlanInputs& in) {
+  const std::size_t n = in.files.size();
+  if (in.pc_method == "2d") return std::vector<PcMethod>(n, PcMethod::pc2d);
+  if (in.pc_method == "nc2d") return std::vector<PcMethod>(n, PcMethod::nc2d);
+  if (in.pc_method == "nc3d") return std::vector<PcMethod>(n, PcMethod::nc3d);
+  const AvoidanceRequirement req = requirement(in);
+  if (req.kind != AvoidanceRequirement::Kind::max_pc) return std::vector<PcMethod>(n, PcMethod::pc2d);
+  // Each FILE's 2-D Pc before the burn from the several-file plan's problem of it (the
+  // encounter plane does not depend on --dynamics); warnings are left to the plan itself.
+  std::vector<Conjunction> conjunctions;
+  std::vector<double> hbr;
+  for (const auto& path : in.files) {
+    conjunctions.push_back(read(path));
+    hbr.push_back(resolve_hard_body_radius(conjunctions.back(), in.hbr_m).hbr_m);
+  }
+  const SeveralConjunctions several = several_conjunctions(conjunctions, hbr, req, in.object);
+  std::vector<PcMethod> methods;
+  for (std::size_t i = 0; i < n; ++i) {
+    const AvoidanceProblem& p = several.problems[i];
+    methods.push_back(plan_pc_method("auto", conjunctions[i], hbr[i], p.pc(p.miss_before_m()).pc, req));
+  }
+  return methods;
+}
+
+std::string pc_method_column(const std::vector<PcMethod>& methods) {
+  const bool one = std::all_of(methods.begin(), methods.end(), [&](PcMethod m) { return m == methods.front(); });
+  if (methods.empty() || one) return methods.empty() ? std::string() : pc_method_name(methods.front());
+  std::string names;
+  for (const PcMethod m : methods) names += (names.empty() ? "" : ";") + std::string(pc_method_name(m));
+  return names;
 }
 
 void check_method_plan(const PlanInputs& in, const BurnWindow& w, PcMethod method, const std::string& what) {
@@ -80,12 +117,18 @@ int run_plan_on_method(const PlanInputs& in, PcMethod method, const Conjunction&
   if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
   const PcMethodBurn b = plan_pc_method_constrained_burn(problem, c, method, w.t_max_before_tca_s, constraints);
   write_method_row(in, problem, b, error, propellant);
-  std::cerr << program << ": note: the burn is sized on " << pc_method_name(method)
-            << " under the linear model, not verified by propagation; 2-D Pc after it " << b.burn.pc_after << " ("
-            << b.evaluations << " evaluations)\n";
-  if (b.burn.status == AvoidanceStatus::failed || b.burn.status == AvoidanceStatus::uncertified) {
-    std::cerr << program << ": t = " << b.burn.t_before_tca_s << " s: " << plan_status_name(b.burn.status) << ": "
-              << b.burn.message << "\n";
+  std::ostringstream note;
+  note << "the burn is sized on " << pc_method_name(method)
+       << " under the linear model, not verified by propagation; 2-D Pc after it " << b.burn.pc_after << " ("
+       << b.evaluations << " evaluations)";
+  return finish_method_plan(note.str(), b.burn);
+}
+
+int finish_method_plan(const std::string& note, const Burn& burn) {
+  std::cerr << program << ": note: " << note << "\n";
+  if (burn.status == AvoidanceStatus::failed || burn.status == AvoidanceStatus::uncertified) {
+    std::cerr << program << ": t = " << burn.t_before_tca_s << " s: " << plan_status_name(burn.status) << ": "
+              << burn.message << "\n";
     return exit_uncertified;
   }
   return exit_ok;

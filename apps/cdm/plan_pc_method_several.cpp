@@ -1,6 +1,10 @@
 // cavoid-cdm plan with several FILEs and --pc-method nc2d / nc3d; see plan_pc_method.hpp.
+#include <algorithm>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
@@ -38,17 +42,35 @@ void write_several_method_row(const PlanInputs& in, const PcMethodSeveralBurn& b
     a.pc_aggregate_after = b.pc_after;
     write_plan_csv_aggregate_cell(csv, a);
   }
-  csv.field(pc_method_name(b.methods.front()));
+  csv.field(pc_method_column(b.methods));
   csv.end_row();
   file.commit();
 }
 
+/// "--pc-method nc2d with several FILEs"; auto names each FILE's method, as the one-FILE
+/// plan's "(nc3d for this CDM)": "(2d for A.cdm, nc3d for B.cdm)".
+std::string several_method_what(const PlanInputs& in, const std::vector<PcMethod>& methods) {
+  std::string what = "--pc-method " + in.pc_method + " with several FILEs";
+  if (in.pc_method != "auto") return what;
+  for (std::size_t i = 0; i < methods.size(); ++i)
+    what += (i == 0 ? " (" : ", ") + std::string(pc_method_name(methods[i])) + " for " + in.files[i];
+  return what + ")";
+}
+
+/// The costliest of the methods (nc3d, nc2d, then pc2d), the one the refusals name.
+PcMethod costliest(const std::vector<PcMethod>& methods) {
+  for (const PcMethod m : {PcMethod::nc3d, PcMethod::nc2d})
+    if (std::find(methods.begin(), methods.end(), m) != methods.end()) return m;
+  return PcMethod::pc2d;
+}
+
 }  // namespace
 
-int run_plan_several_on_method(const PlanInputs& in, PcMethod method) {
-  const std::string what = "--pc-method " + in.pc_method + " with several FILEs";
+int run_plan_several_on_method(const PlanInputs& in, const std::vector<PcMethod>& methods) {
+  if (methods.size() != in.files.size()) throw std::logic_error("run_plan_several_on_method: one method per FILE");
+  const std::string what = several_method_what(in, methods);
   const BurnWindow w = window(in);
-  check_method_plan(in, w, method, what);
+  check_method_plan(in, w, costliest(methods), what);
   if (in.operations.trigger_pc || !in.operations.blackout_h.empty() || !in.operations.thrust_axis.empty())
     throw invalid_argument("--trigger-pc, --blackout-h and --thrust-axis take one FILE with " + what +
                            " (--aggregate-pc is taken)");
@@ -71,19 +93,14 @@ int run_plan_several_on_method(const PlanInputs& in, PcMethod method) {
       MultiConjunctionPlanner::of(std::move(several.problems), std::move(several.tca_offsets_s));
   std::optional<PropellantModel> propellant;
   if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
-  const std::vector<PcMethod> methods(in.files.size(), method);
   const PcMethodSeveralBurn b =
       plan_pc_method_several_burn(planner, conjunctions, methods, w.t_max_before_tca_s, in.operations.aggregate_pc);
   write_several_method_row(in, b, propellant);
-  std::cerr << program << ": note: the burn is sized on " << pc_method_name(method) << " of each FILE ("
-            << (in.operations.aggregate_pc ? "the aggregate" : "the largest") << ") under each FILE's linear "
-            << dynamics_name(dynamics) << " map, not verified by propagation (" << b.evaluations << " evaluations)\n";
-  if (b.burn.status == AvoidanceStatus::failed || b.burn.status == AvoidanceStatus::uncertified) {
-    std::cerr << program << ": t = " << b.burn.t_before_tca_s << " s: " << plan_status_name(b.burn.status) << ": "
-              << b.burn.message << "\n";
-    return exit_uncertified;
-  }
-  return exit_ok;
+  std::ostringstream note;
+  note << "the burn is sized on " << pc_method_column(methods) << " of each FILE ("
+       << (in.operations.aggregate_pc ? "the aggregate" : "the largest") << ") under each FILE's linear "
+       << dynamics_name(dynamics) << " map, not verified by propagation (" << b.evaluations << " evaluations)";
+  return finish_method_plan(note.str(), b.burn);
 }
 
 }  // namespace cavoid::cli::cdm

@@ -1,9 +1,11 @@
 #include "cdm/run_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "cavoid/cavoid.hpp"
 #include "cdm/common.hpp"
@@ -47,10 +49,11 @@ ExecutionError execution_error(const PlanInputs& in) {
 /// plan with several FILEs: the options checked, then run_plan_several.
 int run_plan_of_several(const PlanInputs& in) {
   const ExecutionError exec_error = execution_error(in);
-  // nc2d, nc3d: one burn time along the 2-D plan's direction (plan_pc_method.hpp); auto (the
-  // default) stays the 2-D several-file plan.
-  if (in.pc_method == "nc2d" || in.pc_method == "nc3d")
-    return run_plan_several_on_method(in, in.pc_method == "nc2d" ? PcMethod::nc2d : PcMethod::nc3d);
+  // nc2d, nc3d, or auto where a FILE's recommended method is one of them: one burn time along
+  // the 2-D plan's direction (plan_pc_method.hpp); every FILE 2d: the 2-D several-file plan.
+  const std::vector<PcMethod> methods = plan_pc_methods_several(in);
+  if (std::any_of(methods.begin(), methods.end(), [](PcMethod m) { return m != PcMethod::pc2d; }))
+    return run_plan_several_on_method(in, methods);
   if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
   std::optional<PropellantModel> prop;
   if (!in.thruster.empty()) prop = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
