@@ -2,6 +2,9 @@
 #include <algorithm>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "cavoid/cavoid.hpp"
@@ -64,17 +67,35 @@ void write_several_method_row(const PlanInputs& in, const PcMethodSeveralConstra
     write_plan_csv_aggregate_cell(csv, a);
   }
   if (!error.none()) write_several_method_error_cells(csv, error, b, layout.aggregate);
-  csv.field(pc_method_name(b.methods.front()));
+  csv.field(pc_method_column(b.methods));
   csv.end_row();
   file.commit();
 }
 
+/// "--pc-method nc2d with several FILEs"; auto names each FILE's method, as the one-FILE
+/// plan's "(nc3d for this CDM)": "(2d for A.cdm, nc3d for B.cdm)".
+std::string several_method_what(const PlanInputs& in, const std::vector<PcMethod>& methods) {
+  std::string what = "--pc-method " + in.pc_method + " with several FILEs";
+  if (in.pc_method != "auto") return what;
+  for (std::size_t i = 0; i < methods.size(); ++i)
+    what += (i == 0 ? " (" : ", ") + std::string(pc_method_name(methods[i])) + " for " + in.files[i];
+  return what + ")";
+}
+
+/// The costliest of the methods (nc3d, nc2d, then pc2d), the one the refusals name.
+PcMethod costliest(const std::vector<PcMethod>& methods) {
+  for (const PcMethod m : {PcMethod::nc3d, PcMethod::nc2d})
+    if (std::find(methods.begin(), methods.end(), m) != methods.end()) return m;
+  return PcMethod::pc2d;
+}
+
 }  // namespace
 
-int run_plan_several_on_method(const PlanInputs& in, PcMethod method) {
-  const std::string what = "--pc-method " + in.pc_method + " with several FILEs";
+int run_plan_several_on_method(const PlanInputs& in, const std::vector<PcMethod>& methods) {
+  if (methods.size() != in.files.size()) throw std::logic_error("run_plan_several_on_method: one method per FILE");
+  const std::string what = several_method_what(in, methods);
   const BurnWindow w = window(in);
-  check_method_plan(in, w, method, what);
+  check_method_plan(in, w, costliest(methods), what);
   refuse_output_over_inputs(in.out, in.files);
   const AvoidanceRequirement req = requirement(in);
   // --trigger-pc, --blackout-h, --thrust-axis and the execution error (checked by the caller):
@@ -97,20 +118,15 @@ int run_plan_several_on_method(const PlanInputs& in, PcMethod method) {
       MultiConjunctionPlanner::of(std::move(several.problems), std::move(several.tca_offsets_s));
   std::optional<PropellantModel> propellant;
   if (!in.thruster.empty()) propellant = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
-  const std::vector<PcMethod> methods(in.files.size(), method);
   check_blackouts(constraints.operations, w, in.step_s, program);
   const PcMethodSeveralConstrainedBurn b = plan_pc_method_several_constrained_burn(
       planner, conjunctions, methods, w.t_max_before_tca_s, in.operations.aggregate_pc, constraints);
   write_several_method_row(in, b, constraints.error, propellant);
-  std::cerr << program << ": note: the burn is sized on " << pc_method_name(method) << " of each FILE ("
-            << (in.operations.aggregate_pc ? "the aggregate" : "the largest") << ") under each FILE's linear "
-            << dynamics_name(dynamics) << " map, not verified by propagation (" << b.evaluations << " evaluations)\n";
-  if (b.burn.status == AvoidanceStatus::failed || b.burn.status == AvoidanceStatus::uncertified) {
-    std::cerr << program << ": t = " << b.burn.t_before_tca_s << " s: " << plan_status_name(b.burn.status) << ": "
-              << b.burn.message << "\n";
-    return exit_uncertified;
-  }
-  return exit_ok;
+  std::ostringstream note;
+  note << "the burn is sized on " << pc_method_column(methods) << " of each FILE ("
+       << (in.operations.aggregate_pc ? "the aggregate" : "the largest") << ") under each FILE's linear "
+       << dynamics_name(dynamics) << " map, not verified by propagation (" << b.evaluations << " evaluations)";
+  return finish_method_plan(note.str(), b.burn);
 }
 
 }  // namespace cavoid::cli::cdm

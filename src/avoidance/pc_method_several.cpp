@@ -23,7 +23,8 @@ double SeveralMethodPc::operator()(const Vector3d& dv_rtn_mps) {
     MethodPc pc_i(planner_.problem(i), conjunctions_[i], methods_[i], t_ + planner_.tca_offset_s(i), options_,
                   evaluations_, error_);
     pc[i] = pc_i(dv_rtn_mps);
-    ok = ok && pc_i.ok && std::isfinite(pc[i]) && pc[i] >= 0.0 && pc[i] <= 1.0;
+    converged[i] = pc_i.ok && std::isfinite(pc[i]) && pc[i] >= 0.0 && pc[i] <= 1.0;
+    ok = ok && converged[i];
   }
   if (!ok) return std::numeric_limits<double>::quiet_NaN();
   return aggregate_ ? aggregate_pc(pc) : *std::max_element(pc.begin(), pc.end());
@@ -53,14 +54,32 @@ void set_several_outcomes(const MultiConjunctionPlanner& planner, double t, cons
   b.certified_global = false;
 }
 
-/// `out` failed at t with `why` (no burn: dv = 0, no outcomes).
-PcMethodSeveralBurn failed_several_burn(PcMethodSeveralBurn out, double t, const std::string& why) {
+PcMethodSeveralBurn failed_several_burn(const MultiConjunctionPlanner& planner, PcMethodSeveralBurn out, double t,
+                                        const std::vector<double>& pc_before, const std::vector<bool>& converged,
+                                        const std::string& why) {
+  std::vector<double> known(planner.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < known.size() && i < pc_before.size() && i < converged.size(); ++i)
+    if (converged[i]) known[i] = pc_before[i];
   out.burn = MultiAvoidanceBurn{};
+  try {
+    set_several_outcomes(planner, t, Vector3d::Zero(), known, known, out.burn);
+  } catch (const std::exception&) {
+    out.burn.conjunctions.clear();  // the before-burn state itself failed: no outcomes
+  }
   out.burn.t_before_tca_s = t;
   out.burn.status = PlanStatus::failed;
   out.burn.message = why;
   out.burn.lower_bound_mps = std::numeric_limits<double>::quiet_NaN();
   return out;
+}
+
+std::string not_converged_before(const std::vector<bool>& converged, const std::vector<PcMethod>& methods) {
+  std::string which;
+  for (std::size_t i = 0; i < converged.size(); ++i)
+    if (!converged[i])
+      which += (which.empty() ? "" : ", ") + std::string("conjunction ") + std::to_string(i + 1) + "'s " +
+               pc_method_name(methods[i]);
+  return which + " did not converge before the burn";
 }
 
 void check_several_inputs(const MultiConjunctionPlanner& planner, const std::vector<Conjunction>& conjunctions,
@@ -83,9 +102,13 @@ PcMethodSeveralBurn several_direction_burn(const MultiConjunctionPlanner& planne
                                            double max_pc, const PcMethodManoeuvreOptions& options,
                                            PcMethodSeveralBurn out) {
   const std::vector<double> pc_before = f.pc;
+  const std::vector<bool> converged_before = f.converged;
+  const auto failed_with = [&](const std::string& why) {
+    return failed_several_burn(planner, out, t, pc_before, converged_before, why);
+  };
   const MultiAvoidanceBurn b2 = planner.plan_at(t);
   if (b2.status == PlanStatus::failed || !(b2.dv_norm_mps > 0.0))
-    return failed_several_burn(out, t, "the 2-D several-conjunction plan gives no burn direction (" + b2.message + ")");
+    return failed_with("the 2-D several-conjunction plan gives no burn direction (" + b2.message + ")");
   const Vector3d d = b2.dv_rtn_mps / b2.dv_norm_mps;
   const double escape = largest_escape_margin(planner);
   const auto g = [&](double s) {
@@ -96,15 +119,16 @@ PcMethodSeveralBurn several_direction_burn(const MultiConjunctionPlanner& planne
   const RayCrossing r =
       first_crossing(g, b2.dv_norm_mps * scan.scan_start_fraction, scan.scan_ratio, escape, options.scale_tolerance);
   if (!r.found)
-    return failed_several_burn(out, t,
-                               "no burn below the escape margin " + format_shortest(escape) +
-                                   " m/s along the 2-D several-conjunction plan's direction meets max_pc " +
-                                   format_shortest(max_pc));
+    return failed_with("no burn below the escape margin " + format_shortest(escape) +
+                       " m/s along the 2-D several-conjunction plan's direction meets max_pc " +
+                       format_shortest(max_pc));
   const Vector3d dv = r.s * d;
   out.pc_after = f(dv);  // re-evaluated
-  const std::string refused = refused_pc_after(out.methods.front(), out.pc_after, f.ok, max_pc,
+  // Named by the method of the largest Pc_i (with one method for all, that method).
+  const auto largest = std::max_element(f.pc.begin(), f.pc.end()) - f.pc.begin();
+  const std::string refused = refused_pc_after(out.methods[largest], out.pc_after, f.ok, max_pc,
                                                std::numeric_limits<double>::quiet_NaN(), r.s, options);
-  if (!refused.empty()) return failed_several_burn(out, t, refused + " (several conjunctions)");
+  if (!refused.empty()) return failed_with(refused + " (several conjunctions)");
   set_several_outcomes(planner, t, dv, pc_before, f.pc, out.burn);
   out.burn.status = PlanStatus::uncertified;
   out.burn.message = "burn sized on the conjunctions' methods by the first crossing of max_pc along the 2-D " +
@@ -127,7 +151,9 @@ PcMethodSeveralBurn plan_pc_method_several_burn(const MultiConjunctionPlanner& p
   detail::SeveralMethodPc f(planner, conjunctions, methods, t, aggregate, options, &out.evaluations);
   try {
     out.pc_before = f(Vector3d::Zero());
-    if (!f.ok) return detail::failed_several_burn(out, t, "a conjunction's Pc method did not converge before the burn");
+    if (!f.ok)
+      return detail::failed_several_burn(planner, out, t, f.pc, f.converged,
+                                         detail::not_converged_before(f.converged, methods));
     if (out.pc_before <= max_pc) {
       detail::set_several_outcomes(planner, t, Vector3d::Zero(), f.pc, f.pc, out.burn);
       out.pc_after = out.pc_before;
@@ -139,7 +165,7 @@ PcMethodSeveralBurn plan_pc_method_several_burn(const MultiConjunctionPlanner& p
     r.evaluations = out.evaluations;  // f counts into out's, several_direction_burn's copy does not see them
     return r;
   } catch (const std::exception& e) {
-    return detail::failed_several_burn(out, t, std::string("planning failed: ") + e.what());
+    return detail::failed_several_burn(planner, out, t, {}, {}, std::string("planning failed: ") + e.what());
   }
 }
 

@@ -29,7 +29,8 @@ class SeveralMethodPc {
         options_(options),
         evaluations_(evaluations),
         error_(error),
-        pc(conjunctions.size(), 0.0) {}
+        pc(conjunctions.size(), 0.0),
+        converged(conjunctions.size(), false) {}
 
   double operator()(const Vector3d& dv_rtn_mps);
 
@@ -47,6 +48,8 @@ class SeveralMethodPc {
 
  public:
   std::vector<double> pc;
+  /// Whether pc[i] converged (to a value in [0, 1]) at the last call.
+  std::vector<bool> converged;
 };
 
 /// The burn's per-conjunction outcomes at dv: the 2-D miss, log Pc and violation, and the
@@ -55,8 +58,15 @@ void set_several_outcomes(const MultiConjunctionPlanner& planner, double t, cons
                           const std::vector<double>& pc_before, const std::vector<double>& pc_after,
                           MultiAvoidanceBurn& b);
 
-/// `out` failed at t with `why` (no burn: dv = 0, no outcomes).
-PcMethodSeveralBurn failed_several_burn(PcMethodSeveralBurn out, double t, const std::string& why);
+/// `out` failed at t with `why`: no burn (dv = 0), each conjunction's before-burn outcomes
+/// (the 2-D miss; the method Pc before where `pc_before` has it converged, else NaN, which
+/// the CSV writes as an empty cell), as the 2-D several-conjunction plan's failed burn.
+PcMethodSeveralBurn failed_several_burn(const MultiConjunctionPlanner& planner, PcMethodSeveralBurn out, double t,
+                                        const std::vector<double>& pc_before, const std::vector<bool>& converged,
+                                        const std::string& why);
+
+/// "conjunction 2's nc2d (, ...) did not converge before the burn" (1-based, in order).
+std::string not_converged_before(const std::vector<bool>& converged, const std::vector<PcMethod>& methods);
 
 /// Throws cavoid::invalid_argument for mismatched sizes, a bad method / requirement pair or
 /// options, or a burn time outside a problem's range.
