@@ -36,7 +36,8 @@ pybind11_add_module(_cavoid MODULE
   src/bind_dynamics.cpp
   src/bind_batch.cpp
   src/bind_operations.cpp
-  src/bind_execution_error.cpp)
+  src/bind_execution_error.cpp
+  src/bind_pc_method_plans.cpp)
 target_link_libraries(_cavoid PRIVATE cavoid::cavoid)
 cavoid_target_options(_cavoid)
 

@@ -20,7 +20,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['AggregateAvoidanceBurn', 'AggregatePcOptions', 'AggregatePcPlanner', 'AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BlackoutWindow', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnVerifier', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'Dynamics', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'ExecutionError', 'ExecutionErrorBurn', 'ExecutionErrorOptions', 'ExecutionErrorPlanner', 'FixedAxisBurn', 'FixedAxisPlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'Nc2dResult', 'Nc3dResult', 'NloptOptions', 'NloptResult', 'NoSolution', 'OperationalConstraints', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'Pc2dUsage', 'PcCriterion', 'PcDilution', 'PcMethodBurn', 'PcMonteCarloResult', 'PcRecommendation', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PlanStatus', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RefinedBurn', 'RefinedSeveralBurn', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'SeveralBurnVerifier', 'SeveralConjunctions', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'VerificationOptions', 'VerifiedEncounter', 'WorstDebye', 'aggregate_pc', 'box_exit_min_dv', 'box_exit_window_optimum', 'burn_covariance_rtn', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'constrained_best_in', 'constrained_plan_at', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'linear_violation_slope', 'make_transition_model', 'make_verifier', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'nc2d', 'nc3d', 'optimise_mu_I', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'parse_dynamics', 'parse_thrust_axis', 'pc_2d', 'pc_2d_usage', 'pc_dilution', 'pc_monte_carlo', 'pc_with_execution_error', 'plan_and_verify', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_method_burn', 'plan_pc_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recommend_pc', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'several_conjunctions', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
+__all__: list[str] = ['AggregateAvoidanceBurn', 'AggregatePcOptions', 'AggregatePcPlanner', 'AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BlackoutWindow', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnVerifier', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'Dynamics', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'ExecutionError', 'ExecutionErrorBurn', 'ExecutionErrorOptions', 'ExecutionErrorPlanner', 'FixedAxisBurn', 'FixedAxisPlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'Nc2dResult', 'Nc3dResult', 'NloptOptions', 'NloptResult', 'NoSolution', 'OperationalConstraints', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'Pc2dUsage', 'PcCriterion', 'PcDilution', 'PcMethodBurn', 'PcMethodConstraints', 'PcMethodSeveralBurn', 'PcMonteCarloResult', 'PcRecommendation', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PlanStatus', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RefinedBurn', 'RefinedSeveralBurn', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'SeveralBurnVerifier', 'SeveralConjunctions', 'SeveralExecutionErrorBurn', 'SeveralExecutionErrorOptions', 'SeveralExecutionErrorPlanner', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'VerificationOptions', 'VerifiedEncounter', 'WorstDebye', 'aggregate_pc', 'box_exit_min_dv', 'box_exit_window_optimum', 'burn_covariance_rtn', 'burn_state_covariance_at_tca', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'constrained_best_in', 'constrained_plan_at', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'linear_violation_slope', 'make_transition_model', 'make_verifier', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'nc2d', 'nc3d', 'optimise_mu_I', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'parse_dynamics', 'parse_thrust_axis', 'pc_2d', 'pc_2d_usage', 'pc_after_burn_with_error', 'pc_dilution', 'pc_monte_carlo', 'pc_with_execution_error', 'plan_and_verify', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_method_axis_burn', 'plan_pc_method_burn', 'plan_pc_method_constrained_burn', 'plan_pc_method_several_burn', 'plan_pc_minimum_total', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recommend_pc', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'several_conjunctions', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -2363,6 +2363,11 @@ class PcMethodBurn:
     def pc_after(self) -> float:
         ...
     @property
+    def pc_after_without_error(self) -> float:
+        """
+        with an execution error (plan_pc_method_constrained_burn): the method's Pc of the same burn without it; NaN otherwise
+        """
+    @property
     def pc_before(self) -> float:
         ...
 class PcMonteCarloResult:
@@ -3421,6 +3426,16 @@ class SeveralBurnVerifier:
         ...
     def refine(self, t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_plan_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> RefinedSeveralBurn:
         ...
+    def refine_aggregate(self, t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_plan_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], max_pc: typing.SupportsFloat | typing.SupportsIndex) -> RefinedSeveralBurn:
+        """
+        refine with the verified total risk 1 - prod(1 - Pc_i) brought to max_pc.
+        """
+    def refine_aggregate_with_execution_error(self, t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_plan_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], max_pc: typing.SupportsFloat | typing.SupportsIndex, error: ExecutionError) -> RefinedSeveralBurn:
+        ...
+    def refine_with_execution_error(self, t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_plan_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], error: ExecutionError) -> RefinedSeveralBurn:
+        """
+        refine with the burn's execution error in every verified Pc_i (a max_pc requirement; ExecutionError() gives refine exactly).
+        """
 def linear_violation_slope(problem: AvoidanceProblem, t_before_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> float:
     """
     d violation / d s at s = 1 of the linear model for dv(s) = s dv (refine's slope).
@@ -3444,4 +3459,136 @@ def plan_and_verify(problem: AvoidanceProblem, verifier: BurnVerifier, t_before_
 def several_conjunctions(conjunctions: collections.abc.Sequence[Conjunction], hbr_m: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], requirement: AvoidanceRequirement, manoeuvring_object: typing.SupportsInt | typing.SupportsIndex, dynamics: Dynamics = ..., t_max_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex = 86400.0) -> SeveralConjunctions:
     """
     One problem per conjunction (each map from its own CDM's TCA state) and their TCA offsets.
+    """
+class PcMethodConstraints:
+    """
+    The constraints of one Nc2D / Nc3D plan: operations (trigger_pc, compared with the method's Pc before the burn, and blackout windows), axis (a fixed thrust axis in RTN at the burn, normalised by the planner; None: any direction) and error (the burn's 1-sigma execution error; ExecutionError(): executed exactly).
+    """
+    error: ExecutionError
+    operations: OperationalConstraints
+    def __init__(self, operations: OperationalConstraints = ..., axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None = None, error: ExecutionError = ...) -> None:
+        ...
+    @property
+    def axis(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] | None:
+        """
+        (3,) RTN unit vector or None
+        """
+    @axis.setter
+    def axis(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None) -> None:
+        ...
+class PcMethodSeveralBurn:
+    """
+    One burn for several conjunctions sized on each one's method: burn.conjunctions[i].pc_before / pc_after are conjunction i's method Pc (miss_* the 2-D model's); pc_before / pc_after the largest of them or, aggregate, 1 - prod(1 - Pc_i).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def burn(self) -> MultiAvoidanceBurn:
+        ...
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def methods(self) -> list[str]:
+        ...
+    @property
+    def pc_after(self) -> float:
+        ...
+    @property
+    def pc_before(self) -> float:
+        ...
+class SeveralExecutionErrorOptions:
+    """
+    Settings of SeveralExecutionErrorPlanner.
+    """
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> None:
+        ...
+    @property
+    def axis_scan_ratio(self) -> float:
+        """
+        scan factor of each side's ray with a fixed axis
+        """
+    @axis_scan_ratio.setter
+    def axis_scan_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def search(self) -> ExecutionErrorOptions:
+        """
+        the rays and the multistart over directions
+        """
+    @search.setter
+    def search(self, arg0: ExecutionErrorOptions) -> None:
+        ...
+class SeveralExecutionErrorBurn(AggregateAvoidanceBurn):
+    """
+    A several-conjunction burn whose conjunctions[i].pc_after (and pc_aggregate_after) include the burn's execution error.
+    """
+    def pc_after_without_error_max(self) -> float:
+        ...
+    def pc_aggregate_after_without_error(self) -> float:
+        ...
+    @property
+    def dv_without_error_mps(self) -> float:
+        """
+        |dv| of the error-free plan at the same time [m/s] (NaN if it failed)
+        """
+    @property
+    def pc_after_without_error(self) -> list[float]:
+        """
+        Pc_i with the CDM covariance alone (empty without a burn)
+        """
+    @property
+    def rays(self) -> int:
+        ...
+class SeveralExecutionErrorPlanner:
+    """
+    One burn for several conjunctions of one manoeuvring object with the burn's execution error in every 2-D Pc_i (each mapped by its own transition map at its own lead time); max_i Pc_i <= max_pc or, with options.aggregate, 1 - prod(1 - Pc_i) <= max_pc. A multistart over directions (or the two signs of options.axis): status uncertified when found.
+    """
+    def __init__(self, conjunctions: collections.abc.Sequence[Conjunction], hbr_m: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], max_pc: typing.SupportsFloat | typing.SupportsIndex, manoeuvring_object: typing.SupportsInt | typing.SupportsIndex, options: AggregatePcOptions, error: ExecutionError, search: SeveralExecutionErrorOptions = ...) -> None:
+        ...
+    def __len__(self) -> int:
+        ...
+    def error(self) -> ExecutionError:
+        ...
+    def error_free(self) -> AggregatePcPlanner:
+        ...
+    def max_pc(self) -> float:
+        ...
+    def pc_after(self, t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> list[float]:
+        """
+        Pc_i with the execution error of dv [m/s] (RTN at the burn), in order.
+        """
+    def plan_at(self, t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex) -> SeveralExecutionErrorBurn:
+        """
+        The least burn found t [s] before the earliest TCA: uncertified, not_needed or failed (see message).
+        """
+    def requirement_pc(self, pc: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> float:
+        """
+        max_i pc_i, or 1 - prod(1 - pc_i) with options.aggregate.
+        """
+    def shortest_period_s(self) -> float:
+        ...
+    def unburnt(self, t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex) -> SeveralExecutionErrorBurn:
+        ...
+def burn_state_covariance_at_tca(problem: AvoidanceProblem, conjunction: Conjunction, t_before_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], error: ExecutionError) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    """
+    (6, 6) G C_dv G^T [m^2, m^2/s, m^2/s^2], inertial at TCA: the manoeuvring object's state covariance from the burn's execution error, G = [M B(t); M D(t)] the impulse's map (M its RTN-to-inertial rotation at TCA).
+    """
+def pc_after_burn_with_error(problem: AvoidanceProblem, conjunction: Conjunction, method: str, t_before_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], error: ExecutionError) -> tuple[float, bool]:
+    """
+    (pc, converged): the method's ('nc2d', 'nc3d') Pc after the burn dv_rtn_mps [m/s] (RTN at the burn) with burn_state_covariance_at_tca added to the manoeuvring object's covariance. InvalidArgument for '2d' (pc_with_execution_error) or a bad error.
+    """
+def plan_pc_method_axis_burn(problem: AvoidanceProblem, conjunction: Conjunction, method: str, t_before_tca_s: typing.SupportsFloat | typing.SupportsIndex, axis_rtn: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> PcMethodBurn:
+    """
+    The burn s * axis_rtn [m/s] (RTN at the burn, t_before_tca_s [s] before TCA) of least |s| found bringing the method's ('nc2d', 'nc3d') Pc to the problem's max_pc, without execution error: status uncertified (the crossing on each side of s = 0 by doubling then the Illinois method, not a proven minimum) or failed. InvalidArgument for '2d' (FixedAxisPlanner is exact), a zero axis or a miss requirement.
+    """
+def plan_pc_method_constrained_burn(problem: AvoidanceProblem, conjunction: Conjunction, method: str, t_before_tca_s: typing.SupportsFloat | typing.SupportsIndex, constraints: PcMethodConstraints) -> PcMethodBurn:
+    """
+    The 'nc2d' / 'nc3d' plan t_before_tca_s [s] before TCA under `constraints`: status blackout (pc_before and pc_after NaN, not evaluated), not_needed (the method's Pc before at or below the trigger), uncertified (a burn, RTN at the burn [m/s]; with an execution error pc_after includes it and pc_after_without_error is the Pc of the same burn without it) or failed. InvalidArgument for '2d', a miss requirement, or a bad axis, error, trigger or blackout.
+    """
+def plan_pc_method_several_burn(planner: MultiConjunctionPlanner, conjunctions: collections.abc.Sequence[Conjunction], methods: collections.abc.Sequence[str], t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, aggregate: bool = False) -> PcMethodSeveralBurn:
+    """
+    The burn t [s] before the earliest TCA along the 2-D several-conjunction plan's direction, scaled to the first crossing of max_i Pc_i <= max_pc (aggregate: 1 - prod(1 - Pc_i) <= max_pc), Pc_i conjunction i's method ('2d', 'nc2d', 'nc3d'). conjunctions[i] is the one planner's problem i was built from. Status uncertified, not_needed or failed (never raises for a numerical failure).
     """

@@ -1,5 +1,5 @@
 """cavoid.conjunction: Conjunction data and probability (C++ include/cavoid/conjunction/): CCSDS CDMs, the conjunction
-and its encounter geometry, the 2-D Pc, the hard-body radius, UTC time.
+and its encounter geometry, the 2-D Pc, Nc2D and Nc3D, the hard-body radius, UTC time.
 
 The same objects as at the top level of cavoid (which keeps every name).
 """
@@ -15,12 +15,16 @@ from ._cavoid import (  # noqa: F401
     EncounterGeometry,
     HardBodyRadius,
     MissConvention,
+    Nc2dResult,
+    Nc3dResult,
     Pc2dKernel,
     Pc2dOptions,
     Pc2dResult,
     conjunction_from_cdm,
     conjunction_pc,
     encounter_geometry,
+    nc2d,
+    nc3d,
     parse_cdm,
     pc_2d,
     read_cdm_file,
@@ -42,12 +46,16 @@ __all__ = [
     "EncounterGeometry",
     "HardBodyRadius",
     "MissConvention",
+    "Nc2dResult",
+    "Nc3dResult",
     "Pc2dKernel",
     "Pc2dOptions",
     "Pc2dResult",
     "conjunction_from_cdm",
     "conjunction_pc",
     "encounter_geometry",
+    "nc2d",
+    "nc3d",
     "parse_cdm",
     "pc_2d",
     "read_cdm_file",

@@ -131,7 +131,16 @@ void bind_dynamics(py::module_& m) {
            py::arg("manoeuvring_object"), py::arg("several"), py::arg("t_max_before_first_tca_s"),
            py::arg("options") = VerificationOptions{})
       .def("__len__", &SeveralBurnVerifier::size)
-      .def("refine", &SeveralBurnVerifier::refine, py::arg("t_before_first_tca_s"), py::arg("dv_plan_rtn_mps"));
+      .def("refine", &SeveralBurnVerifier::refine, py::arg("t_before_first_tca_s"), py::arg("dv_plan_rtn_mps"))
+      .def("refine_aggregate", &SeveralBurnVerifier::refine_aggregate, py::arg("t_before_first_tca_s"),
+           py::arg("dv_plan_rtn_mps"), py::arg("max_pc"),
+           "refine with the verified total risk 1 - prod(1 - Pc_i) brought to max_pc.")
+      .def("refine_with_execution_error", &SeveralBurnVerifier::refine_with_execution_error,
+           py::arg("t_before_first_tca_s"), py::arg("dv_plan_rtn_mps"), py::arg("error"),
+           "refine with the burn's execution error in every verified Pc_i (a max_pc requirement; ExecutionError() "
+           "gives refine exactly).")
+      .def("refine_aggregate_with_execution_error", &SeveralBurnVerifier::refine_aggregate_with_execution_error,
+           py::arg("t_before_first_tca_s"), py::arg("dv_plan_rtn_mps"), py::arg("max_pc"), py::arg("error"));
 }
 
 }  // namespace cavoid::python

@@ -11,16 +11,13 @@
 #include "cavoid/core/errors.hpp"
 
 namespace cavoid::python {
-namespace {
 
-PcMethod method_from_name(const std::string& name) {
+PcMethod pc_method_from_name(const std::string& name) {
   if (name == "2d") return PcMethod::pc2d;
   if (name == "nc2d") return PcMethod::nc2d;
   if (name == "nc3d") return PcMethod::nc3d;
   throw invalid_argument("method '" + name + "': must be '2d', 'nc2d' or 'nc3d'");
 }
-
-}  // namespace
 
 void bind_nc(py::module_& m) {
   py::class_<Nc2dResult>(m, "Nc2dResult", "Curvilinear 2-D collision expectation (Hall, Baars & Casali 2023).")
@@ -68,6 +65,9 @@ void bind_nc(py::module_& m) {
       .def_readonly("pc_before", &PcMethodBurn::pc_before)
       .def_readonly("pc_after", &PcMethodBurn::pc_after)
       .def_readonly("evaluations", &PcMethodBurn::evaluations)
+      .def_readonly("pc_after_without_error", &PcMethodBurn::pc_after_without_error,
+                    "with an execution error (plan_pc_method_constrained_burn): the method's Pc of the same burn "
+                    "without it; NaN otherwise")
       .def("__repr__", [](const PcMethodBurn& b) {
         return ReprBuilder("PcMethodBurn")
             .raw("method", std::string("'") + pc_method_name(b.method) + "'")
@@ -78,7 +78,7 @@ void bind_nc(py::module_& m) {
   m.def(
       "plan_pc_method_burn",
       [](const AvoidanceProblem& problem, const Conjunction& c, const std::string& method, double t_before_tca_s) {
-        return plan_pc_method_burn(problem, c, method_from_name(method), t_before_tca_s);
+        return plan_pc_method_burn(problem, c, pc_method_from_name(method), t_before_tca_s);
       },
       py::arg("problem"), py::arg("conjunction"), py::arg("method"), py::arg("t_before_tca_s"),
       "The burn t_before_tca_s [s] before TCA bringing the method's ('2d', 'nc2d', 'nc3d') Pc to the problem's "

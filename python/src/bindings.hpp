@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "cavoid/conjunction/pc_method.hpp"
+
 namespace cavoid::python {
 
 namespace py = pybind11;
@@ -33,6 +35,10 @@ void bind_dynamics(py::module_& m);
 void bind_batch(py::module_& m);
 void bind_operations(py::module_& m);
 void bind_execution_error(py::module_& m);
+void bind_pc_method_plans(py::module_& m);
+
+/// "2d", "nc2d" or "nc3d" (the CLI's spelling) as a PcMethod; InvalidArgument naming the text otherwise.
+PcMethod pc_method_from_name(const std::string& name);
 
 /// A C-contiguous double array, converting (lists, ints, other dtypes) on the way in.
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;

@@ -25,4 +25,5 @@ PYBIND11_MODULE(_cavoid, m) {
   cavoid::python::bind_batch(m);
   cavoid::python::bind_operations(m);
   cavoid::python::bind_execution_error(m);
+  cavoid::python::bind_pc_method_plans(m);
 }
