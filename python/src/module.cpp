@@ -21,9 +21,11 @@ PYBIND11_MODULE(_cavoid, m) {
   cavoid::python::bind_nc(m);
   cavoid::python::bind_restitution(m);
   cavoid::python::bind_multi(m);
+  // Before bind_dynamics: SeveralBurnVerifier's methods take an ExecutionError (a registered
+  // type names itself in the signature; an unregistered one shows its C++ name).
+  cavoid::python::bind_execution_error(m);
   cavoid::python::bind_dynamics(m);
   cavoid::python::bind_batch(m);
   cavoid::python::bind_operations(m);
-  cavoid::python::bind_execution_error(m);
   cavoid::python::bind_pc_method_plans(m);
 }
