@@ -9,6 +9,7 @@
 #include "cavoid/conjunction/pc_2d.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/numerics/cvode_integrator.hpp"
+#include "scale_secant.hpp"
 
 namespace cavoid {
 namespace {
@@ -155,6 +156,24 @@ VerifiedEncounter BurnVerifier::evaluate(double t, const Vector3d& dv_rtn) const
 RefinedBurn BurnVerifier::refine(double t, const Vector3d& dv_plan, double linear_slope) const {
   RefinedBurn out;
   out.dv_rtn_mps = dv_plan;
+  // The encounter at s dv_plan, kept with its burn; false (the message set) on a failure.
+  const auto at = [&](double s, double& v) {
+    VerifiedEncounter e;
+    try {
+      e = evaluate(t, s * dv_plan);
+    } catch (const std::exception& ex) {
+      out.message = std::string("verification failed: ") + ex.what();
+      return false;
+    }
+    if (!e.found) {
+      out.message = e.message;
+      return false;
+    }
+    out.encounter = e;
+    out.dv_rtn_mps = s * dv_plan;
+    v = e.violation;
+    return true;
+  };
   try {
     out.encounter = evaluate(t, dv_plan);
   } catch (const std::exception& e) {
@@ -165,45 +184,14 @@ RefinedBurn BurnVerifier::refine(double t, const Vector3d& dv_plan, double linea
     out.message = out.encounter.message;
     return out;
   }
-  // |violation| <= ln(1 + tol) is |ratio - 1| <= tol on the ratio Pc / max_pc (or min_miss / miss).
-  const double tol = std::log1p(options_.relative_tolerance);
-  const auto done = [&](double v) { return v <= tol && v >= -tol; };
+  double v = out.encounter.violation;
   if (dv_plan.squaredNorm() == 0.0) {
-    out.converged = out.encounter.violation <= tol;
+    out.converged = v <= std::log1p(options_.relative_tolerance);
     if (!out.converged) out.message = "no burn was planned but the verified encounter violates the requirement";
     return out;
   }
-  double s = 1.0, v = out.encounter.violation;
-  double s_prev = std::numeric_limits<double>::quiet_NaN(), v_prev = s_prev;
-  double slope = linear_slope;
-  while (!done(v) && out.iterations < options_.max_iterations) {
-    if (std::isfinite(s_prev) && s != s_prev) slope = (v - v_prev) / (s - s_prev);
-    double next;
-    if (std::isfinite(slope) && slope < 0.0) {
-      next = s - v / slope;
-    } else {
-      next = v > 0.0 ? 1.1 * s : 0.9 * s;  // no usable slope: step and take the secant next time
-    }
-    next = std::clamp(next, s / options_.max_step_factor, s * options_.max_step_factor);
-    s_prev = s, v_prev = v;
-    s = next;
-    ++out.iterations;
-    VerifiedEncounter e;
-    try {
-      e = evaluate(t, s * dv_plan);
-    } catch (const std::exception& ex) {
-      out.message = std::string("verification failed: ") + ex.what();
-      return out;
-    }
-    if (!e.found) {
-      out.message = e.message;
-      return out;
-    }
-    out.encounter = e;
-    out.dv_rtn_mps = s * dv_plan;
-    v = e.violation;
-  }
-  out.converged = done(v);
+  if (!detail::secant_on_scale(v, linear_slope, options_, out.iterations, at)) return out;
+  out.converged = detail::violation_within(v, options_.relative_tolerance);
   if (!out.converged)
     out.message = "refinement did not reach |ratio - 1| <= " + detail::format_value(options_.relative_tolerance) +
                   " in " + std::to_string(out.iterations) + " iterations (violation " + detail::format_value(v) + ")";

@@ -1,14 +1,9 @@
 // Exact minimum-|dv| avoidance burn by a one-dimensional search over the boundary; see exact_avoidance.hpp.
-// GCC 12 at -O3 flags the singular values of Eigen's fixed-size JacobiSVD as maybe used
-// uninitialised (JacobiSVD::compute leaves them unset on its early exit for non-finite input;
-// the miss maps here are finite). The warning is emitted inside Eigen's headers, so it is
-// silenced for this file, before they are included.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+// clang-format off
+#include "jacobi_svd.hpp"  // first: it silences a GCC warning inside Eigen
+// clang-format on
 #include "cavoid/avoidance/exact_avoidance.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>

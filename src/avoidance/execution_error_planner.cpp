@@ -1,13 +1,10 @@
 // The least-|dv| burn with the burn's execution error in the Pc; see execution_error_planner.hpp.
-// GCC 12 at -O3 flags the singular values of Eigen's fixed-size JacobiSVD as maybe used
-// uninitialised inside Eigen's headers (as in exact_avoidance.cpp): silenced before they are included.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+// clang-format off
+#include "jacobi_svd.hpp"  // first: it silences a GCC warning inside Eigen
+// clang-format on
 #include "cavoid/avoidance/execution_error_planner.hpp"
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -91,69 +88,92 @@ ExecutionErrorBurn ExecutionErrorPlanner::evaluate(double t, const Vector3d& dv,
   return burn;
 }
 
-ExecutionErrorBurn ExecutionErrorPlanner::plan_at(double t) const {
-  const AvoidanceBurn exact = exact_.plan_at(t);  // validates t
+namespace {
+
+/// The no-error plan's burn as the execution-error burn of today's plan (Pc without the error =
+/// Pc with it; no no-error |dv| when it failed).
+ExecutionErrorBurn without_error(const AvoidanceBurn& exact) {
   ExecutionErrorBurn burn;
   static_cast<AvoidanceBurn&>(burn) = exact;
   burn.pc_after_without_error = exact.pc_after;
-  const bool exact_found = exact.status == PlanStatus::ok || exact.status == PlanStatus::uncertified;
   burn.dv_without_error_mps = exact.status == PlanStatus::failed ? nan_value : exact.dv_norm_mps;
+  return burn;
+}
+
+bool found_burn(const AvoidanceBurn& exact) {
+  return exact.status == PlanStatus::ok || exact.status == PlanStatus::uncertified;
+}
+
+}  // namespace
+
+ExecutionErrorPlanner::Search ExecutionErrorPlanner::search_directions(double t, const AvoidanceBurn& exact) const {
+  const AvoidanceProblem& p = problem();
+  const bool exact_found = found_burn(exact);
+  const Matrix23d a = p.miss_from_impulse(t);
+  // The ray scan's scale: the no-error |dv|, or (when that failed) the burn that moves the
+  // miss by one sigma along A's strongest direction.
+  const Eigen::JacobiSVD<Matrix23d> svd(a);
+  const double s_ref = exact_found && exact.dv_norm_mps > 0.0
+                           ? exact.dv_norm_mps
+                           : p.pc_kernel().sigma_m()(0) / std::max(svd.singularValues()(0), 1e-300);
+  const double penalty = 4.0 * p.escape_margin_mps();
+  Search out;
+  auto cost = [&](const Vector3d& u) {
+    const RayCrossing c = ray(t, u, s_ref, options_.scan_ratio);
+    ++out.rays;
+    return c.found ? c.s : penalty;
+  };
+  const std::optional<Vector3d> seed_dv =
+      exact_found && exact.dv_norm_mps > 0.0 ? std::optional<Vector3d>(exact.dv_rtn_mps) : std::nullopt;
+  // The fallback seed (no no-error plan, no random starts): A's strongest input direction.
+  const Vector3d fallback = !seed_dv && options_.random_starts == 0
+                                ? Vector3d(Eigen::JacobiSVD<Matrix23d>(a, Eigen::ComputeFullV).matrixV().col(0))
+                                : Vector3d::UnitX();
+  const std::vector<Vector3d> seeds = direction_seeds(seed_dv, options_.random_starts, options_.seed, fallback);
+  out.starts = seeds.size();
+  out.found = minimise_over_directions(cost, seeds, exact_found ? 2 : 0, options_);
+  return out;
+}
+
+ExecutionErrorBurn ExecutionErrorPlanner::burn_of(double t, ExecutionErrorBurn burn, const Search& search) const {
+  const AvoidanceProblem& p = problem();
+  burn.rays = search.rays;
+  if (!(search.found.s < p.escape_margin_mps())) {
+    ExecutionErrorBurn failed;
+    failed.t_before_tca_s = t;
+    failed.dv_without_error_mps = burn.dv_without_error_mps;
+    failed.rays = search.rays;
+    failed.status = PlanStatus::failed;
+    std::ostringstream why;
+    why << "with the execution error no burn direction meets the Pc threshold below the escape margin "
+        << p.escape_margin_mps() << " m/s ((sqrt 2 - 1) n a) at this time";
+    failed.message = why.str();
+    return failed;
+  }
+  burn = evaluate(t, search.found.s * search.found.u, burn);
+  if (!(burn.violation_after <= 0.0)) {
+    burn.status = PlanStatus::failed;
+    std::ostringstream why;
+    why << "the direction search's burn leaves Pc " << burn.pc_after << " above the threshold";
+    burn.message = why.str();
+    return burn;
+  }
+  burn.status = PlanStatus::uncertified;
+  std::ostringstream msg;
+  msg << "execution error (" << error_.magnitude_fraction * 100.0 << " % magnitude, " << error_.pointing_rad
+      << " rad pointing, 1-sigma) in the Pc: best local minimum over burn directions from " << search.starts
+      << " starts (" << search.rays << " ray crossings); feasible, not certified as the global minimum; |dv| is "
+      << burn.dv_norm_mps / burn.dv_without_error_mps << " times the no-error minimum";
+  burn.message = msg.str();
+  return burn;
+}
+
+ExecutionErrorBurn ExecutionErrorPlanner::plan_at(double t) const {
+  const AvoidanceBurn exact = exact_.plan_at(t);  // validates t
+  ExecutionErrorBurn burn = without_error(exact);
   if (error_.none() || exact.status == PlanStatus::not_needed) return burn;  // C_dv(0) = 0
   try {
-    const AvoidanceProblem& p = problem();
-    const Matrix23d a = p.miss_from_impulse(t);
-    // The ray scan's scale: the no-error |dv|, or (when that failed) the burn that moves the
-    // miss by one sigma along A's strongest direction.
-    const Eigen::JacobiSVD<Matrix23d> svd(a);
-    const double s_ref = exact_found && exact.dv_norm_mps > 0.0
-                             ? exact.dv_norm_mps
-                             : p.pc_kernel().sigma_m()(0) / std::max(svd.singularValues()(0), 1e-300);
-    const double penalty = 4.0 * p.escape_margin_mps();
-    int rays = 0;
-    auto cost = [&](const Vector3d& u) {
-      const RayCrossing c = ray(t, u, s_ref, options_.scan_ratio);
-      ++rays;
-      return c.found ? c.s : penalty;
-    };
-    const std::optional<Vector3d> seed_dv =
-        exact_found && exact.dv_norm_mps > 0.0 ? std::optional<Vector3d>(exact.dv_rtn_mps) : std::nullopt;
-    // The fallback seed (no no-error plan, no random starts): A's strongest input direction.
-    const Vector3d fallback = !seed_dv && options_.random_starts == 0
-                                  ? Vector3d(Eigen::JacobiSVD<Matrix23d>(a, Eigen::ComputeFullV).matrixV().col(0))
-                                  : Vector3d::UnitX();
-    const std::vector<Vector3d> seeds = direction_seeds(seed_dv, options_.random_starts, options_.seed, fallback);
-    const DirectionSearchResult found = minimise_over_directions(cost, seeds, exact_found ? 2 : 0, options_);
-    const double best_s = found.s;
-    const Vector3d best_u = found.u;
-    burn.rays = rays;
-    if (!(best_s < p.escape_margin_mps())) {
-      ExecutionErrorBurn failed;
-      failed.t_before_tca_s = t;
-      failed.dv_without_error_mps = burn.dv_without_error_mps;
-      failed.rays = rays;
-      failed.status = PlanStatus::failed;
-      std::ostringstream why;
-      why << "with the execution error no burn direction meets the Pc threshold below the escape margin "
-          << p.escape_margin_mps() << " m/s ((sqrt 2 - 1) n a) at this time";
-      failed.message = why.str();
-      return failed;
-    }
-    burn = evaluate(t, best_s * best_u, burn);
-    if (!(burn.violation_after <= 0.0)) {
-      burn.status = PlanStatus::failed;
-      std::ostringstream why;
-      why << "the direction search's burn leaves Pc " << burn.pc_after << " above the threshold";
-      burn.message = why.str();
-      return burn;
-    }
-    burn.status = PlanStatus::uncertified;
-    std::ostringstream msg;
-    msg << "execution error (" << error_.magnitude_fraction * 100.0 << " % magnitude, " << error_.pointing_rad
-        << " rad pointing, 1-sigma) in the Pc: best local minimum over burn directions from " << seeds.size()
-        << " starts (" << rays << " ray crossings); feasible, not certified as the global minimum; |dv| is "
-        << burn.dv_norm_mps / burn.dv_without_error_mps << " times the no-error minimum";
-    burn.message = msg.str();
-    return burn;
+    return burn_of(t, burn, search_directions(t, exact));
   } catch (const std::exception& e) {
     ExecutionErrorBurn failed;
     failed.t_before_tca_s = t;
@@ -164,13 +184,7 @@ ExecutionErrorBurn ExecutionErrorPlanner::plan_at(double t) const {
 }
 
 ExecutionErrorBurn ExecutionErrorPlanner::best_in(const BurnWindow& window, double step_s) const {
-  if (error_.none()) {  // today's plan, exactly
-    ExecutionErrorBurn burn;
-    static_cast<AvoidanceBurn&>(burn) = exact_.best_in(window, step_s);
-    burn.pc_after_without_error = burn.pc_after;
-    burn.dv_without_error_mps = burn.status == PlanStatus::failed ? nan_value : burn.dv_norm_mps;
-    return burn;
-  }
+  if (error_.none()) return without_error(exact_.best_in(window, step_s));  // today's plan, exactly
   window.validate();
   detail::require_positive("burn-time step [s]", step_s);
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);

@@ -1,13 +1,12 @@
 // Nonlinear verification of a burn with its execution error; see execution_error_verification.hpp.
 #include "cavoid/avoidance/execution_error_verification.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/errors.hpp"
+#include "scale_secant.hpp"
 
 namespace cavoid {
 
@@ -54,35 +53,27 @@ RefinedBurn refine_with_execution_error(const BurnVerifier& verifier, const Avoi
       out.message = out.encounter.message;
       return out;
     }
-    const double tol = std::log1p(options.relative_tolerance);
-    const auto done = [&](double v) { return v <= tol && v >= -tol; };
+    double v = out.encounter.violation;
     if (dv_plan.squaredNorm() == 0.0) {
-      out.converged = out.encounter.violation <= tol;
+      out.converged = v <= std::log1p(options.relative_tolerance);
       if (!out.converged) out.message = "no burn was planned but the verified encounter violates the requirement";
       return out;
     }
-    double s = 1.0, v = out.encounter.violation;
-    double s_prev = std::numeric_limits<double>::quiet_NaN(), v_prev = s_prev;
-    double slope = linear_slope;
-    while (!done(v) && out.iterations < options.max_iterations) {
-      if (std::isfinite(s_prev) && s != s_prev) slope = (v - v_prev) / (s - s_prev);
-      // The linear slope of the no-error Pc only approximates this one: a 10 % step first
-      // when it is not usable, then secants.
-      double next = std::isfinite(slope) && slope < 0.0 ? s - v / slope : (v > 0.0 ? 1.1 * s : 0.9 * s);
-      next = std::clamp(next, s / options.max_step_factor, s * options.max_step_factor);
-      s_prev = s, v_prev = v;
-      s = next;
-      ++out.iterations;
+    // The linear slope of the no-error Pc only approximates this one: secant_on_scale takes a
+    // 10 % step first when it is not usable, then secants.
+    const auto step = [&](double s, double& v_s) {
       VerifiedEncounter e;
       if (!at(s, e)) {
         out.message = e.message;
-        return out;
+        return false;
       }
       out.encounter = e;
       out.dv_rtn_mps = s * dv_plan;
-      v = e.violation;
-    }
-    out.converged = done(v);
+      v_s = e.violation;
+      return true;
+    };
+    if (!detail::secant_on_scale(v, linear_slope, options, out.iterations, step)) return out;
+    out.converged = detail::violation_within(v, options.relative_tolerance);
     if (!out.converged)
       out.message = "refinement with the execution error did not reach |ratio - 1| <= " +
                     detail::format_value(options.relative_tolerance) + " in " + std::to_string(out.iterations) +

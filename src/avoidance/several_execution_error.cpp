@@ -1,14 +1,12 @@
 // One burn for several conjunctions with its execution error; see several_execution_error.hpp.
-// GCC 12 at -O3 flags the singular values of Eigen's fixed-size JacobiSVD as maybe used
-// uninitialised inside Eigen's headers (as in exact_avoidance.cpp): silenced before they are included.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+// clang-format off
+#include "jacobi_svd.hpp"  // first: it silences a GCC warning inside Eigen
+// clang-format on
 #include "cavoid/avoidance/several_execution_error.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 

@@ -9,6 +9,7 @@
 #include "cavoid/avoidance/aggregate_pc.hpp"
 #include "cavoid/avoidance/execution_error_verification.hpp"
 #include "cavoid/core/errors.hpp"
+#include "scale_secant.hpp"
 
 namespace cavoid {
 
@@ -75,74 +76,70 @@ RefinedSeveralBurn SeveralBurnVerifier::refine_aggregate_with_execution_error(do
   });
 }
 
+void SeveralBurnVerifier::require_pc_for(const ExecutionError& error) const {
+  if (error.none()) return;
+  for (const auto& p : problems_)
+    if (p.requirement().kind != AvoidanceRequirement::Kind::max_pc)
+      throw invalid_argument("SeveralBurnVerifier: the execution error needs a Pc requirement (max_pc)");
+}
+
+bool SeveralBurnVerifier::evaluate_all(double t, double s, const Vector3d& dv_plan, const ExecutionError& error,
+                                       std::vector<VerifiedEncounter>& encounters, std::string& failure) const {
+  encounters.clear();
+  for (std::size_t i = 0; i < verifiers_.size(); ++i) {
+    try {
+      encounters.push_back(verifiers_[i]->evaluate(t + offsets_[i], s * dv_plan));
+      // With the error: Pc_i with the burn's covariance, the one-FILE step.
+      if (encounters.back().found && !error.none())
+        include_execution_error(encounters.back(), problems_[i], t + offsets_[i], s * dv_plan, error);
+    } catch (const std::exception& e) {
+      failure = "conjunction " + std::to_string(i + 1) + ": verification failed: " + e.what();
+      return false;
+    }
+    if (!encounters.back().found) {
+      failure = "conjunction " + std::to_string(i + 1) + ": " + encounters.back().message;
+      return false;
+    }
+  }
+  return true;
+}
+
+double SeveralBurnVerifier::binding_slope(double t, const Vector3d& dv_plan,
+                                          const std::vector<VerifiedEncounter>& encounters) const {
+  std::size_t bind = 0;
+  for (std::size_t i = 1; i < encounters.size(); ++i)
+    if (encounters[i].violation > encounters[bind].violation) bind = i;
+  return linear_violation_slope(problems_[bind], t + offsets_[bind], dv_plan);
+}
+
 RefinedSeveralBurn SeveralBurnVerifier::refine_on(
     double t, const Vector3d& dv_plan, const ExecutionError& error,
     const std::function<double(const std::vector<VerifiedEncounter>&)>& combined_violation) const {
-  if (!error.none())
-    for (const auto& p : problems_)
-      if (p.requirement().kind != AvoidanceRequirement::Kind::max_pc)
-        throw invalid_argument("SeveralBurnVerifier: the execution error needs a Pc requirement (max_pc)");
+  require_pc_for(error);
   RefinedSeveralBurn out;
   out.dv_rtn_mps = dv_plan;
-  std::string failure;
-  // The combined violation of the conjunctions at dv = s dv_plan; false on a failure.
-  const auto evaluate = [&](double s, std::vector<VerifiedEncounter>& encounters, double& worst) {
-    encounters.clear();
-    for (std::size_t i = 0; i < verifiers_.size(); ++i) {
-      try {
-        encounters.push_back(verifiers_[i]->evaluate(t + offsets_[i], s * dv_plan));
-        // With the error: Pc_i with the burn's covariance, the one-FILE step.
-        if (encounters.back().found && !error.none())
-          include_execution_error(encounters.back(), problems_[i], t + offsets_[i], s * dv_plan, error);
-      } catch (const std::exception& e) {
-        failure = "conjunction " + std::to_string(i + 1) + ": verification failed: " + e.what();
-        return false;
-      }
-      if (!encounters.back().found) {
-        failure = "conjunction " + std::to_string(i + 1) + ": " + encounters.back().message;
-        return false;
-      }
-    }
-    worst = combined_violation(encounters);
-    return true;
-  };
-  double v = 0.0;
-  if (!evaluate(1.0, out.encounters, v)) {
+  if (!evaluate_all(t, 1.0, dv_plan, error, out.encounters, out.message)) {
     out.encounters.clear();  // no complete verified set
-    out.message = failure;
     return out;
   }
-  const double tol = std::log1p(options_.relative_tolerance);
-  const auto done = [&](double x) { return x <= tol && x >= -tol; };
+  double v = combined_violation(out.encounters);
   if (dv_plan.squaredNorm() == 0.0) {
-    out.converged = v <= tol;
+    out.converged = v <= std::log1p(options_.relative_tolerance);
     if (!out.converged) out.message = "no burn was planned but a verified encounter violates the requirement";
     return out;
   }
-  // First slope: the linear model's, of the conjunction with the largest verified violation.
-  std::size_t bind = 0;
-  for (std::size_t i = 1; i < out.encounters.size(); ++i)
-    if (out.encounters[i].violation > out.encounters[bind].violation) bind = i;
-  double slope = linear_violation_slope(problems_[bind], t + offsets_[bind], dv_plan);
-  double s = 1.0, s_prev = std::numeric_limits<double>::quiet_NaN(), v_prev = s_prev;
+  // The combined violation at dv = s dv_plan, the encounters kept; false on a failure.
   std::vector<VerifiedEncounter> encounters;
-  while (!done(v) && out.iterations < options_.max_iterations) {
-    if (std::isfinite(s_prev) && s != s_prev) slope = (v - v_prev) / (s - s_prev);
-    double next = std::isfinite(slope) && slope < 0.0 ? s - v / slope : (v > 0.0 ? 1.1 * s : 0.9 * s);
-    next = std::clamp(next, s / options_.max_step_factor, s * options_.max_step_factor);
-    s_prev = s, v_prev = v;
-    s = next;
-    ++out.iterations;
-    double w = 0.0;
-    if (!evaluate(s, encounters, w)) {
-      out.message = failure;
-      return out;
-    }
+  const auto at = [&](double s, double& v_s) {
+    if (!evaluate_all(t, s, dv_plan, error, encounters, out.message)) return false;
     out.encounters = encounters;
     out.dv_rtn_mps = s * dv_plan;
-    v = w;
-  }
-  out.converged = done(v);
+    v_s = combined_violation(encounters);
+    return true;
+  };
+  // First slope: the linear model's, of the conjunction with the largest verified violation.
+  if (!detail::secant_on_scale(v, binding_slope(t, dv_plan, out.encounters), options_, out.iterations, at)) return out;
+  out.converged = detail::violation_within(v, options_.relative_tolerance);
   if (!out.converged)
     out.message = "refinement did not reach |ratio - 1| <= " + detail::format_value(options_.relative_tolerance) +
                   " in " + std::to_string(out.iterations) + " iterations (largest violation " +

@@ -2,6 +2,7 @@
 #include "cavoid/relative/j2_transition_model.hpp"
 
 #include "cavoid/core/errors.hpp"
+#include "stm_impulse_maps.hpp"
 
 namespace cavoid {
 
@@ -21,21 +22,11 @@ J2TransitionModel::J2TransitionModel(const GravityModel& gravity, const KeplerSt
 ImpulseMaps J2TransitionModel::maps(double t_before_tca_s) const {
   Matrix6d phi_b0;  // Phi(b, TCA)
   const KeplerState b = trajectory_->interpolated_state(-t_before_tca_s, &phi_b0);
-  const Matrix3d m_b = rtn_axes(b.r_m, b.v_mps);
-  const Matrix3d a = phi_b0.topLeftCorner<3, 3>(), bb = phi_b0.topRightCorner<3, 3>();
-  const Matrix3d d = phi_b0.bottomRightCorner<3, 3>();
-  const Matrix3d phi_rv = -bb.transpose(), phi_vv = a.transpose(), phi_rr = d.transpose();
   const Vector3d h = b.r_m.cross(b.v_mps);
   const double r = b.r_m.norm(), hn = h.norm();
   const double a_n = gravity_acceleration(gravity_, b.r_m).dot(h / hn);
   const Vector3d w = h / (r * r) + (r * a_n / hn) * b.r_m / r;
-  Matrix3d w_cross;
-  w_cross << 0.0, -w(2), w(1), w(2), 0.0, -w(0), -w(1), w(0), 0.0;
-  ImpulseMaps out;
-  out.position = rtn_tca_.transpose() * phi_rv * m_b;
-  out.velocity = rtn_tca_.transpose() * phi_vv * m_b;
-  out.position_rate = rtn_tca_.transpose() * (phi_rr * m_b - phi_rv * w_cross * m_b);
-  return out;
+  return detail::impulse_maps_of_stm(phi_b0, rtn_tca_, rtn_axes(b.r_m, b.v_mps), w);
 }
 
 }  // namespace cavoid

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cavoid/core/errors.hpp"
+#include "stm_impulse_maps.hpp"
 
 namespace cavoid {
 
@@ -35,17 +36,22 @@ KeplerTransitionModel::KeplerTransitionModel(const KeplerState& state_at_tca, do
 ImpulseMaps KeplerTransitionModel::maps(double t_before_tca_s) const {
   detail::require_finite("t_before_tca_s", t_before_tca_s);
   const KeplerStm back = kepler_stm(tca_, mu_, -t_before_tca_s);  // Phi(b, TCA)
-  const Matrix3d m_b = rtn_axes(back.state.r_m, back.state.v_mps);
-  const Matrix3d a = back.phi.topLeftCorner<3, 3>(), b = back.phi.topRightCorner<3, 3>();
-  const Matrix3d d = back.phi.bottomRightCorner<3, 3>();
-  const Matrix3d phi_rv = -b.transpose(), phi_vv = a.transpose(), phi_rr = d.transpose();  // of Phi(TCA, b)
   const Vector3d w = back.state.r_m.cross(back.state.v_mps) / back.state.r_m.squaredNorm();
+  return detail::impulse_maps_of_stm(back.phi, rtn_tca_, rtn_axes(back.state.r_m, back.state.v_mps), w);
+}
+
+ImpulseMaps detail::impulse_maps_of_stm(const Matrix6d& phi_b_tca, const Matrix3d& rtn_tca, const Matrix3d& rtn_b,
+                                        const Vector3d& w) {
+  const Matrix3d& m_b = rtn_b;
+  const Matrix3d a = phi_b_tca.topLeftCorner<3, 3>(), b = phi_b_tca.topRightCorner<3, 3>();
+  const Matrix3d d = phi_b_tca.bottomRightCorner<3, 3>();
+  const Matrix3d phi_rv = -b.transpose(), phi_vv = a.transpose(), phi_rr = d.transpose();  // of Phi(TCA, b)
   Matrix3d w_cross;
   w_cross << 0.0, -w(2), w(1), w(2), 0.0, -w(0), -w(1), w(0), 0.0;
   ImpulseMaps out;
-  out.position = rtn_tca_.transpose() * phi_rv * m_b;
-  out.velocity = rtn_tca_.transpose() * phi_vv * m_b;
-  out.position_rate = rtn_tca_.transpose() * (phi_rr * m_b - phi_rv * w_cross * m_b);
+  out.position = rtn_tca.transpose() * phi_rv * m_b;
+  out.velocity = rtn_tca.transpose() * phi_vv * m_b;
+  out.position_rate = rtn_tca.transpose() * (phi_rr * m_b - phi_rv * w_cross * m_b);
   return out;
 }
 

@@ -29,11 +29,13 @@
 /// execution error (ExecutionError::none()) the planner returns ExactAvoidancePlanner's
 /// certified plan unchanged.
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
 
 #include "cavoid/avoidance/avoidance_problem.hpp"
+#include "cavoid/avoidance/direction_search.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
 #include "cavoid/avoidance/execution_error.hpp"
 #include "cavoid/core/burn_window.hpp"
@@ -164,7 +166,18 @@ class ExecutionErrorPlanner {
   RayCrossing ray(double t_before_tca_s, const Vector3d& u, double s_ref, double ratio) const;
 
  private:
+  /// The direction search's outcome: the best ray crossing, its seeds and rays counted.
+  struct Search {
+    DirectionSearchResult found;
+    std::size_t starts = 0;
+    int rays = 0;
+  };
   ExecutionErrorBurn evaluate(double t, const Vector3d& dv, ExecutionErrorBurn burn) const;
+  /// min over burn directions of the first ray crossing, seeded by the no-error plan `exact`.
+  Search search_directions(double t, const AvoidanceBurn& exact) const;
+  /// The burn of the search: failed (no direction below the escape margin, or infeasible at
+  /// the evaluation), else uncertified with the search's account.
+  ExecutionErrorBurn burn_of(double t, ExecutionErrorBurn burn, const Search& search) const;
 
   ExactAvoidancePlanner exact_;
   ExecutionError error_;

@@ -72,6 +72,14 @@ class SeveralBurnVerifier {
                                                            double max_pc, const ExecutionError& error) const;
 
  private:
+  /// Refuses an execution error when a requirement is not max_pc.
+  void require_pc_for(const ExecutionError& error) const;
+  /// Every conjunction verified at dv = s dv_plan (with the error in each Pc_i); false, with
+  /// `failure` naming the conjunction, when one fails or finds no encounter.
+  bool evaluate_all(double t, double s, const Vector3d& dv_plan, const ExecutionError& error,
+                    std::vector<VerifiedEncounter>& encounters, std::string& failure) const;
+  /// The linear model's d violation / d s of the conjunction with the largest verified violation.
+  double binding_slope(double t, const Vector3d& dv_plan, const std::vector<VerifiedEncounter>& encounters) const;
   RefinedSeveralBurn refine_on(
       double t, const Vector3d& dv_plan, const ExecutionError& error,
       const std::function<double(const std::vector<VerifiedEncounter>&)>& combined_violation) const;
