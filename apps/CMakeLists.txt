@@ -26,6 +26,8 @@ add_executable(
   cdm/run_plan.cpp
   cdm/plan_oem.cpp
   cdm/run_plan_several.cpp
+  cdm/several_rows.cpp
+  cdm/plan_several_operations.cpp
   cdm/plan_several_execution_error.cpp
   cdm/tradespace_options.cpp
   cdm/run_tradespace.cpp

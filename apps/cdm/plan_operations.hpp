@@ -1,11 +1,11 @@
 #pragma once
 // cavoid-cdm plan's operational options (--trigger-pc, --blackout-h, --thrust-axis,
-// --aggregate-pc): their parsing and checks, and the several-FILE plan with an axis or the
-// aggregate Pc (library: avoidance/operational_constraints.hpp, fixed_axis_burn.hpp,
-// aggregate_pc.hpp). Kept apart from the subcommand files so that they only call in.
+// --aggregate-pc): their parsing and checks, and the one-FILE plan under them (library:
+// avoidance/operational_constraints.hpp, fixed_axis_burn.hpp, aggregate_pc.hpp); the
+// several-FILE plan with them is plan_several_operations.cpp. Kept apart from the subcommand
+// files so that they only call in.
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -163,133 +163,6 @@ void plan_one_with_operations(const AvoidanceProblem& problem, const ExactAvoida
   } else {
     run(exact, unburnt);
   }
-}
-
-/// Several FILEs with --aggregate-pc or --thrust-axis (and any --trigger-pc, --blackout-h): the
-/// AggregatePcPlanner's rows in the several-file schema, plus pc_aggregate_after with
-/// --aggregate-pc. With kepler or j2 each conjunction's linear map is that model's and every
-/// burn is verified and refined by SeveralBurnVerifier (on the verified aggregate with
-/// --aggregate-pc), the verification columns appended, then pc_aggregate_after_verified.
-struct SeveralOperationsInputs {
-  std::vector<std::string> files;
-  std::optional<double> hbr_m;
-  AvoidanceRequirement requirement;
-  BurnWindow window;
-  double step_s = 60.0;
-  int object = 1;
-  std::string out = "-";
-  bool best = false;
-  std::optional<PropellantModel> propellant;
-  OperationalConstraints constraints;
-  bool aggregate = false;
-  std::optional<Vector3d> axis;
-  Dynamics dynamics = Dynamics::cw;
-};
-
-/// pc_aggregate_after_verified: 1 - prod(1 - Pc_i) of the verified encounters, empty without.
-inline void write_verified_aggregate_cell(CsvWriter& csv, const RefinedSeveralBurn* refined) {
-  if (!refined || refined->encounters.empty()) {
-    csv.empty();
-    return;
-  }
-  std::vector<double> pc;
-  for (const auto& e : refined->encounters) {
-    if (!e.found) {
-      csv.empty();
-      return;
-    }
-    pc.push_back(e.pc);
-  }
-  csv.field(aggregate_pc(pc));
-}
-
-inline int run_plan_several_operations(const SeveralOperationsInputs& in, const char* program) {
-  const auto warn = [&](const std::vector<std::string>& warnings) {
-    for (const auto& w : warnings) std::cerr << program << ": warning: " << w << "\n";
-  };
-  refuse_output_over_inputs(in.out, in.files);
-  in.requirement.validate();
-  if (in.requirement.kind != AvoidanceRequirement::Kind::max_pc)
-    throw invalid_argument(
-        "--trigger-pc, --blackout-h, --thrust-axis and --aggregate-pc with several FILEs need a Pc target (--max-pc), "
-        "not --min-miss-m");
-  in.window.validate("--from-h/--to-h");
-  detail::require_positive("--step-s", in.step_s);
-  check_blackouts(in.constraints, in.window, in.step_s, program);
-  std::vector<Conjunction> conjunctions;
-  std::vector<double> hbr;
-  for (const auto& path : in.files) {
-    Conjunction c = read_conjunction(path);
-    c.source = path;
-    warn(c.warnings);
-    const HardBodyRadius h = resolve_hard_body_radius(c, in.hbr_m);
-    warn(h.warnings);
-    hbr.push_back(h.hbr_m);
-    conjunctions.push_back(std::move(c));
-  }
-  AggregatePcOptions options;
-  options.aggregate = in.aggregate;
-  options.axis = in.axis;
-  options.dynamics = in.dynamics;
-  options.t_max_before_first_tca_s = in.window.t_max_before_tca_s;
-  const AggregatePcPlanner planner(conjunctions, hbr, in.requirement.max_pc, in.object, options);
-  // kepler, j2: the burn verified per conjunction at its own lead and refined (docs/dynamics.md).
-  std::unique_ptr<SeveralBurnVerifier> verifier;
-  if (in.dynamics != Dynamics::cw) {
-    const SeveralConjunctions several =
-        several_conjunctions(conjunctions, hbr, in.requirement, in.object, in.dynamics, in.window.t_max_before_tca_s);
-    verifier = std::make_unique<SeveralBurnVerifier>(in.dynamics, conjunctions, hbr, in.requirement, in.object, several,
-                                                     in.window.t_max_before_tca_s);
-  }
-  warn(planner.warnings());
-  const bool triggered = in.constraints.triggered(planner.pc_before(), planner.pc_before() > in.requirement.max_pc);
-  const auto cp = constrained(planner, in.constraints, triggered, [&](double t) { return planner.unburnt(t); });
-
-  AtomicOutputFile file(in.out);
-  CsvWriter csv(file.stream());
-  PlanCsvLayout layout;
-  layout.conjunctions = in.files.size();
-  layout.propellant = in.propellant.has_value();
-  layout.aggregate = in.aggregate;
-  layout.verification = verifier != nullptr;
-  for (const auto& col : plan_csv_columns(layout)) csv.field(col);
-  if (verifier && in.aggregate) csv.field(std::string("pc_aggregate_after_verified"));
-  csv.end_row();
-  int exit_status = exit_ok;
-  auto write = [&](AggregateAvoidanceBurn b) {
-    // kepler, j2: dv_* become the refined burn; pc_after* stay the linear model's.
-    std::optional<RefinedSeveralBurn> refined;
-    if (verifier && plan_has_burn(b.status)) {
-      refined = in.aggregate ? verifier->refine_aggregate(b.t_before_tca_s, b.dv_rtn_mps, in.requirement.max_pc)
-                             : verifier->refine(b.t_before_tca_s, b.dv_rtn_mps);
-      if (!refined->converged) {
-        exit_status = exit_uncertified;
-        std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << refined->message << "\n";
-      }
-      b.dv_rtn_mps = refined->dv_rtn_mps;
-      b.dv_norm_mps = refined->dv_rtn_mps.norm();
-    }
-    if (b.status == PlanStatus::failed || b.status == PlanStatus::uncertified) {
-      exit_status = exit_uncertified;
-      std::cerr << program << ": t = " << b.t_before_tca_s << " s: " << plan_status_name(b.status) << ": " << b.message
-                << "\n";
-    }
-    std::optional<double> prop;
-    if (in.propellant && plan_has_burn(b.status)) prop = in.propellant->propellant_kg(b.dv_norm_mps);
-    write_plan_csv_cells(csv, layout, b, prop);
-    if (in.aggregate) write_plan_csv_aggregate_cell(csv, b);
-    if (verifier) write_plan_csv_verification_cells(csv, dynamics_name(in.dynamics), refined ? &*refined : nullptr);
-    if (verifier && in.aggregate) write_verified_aggregate_cell(csv, refined ? &*refined : nullptr);
-    csv.end_row();
-  };
-  if (in.best) {
-    write(best_constrained_burn_in(cp, in.constraints, in.window, in.step_s, planner.shortest_period_s()));
-  } else {
-    sweep_plans(cp, in.window, in.step_s, std::nullopt, "the earliest TCA",
-                [&](const PlanSweepRow<AggregateAvoidanceBurn>& r) { write(r.burn); });
-  }
-  file.commit();
-  return exit_status;
 }
 
 }  // namespace cavoid::cli

@@ -5,7 +5,7 @@
 // made on each conjunction's model map and every burn is verified and refined by
 // SeveralBurnVerifier with the burn's covariance in each verified Pc_i (several_verification.hpp).
 #include "cavoid/avoidance/execution_error.hpp"
-#include "cdm/plan_operations.hpp"
+#include "cdm/plan_several.hpp"
 
 namespace cavoid::cli::cdm {
 

@@ -61,17 +61,20 @@ int run_plan_of_several(const PlanInputs& in) {
   if (!exec_error.none()) {
     // kepler, j2: verified with the burn covariance (SeveralBurnVerifier, docs/conjunction.md).
     const AvoidanceRequirement req = requirement(in);
-    return run_plan_several_execution_error({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
-                                             prop, operational_constraints(in.operations, req, in.files.size()),
-                                             in.operations.aggregate_pc, thrust_axis(in.operations), dynamics},
-                                            exec_error);
+    return run_plan_several_execution_error(
+        {{in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best, prop, dynamics},
+         operational_constraints(in.operations, req, in.files.size()),
+         in.operations.aggregate_pc,
+         thrust_axis(in.operations)},
+        exec_error);
   }
   if (in.operations.any()) {
     const AvoidanceRequirement req = requirement(in);
-    return run_plan_several_operations({in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best,
-                                        prop, operational_constraints(in.operations, req, in.files.size()),
-                                        in.operations.aggregate_pc, thrust_axis(in.operations), dynamics},
-                                       program);
+    return run_plan_several_operations(
+        {{in.files, in.hbr_m, req, window(in), in.step_s, in.object, in.out, in.best, prop, dynamics},
+         operational_constraints(in.operations, req, in.files.size()),
+         in.operations.aggregate_pc,
+         thrust_axis(in.operations)});
   }
   return run_plan_several(
       {in.files, in.hbr_m, requirement(in), window(in), in.step_s, in.object, in.out, in.best, prop, dynamics});
