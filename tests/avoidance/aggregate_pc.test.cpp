@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "avoidance/conjunction_pairs.hpp"
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
@@ -26,21 +27,6 @@ constexpr double brute_force_rel = 1e-4;
 /// The planner's Pc_agg and the definition's come from two evaluations of each Pc integral
 /// (AvoidanceProblem::pc and pc_2d, each ~1e-12 relative): 1e-10 leaves margin.
 constexpr double two_evaluations_rel = 1e-10;
-
-/// Two conjunctions of object 1 (HBR 10 m) whose TCAs are offset_s apart, as CDMs give them.
-std::vector<Conjunction> pair(double offset_s) {
-  Conjunction a = test::synthetic_conjunction({20, 0, 15}, {50, 400, 20}, {80, 900, 40}, 60);
-  Conjunction b = test::synthetic_conjunction({-25, 0, 10}, {40, 350, 25}, {60, 700, 35}, 120);
-  for (Conjunction* c : {&a, &b}) c->object1.designator = "12345";
-  a.tca_utc = "2026-01-01T00:00:00.000";
-  const int s = static_cast<int>(offset_s);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "2026-01-01T%02d:%02d:%02d.000", s / 3600, (s / 60) % 60, s % 60);
-  b.tca_utc = buf;
-  a.source = "a";
-  b.source = "b";
-  return {a, b};
-}
 
 /// Independent: each Pc_i after dv from the conjunction itself (encounter geometry and the 2-D
 /// Pc, with the CW burn map of a separately built problem), and the definition 1 - prod(1 - Pc_i).
@@ -105,7 +91,7 @@ TEST_CASE("aggregate Pc: the definition", "[avoidance][operations][aggregate]") 
 TEST_CASE("aggregate Pc: the plan meets the total risk, recomputed from its definition",
           "[avoidance][operations][aggregate]") {
   const double offset = 4503.0, T = 1e-4;
-  const std::vector<Conjunction> cs = pair(offset);
+  const std::vector<Conjunction> cs = test::offset_pair(offset);
   const AggregatePcPlanner planner(cs, {10.0, 10.0}, T, 1);
   REQUIRE(planner.pc_before() > T);
   for (double t : {1800.0, 5.0 * 3600}) {
@@ -131,7 +117,7 @@ TEST_CASE("aggregate Pc: the plan meets the total risk, recomputed from its defi
 
 TEST_CASE("aggregate Pc along a fixed axis, against a 1-D scan", "[avoidance][operations][aggregate][axis]") {
   const double offset = 4503.0, T = 1e-4;
-  const std::vector<Conjunction> cs = pair(offset);
+  const std::vector<Conjunction> cs = test::offset_pair(offset);
   for (bool aggregate : {true, false}) {
     for (const char* name : {"intrack", "radial", "1,1,0"}) {
       AggregatePcOptions o;

@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "avoidance/sampling.hpp"
 #include "cavoid/avoidance/dynamics.hpp"
 #include "cavoid/avoidance/execution_error_verification.hpp"
 #include "cavoid/conjunction/cdm.hpp"
@@ -22,22 +23,6 @@ namespace {
 AvoidanceProblem synthetic_problem(double max_pc = 1e-4) {
   const Conjunction c = test::synthetic_conjunction(Vector3d(20, 0, 15), Vector3d(50, 400, 20), Vector3d(80, 900, 40));
   return AvoidanceProblem(c, 10.0, AvoidanceRequirement::pc_at_most(max_pc), 1);
-}
-
-/// A uniform double in [0, 1) from 53 bits, and a standard normal by Box-Muller: the same
-/// numbers on every standard library (std::normal_distribution is not specified).
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double normal(std::mt19937_64& rng) {
-  const double u1 = 1.0 - uniform(rng), u2 = uniform(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * constants::pi * u2);
-}
-
-/// The Fibonacci sphere: n nearly uniform unit vectors (golden-angle spiral).
-Vector3d fibonacci_direction(int i, int n) {
-  const double z = 1.0 - (2.0 * i + 1.0) / n;
-  const double r = std::sqrt(1.0 - z * z);
-  const double phi = i * constants::pi * (3.0 - std::sqrt(5.0));
-  return Vector3d(r * std::cos(phi), r * std::sin(phi), z);
 }
 
 /// Monte Carlo of a mean: |mean - expected| within 4 standard errors (a false alarm once in
@@ -115,8 +100,8 @@ TEST_CASE("execution error planner: the Pc with the burn covariance is the mean 
     const int n = 100000;
     double sum = 0.0, sum2 = 0.0;
     for (int k = 0; k < n; ++k) {
-      const Vector3d e = b.dv_norm_mps * (error.magnitude_fraction * normal(rng) * u +
-                                          error.pointing_rad * (normal(rng) * w1 + normal(rng) * w2));
+      const Vector3d e = b.dv_norm_mps * (error.magnitude_fraction * test::normal(rng) * u +
+                                          error.pointing_rad * (test::normal(rng) * w1 + test::normal(rng) * w2));
       const double pc = p.pc(p.miss_before_m() + a * (b.dv_rtn_mps + e)).pc;  // C0 alone
       sum += pc, sum2 += pc * pc;
     }
@@ -159,7 +144,7 @@ TEST_CASE("execution error planner: against a brute force over burn directions",
       double grid = std::numeric_limits<double>::infinity();
       Vector3d best_u = Vector3d::UnitX();
       for (int i = 0; i < directions; ++i) {
-        const Vector3d u = fibonacci_direction(i, directions);
+        const Vector3d u = test::fibonacci_direction(i, directions);
         const double s = cost(u);
         if (s < grid) grid = s, best_u = u;
       }

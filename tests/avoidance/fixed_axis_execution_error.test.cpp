@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "avoidance/sampling.hpp"
 #include "cavoid/avoidance/operational_constraints.hpp"
 #include "cavoid/core/constants.hpp"
 #include "conjunction/synthetic_conjunction.hpp"
@@ -48,12 +49,6 @@ double scan_minimum(const AvoidanceProblem& p, double t, const Vector3d& u, cons
     }
   }
   return best;
-}
-
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double normal(std::mt19937_64& rng) {
-  const double u1 = 1.0 - uniform(rng), u2 = uniform(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * constants::pi * u2);
 }
 
 }  // namespace
@@ -112,8 +107,8 @@ TEST_CASE("fixed axis + execution error: the Pc is the mean over executed burns"
   const int n = 100000;
   double sum = 0.0, sum2 = 0.0;
   for (int k = 0; k < n; ++k) {
-    const Vector3d e = b.dv_norm_mps * (large_error.magnitude_fraction * normal(rng) * b.dv_rtn_mps.normalized() +
-                                        large_error.pointing_rad * (normal(rng) * w1 + normal(rng) * w2));
+    const Vector3d e = b.dv_norm_mps * (large_error.magnitude_fraction * test::normal(rng) * b.dv_rtn_mps.normalized() +
+                                        large_error.pointing_rad * (test::normal(rng) * w1 + test::normal(rng) * w2));
     const double pc = p.pc(p.miss_before_m() + a * (b.dv_rtn_mps + e)).pc;  // C0 alone
     sum += pc, sum2 += pc * pc;
   }

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "avoidance/conjunction_pairs.hpp"
+#include "avoidance/sampling.hpp"
 #include "cavoid/avoidance/fixed_axis_burn.hpp"
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/conjunction/pc_2d.hpp"
@@ -36,21 +38,6 @@ constexpr double zoomed_brute_rel = 1e-6;
 /// The plan must not be worse than a brute-force direction beyond the crossings' 1e-12 and
 /// BOBYQA's stopping (1e-13 cost, 1e-9 rad): 1e-8.
 constexpr double not_worse_rel = 1e-8;
-
-/// Two conjunctions of object 1 (HBR 10 m) whose TCAs are offset_s apart (as aggregate_pc.test.cpp).
-std::vector<Conjunction> pair(double offset_s) {
-  Conjunction a = test::synthetic_conjunction({20, 0, 15}, {50, 400, 20}, {80, 900, 40}, 60);
-  Conjunction b = test::synthetic_conjunction({-25, 0, 10}, {40, 350, 25}, {60, 700, 35}, 120);
-  for (Conjunction* c : {&a, &b}) c->object1.designator = "12345";
-  a.tca_utc = "2026-01-01T00:00:00.000";
-  const int s = static_cast<int>(offset_s);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "2026-01-01T%02d:%02d:%02d.000", s / 3600, (s / 60) % 60, s % 60);
-  b.tca_utc = buf;
-  a.source = "a";
-  b.source = "b";
-  return {a, b};
-}
 
 /// Independent of the planner: conjunction i's encounter (its own geometry) and the CW burn map
 /// of a separately built problem at its own lead time t + offset_i; the burn covariance from
@@ -102,19 +89,6 @@ struct Reference {
   }
 };
 
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double normal(std::mt19937_64& rng) {
-  const double u1 = 1.0 - uniform(rng), u2 = uniform(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * constants::pi * u2);
-}
-
-Vector3d fibonacci_direction(int i, int n) {
-  const double z = 1.0 - (2.0 * i + 1.0) / n;
-  const double r = std::sqrt(1.0 - z * z);
-  const double phi = i * constants::pi * (3.0 - std::sqrt(5.0));
-  return Vector3d(r * std::cos(phi), r * std::sin(phi), z);
-}
-
 constexpr double offset_s = 4503.0;
 constexpr double target = 1e-4;
 
@@ -123,7 +97,7 @@ SeveralExecutionErrorPlanner planner_of(bool aggregate, const ExecutionError& e,
   AggregatePcOptions o;
   o.aggregate = aggregate;
   o.axis = axis;
-  return SeveralExecutionErrorPlanner(pair(offset_s), {10.0, 10.0}, target, 1, o, e);
+  return SeveralExecutionErrorPlanner(test::offset_pair(offset_s), {10.0, 10.0}, target, 1, o, e);
 }
 
 }  // namespace
@@ -138,7 +112,7 @@ TEST_CASE("several conjunctions with execution error: a Monte Carlo over execute
     INFO((aggregate ? "aggregate: " : "each: ") << b.message);
     REQUIRE(b.status == PlanStatus::uncertified);
     REQUIRE(b.conjunctions.size() == 2);
-    const Reference ref(pair(offset_s), {0.0, offset_s}, t, error);
+    const Reference ref(test::offset_pair(offset_s), {0.0, offset_s}, t, error);
     // The plan's Pc_i against the reference's (an independent evaluation of the same model).
     const std::vector<double> pc = ref.pc(b.dv_rtn_mps);
     for (std::size_t i = 0; i < 2; ++i) CHECK_THAT(b.conjunctions[i].pc_after, test::IsClose(pc[i], 1e-9));
@@ -153,7 +127,7 @@ TEST_CASE("several conjunctions with execution error: a Monte Carlo over execute
     const int n = 100000;
     double sum[2] = {0, 0}, sum2[2] = {0, 0};
     for (int k = 0; k < n; ++k) {
-      const Vector3d dv = b.dv_rtn_mps + l * Vector3d(normal(rng), normal(rng), normal(rng));
+      const Vector3d dv = b.dv_rtn_mps + l * Vector3d(test::normal(rng), test::normal(rng), test::normal(rng));
       for (std::size_t i = 0; i < 2; ++i) {
         const double p = pc_2d(Vector2d(ref.g[i].miss_m + ref.a[i] * dv), ref.g[i].covariance_m2, 10.0).pc;
         sum[i] += p, sum2[i] += p * p;
@@ -191,13 +165,13 @@ TEST_CASE("several conjunctions with execution error: against a brute force over
       INFO((aggregate ? "aggregate" : "each")
            << ", error " << error.magnitude_fraction << ", " << error.pointing_rad << " rad: " << b.message);
       REQUIRE(b.status == PlanStatus::uncertified);
-      const Reference ref(pair(offset_s), {0.0, offset_s}, t, error);
+      const Reference ref(test::offset_pair(offset_s), {0.0, offset_s}, t, error);
       const double step = b.dv_norm_mps / 32.0;
       const auto cost = [&](const Vector3d& u) { return ref.first_feasible(u, target, aggregate, step); };
       double brute = std::numeric_limits<double>::infinity();
       Vector3d best_u = Vector3d::UnitX();
       for (int i = 0; i < directions; ++i) {
-        const Vector3d u = fibonacci_direction(i, directions);
+        const Vector3d u = test::fibonacci_direction(i, directions);
         const double s = cost(u);
         if (s < brute) brute = s, best_u = u;
       }
@@ -237,7 +211,7 @@ TEST_CASE("several conjunctions with execution error along a fixed axis, against
       CHECK(b.dv_rtn_mps.cross(axis).norm() <= 1e-12 * b.dv_norm_mps);
       // The scan: the first feasible s on each side in steps of 1e-3 of the plan's |s| (up to
       // 20 times it), bisected to 1e-12.
-      const Reference ref(pair(offset_s), {0.0, offset_s}, t, error);
+      const Reference ref(test::offset_pair(offset_s), {0.0, offset_s}, t, error);
       const double step = 1e-3 * b.dv_norm_mps;
       double scan = std::numeric_limits<double>::infinity();
       for (int side : {+1, -1}) scan = std::min(scan, ref.first_feasible(side * axis, target, aggregate, step, 20000));
@@ -252,17 +226,19 @@ TEST_CASE("several conjunctions with execution error: no error, no burn needed, 
   const double t = 3.0 * 3600;
   // No error: the error-free plan unchanged.
   const SeveralExecutionErrorPlanner none = planner_of(true, ExecutionError{});
-  const AggregatePcPlanner free(pair(offset_s), {10.0, 10.0}, target, 1);
+  const AggregatePcPlanner free(test::offset_pair(offset_s), {10.0, 10.0}, target, 1);
   const SeveralExecutionErrorBurn b = none.plan_at(t);
   const AggregateAvoidanceBurn f = free.plan_at(t);
   CHECK(b.status == f.status);
   CHECK(b.dv_rtn_mps == f.dv_rtn_mps);
   // A target above every Pc: not needed, no burn.
   AggregatePcOptions o;
-  const SeveralExecutionErrorPlanner loose(pair(offset_s), {10.0, 10.0}, 0.5, 1, o, ExecutionError{0.1, 0.05});
+  const SeveralExecutionErrorPlanner loose(test::offset_pair(offset_s), {10.0, 10.0}, 0.5, 1, o,
+                                           ExecutionError{0.1, 0.05});
   CHECK(loose.plan_at(t).status == PlanStatus::not_needed);
   CHECK(loose.plan_at(t).dv_norm_mps == 0.0);
-  CHECK_THROWS_AS(SeveralExecutionErrorPlanner(pair(offset_s), {10.0, 10.0}, target, 1, o, ExecutionError{-0.1, 0.0}),
-                  invalid_argument);
+  CHECK_THROWS_AS(
+      SeveralExecutionErrorPlanner(test::offset_pair(offset_s), {10.0, 10.0}, target, 1, o, ExecutionError{-0.1, 0.0}),
+      invalid_argument);
   CHECK_THROWS_AS(none.plan_at(0.0), invalid_argument);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "avoidance/conjunction_pairs.hpp"
 #include "cavoid/avoidance/dynamics.hpp"
 #include "cavoid/avoidance/several_execution_error.hpp"
 #include "cavoid/avoidance/several_verification.hpp"
@@ -33,19 +34,6 @@ constexpr double independent_map_rel = 2e-3;
 /// Central-difference step [m/s]: O(h^2) truncation negligible, the deviation's 1e-4 m
 /// tolerance over a miss change ~ 1e4 m/(m/s) * h ~ 1 m gives ~1e-4 relative.
 constexpr double fd_step_mps = 1e-4;
-
-/// Two conjunctions of one primary (designator 99001), TCAs 3 h apart, HBR 10 m (the pair of
-/// several_verification.test.cpp).
-std::vector<Conjunction> two_conjunctions() {
-  Conjunction a = test::synthetic_conjunction(Vector3d(30, 0, 40), Vector3d(40, 300, 20), Vector3d(40, 250, 20), 60.0);
-  Conjunction b =
-      test::synthetic_conjunction(Vector3d(-20, 0, 60), Vector3d(30, 200, 25), Vector3d(30, 200, 25), 120.0);
-  a.tca_utc = "2020-12-16T12:00:00.000";
-  b.tca_utc = "2020-12-16T15:00:00.000";
-  for (Conjunction* c : {&a, &b}) c->object1.designator = "99001";
-  a.source = "a", b.source = "b";
-  return {a, b};
-}
 
 Vector3d relative_position(const VerifiedEncounter& e) { return e.at_new_tca.object1.r_m - e.at_new_tca.object2.r_m; }
 
@@ -82,7 +70,7 @@ TEST_CASE(
     "several conjunctions with the execution error, kepler and j2: verified Pc_i with the burn covariance "
     "at the target, recomputed independently",
     "[verification][multi][execution_error]") {
-  const auto cs = two_conjunctions();
+  const auto cs = test::three_hour_pair();
   const std::vector<double> hbr{10.0, 10.0};
   const double max_pc = 1e-5;
   const auto req = AvoidanceRequirement::pc_at_most(max_pc);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "avoidance/conjunction_pairs.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "conjunction/synthetic_conjunction.hpp"
 
@@ -14,23 +15,11 @@ namespace {
 /// The verification's own tolerance, |Pc / max_pc - 1| <= 1e-3, for a converged result.
 constexpr double refined_rel = 1e-3;
 
-/// Two conjunctions of one primary (designator 99001), TCAs 3 h apart, HBR 10 m.
-std::vector<Conjunction> two_conjunctions() {
-  Conjunction a = test::synthetic_conjunction(Vector3d(30, 0, 40), Vector3d(40, 300, 20), Vector3d(40, 250, 20), 60.0);
-  Conjunction b =
-      test::synthetic_conjunction(Vector3d(-20, 0, 60), Vector3d(30, 200, 25), Vector3d(30, 200, 25), 120.0);
-  a.tca_utc = "2020-12-16T12:00:00.000";
-  b.tca_utc = "2020-12-16T15:00:00.000";
-  for (Conjunction* c : {&a, &b}) c->object1.designator = "99001";
-  a.source = "a", b.source = "b";
-  return {a, b};
-}
-
 }  // namespace
 
 TEST_CASE("several conjunctions, j2: each verified from its own TCA state, the burn refined to the threshold",
           "[verification][multi]") {
-  const auto cs = two_conjunctions();
+  const auto cs = test::three_hour_pair();
   const std::vector<double> hbr{10.0, 10.0};
   const auto req = AvoidanceRequirement::pc_at_most(1e-5);
   for (double lead_h : {2.0, 24.0}) {
@@ -63,7 +52,7 @@ TEST_CASE("several conjunctions, j2: each verified from its own TCA state, the b
 }
 
 TEST_CASE("several conjunctions: cw dynamics give the CW problems exactly; bad input throws", "[multi]") {
-  const auto cs = two_conjunctions();
+  const auto cs = test::three_hour_pair();
   const std::vector<double> hbr{10.0, 10.0};
   const auto req = AvoidanceRequirement::pc_at_most(1e-5);
   const SeveralConjunctions cw = several_conjunctions(cs, hbr, req, 1);
