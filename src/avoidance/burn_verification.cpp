@@ -156,24 +156,6 @@ VerifiedEncounter BurnVerifier::evaluate(double t, const Vector3d& dv_rtn) const
 RefinedBurn BurnVerifier::refine(double t, const Vector3d& dv_plan, double linear_slope) const {
   RefinedBurn out;
   out.dv_rtn_mps = dv_plan;
-  // The encounter at s dv_plan, kept with its burn; false (the message set) on a failure.
-  const auto at = [&](double s, double& v) {
-    VerifiedEncounter e;
-    try {
-      e = evaluate(t, s * dv_plan);
-    } catch (const std::exception& ex) {
-      out.message = std::string("verification failed: ") + ex.what();
-      return false;
-    }
-    if (!e.found) {
-      out.message = e.message;
-      return false;
-    }
-    out.encounter = e;
-    out.dv_rtn_mps = s * dv_plan;
-    v = e.violation;
-    return true;
-  };
   try {
     out.encounter = evaluate(t, dv_plan);
   } catch (const std::exception& e) {
@@ -190,7 +172,14 @@ RefinedBurn BurnVerifier::refine(double t, const Vector3d& dv_plan, double linea
     if (!out.converged) out.message = "no burn was planned but the verified encounter violates the requirement";
     return out;
   }
-  if (!detail::secant_on_scale(v, linear_slope, options_, out.iterations, at)) return out;
+  try {
+    if (!detail::secant_on_encounter(out, v, linear_slope, dv_plan, options_,
+                                     [&](double s) { return evaluate(t, s * dv_plan); }))
+      return out;
+  } catch (const std::exception& ex) {
+    out.message = std::string("verification failed: ") + ex.what();
+    return out;
+  }
   out.converged = detail::violation_within(v, options_.relative_tolerance);
   if (!out.converged)
     out.message = "refinement did not reach |ratio - 1| <= " + detail::format_value(options_.relative_tolerance) +

@@ -42,14 +42,14 @@ RefinedBurn refine_with_execution_error(const BurnVerifier& verifier, const Avoi
   RefinedBurn out;
   out.dv_rtn_mps = dv_plan;
   // The encounter at s dv_plan with its Pc and violation replaced by the ones with the error.
-  auto at = [&](double s, VerifiedEncounter& e) -> bool {
-    e = verifier.evaluate(t, s * dv_plan);
-    if (!e.found) return false;
-    include_execution_error(e, problem, t, s * dv_plan, error);
-    return true;
+  const auto at = [&](double s) {
+    VerifiedEncounter e = verifier.evaluate(t, s * dv_plan);
+    if (e.found) include_execution_error(e, problem, t, s * dv_plan, error);
+    return e;
   };
   try {
-    if (!at(1.0, out.encounter)) {
+    out.encounter = at(1.0);
+    if (!out.encounter.found) {
       out.message = out.encounter.message;
       return out;
     }
@@ -61,18 +61,7 @@ RefinedBurn refine_with_execution_error(const BurnVerifier& verifier, const Avoi
     }
     // The linear slope of the no-error Pc only approximates this one: secant_on_scale takes a
     // 10 % step first when it is not usable, then secants.
-    const auto step = [&](double s, double& v_s) {
-      VerifiedEncounter e;
-      if (!at(s, e)) {
-        out.message = e.message;
-        return false;
-      }
-      out.encounter = e;
-      out.dv_rtn_mps = s * dv_plan;
-      v_s = e.violation;
-      return true;
-    };
-    if (!detail::secant_on_scale(v, linear_slope, options, out.iterations, step)) return out;
+    if (!detail::secant_on_encounter(out, v, linear_slope, dv_plan, options, at)) return out;
     out.converged = detail::violation_within(v, options.relative_tolerance);
     if (!out.converged)
       out.message = "refinement with the execution error did not reach |ratio - 1| <= " +

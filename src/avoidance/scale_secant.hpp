@@ -38,4 +38,23 @@ bool secant_on_scale(double& v, double slope, const VerificationOptions& options
   return true;
 }
 
+/// secant_on_scale for one encounter: evaluate(s) is the verified encounter at s dv_plan (found
+/// false, with its message, on a failure; it may throw, to the caller); the last found one is
+/// kept in `out` with its burn, a failure's message in out.message.
+template <class Evaluate>
+bool secant_on_encounter(RefinedBurn& out, double& v, double slope, const Vector3d& dv_plan,
+                         const VerificationOptions& options, Evaluate&& evaluate) {
+  return secant_on_scale(v, slope, options, out.iterations, [&](double s, double& v_s) {
+    const VerifiedEncounter e = evaluate(s);
+    if (!e.found) {
+      out.message = e.message;
+      return false;
+    }
+    out.encounter = e;
+    out.dv_rtn_mps = s * dv_plan;
+    v_s = e.violation;
+    return true;
+  });
+}
+
 }  // namespace cavoid::detail
