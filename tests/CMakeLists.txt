@@ -34,6 +34,7 @@ add_executable(cavoid_tests
   avoidance/pc_method_manoeuvre.test.cpp
   avoidance/pc_method_constraints.test.cpp
   avoidance/pc_method_several.test.cpp
+  avoidance/pc_method_several_constraints.test.cpp
   electrostatic/charge_cost.test.cpp
   electrostatic/charge_schedule.test.cpp
   electrostatic/charge_schedule_property.test.cpp
@@ -48,6 +49,7 @@ add_executable(cavoid_tests
   avoidance/pc_manoeuvre.test.cpp
   avoidance/model_return.test.cpp
   avoidance/pc_restitution.test.cpp
+  avoidance/pc_return_after_burn.test.cpp
   avoidance/reliability.test.cpp
   impulsive/propellant.test.cpp
   avoidance/restitution.test.cpp
@@ -356,6 +358,38 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --restitution-after-h 1 --restitution-within-h 6)
   cdm_cli_csv_test(plan_dynamics_kepler_return "dv_return_total_mps,pc_after_verified" dynamics kepler
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics kepler --restitution-after-h 1 --restitution-within-h 6 --best)
+  # A return with the operational constraints (one FILE): after the constrained burn; a row with
+  # no burn (not_needed under --trigger-pc, blackout) has empty return cells and return_status
+  # repeating its status; --optimise-total does not combine (exit 2).
+  cdm_cli_test(plan_restitution_trigger_not_needed 0 ",not_needed,,,,,,,,,,,not_needed,2d\n"
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --trigger-pc 2.3e-3 ${cdm_return})
+  cdm_cli_test(plan_restitution_trigger_not_needed_j2 0 ",not_needed,,,,,,,,,,,not_needed,j2,"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --trigger-pc 2.3e-3 ${cdm_return})
+  # kepler / j2: a not_needed row under the trigger is verified against the trigger (Pc 1.56e-3
+  # between the target 1e-5 and the trigger 2.3e-3 needs no burn): exit 0, not 3.
+  cdm_cli_test(plan_trigger_not_needed_j2 0 ",not_needed,j2,"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --trigger-pc 2.3e-3)
+  cdm_cli_test(plan_trigger_not_needed_execution_error_kepler 0 ",not_needed,kepler,"
+    plan ${cdm_real} --from-h 6 --to-h 6 --max-pc 1e-5 --trigger-pc 2.3e-3 --dynamics kepler --execution-error-pct 5 --pointing-error-deg 1)
+  cdm_cli_test(plan_restitution_blackout_rows 0 ",blackout,,,,,,,,,,,blackout,2d\n"
+    plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --dynamics cw --max-pc 1e-5 --blackout-h 8,4 ${cdm_return})
+  cdm_cli_test(plan_restitution_blackout_rows_j2 0 ",blackout,,,,,,,,,,,blackout,j2,,,,,2d\n"
+    plan ${cdm_real} --from-h 9 --to-h 3 --step-s 3600 --max-pc 1e-5 --trigger-pc 1e-4 --blackout-h 8,4 --thrust-axis intrack ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_axis_cw "${return_columns}" dv_intrack_mps 0
+    plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --dynamics cw --thrust-axis radial ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_axis_j2 "${return_columns},pc_after_verified" dv_radial_mps 0
+    plan ${cdm_real} --from-h 6 --to-h 2 --step-s 7200 --thrust-axis intrack ${cdm_return})
+  cdm_cli_csv_test(plan_restitution_axis_kepler_best "${return_columns},pc_after_verified" dv_crosstrack_mps 0
+    plan ${cdm_real} --from-h 9 --to-h 3 --best --dynamics kepler --thrust-axis intrack --blackout-h 9,7 ${cdm_return})
+  # The unconstrained best time is 9 h (the window's edge): blacked out, --best picks another.
+  cdm_cli_csv_test(plan_restitution_best_blackout "${return_columns}" status ok
+    plan ${cdm_real} --from-h 9 --to-h 3 --best --dynamics cw --max-pc 1e-5 --blackout-h 9,7 ${cdm_return})
+  cdm_cli_test(plan_restitution_optimise_total_axis 2 "--optimise-total (the joint avoidance + return optimum) with --trigger-pc, --blackout-h or --thrust-axis is not implemented"
+    plan ${cdm_real} --from-h 1 --to-h 1 --dynamics cw --thrust-axis radial --optimise-total ${cdm_return} --out plan.csv)
+  cdm_cli_test(plan_restitution_blackout_everything 4 "inside a blackout window"
+    plan ${cdm_real} --from-h 9 --to-h 3 --dynamics cw --blackout-h 2,10 ${cdm_return} --out plan.csv)
+  cdm_cli_test(plan_restitution_execution_error_refused 2 "a return (--restitution-*) does not take --execution-error-pct"
+    plan ${cdm_real} --from-h 1 --to-h 1 --thrust-axis radial --execution-error-pct 5 ${cdm_return} --out plan.csv)
   cdm_cli_test(plan_oem_one_burn 0 ",ok,j2," plan ${cdm_real} --from-h 2 --to-h 2 --oem plan.oem)
   cdm_cli_test(plan_oem_needs_dynamics 2 "--oem needs --dynamics kepler or j2" plan ${cdm_real} --from-h 2 --to-h 2 --dynamics cw --oem plan.oem)
   cdm_cli_test(plan_oem_one_row 2 "--oem writes one burn" plan ${cdm_real} --from-h 3 --to-h 2 --oem plan.oem)
@@ -490,10 +524,31 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --aggregate-pc)
   cdm_cli_test(plan_several_nc2d_window 2 "plans one burn time"
     plan ${cdm_pair} --from-h 7 --to-h 6 --pc-method nc2d --out plan.csv)
-  cdm_cli_test(plan_several_nc2d_axis 2 "--thrust-axis take one FILE"
-    plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --thrust-axis radial --out plan.csv)
-  cdm_cli_test(plan_several_nc2d_execution_error 2 "--pointing-error-deg take one FILE"
-    plan ${cdm_pair} --from-h 6 --to-h 6 --pc-method nc2d --execution-error-pct 5 --out plan.csv)
+  # Issue 22's constraints for several FILEs under Nc2D (pc_method_several_constraints.hpp): the
+  # pair's largest Nc2D before the burn is ~1.6e-3 (pc_method_several_constraints.test.cpp).
+  set(several_nc2d plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d)
+  cdm_cli_test(plan_several_nc2d_trigger_not_needed 0 ",not_needed,false,," ${several_nc2d} --trigger-pc 0.01)
+  cdm_cli_uncertified_test(plan_several_nc2d_trigger_fires ",uncertified,false,,"
+    ${several_nc2d} --trigger-pc 1e-4)
+  cdm_cli_test(plan_several_nc2d_target_above_trigger 2 "is above --trigger-pc"
+    ${several_nc2d} --max-pc 1e-4 --trigger-pc 1e-5 --out plan.csv)
+  cdm_cli_test(plan_several_nc2d_blackout_all 4 "is inside a blackout window"
+    ${several_nc2d} --blackout-h 5,7 --out plan.csv)
+  cdm_cli_uncertified_test(plan_several_nc2d_blackout_elsewhere ",uncertified,false,,"
+    ${several_nc2d} --blackout-h 1,2)
+  cdm_cli_uncertified_test(plan_several_nc2d_axis "burn along the axis sized on the conjunctions' methods"
+    ${several_nc2d} --thrust-axis intrack)
+  cdm_cli_test(plan_several_nc2d_zero_axis 2 "--thrust-axis" ${several_nc2d} --thrust-axis 0,0,0 --out plan.csv)
+  cdm_cli_uncertified_test(plan_several_nc2d_execution_error
+    "pc_after_2,execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_method\n21600,"
+    ${several_nc2d} --execution-error-pct 5)
+  cdm_cli_uncertified_test(plan_several_nc2d_all_constraints
+    "pc_aggregate_after,execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_aggregate_after_without_execution_error,pc_method\n21600,"
+    ${several_nc2d} --aggregate-pc --trigger-pc 1e-4 --blackout-h 1,2 --thrust-axis intrack
+    --execution-error-pct 10 --pointing-error-deg 2)
+  cdm_cli_uncertified_test(plan_several_nc2d_all_constraints_row ",uncertified,false,,"
+    ${several_nc2d} --aggregate-pc --trigger-pc 1e-4 --blackout-h 1,2 --thrust-axis intrack
+    --execution-error-pct 10 --pointing-error-deg 2)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
   # Several FILEs under kepler / j2 (the default): the burn verified per conjunction (docs/dynamics.md).
   cdm_cli_test(plan_several_j2_columns 0 "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations" plan ${cdm_pair} --from-h 6 --to-h 6)
