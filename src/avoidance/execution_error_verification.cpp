@@ -1,13 +1,12 @@
 // Nonlinear verification of a burn with its execution error; see execution_error_verification.hpp.
 #include "cavoid/avoidance/execution_error_verification.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "cavoid/conjunction/encounter_geometry.hpp"
 #include "cavoid/core/errors.hpp"
+#include "scale_secant.hpp"
 
 namespace cavoid {
 
@@ -43,46 +42,27 @@ RefinedBurn refine_with_execution_error(const BurnVerifier& verifier, const Avoi
   RefinedBurn out;
   out.dv_rtn_mps = dv_plan;
   // The encounter at s dv_plan with its Pc and violation replaced by the ones with the error.
-  auto at = [&](double s, VerifiedEncounter& e) -> bool {
-    e = verifier.evaluate(t, s * dv_plan);
-    if (!e.found) return false;
-    include_execution_error(e, problem, t, s * dv_plan, error);
-    return true;
+  const auto at = [&](double s) {
+    VerifiedEncounter e = verifier.evaluate(t, s * dv_plan);
+    if (e.found) include_execution_error(e, problem, t, s * dv_plan, error);
+    return e;
   };
   try {
-    if (!at(1.0, out.encounter)) {
+    out.encounter = at(1.0);
+    if (!out.encounter.found) {
       out.message = out.encounter.message;
       return out;
     }
-    const double tol = std::log1p(options.relative_tolerance);
-    const auto done = [&](double v) { return v <= tol && v >= -tol; };
+    double v = out.encounter.violation;
     if (dv_plan.squaredNorm() == 0.0) {
-      out.converged = out.encounter.violation <= tol;
+      out.converged = v <= std::log1p(options.relative_tolerance);
       if (!out.converged) out.message = "no burn was planned but the verified encounter violates the requirement";
       return out;
     }
-    double s = 1.0, v = out.encounter.violation;
-    double s_prev = std::numeric_limits<double>::quiet_NaN(), v_prev = s_prev;
-    double slope = linear_slope;
-    while (!done(v) && out.iterations < options.max_iterations) {
-      if (std::isfinite(s_prev) && s != s_prev) slope = (v - v_prev) / (s - s_prev);
-      // The linear slope of the no-error Pc only approximates this one: a 10 % step first
-      // when it is not usable, then secants.
-      double next = std::isfinite(slope) && slope < 0.0 ? s - v / slope : (v > 0.0 ? 1.1 * s : 0.9 * s);
-      next = std::clamp(next, s / options.max_step_factor, s * options.max_step_factor);
-      s_prev = s, v_prev = v;
-      s = next;
-      ++out.iterations;
-      VerifiedEncounter e;
-      if (!at(s, e)) {
-        out.message = e.message;
-        return out;
-      }
-      out.encounter = e;
-      out.dv_rtn_mps = s * dv_plan;
-      v = e.violation;
-    }
-    out.converged = done(v);
+    // The linear slope of the no-error Pc only approximates this one: secant_on_scale takes a
+    // 10 % step first when it is not usable, then secants.
+    if (!detail::secant_on_encounter(out, v, linear_slope, dv_plan, options, at)) return out;
+    out.converged = detail::violation_within(v, options.relative_tolerance);
     if (!out.converged)
       out.message = "refinement with the execution error did not reach |ratio - 1| <= " +
                     detail::format_value(options.relative_tolerance) + " in " + std::to_string(out.iterations) +
