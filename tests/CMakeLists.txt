@@ -565,6 +565,8 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_mixed} --from-h 7 --to-h 6 --out plan.csv)
   cdm_cli_test(plan_several_auto_mixed_nlopt 2 "--nlopt needs --pc-method 2d (--pc-method auto with several FILEs"
     plan ${cdm_mixed} --from-h 6 --to-h 6 --nlopt --out plan.csv)
+  cdm_cli_test(plan_several_auto_mixed_execution_error 2 "the FILEs' methods differ"
+    plan ${cdm_mixed} --from-h 6 --to-h 6 --dynamics cw --execution-error-pct 5 --out plan.csv)
   # --pc-method 2d with that pair: the 2-D several-file plan, no pc_method column.
   cdm_cli_test(plan_several_auto_mixed_2d 0 ",ok,true,"
     plan ${cdm_mixed} --from-h 6 --to-h 6 --dynamics cw --pc-method 2d)
@@ -583,6 +585,15 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --hbr-m 1e150)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)
   # Several FILEs under kepler / j2 (the default): the burn verified per conjunction (docs/dynamics.md).
+  # kepler / j2, several FILEs: a not_needed row under the trigger is verified against the
+  # trigger (the pair's largest Pc 2.62e-3, aggregate 4.18e-3, both between the target 1e-4 and
+  # the trigger 5e-3, need no burn): exit 0, not 3.
+  cdm_cli_test(plan_several_trigger_not_needed_j2 0 ",not_needed,true,0,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --trigger-pc 5e-3)
+  cdm_cli_test(plan_several_trigger_not_needed_aggregate_j2 0 ",not_needed,true,0,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --trigger-pc 5e-3 --aggregate-pc)
+  cdm_cli_test(plan_several_trigger_not_needed_execution_error_j2 0 ",not_needed,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --trigger-pc 5e-3 --execution-error-pct 5)
   cdm_cli_test(plan_several_j2_columns 0 "pc_after_2,dynamics,pc_after_verified,miss_after_verified_m,tca_shift_s,verify_iterations" plan ${cdm_pair} --from-h 6 --to-h 6)
   cdm_cli_test(plan_several_j2_default 0 ",j2,9.99" plan ${cdm_pair} --from-h 6 --to-h 6)
   cdm_cli_test(plan_several_kepler 0 ",kepler," plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics kepler)

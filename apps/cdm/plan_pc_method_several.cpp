@@ -104,6 +104,11 @@ int run_plan_several_on_method(const PlanInputs& in, const std::vector<PcMethod>
   constraints.operations = operational_constraints(in.operations, req, in.files.size());
   constraints.axis = thrust_axis(in.operations);
   constraints.error = ExecutionError{in.execution_error_pct / 100.0, in.pointing_error_deg * constants::pi / 180.0};
+  // The method plan adds the burn's error to Nc2D / Nc3D only; auto with a FILE on the 2-D Pc
+  // and others not cannot take it (the 2-D plan with the error is --pc-method 2d's).
+  if (!constraints.error.none() && std::find(methods.begin(), methods.end(), PcMethod::pc2d) != methods.end())
+    throw invalid_argument("--execution-error-pct/--pointing-error-deg with " + what +
+                           ": the FILEs' methods differ; give --pc-method nc2d, nc3d or 2d for every FILE");
   const Dynamics dynamics = plan_dynamics(in, false, "");
   check_from_h_for(dynamics, in);
   std::vector<Conjunction> conjunctions;

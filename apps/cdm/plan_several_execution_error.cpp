@@ -63,7 +63,8 @@ int run_plan_several_execution_error(const SeveralOperationsInputs& in, const Ex
     // kepler, j2: the burn refined with the error in each verified Pc_i.
     std::optional<RefinedSeveralBurn> refined;
     if (verifier && plan_has_burn(b.status))
-      refined = refine_several(*verifier, in.aggregate, in.requirement.max_pc, error, b, exit_status);
+      refined = refine_several(*verifier, in.aggregate, in.requirement.max_pc, error, b, exit_status,
+                               in.constraints.trigger_pc);
     report_unfinished(b, exit_status);
     write_several_cells(csv, layout, in, verified, b, refined);
     write_error_cells(csv, error, b, in.aggregate);

@@ -33,7 +33,8 @@ int run_plan_several_operations(const SeveralOperationsInputs& in) {
     // kepler, j2: dv_* become the refined burn; pc_after* stay the linear model's.
     std::optional<RefinedSeveralBurn> refined;
     if (verifier && plan_has_burn(b.status))
-      refined = refine_several(*verifier, in.aggregate, in.requirement.max_pc, ExecutionError{}, b, exit_status);
+      refined = refine_several(*verifier, in.aggregate, in.requirement.max_pc, ExecutionError{}, b, exit_status,
+                               in.constraints.trigger_pc);
     report_unfinished(b, exit_status);
     write_several_cells(csv, layout, in, verified, b, refined);
     csv.end_row();

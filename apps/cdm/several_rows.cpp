@@ -1,5 +1,6 @@
 #include "cdm/several_rows.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "cdm/common.hpp"
@@ -82,12 +83,29 @@ PlanCsvLayout write_several_header(CsvWriter& csv, const SeveralPlanInputs& in, 
   return layout;
 }
 
+namespace {
+
+/// Under the trigger a not_needed row needs no burn while its verified Pc (the largest, or the
+/// aggregate of every conjunction's) is at or below the trigger.
+bool trigger_holds(const Burn& b, const RefinedSeveralBurn& r, bool aggregate, std::optional<double> trigger_pc) {
+  if (b.status != PlanStatus::not_needed || !trigger_pc || r.encounters.empty()) return false;
+  std::vector<double> pc;
+  for (const VerifiedEncounter& e : r.encounters) {
+    if (!e.found) return false;
+    pc.push_back(e.pc);
+  }
+  return (aggregate ? aggregate_pc(pc) : *std::max_element(pc.begin(), pc.end())) <= *trigger_pc;
+}
+
+}  // namespace
+
 RefinedSeveralBurn refine_several(const SeveralBurnVerifier& verifier, bool aggregate, double max_pc,
-                                  const ExecutionError& error, Burn& b, int& exit_status) {
+                                  const ExecutionError& error, Burn& b, int& exit_status,
+                                  std::optional<double> trigger_pc) {
   RefinedSeveralBurn r =
       aggregate ? verifier.refine_aggregate_with_execution_error(b.t_before_tca_s, b.dv_rtn_mps, max_pc, error)
                 : verifier.refine_with_execution_error(b.t_before_tca_s, b.dv_rtn_mps, error);
-  if (!r.converged) {
+  if (!r.converged && !trigger_holds(b, r, aggregate, trigger_pc)) {
     exit_status = exit_uncertified;
     std::cerr << program << ": t = " << b.t_before_tca_s << " s: verification: " << r.message << "\n";
   }

@@ -40,9 +40,12 @@ PlanCsvLayout write_several_header(CsvWriter& csv, const SeveralPlanInputs& in, 
 
 /// kepler, j2: b refined by the verifier (on the verified aggregate against max_pc when
 /// `aggregate`; with the error in each verified Pc_i): dv_* become the refined burn, pc_after*
-/// stay the linear model's. A refinement that did not converge is said and makes the exit 3.
+/// stay the linear model's. A refinement that did not converge is said and makes the exit 3,
+/// except a not_needed row under `trigger_pc` whose verified Pc (the largest, or the aggregate)
+/// is at or below the trigger: between the target and the trigger no burn is needed.
 RefinedSeveralBurn refine_several(const SeveralBurnVerifier& verifier, bool aggregate, double max_pc,
-                                  const ExecutionError& error, Burn& b, int& exit_status);
+                                  const ExecutionError& error, Burn& b, int& exit_status,
+                                  std::optional<double> trigger_pc = std::nullopt);
 
 /// A failed or uncertified row: said on standard error, and the exit 3.
 void report_unfinished(const Burn& b, int& exit_status);

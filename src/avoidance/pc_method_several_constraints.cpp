@@ -217,9 +217,12 @@ PcMethodSeveralConstrainedBurn plan_pc_method_several_constrained_burn(const Mul
   try {
     out.pc_before = f(Vector3d::Zero());
     before = f.pc;
-    if (!f.ok)
-      r = unburnt(in, before, PlanStatus::failed, "a conjunction's Pc method did not converge before the burn", out);
-    else
+    if (!f.ok) {
+      // A Pc that did not converge is not known: NaN (an empty CSV cell), and the FILEs named.
+      for (std::size_t i = 0; i < before.size(); ++i)
+        if (!f.converged[i]) before[i] = nan;
+      r = unburnt(in, before, PlanStatus::failed, detail::not_converged_before(f.converged, methods), out);
+    } else
       r = decided(in, f, &evaluations, out);
   } catch (const std::exception& e) {
     r = unburnt(in, before, PlanStatus::failed, std::string("planning failed: ") + e.what(), out);
