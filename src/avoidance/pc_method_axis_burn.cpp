@@ -21,39 +21,27 @@ double log_pc_ratio(double pc, bool ok, double max_pc) {
   return std::log(std::max(pc, std::numeric_limits<double>::min()) / max_pc);
 }
 
+std::string axis_side_note(const char* name, const AxisSide& side) {
+  if (side.found) return std::string(name) + " end " + format_shortest(side.root.x) + " m/s";
+  return std::string(name) + " side: " + root_status_name(side.root.status) + " (at s " + format_shortest(side.root.x) +
+         " m/s)";
+}
+
 }  // namespace detail
 
 namespace {
 
-/// One side of the axis: the end found (feasible, g <= 0), or why not.
-struct AxisSide {
-  RootResult root;
-  bool found = false;
-};
-
 /// The end of the violating interval on side `sign` (+1, -1), from the 2-D fixed-axis end
 /// s2d on that side when finite, else initial_scale_mps; at most as many doublings as reach
 /// the escape margin.
-AxisSide axis_side(detail::MethodPc& pc_of, const Vector3d& u, int sign, double s2d, double g0, double max_pc,
-                   double escape, const PcMethodManoeuvreOptions& options) {
+detail::AxisSide axis_side(detail::MethodPc& pc_of, const Vector3d& u, int sign, double s2d, double g0, double max_pc,
+                           double escape, const PcMethodManoeuvreOptions& options) {
   const double s0 = std::isfinite(s2d) && s2d != 0.0 ? std::abs(s2d) : options.initial_scale_mps;
   const auto g = [&](double s) {
     const double pc = pc_of(s * u);  // before reading pc_of.ok
     return detail::log_pc_ratio(pc, pc_of.ok, max_pc);
   };
-  RootTolerance tol;
-  tol.relative_x = options.scale_tolerance;
-  const int doublings = std::max(1, static_cast<int>(std::ceil(std::log2(std::max(escape / s0, 2.0)))) + 1);
-  AxisSide out;
-  out.root = detail::line_boundary(g, g0, sign, s0, tol, std::min(doublings, options.max_growth_steps));
-  out.found = out.root.converged() && out.root.f <= 0.0;
-  return out;
-}
-
-std::string side_note(const char* name, const AxisSide& side) {
-  if (side.found) return std::string(name) + " end " + format_shortest(side.root.x) + " m/s";
-  return std::string(name) + " side: " + root_status_name(side.root.status) + " (at s " + format_shortest(side.root.x) +
-         " m/s)";
+  return detail::axis_side_of(g, g0, sign, s0, escape, options);
 }
 
 }  // namespace
@@ -68,19 +56,9 @@ PcMethodBurn plan_pc_method_axis_burn(const AvoidanceProblem& problem, const Con
   problem.check_burn_time(t_before_tca_s);
   PcMethodBurn out;
   out.method = method;
-  try {
-    if (!detail::method_pc_before(problem, conjunction, method, t_before_tca_s, options, out))
-      return detail::failed_pc_method_burn(out, t_before_tca_s,
-                                           std::string(pc_method_name(method)) + " did not converge before the burn");
-    if (out.pc_before <= problem.requirement().max_pc)
-      return detail::unburnt_pc_method_burn(
-          problem, out, t_before_tca_s,
-          std::string(pc_method_name(method)) + " Pc " + format_shortest(out.pc_before) + " is within max_pc already");
-    return detail::axis_pc_method_burn(problem, conjunction, t_before_tca_s, u, options, out);
-  } catch (const std::exception& e) {
-    return detail::failed_pc_method_burn(out, t_before_tca_s,
-                                         std::string(pc_method_name(method)) + " planning failed: " + e.what());
-  }
+  return detail::planned_on_method(problem, conjunction, method, t_before_tca_s, options, out, [&](PcMethodBurn& o) {
+    return detail::axis_pc_method_burn(problem, conjunction, t_before_tca_s, u, options, o);
+  });
 }
 
 namespace detail {
@@ -95,16 +73,16 @@ PcMethodBurn axis_pc_method_burn(const AvoidanceProblem& problem, const Conjunct
   MethodPc pc_of(problem, conjunction, method, t_before_tca_s, options, &out.evaluations);
   const double g0 = log_pc_ratio(out.pc_before, true, max_pc);
   const double escape = problem.escape_margin_mps();
-  const AxisSide plus = axis_side(pc_of, u, +1, has_2d ? b2.s_plus_mps : nan, g0, max_pc, escape, options);
-  const AxisSide minus = axis_side(pc_of, u, -1, has_2d ? b2.s_minus_mps : nan, g0, max_pc, escape, options);
-  const std::string notes = side_note("+", plus) + ", " + side_note("-", minus);
+  const detail::AxisSide plus = axis_side(pc_of, u, +1, has_2d ? b2.s_plus_mps : nan, g0, max_pc, escape, options);
+  const detail::AxisSide minus = axis_side(pc_of, u, -1, has_2d ? b2.s_minus_mps : nan, g0, max_pc, escape, options);
+  const std::string notes = detail::axis_side_note("+", plus) + ", " + detail::axis_side_note("-", minus);
   if (!plus.found && !minus.found)
     return failed_pc_method_burn(out, t_before_tca_s,
                                  "no burn along the axis below the escape margin " + format_shortest(escape) +
                                      " m/s brings " + pc_method_name(method) + " to max_pc " + format_shortest(max_pc) +
                                      " (" + notes + ")");
   const bool take_plus = plus.found && (!minus.found || plus.root.x <= -minus.root.x);
-  const AxisSide& side = take_plus ? plus : minus;
+  const detail::AxisSide& side = take_plus ? plus : minus;
   const double s = side.root.x;
   out.pc_after = pc_of(s * u);
   const bool ok = pc_of.ok;

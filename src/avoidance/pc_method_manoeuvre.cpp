@@ -174,19 +174,9 @@ PcMethodBurn plan_pc_method_burn(const AvoidanceProblem& problem, const Conjunct
     return out;
   }
   problem.check_burn_time(t_before_tca_s);  // bad input throws (not a failed plan)
-  try {
-    if (!detail::method_pc_before(problem, conjunction, method, t_before_tca_s, options, out))
-      return detail::failed_pc_method_burn(out, t_before_tca_s,
-                                           std::string(pc_method_name(method)) + " did not converge before the burn");
-    if (out.pc_before <= problem.requirement().max_pc)
-      return detail::unburnt_pc_method_burn(
-          problem, out, t_before_tca_s,
-          std::string(pc_method_name(method)) + " Pc " + format_shortest(out.pc_before) + " is within max_pc already");
-    return detail::free_direction_pc_method_burn(problem, conjunction, t_before_tca_s, options, out);
-  } catch (const std::exception& e) {
-    return detail::failed_pc_method_burn(out, t_before_tca_s,
-                                         std::string(pc_method_name(method)) + " planning failed: " + e.what());
-  }
+  return detail::planned_on_method(problem, conjunction, method, t_before_tca_s, options, out, [&](PcMethodBurn& o) {
+    return detail::free_direction_pc_method_burn(problem, conjunction, t_before_tca_s, options, o);
+  });
 }
 
 }  // namespace cavoid

@@ -58,32 +58,13 @@ PlanBurn unburnt(const Inputs& in, const std::vector<double>& pc_before, PlanSta
   return out;
 }
 
-/// One side of the axis: the end of the violating interval found (feasible, g <= 0), or why not.
-struct AxisSide {
-  RootResult root;
-  bool found = false;
-};
-
-AxisSide axis_side(const Inputs& in, detail::SeveralMethodPc& f, const Vector3d& u, int sign, double g0,
-                   double escape) {
-  const double s0 = in.options.initial_scale_mps;
+detail::AxisSide axis_side(const Inputs& in, detail::SeveralMethodPc& f, const Vector3d& u, int sign, double g0,
+                           double escape) {
   const auto g = [&](double s) {
     const double pc = f(s * u);  // before reading f.ok
     return detail::log_pc_ratio(pc, f.ok, in.max_pc);
   };
-  RootTolerance tol;
-  tol.relative_x = in.options.scale_tolerance;
-  const int doublings = std::max(1, static_cast<int>(std::ceil(std::log2(std::max(escape / s0, 2.0)))) + 1);
-  AxisSide out;
-  out.root = detail::line_boundary(g, g0, sign, s0, tol, std::min(doublings, in.options.max_growth_steps));
-  out.found = out.root.converged() && out.root.f <= 0.0;
-  return out;
-}
-
-std::string side_note(const char* name, const AxisSide& side) {
-  if (side.found) return std::string(name) + " end " + format_shortest(side.root.x) + " m/s";
-  return std::string(name) + " side: " + root_status_name(side.root.status) + " (at s " + format_shortest(side.root.x) +
-         " m/s)";
+  return detail::axis_side_of(g, g0, sign, in.options.initial_scale_mps, escape, in.options);
 }
 
 /// The fixed-axis burn (the file comment) for F(0) > max_pc, f.pc the Pc_i before the burn.
@@ -91,15 +72,15 @@ PlanBurn axis_burn(const Inputs& in, detail::SeveralMethodPc& f, const Vector3d&
   const std::vector<double> before = f.pc;
   const double escape = detail::largest_escape_margin(in.planner);
   const double g0 = detail::log_pc_ratio(out.pc_before, true, in.max_pc);
-  const AxisSide plus = axis_side(in, f, u, +1, g0, escape), minus = axis_side(in, f, u, -1, g0, escape);
-  const std::string notes = side_note("+", plus) + ", " + side_note("-", minus);
+  const detail::AxisSide plus = axis_side(in, f, u, +1, g0, escape), minus = axis_side(in, f, u, -1, g0, escape);
+  const std::string notes = detail::axis_side_note("+", plus) + ", " + detail::axis_side_note("-", minus);
   if (!plus.found && !minus.found)
     return unburnt(in, before, PlanStatus::failed,
                    "no burn along the axis below the escape margin " + format_shortest(escape) + " m/s meets max_pc " +
                        format_shortest(in.max_pc) + " (" + notes + ")",
                    out);
   const bool take_plus = plus.found && (!minus.found || plus.root.x <= -minus.root.x);
-  const AxisSide& side = take_plus ? plus : minus;
+  const detail::AxisSide& side = take_plus ? plus : minus;
   const Vector3d dv = side.root.x * u;
   out.pc_after = f(dv);  // re-evaluated
   const bool ok = f.ok;

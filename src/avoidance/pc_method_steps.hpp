@@ -3,10 +3,15 @@
 // direction; pc_method_constraints.cpp, a fixed axis, an execution error, the trigger and the
 // blackouts): the counted Pc of the method, and the plans that are no burn or a failure.
 // Private to src/avoidance.
+#include <algorithm>
+#include <cmath>
+#include <exception>
 #include <string>
 
 #include "cavoid/avoidance/execution_error.hpp"
+#include "cavoid/avoidance/fixed_axis_burn.hpp"
 #include "cavoid/avoidance/pc_method_manoeuvre.hpp"
+#include "cavoid/core/format.hpp"
 
 namespace cavoid::detail {
 
@@ -84,5 +89,51 @@ PcMethodBurn axis_pc_method_burn(const AvoidanceProblem& problem, const Conjunct
 PcMethodBurn error_pc_method_burn(const AvoidanceProblem& problem, const Conjunction& conjunction,
                                   double t_before_tca_s, const ExecutionError& error, const PcMethodBurn& without,
                                   bool both_signs, const PcMethodManoeuvreOptions& options);
+
+/// One side of a fixed axis: the end of the violating interval found (feasible, g <= 0), or
+/// why not.
+struct AxisSide {
+  RootResult root;
+  bool found = false;
+};
+
+/// The end of the violating interval on side `sign` (+1, -1) of g(s) = ln(F(s u) / max_pc)
+/// (g0 = g(0) > 0) by line_boundary from |s| = s0, with at most as many doublings as reach
+/// `escape` [m/s] (and options.max_growth_steps), to options.scale_tolerance (relative).
+template <class G>
+AxisSide axis_side_of(G&& g, double g0, int sign, double s0, double escape, const PcMethodManoeuvreOptions& options) {
+  RootTolerance tol;
+  tol.relative_x = options.scale_tolerance;
+  const int doublings = std::max(1, static_cast<int>(std::ceil(std::log2(std::max(escape / s0, 2.0)))) + 1);
+  AxisSide out;
+  out.root = line_boundary(g, g0, sign, s0, tol, std::min(doublings, options.max_growth_steps));
+  out.found = out.root.converged() && out.root.f <= 0.0;
+  return out;
+}
+
+/// "+ end 0.0085 m/s" or "- side: <root status> (at s ... m/s)", for a burn's message.
+std::string axis_side_note(const char* name, const AxisSide& side);
+
+/// The frame of a one-conjunction method plan: the method's Pc before the burn (failed when it
+/// did not converge), not_needed within max_pc, else `burn(out)`; an exception from the
+/// method is a failed plan that names it (bad input is checked before, by the caller).
+template <class BurnStep>
+PcMethodBurn planned_on_method(const AvoidanceProblem& problem, const Conjunction& conjunction, PcMethod method,
+                               double t_before_tca_s, const PcMethodManoeuvreOptions& options, PcMethodBurn out,
+                               BurnStep&& burn) {
+  try {
+    if (!method_pc_before(problem, conjunction, method, t_before_tca_s, options, out))
+      return failed_pc_method_burn(out, t_before_tca_s,
+                                   std::string(pc_method_name(method)) + " did not converge before the burn");
+    if (out.pc_before <= problem.requirement().max_pc)
+      return unburnt_pc_method_burn(
+          problem, out, t_before_tca_s,
+          std::string(pc_method_name(method)) + " Pc " + format_shortest(out.pc_before) + " is within max_pc already");
+    return burn(out);
+  } catch (const std::exception& e) {
+    return failed_pc_method_burn(out, t_before_tca_s,
+                                 std::string(pc_method_name(method)) + " planning failed: " + e.what());
+  }
+}
 
 }  // namespace cavoid::detail
