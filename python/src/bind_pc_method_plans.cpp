@@ -14,6 +14,7 @@
 #include "bindings.hpp"
 #include "cavoid/avoidance/pc_method_constraints.hpp"
 #include "cavoid/avoidance/pc_method_several.hpp"
+#include "cavoid/avoidance/pc_method_several_constraints.hpp"
 #include "cavoid/avoidance/several_execution_error.hpp"
 
 namespace cavoid::python {
@@ -124,6 +125,42 @@ void bind_several(py::module_& m) {
       "first crossing of max_i Pc_i <= max_pc (aggregate: 1 - prod(1 - Pc_i) <= max_pc), Pc_i conjunction i's "
       "method ('2d', 'nc2d', 'nc3d'). conjunctions[i] is the one planner's problem i was built from. Status "
       "uncertified, not_needed or failed (never raises for a numerical failure).");
+
+  py::class_<PcMethodSeveralConstraints>(
+      m, "PcMethodSeveralConstraints",
+      "The constraints of one several-conjunction Nc2D / Nc3D plan: operations (trigger_pc, compared with the "
+      "largest or aggregate method Pc before the burn; blackout windows in seconds before the earliest TCA), axis "
+      "(a fixed thrust axis in RTN at the burn; None: the 2-D plan's direction) and error (the burn's 1-sigma "
+      "execution error, mapped to each conjunction's TCA by its own map).")
+      .def(py::init([](const OperationalConstraints& operations, const std::optional<Vector3d>& axis,
+                       const ExecutionError& error) {
+             return PcMethodSeveralConstraints{operations, axis, error};
+           }),
+           py::arg("operations") = OperationalConstraints{}, py::arg("axis") = py::none(),
+           py::arg("error") = ExecutionError{})
+      .def_readwrite("operations", &PcMethodSeveralConstraints::operations)
+      .def_readwrite("axis", &PcMethodSeveralConstraints::axis, "(3,) RTN unit vector or None")
+      .def_readwrite("error", &PcMethodSeveralConstraints::error);
+  py::class_<PcMethodSeveralConstrainedBurn, PcMethodSeveralBurn>(
+      m, "PcMethodSeveralConstrainedBurn",
+      "PcMethodSeveralBurn with pc_after_without_error: with an execution error and a burn, each Pc_i of the same "
+      "burn without the error (burn.conjunctions[i].pc_after and pc_after include it); empty otherwise.")
+      .def_readonly("pc_after_without_error", &PcMethodSeveralConstrainedBurn::pc_after_without_error);
+  m.def(
+      "plan_pc_method_several_constrained_burn",
+      [](const MultiConjunctionPlanner& planner, const std::vector<Conjunction>& conjunctions,
+         const std::vector<std::string>& methods, double t, bool aggregate,
+         const PcMethodSeveralConstraints& constraints) {
+        const std::vector<PcMethod> parsed = methods_from_names(methods);
+        py::gil_scoped_release release;
+        return plan_pc_method_several_constrained_burn(planner, conjunctions, parsed, t, aggregate, constraints);
+      },
+      py::arg("planner"), py::arg("conjunctions"), py::arg("methods"), py::arg("t_before_first_tca_s"),
+      py::arg("aggregate") = false, py::arg("constraints") = PcMethodSeveralConstraints{},
+      "plan_pc_method_several_burn under `constraints`: status blackout (not evaluated), not_needed (the largest or "
+      "aggregate method Pc before at or below the trigger), uncertified (a burn; with an axis the nearer end of "
+      "the violating interval along +-axis; with an execution error each Pc_i includes it) or failed. "
+      "InvalidArgument for an execution error with a '2d' method, a zero axis or a target above the trigger.");
 }
 
 void bind_several_error(py::module_& m) {

@@ -155,6 +155,12 @@ void bind_pc_plans(py::module_& m) {
   m.def("plan_pc_avoidance_then_return", &plan_pc_avoidance_then_return, py::arg("planner"), py::arg("t_before_tca_s"),
         py::arg("window"), py::arg("options") = ReturnSearchOptions{},
         "The planner's minimum-|dv| burn t_before_tca_s [s] before TCA followed by its optimal return in `window`.");
+  m.def("plan_pc_return_after_burn", &plan_pc_return_after_burn, py::arg("problem"), py::arg("burn"), py::arg("window"),
+        py::arg("options") = ReturnSearchOptions{},
+        "The optimal CW return in `window` after a given avoidance burn of the problem (e.g. a fixed-axis one, "
+        "FixedAxisPlanner / constrained_plan_at): its state at TCA about the problem's reference orbit, then "
+        "optimise_return; the return burns are free in direction. A not_needed burn is no impulse (a zero "
+        "return); a failed or blackout burn gives a failed plan.");
   m.def("plan_pc_minimum_total", &plan_pc_minimum_total, py::arg("planner"), py::arg("t_before_tca_s"),
         py::arg("window"), py::arg("options") = PcRestitutionOptions{},
         "The burn meeting the planner's requirement that minimises avoidance + return in total (global to the "

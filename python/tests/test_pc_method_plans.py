@@ -245,3 +245,82 @@ def test_several_verifier_with_error_and_aggregate():
     both = verifier.refine_aggregate_with_execution_error(t, plan.dv_rtn_mps, max_pc, error)
     assert both.converged, both.message
     assert abs((1 - np.prod([1 - e.pc for e in both.encounters])) / max_pc - 1) <= REFINED_REL
+
+
+def test_several_constrained_axis_burn_against_a_scan():
+    """plan_pc_method_several_constrained_burn with an in-track axis and --aggregate-pc: the burn
+    is along the axis, the aggregate of the Nc2D_i recomputed here meets the target, and no
+    smaller |s| on either side does (a scan of the recomputed aggregate)."""
+    max_pc = 1e-4
+    t = 6 * 3600.0
+    conjs, hbrs, s = several(max_pc)
+    planner = cavoid.MultiConjunctionPlanner(s.problems, s.tca_offsets_s)
+    axis = np.asarray(cavoid.parse_thrust_axis("intrack"))
+    c = cavoid.PcMethodSeveralConstraints(axis=axis)
+    b = cavoid.plan_pc_method_several_constrained_burn(planner, conjs, ["nc2d", "nc2d"], t, True, c)
+    assert str(b.burn.status) == "uncertified", b.burn.message
+    assert list(b.pc_after_without_error) == []
+    dv = np.asarray(b.burn.dv_rtn_mps)
+    sign_s = float(dv @ axis)
+    assert np.linalg.norm(dv - sign_s * axis) <= 1e-12 * abs(sign_s)
+
+    def aggregate(dv_try):
+        pcs = [
+            nc2d_after(path, p, hbr, t + offset, dv_try)
+            for path, p, hbr, offset in zip((FIRST, SECOND), s.problems, hbrs, s.tca_offsets_s)
+        ]
+        return 1 - np.prod(1 - np.asarray(pcs))
+
+    assert aggregate(dv) == pytest.approx(b.pc_after, rel=SAME_STATES_REL)
+    assert max_pc * (1 - ON_TARGET_REL) <= b.pc_after <= max_pc
+    for side in (+1.0, -1.0):
+        for f in list(np.linspace(0.0, 1.0, SCAN_POINTS, endpoint=False)[1:]) + [1 - 2 * SCALE_TOLERANCE]:
+            assert aggregate(side * f * abs(sign_s) * axis) > max_pc, (side, f)
+    # A trigger above the aggregate before the burn: nothing to do; a blackout: not evaluated.
+    c.operations.trigger_pc = min(0.5, 2 * b.pc_before)
+    assert str(cavoid.plan_pc_method_several_constrained_burn(planner, conjs, ["nc2d"] * 2, t, True, c).burn.status) == (
+        "not_needed"
+    )
+    c = cavoid.PcMethodSeveralConstraints()
+    c.operations.blackouts = [cavoid.BlackoutWindow.hours(5.0, 7.0)]
+    assert str(cavoid.plan_pc_method_several_constrained_burn(planner, conjs, ["nc2d"] * 2, t, False, c).burn.status) == (
+        "blackout"
+    )
+    with pytest.raises(cavoid.InvalidArgument):
+        error = cavoid.PcMethodSeveralConstraints(error=cavoid.ExecutionError(0.05, 0.0))
+        cavoid.plan_pc_method_several_constrained_burn(planner, conjs, ["2d", "nc2d"], t, False, error)
+
+
+def test_return_after_a_fixed_axis_burn_reaches_the_reference():
+    """plan_pc_return_after_burn after a radial fixed-axis burn (38771, 2-D Pc 1.56e-3 to 1e-4,
+    6 h before TCA): replayed with the NumPy CW
+    closed forms from the burn to the end of the return, the state relative to the reference is
+    zero to 1e-9 of the drift scale."""
+    from conftest import np_phi_rr, np_phi_rv, np_phi_vr, np_phi_vv
+
+    conj, hbr, p = load(FIRST, 1e-4)
+    t = 6 * 3600.0
+    burn = cavoid.FixedAxisPlanner(p, np.asarray(cavoid.parse_thrust_axis("radial"))).plan_at(t)
+    assert str(burn.status) == "ok", burn.message
+    window = cavoid.ReturnWindow.after_within(1800.0, 12 * 3600.0)
+    plan = cavoid.plan_pc_return_after_burn(p, burn, window)
+    assert str(plan.status) == "ok", plan.message
+    assert np.array_equal(plan.burn.dv_rtn_mps, burn.dv_rtn_mps)
+    n = p.reference_orbit().mean_motion_radps()
+
+    def cw(x, dt):
+        r, v = x[:3], x[3:]
+        return np.concatenate(
+            [np_phi_rr(n, dt) @ r + np_phi_rv(n, dt) @ v, np_phi_vr(n, dt) @ r + np_phi_vv(n, dt) @ v]
+        )
+
+    ret = plan.return_optimum.manoeuvre
+    x = cw(np.concatenate([np.zeros(3), np.asarray(burn.dv_rtn_mps)]), t)  # at TCA
+    x = cw(x, ret.t_1_after_tca_s)
+    x[3:] += ret.dv_1_mps
+    x = cw(x, ret.t_2_after_tca_s - ret.t_1_after_tca_s)
+    x[3:] += ret.dv_2_mps
+    assert np.linalg.norm(x[:3]) + np.linalg.norm(x[3:]) / n <= 1e-9 * ret.drift_scale_m
+    assert plan.dv_total_mps == pytest.approx(
+        burn.dv_norm_mps + np.linalg.norm(ret.dv_1_mps) + np.linalg.norm(ret.dv_2_mps), rel=1e-12
+    )
