@@ -580,6 +580,15 @@ if(CAVOID_BUILD_APPS)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_csv.cmake)
   cdm_cli_uncertified_test(plan_several_nc2d_failed_miss ",,138.36364240104558,,failed,false,,,,,nc2d\n"
     plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --aggregate-pc --hbr-m 1e150)
+  # A not_needed row with an execution error: the Pc without the error is the Pc before (no
+  # burn), never nan.
+  cdm_cli_test(plan_nc2d_not_needed_execution_error 0 ",not_needed,5,0,0.0015591919833343737,nc2d"
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --pc-method nc2d --trigger-pc 1e-2 --execution-error-pct 5)
+  cdm_cli_test(plan_several_nc2d_not_needed_execution_error 0 ",not_needed,"
+    plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --max-pc 1e-5 --pc-method nc2d --trigger-pc 1e-2 --execution-error-pct 5)
+  # An axis whose components overflow the plain norm (1e308): the direction (1, 1, 0).
+  cdm_cli_test(plan_axis_huge_components 0 ",ok,"
+    plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --thrust-axis 1e308,1e308,0)
   # The one-FILE method plan's failed row: pc_before empty (Nc2D not converged), not 0.
   cdm_cli_uncertified_test(plan_nc2d_failed_row ",,,,,,,147.81481867950538,,failed,nc2d\n"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --hbr-m 1e150)

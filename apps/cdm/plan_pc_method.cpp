@@ -118,9 +118,10 @@ int run_plan_on_method(const PlanInputs& in, PcMethod method, const Conjunction&
   const PcMethodBurn b = plan_pc_method_constrained_burn(problem, c, method, w.t_max_before_tca_s, constraints);
   write_method_row(in, problem, b, error, propellant);
   std::ostringstream note;
-  note << "the burn is sized on " << pc_method_name(method)
-       << " under the linear model, not verified by propagation; 2-D Pc after it " << b.burn.pc_after << " ("
-       << b.evaluations << " evaluations)";
+  note << "the burn is sized on " << pc_method_name(method) << " under the linear model, not verified by propagation";
+  if (b.burn.status == PlanStatus::ok || b.burn.status == PlanStatus::uncertified)
+    note << "; 2-D Pc after it " << b.burn.pc_after;  // none for no burn
+  note << " (" << b.evaluations << " evaluations)";
   return finish_method_plan(note.str(), b.burn);
 }
 

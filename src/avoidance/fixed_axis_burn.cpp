@@ -13,10 +13,14 @@
 namespace cavoid {
 
 Vector3d normalised_thrust_axis(const Vector3d& axis) {
-  if (!axis.allFinite() || !(axis.norm() > 0.0))
+  // norm() over- or underflows for components beyond ~1e154 or below ~1e-154: stableNorm()
+  // (scaled) there, norm() elsewhere (so that ordinary axes keep their bits).
+  const double n = axis.norm();
+  const double length = std::isfinite(n) && n > 0.0 ? n : axis.stableNorm();
+  if (!axis.allFinite() || !(length > 0.0) || !std::isfinite(length))
     throw invalid_argument("thrust axis (" + format_shortest(axis(0)) + ", " + format_shortest(axis(1)) + ", " +
                            format_shortest(axis(2)) + ") is invalid: must be finite and not zero");
-  return axis / axis.norm();
+  return axis / length;
 }
 
 Vector3d parse_thrust_axis(const std::string& text) {
@@ -44,9 +48,9 @@ Vector3d parse_thrust_axis(const std::string& text) {
     v(i) = x;
     pos = end + 1;
   }
-  if (!v.allFinite() || !(v.norm() > 0.0))
+  if (!v.allFinite() || v.isZero(0.0))
     throw invalid_argument("thrust axis '" + text + "' is invalid: the vector must be finite and not zero");
-  return v / v.norm();
+  return normalised_thrust_axis(v);
 }
 
 AvoidanceBurn unburnt_avoidance_burn(const AvoidanceProblem& problem, double t) {

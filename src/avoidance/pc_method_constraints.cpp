@@ -66,13 +66,17 @@ PcMethodBurn plan_pc_method_constrained_burn(const AvoidanceProblem& problem, co
     if (!detail::method_pc_before(problem, conjunction, method, t_before_tca_s, options, out))
       return detail::failed_pc_method_burn(out, t_before_tca_s, name + " did not converge before the burn");
     const double max_pc = problem.requirement().max_pc;
-    if (!constraints.operations.triggered(out.pc_before, out.pc_before > max_pc))
-      return detail::unburnt_pc_method_burn(
+    if (!constraints.operations.triggered(out.pc_before, out.pc_before > max_pc)) {
+      PcMethodBurn none = detail::unburnt_pc_method_burn(
           problem, out, t_before_tca_s,
           name + " Pc " + format_shortest(out.pc_before) + " is at or below the " +
               (constraints.operations.trigger_pc ? "trigger " + format_shortest(*constraints.operations.trigger_pc)
                                                  : "target max_pc " + format_shortest(max_pc)) +
               ": no burn");
+      // No burn, so no execution error: the Pc without it is the Pc before.
+      if (!constraints.error.none()) none.pc_after_without_error = none.pc_before;
+      return none;
+    }
     return triggered_burn(problem, conjunction, t_before_tca_s, constraints, options, out);
   } catch (const std::exception& e) {
     return detail::failed_pc_method_burn(out, t_before_tca_s, name + " planning failed: " + e.what());

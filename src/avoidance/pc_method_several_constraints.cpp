@@ -55,6 +55,9 @@ PlanBurn unburnt(const Inputs& in, const std::vector<double>& pc_before, PlanSta
   out.burn.message = message;
   out.pc_after = out.pc_before;
   out.pc_after_without_error.clear();
+  // not_needed: no burn, so no execution error; the Pc_i without it are the Pc_i before (as the
+  // 2-D several-conjunction plan writes them).
+  if (status == PlanStatus::not_needed && !in.c.error.none()) out.pc_after_without_error = pc_before;
   return out;
 }
 
