@@ -44,6 +44,7 @@ add_library(cavoid
   src/avoidance/manoeuvred_ephemeris.cpp
   src/avoidance/multi_conjunction_avoidance.cpp
   src/avoidance/multi_pc_manoeuvre.cpp
+  src/avoidance/nlopt_cross_check.cpp
   src/avoidance/nlopt_planner.cpp
   src/avoidance/pc_manoeuvre.cpp
   src/avoidance/pc_method_manoeuvre.cpp

@@ -50,6 +50,7 @@ add_executable(cavoid_tests
   avoidance/model_return.test.cpp
   avoidance/pc_restitution.test.cpp
   avoidance/pc_return_after_burn.test.cpp
+  avoidance/planner_concept.test.cpp
   avoidance/reliability.test.cpp
   impulsive/propellant.test.cpp
   avoidance/restitution.test.cpp

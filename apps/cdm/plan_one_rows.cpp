@@ -79,7 +79,7 @@ void OnePlanRows::write(AvoidanceBurn b, std::optional<double> prop, const PcRes
   if (c_.with_nlopt && b.status == PlanStatus::blackout)
     csv_.empty().field(std::string("blackout"));
   else if (c_.with_nlopt)
-    write_plan_csv_nlopt_cells(csv_, b, solve_avoidance_nlopt(c_.problem, BurnWindow::at(b.t_before_tca_s)));
+    write_plan_csv_nlopt_cells(csv_, b, nlopt_cross_check(b, c_.problem.model(), PcCriterion(c_.problem)).nlopt);
   if (layout_.restitution) write_return(b, plan);
   if (c_.verifier) write_plan_csv_verification_cells(csv_, dynamics_name(c_.dynamics), refined ? &*refined : nullptr);
   if (exec_burn) write_execution_error_csv_cells(csv_, c_.exec_error, *exec_burn);

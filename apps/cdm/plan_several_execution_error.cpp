@@ -59,23 +59,13 @@ int run_plan_several_execution_error(const SeveralOperationsInputs& in, const Ex
   if (in.aggregate) csv.field(std::string("pc_aggregate_after_without_execution_error"));
   csv.end_row();
   int exit_status = exit_ok;
-  const auto write = [&](SeveralExecutionErrorBurn b) {
-    // kepler, j2: the burn refined with the error in each verified Pc_i.
-    std::optional<RefinedSeveralBurn> refined;
-    if (verifier && plan_has_burn(b.status))
-      refined = refine_several(*verifier, in.aggregate, in.requirement.max_pc, error, b, exit_status,
-                               in.constraints.trigger_pc);
-    report_unfinished(b, exit_status);
-    write_several_cells(csv, layout, in, verified, b, refined);
-    write_error_cells(csv, error, b, in.aggregate);
-    csv.end_row();
-  };
-  if (in.best) {
-    write(best_constrained_feasible_burn_in(cp, in.constraints, in.window, in.step_s, planner.shortest_period_s()));
-  } else {
-    sweep_plans(cp, in.window, in.step_s, std::nullopt, "the earliest TCA",
-                [&](const PlanSweepRow<SeveralExecutionErrorBurn>& r) { write(r.burn); });
-  }
+  // kepler, j2: the burn refined with the error in each verified Pc_i.
+  write_several_rows<SeveralExecutionErrorBurn>(
+      csv, layout, in, verifier.get(), error, cp,
+      [&] {
+        return best_constrained_feasible_burn_in(cp, in.constraints, in.window, in.step_s, planner.shortest_period_s());
+      },
+      [&](const SeveralExecutionErrorBurn& b) { write_error_cells(csv, error, b, in.aggregate); }, exit_status);
   file.commit();
   return exit_status;
 }

@@ -29,22 +29,11 @@ int run_plan_several_operations(const SeveralOperationsInputs& in) {
   const PlanCsvLayout layout = write_several_header(csv, in, in.aggregate, verified);
   csv.end_row();
   int exit_status = exit_ok;
-  auto write = [&](AggregateAvoidanceBurn b) {
-    // kepler, j2: dv_* become the refined burn; pc_after* stay the linear model's.
-    std::optional<RefinedSeveralBurn> refined;
-    if (verifier && plan_has_burn(b.status))
-      refined = refine_several(*verifier, in.aggregate, in.requirement.max_pc, ExecutionError{}, b, exit_status,
-                               in.constraints.trigger_pc);
-    report_unfinished(b, exit_status);
-    write_several_cells(csv, layout, in, verified, b, refined);
-    csv.end_row();
-  };
-  if (in.best) {
-    write(best_constrained_burn_in(cp, in.constraints, in.window, in.step_s, planner.shortest_period_s()));
-  } else {
-    sweep_plans(cp, in.window, in.step_s, std::nullopt, "the earliest TCA",
-                [&](const PlanSweepRow<AggregateAvoidanceBurn>& r) { write(r.burn); });
-  }
+  // kepler, j2: dv_* become the refined burn; pc_after* stay the linear model's.
+  write_several_rows<AggregateAvoidanceBurn>(
+      csv, layout, in, verifier.get(), ExecutionError{}, cp,
+      [&] { return best_constrained_burn_in(cp, in.constraints, in.window, in.step_s, planner.shortest_period_s()); },
+      [](const AggregateAvoidanceBurn&) {}, exit_status);
   file.commit();
   return exit_status;
 }

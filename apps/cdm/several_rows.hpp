@@ -56,4 +56,30 @@ void report_unfinished(const Burn& b, int& exit_status);
 void write_several_cells(CsvWriter& csv, const PlanCsvLayout& layout, const SeveralOperationsInputs& in, bool verified,
                          const AggregateAvoidanceBurn& b, const std::optional<RefinedSeveralBurn>& refined);
 
+/// The rows of a constrained several-FILE plan `cp` (constrained(), plan_operations.hpp): with
+/// --best the burn `best()` returns, else one per grid time. Each is refined with `error` when
+/// verified (refine_several), reported (report_unfinished) and written: the plan's cells
+/// (write_several_cells), then `extra_cells(b)`, then the end of the row.
+template <class B, class Constrained, class Best, class ExtraCells>
+void write_several_rows(CsvWriter& csv, const PlanCsvLayout& layout, const SeveralOperationsInputs& in,
+                        const SeveralBurnVerifier* verifier, const ExecutionError& error, const Constrained& cp,
+                        const Best& best, const ExtraCells& extra_cells, int& exit_status) {
+  const auto write = [&](B b) {
+    std::optional<RefinedSeveralBurn> refined;
+    if (verifier && plan_has_burn(b.status))
+      refined = refine_several(*verifier, in.aggregate, in.requirement.max_pc, error, b, exit_status,
+                               in.constraints.trigger_pc);
+    report_unfinished(b, exit_status);
+    write_several_cells(csv, layout, in, verifier != nullptr, b, refined);
+    extra_cells(b);
+    csv.end_row();
+  };
+  if (in.best) {
+    write(best());
+  } else {
+    sweep_plans(cp, in.window, in.step_s, std::nullopt, "the earliest TCA",
+                [&](const PlanSweepRow<B>& r) { write(r.burn); });
+  }
+}
+
 }  // namespace cavoid::cli::cdm

@@ -22,6 +22,7 @@
 #include "cavoid/avoidance/model_return.hpp"
 #include "cavoid/avoidance/multi_conjunction_avoidance.hpp"
 #include "cavoid/avoidance/multi_pc_manoeuvre.hpp"
+#include "cavoid/avoidance/nlopt_cross_check.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/avoidance/operational_constraints.hpp"
 #include "cavoid/avoidance/pc_criterion.hpp"

@@ -20,7 +20,7 @@ class IntegrationError(ConvergenceError):
     """The ODE integrator (CVODE) failed."""
 class IoError(Error, OSError):
     """Reading or writing a file failed."""
-__all__: list[str] = ['AggregateAvoidanceBurn', 'AggregatePcOptions', 'AggregatePcPlanner', 'AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BlackoutWindow', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'BurnVerifier', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'Dynamics', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'ExecutionError', 'ExecutionErrorBurn', 'ExecutionErrorOptions', 'ExecutionErrorPlanner', 'FixedAxisBurn', 'FixedAxisPlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'Nc2dResult', 'Nc3dResult', 'NloptOptions', 'NloptResult', 'NoSolution', 'OperationalConstraints', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'Pc2dUsage', 'PcCriterion', 'PcDilution', 'PcMethodBurn', 'PcMethodConstraints', 'PcMethodSeveralBurn', 'PcMethodSeveralConstrainedBurn', 'PcMethodSeveralConstraints', 'PcMonteCarloResult', 'PcRecommendation', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PlanStatus', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RefinedBurn', 'RefinedSeveralBurn', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'SeveralBurnVerifier', 'SeveralConjunctions', 'SeveralExecutionErrorBurn', 'SeveralExecutionErrorOptions', 'SeveralExecutionErrorPlanner', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'VerificationOptions', 'VerifiedEncounter', 'WorstDebye', 'aggregate_pc', 'box_exit_min_dv', 'box_exit_window_optimum', 'burn_covariance_rtn', 'burn_state_covariance_at_tca', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'constrained_best_in', 'constrained_plan_at', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'linear_violation_slope', 'make_transition_model', 'make_verifier', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'nc2d', 'nc3d', 'optimise_mu_I', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'parse_dynamics', 'parse_thrust_axis', 'pc_2d', 'pc_2d_usage', 'pc_after_burn_with_error', 'pc_dilution', 'pc_monte_carlo', 'pc_with_execution_error', 'plan_and_verify', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_method_axis_burn', 'plan_pc_method_burn', 'plan_pc_method_constrained_burn', 'plan_pc_method_several_burn', 'plan_pc_method_several_constrained_burn', 'plan_pc_minimum_total', 'plan_pc_return_after_burn', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recommend_pc', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'several_conjunctions', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
+__all__: list[str] = ['AggregateAvoidanceBurn', 'AggregatePcOptions', 'AggregatePcPlanner', 'AvoidanceBurn', 'AvoidanceProblem', 'AvoidanceRequirement', 'AvoidanceStatus', 'Axis', 'BlackoutWindow', 'BoxExitArrays', 'BoxExitCriterion', 'BoxExitManoeuvre', 'BoxExitWindowOptimum', 'Burn', 'BurnVerifier', 'BurnWindow', 'Cdm', 'CdmBlock', 'CdmEntry', 'CdmObject', 'ChargeCost', 'ChargeSchedule', 'ChargedPair', 'CircularOrbit', 'CompensatedSchedule', 'CompensationOptions', 'Conjunction', 'ConjunctionObject', 'ConjunctionPc', 'ConvergenceError', 'CvodeOptions', 'CwReturn', 'CwTransitionModel', 'DebyeSweepGrid', 'DebyeSweepOptions', 'Dynamics', 'EncounterGeometry', 'Error', 'ExactAvoidanceOptions', 'ExactAvoidancePlanner', 'ExecutionError', 'ExecutionErrorBurn', 'ExecutionErrorOptions', 'ExecutionErrorPlanner', 'FixedAxisBurn', 'FixedAxisPlanner', 'FlightIntegrator', 'Formulation', 'HardBodyRadius', 'ImpactParameterPoint', 'ImpulsiveProblem', 'IntegrationError', 'InvalidArgument', 'IoError', 'KeplerState', 'LinearTransitionModel', 'MissConvention', 'MuIOptimum', 'MuIPoint', 'MultiAvoidanceBurn', 'MultiAvoidanceOptions', 'MultiConjunctionOutcome', 'MultiConjunctionPlanner', 'Nc2dResult', 'Nc3dResult', 'NloptCrossCheck', 'NloptOptions', 'NloptResult', 'NoSolution', 'OperationalConstraints', 'Pc2dKernel', 'Pc2dOptions', 'Pc2dResult', 'Pc2dUsage', 'PcCriterion', 'PcDilution', 'PcMethodBurn', 'PcMethodConstraints', 'PcMethodSeveralBurn', 'PcMethodSeveralConstrainedBurn', 'PcMethodSeveralConstraints', 'PcMonteCarloResult', 'PcRecommendation', 'PcRestitutionOptions', 'PcRestitutionPlan', 'PhaseMethod', 'PlanStatus', 'PropellantModel', 'ProximityBox', 'QuadratureTolerance', 'RefinedBurn', 'RefinedSeveralBurn', 'RegimePreset', 'RestitutionOptions', 'RestitutionPlan', 'ReturnAfterBurn', 'ReturnOptimum', 'ReturnSearchOptions', 'ReturnWindow', 'RobustDebyeRequest', 'RobustSchedule', 'ScheduleBranch', 'ScheduleRequest', 'SeveralBurnVerifier', 'SeveralConjunctions', 'SeveralExecutionErrorBurn', 'SeveralExecutionErrorOptions', 'SeveralExecutionErrorPlanner', 'ShieldedFlight', 'ShieldedFlightOptions', 'ShieldedPhase', 'SimulationOptions', 'SimulationResult', 'SolveStatus', 'SweepCase', 'SweepMethod', 'SweepPointStatus', 'SweepSettings', 'TcaCriterion', 'Thruster', 'TrajectorySample', 'TriggerPoint', 'TwoCraftState', 'VerificationOptions', 'VerifiedEncounter', 'WorstDebye', 'aggregate_pc', 'box_exit_min_dv', 'box_exit_window_optimum', 'burn_covariance_rtn', 'burn_state_covariance_at_tca', 'circular_mu_I', 'compensate_debye', 'conjunction_from_cdm', 'conjunction_pc', 'constants', 'constrained_best_in', 'constrained_plan_at', 'critical_impact_parameter_m', 'cw_derivative', 'cw_phi_rr', 'cw_phi_rv', 'cw_phi_vr', 'cw_phi_vv', 'cw_propagate', 'cw_return', 'cw_state_at_tca_after_impulse', 'cw_stm', 'debye_factor', 'earth_rotation_rate_radps', 'encounter_geometry', 'encounter_sample_count', 'exhaust_velocity_mps', 'find_regime', 'find_thruster', 'find_trigger_point', 'fly_encounter', 'fly_schedule', 'fly_schedule_shielded', 'intrack_theory_dv_mps', 'linear_violation_slope', 'make_transition_model', 'make_verifier', 'max_debye_sweep_points', 'maximum_relative_speed_mps', 'memo_orbit_from_altitude', 'minimum_phase_I_charge_product_c2', 'nc2d', 'nc3d', 'nlopt_cross_check', 'optimise_mu_I', 'optimise_return', 'optimize_mu_I', 'parse_cdm', 'parse_dynamics', 'parse_thrust_axis', 'pc_2d', 'pc_2d_usage', 'pc_after_burn_with_error', 'pc_dilution', 'pc_monte_carlo', 'pc_with_execution_error', 'plan_and_verify', 'plan_avoidance_then_return', 'plan_debye_robust', 'plan_minimum_total', 'plan_pc_avoidance_then_return', 'plan_pc_best_time_by_total', 'plan_pc_method_axis_burn', 'plan_pc_method_burn', 'plan_pc_method_constrained_burn', 'plan_pc_method_several_burn', 'plan_pc_method_several_constrained_burn', 'plan_pc_minimum_total', 'plan_pc_return_after_burn', 'plan_three_phase', 'propagate_shielded_phase', 'propellant_from_final_mass_kg', 'propellant_from_initial_mass_kg', 'read_cdm_file', 'read_conjunction', 'recommend_pc', 'recompute_relative_state', 'regime_presets', 'resolve_hard_body_radius', 'return_after_burn', 'return_grid_intervals', 'rtn_to_inertial', 'run_sweep', 'sample_schedule_shielded', 'several_conjunctions', 'simulate_schedule', 'solve_avoidance_nlopt', 'solve_nlopt', 'sweep_avoidance', 'sweep_debye_length', 'sweep_impact_parameter', 'sweep_mu_I', 'thruster_catalogue', 'thruster_names', 'to_simulation_result', 'utc_seconds_since_2000', 'wang_schaub', 'worst_debye_length', 'write_cdm_kvn']
 class Axis:
     """
     CW frame axes in state order: radial (x), intrack (y), crosstrack (z).
@@ -568,6 +568,22 @@ class PlanStatus:
     @property
     def value(self) -> int:
         ...
+class NloptCrossCheck:
+    """
+    A planner's burn checked by an NLopt solve at its time.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def nlopt(self) -> NloptResult:
+        """
+        the solve; a status other than failed carries a finite |dv|
+        """
+    @property
+    def rel_gap(self) -> float:
+        """
+        |dv_nlopt| / |dv_burn| - 1 (< 0: NLopt found a cheaper burn); NaN when NLopt failed or the burn has no impulse
+        """
 class NloptResult:
     """
     Outcome of solve_nlopt.
@@ -2079,25 +2095,47 @@ class AvoidanceProblem:
         """
         (v, dv/dm): ln(Pc/max_pc) or ln(min_miss/|m|); avoided when v <= 0.
         """
-class AvoidanceBurn:
+class Burn:
     """
-    A minimum-|dv| avoidance burn.
+    The fields every planner's plan has (AvoidanceBurn, MultiAvoidanceBurn, ... derive from it); construct one to cross-check or return from a burn planned elsewhere.
     """
-    def __repr__(self) -> str:
+    def __init__(self, status: PlanStatus, t_before_tca_s: typing.SupportsFloat | typing.SupportsIndex, dv_rtn_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], message: str = '') -> None:
         ...
+    def usable(self) -> bool:
+        """
+        True for ok or not_needed (dv = 0).
+        """
     @property
     def dv_norm_mps(self) -> float:
-        ...
+        """
+        |dv| [m/s]
+        """
     @property
     def dv_rtn_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
         """
         (3,) [m/s], manoeuvring object's RTN at the burn
         """
     @property
-    def log_pc_after(self) -> float:
+    def message(self) -> str:
+        """
+        why, when status is not ok; otherwise what the planner certified
+        """
+    @property
+    def status(self) -> PlanStatus:
         ...
     @property
-    def message(self) -> str:
+    def t_before_tca_s(self) -> float:
+        """
+        [s before TCA] (several conjunctions: before the earliest TCA)
+        """
+class AvoidanceBurn(Burn):
+    """
+    A burn for one conjunction (Burn's fields, and what it does).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def log_pc_after(self) -> float:
         ...
     @property
     def miss_after_m(self) -> numpy.ndarray[tuple[typing.Literal[2], typing.Literal[1]], numpy.dtype[numpy.float64]]:
@@ -2106,12 +2144,6 @@ class AvoidanceBurn:
         """
     @property
     def pc_after(self) -> float:
-        ...
-    @property
-    def status(self) -> PlanStatus:
-        ...
-    @property
-    def t_before_tca_s(self) -> float:
         ...
     @property
     def violation_after(self) -> float:
@@ -2484,6 +2516,25 @@ class ReturnSearchOptions:
         ...
     def validate(self) -> None:
         ...
+class ReturnAfterBurn:
+    """
+    The optimal return after one planner's burn.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dv_total_mps(self) -> float:
+        """
+        |dv| of the burn + |dv_1| + |dv_2| [m/s]
+        """
+    @property
+    def return_optimum(self) -> ReturnOptimum:
+        ...
+    @property
+    def state_at_tca(self) -> numpy.ndarray[tuple[typing.Literal[6], typing.Literal[1]], numpy.dtype[numpy.float64]]:
+        """
+        (6,) CW state at TCA after the burn [m, m/s]
+        """
 class ReturnOptimum:
     """
     The optimum return over a window, and how it was found.
@@ -2652,9 +2703,9 @@ class MultiConjunctionOutcome:
     @property
     def violation_after(self) -> float:
         ...
-class MultiAvoidanceBurn:
+class MultiAvoidanceBurn(Burn):
     """
-    One burn for several conjunctions.
+    One burn for several conjunctions (Burn's fields, t_before_tca_s before the earliest TCA).
     """
     def __repr__(self) -> str:
         ...
@@ -2675,28 +2726,14 @@ class MultiAvoidanceBurn:
     def conjunctions(self) -> list[MultiConjunctionOutcome]:
         ...
     @property
-    def dv_norm_mps(self) -> float:
-        ...
-    @property
-    def dv_rtn_mps(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]]:
-        """
-        (3,) [m/s], manoeuvring object's RTN at the burn
-        """
-    @property
     def lower_bound_mps(self) -> float:
         """
         largest single-conjunction minimum: no burn avoiding all is smaller
         """
     @property
-    def message(self) -> str:
-        ...
-    @property
-    def status(self) -> PlanStatus:
-        ...
-    @property
     def t_before_first_tca_s(self) -> float:
         """
-        [s before the earliest TCA]
+        [s before the earliest TCA]: t_before_tca_s
         """
 class MultiConjunctionPlanner:
     """
@@ -2999,6 +3036,10 @@ def nc3d(conjunction: Conjunction, hbr_m: float) -> Nc3dResult:
     """
     Nc3D of a conjunction for a combined HBR [m].
     """
+def nlopt_cross_check(burn: Burn, model: LinearTransitionModel, criterion: TcaCriterion, dv_max_mps: typing.SupportsFloat | typing.SupportsIndex = 100.0, options: NloptOptions = ...) -> NloptCrossCheck:
+    """
+    Any planner's burn (a Burn) checked by solve_nlopt at its time with `model` and `criterion` (the cross-check of cavoid-sweep --method both and cavoid-cdm plan --nlopt). `model` and `criterion` may be Python subclasses.
+    """
 def optimise_mu_I(initial: TwoCraftState, pair: ChargedPair, request: ScheduleRequest, cost: ChargeCost, mu_I_max_abs: float = 0.0) -> MuIOptimum:
     """
     Minimises J1 or J2 over |mu_I| in (|mu_I,c|, mu_I_max_abs] (<= 0: 100 |mu_I,c|) for the request's branch.
@@ -3122,6 +3163,10 @@ def recommend_pc(pc_2d: float, usage: Pc2dUsage, nc2d: float | None = None, nc3d
 def resolve_hard_body_radius(conjunction: Conjunction, user_hbr_m: float | None = None) -> HardBodyRadius:
     """
     The user's HBR [m] if given, else the CDM 2.0 HBRs summed, else COMMENT HBR; InvalidArgument if none.
+    """
+def return_after_burn(reference: CircularOrbit, burn: Burn, window: ReturnWindow, options: ReturnSearchOptions = ...) -> ReturnAfterBurn:
+    """
+    The optimal CW return about `reference` in `window` [s after TCA] after any planner's burn (a Burn: box exit, one Pc, several Pc; not_needed is no impulse). The keep-out at TCA is the caller's to check. InvalidArgument for a failed or blackout burn (no impulse), a burn time <= 0, or a bad window.
     """
 def return_grid_intervals(orbit: CircularOrbit, window: ReturnWindow, options: ReturnSearchOptions = ...) -> int:
     """

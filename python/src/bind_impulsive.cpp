@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "cavoid/avoidance/burn.hpp"
+#include "cavoid/avoidance/nlopt_cross_check.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/avoidance/sweep.hpp"
 #include "cavoid/impulsive/box_exit.hpp"
@@ -143,15 +145,16 @@ std::string repr(const NloptResult& r) {
       .str();
 }
 
-/// Runs the planner; re-raises what a Python override raised during it. The GIL is
-/// released only when neither the model nor the criterion is written in Python.
-NloptResult solve_checked(const LinearTransitionModel& model, const TcaCriterion& criterion,
-                          const ImpulsiveProblem& problem, const NloptOptions& options) {
+/// Runs `solve` (a call of the NLopt planner on model and criterion); re-raises what a Python
+/// override raised during it. The GIL is released only when neither the model nor the
+/// criterion is written in Python.
+template <class Solve>
+auto call_checked(const LinearTransitionModel& model, const TcaCriterion& criterion, const Solve& solve) {
   const auto* py_model = dynamic_cast<const PendingError*>(&model);
   const auto* py_criterion = dynamic_cast<const PendingError*>(&criterion);
   if (!py_model && !py_criterion) {
     py::gil_scoped_release release;
-    return solve_nlopt(model, criterion, problem, options);
+    return solve();
   }
   for (const PendingError* p : {py_model, py_criterion})
     if (p) p->clear();
@@ -159,15 +162,49 @@ NloptResult solve_checked(const LinearTransitionModel& model, const TcaCriterion
     for (const PendingError* p : {py_model, py_criterion})
       if (p) p->rethrow_if_pending();
   };
-  NloptResult result;
+  decltype(solve()) result;
   try {
-    result = solve_nlopt(model, criterion, problem, options);
+    result = solve();
   } catch (...) {
     rethrow();
     throw;
   }
   rethrow();
   return result;
+}
+
+NloptResult solve_checked(const LinearTransitionModel& model, const TcaCriterion& criterion,
+                          const ImpulsiveProblem& problem, const NloptOptions& options) {
+  return call_checked(model, criterion, [&] { return solve_nlopt(model, criterion, problem, options); });
+}
+
+NloptCrossCheck cross_check_checked(const Burn& burn, const LinearTransitionModel& model, const TcaCriterion& criterion,
+                                    double dv_max_mps, const NloptOptions& options) {
+  return call_checked(model, criterion, [&] { return nlopt_cross_check(burn, model, criterion, dv_max_mps, options); });
+}
+
+/// Burn (burn.hpp): the fields every planner's plan has; the plans of every planner derive from it.
+void bind_burn(py::module_& m) {
+  py::class_<Burn>(m, "Burn",
+                   "The fields every planner's plan has (AvoidanceBurn, MultiAvoidanceBurn, ... derive from it); "
+                   "construct one to cross-check or return from a burn planned elsewhere.")
+      .def(py::init([](PlanStatus status, double t_before_tca_s, const Vector3d& dv_rtn_mps, std::string message) {
+             Burn b;
+             b.status = status;
+             b.message = std::move(message);
+             b.t_before_tca_s = t_before_tca_s;
+             b.dv_rtn_mps = dv_rtn_mps;
+             b.dv_norm_mps = dv_rtn_mps.norm();
+             return b;
+           }),
+           py::arg("status"), py::arg("t_before_tca_s"), py::arg("dv_rtn_mps"), py::arg("message") = "")
+      .def_readonly("status", &Burn::status)
+      .def_readonly("message", &Burn::message, "why, when status is not ok; otherwise what the planner certified")
+      .def_readonly("t_before_tca_s", &Burn::t_before_tca_s,
+                    "[s before TCA] (several conjunctions: before the earliest TCA)")
+      .def_readonly("dv_rtn_mps", &Burn::dv_rtn_mps, "(3,) [m/s], manoeuvring object's RTN at the burn")
+      .def_readonly("dv_norm_mps", &Burn::dv_norm_mps, "|dv| [m/s]")
+      .def("usable", &Burn::usable, "True for ok or not_needed (dv = 0).");
 }
 
 void bind_planner(py::module_& m) {
@@ -218,6 +255,7 @@ void bind_planner(py::module_& m) {
   // The names of the two enums it replaces.
   m.attr("SolveStatus") = m.attr("PlanStatus");
   m.attr("AvoidanceStatus") = m.attr("PlanStatus");
+  bind_burn(m);
 
   py::class_<NloptResult>(m, "NloptResult", "Outcome of solve_nlopt.")
       .def_readonly("status", &NloptResult::status)
@@ -246,6 +284,20 @@ void bind_planner(py::module_& m) {
          const NloptOptions& options) { return solve_checked(CwTransitionModel(orbit), criterion, problem, options); },
       py::arg("orbit"), py::arg("criterion"), py::arg("problem"), py::arg("options") = NloptOptions{},
       "The same with Clohessy-Wiltshire dynamics about `orbit`.");
+
+  py::class_<NloptCrossCheck>(m, "NloptCrossCheck", "A planner's burn checked by an NLopt solve at its time.")
+      .def_readonly("nlopt", &NloptCrossCheck::nlopt, "the solve; a status other than failed carries a finite |dv|")
+      .def_readonly("rel_gap", &NloptCrossCheck::rel_gap,
+                    "|dv_nlopt| / |dv_burn| - 1 (< 0: NLopt found a cheaper burn); NaN when NLopt failed or the "
+                    "burn has no impulse")
+      .def("__repr__", [](const NloptCrossCheck& c) {
+        return ReprBuilder("NloptCrossCheck").raw("nlopt", repr(c.nlopt)).field("rel_gap", c.rel_gap).str();
+      });
+  m.def("nlopt_cross_check", &cross_check_checked, py::arg("burn"), py::arg("model"), py::arg("criterion"),
+        py::arg("dv_max_mps") = 100.0, py::arg("options") = NloptOptions{},
+        "Any planner's burn (a Burn) checked by solve_nlopt at its time with `model` and `criterion` (the "
+        "cross-check of cavoid-sweep --method both and cavoid-cdm plan --nlopt). `model` and `criterion` may be "
+        "Python subclasses.");
 }
 
 void bind_thrusters(py::module_& m) {

@@ -37,12 +37,11 @@ void bind_multi(py::module_& m) {
       .def_readonly("log_pc_after", &MultiConjunctionOutcome::log_pc_after)
       .def_readonly("violation_after", &MultiConjunctionOutcome::violation_after);
 
-  py::class_<MultiAvoidanceBurn>(m, "MultiAvoidanceBurn", "One burn for several conjunctions.")
-      .def_readonly("status", &MultiAvoidanceBurn::status)
-      .def_readonly("message", &MultiAvoidanceBurn::message)
-      .def_readonly("t_before_first_tca_s", &MultiAvoidanceBurn::t_before_tca_s, "[s before the earliest TCA]")
-      .def_readonly("dv_rtn_mps", &MultiAvoidanceBurn::dv_rtn_mps, "(3,) [m/s], manoeuvring object's RTN at the burn")
-      .def_readonly("dv_norm_mps", &MultiAvoidanceBurn::dv_norm_mps)
+  py::class_<MultiAvoidanceBurn, Burn>(m, "MultiAvoidanceBurn",
+                                       "One burn for several conjunctions (Burn's fields, t_before_tca_s before the "
+                                       "earliest TCA).")
+      .def_readonly("t_before_first_tca_s", &MultiAvoidanceBurn::t_before_tca_s,
+                    "[s before the earliest TCA]: t_before_tca_s")
       .def_readonly("lower_bound_mps", &MultiAvoidanceBurn::lower_bound_mps,
                     "largest single-conjunction minimum: no burn avoiding all is smaller")
       .def_readonly("certified_global", &MultiAvoidanceBurn::certified_global,

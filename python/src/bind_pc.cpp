@@ -208,12 +208,7 @@ void bind_avoidance(py::module_& m) {
       .def("pc", &AvoidanceProblem::pc, py::arg("miss_m"))
       .def("burn_needed", &AvoidanceProblem::burn_needed);
 
-  py::class_<AvoidanceBurn>(m, "AvoidanceBurn", "A minimum-|dv| avoidance burn.")
-      .def_readonly("status", &AvoidanceBurn::status)
-      .def_readonly("message", &AvoidanceBurn::message)
-      .def_readonly("t_before_tca_s", &AvoidanceBurn::t_before_tca_s)
-      .def_readonly("dv_rtn_mps", &AvoidanceBurn::dv_rtn_mps, "(3,) [m/s], manoeuvring object's RTN at the burn")
-      .def_readonly("dv_norm_mps", &AvoidanceBurn::dv_norm_mps)
+  py::class_<AvoidanceBurn, Burn>(m, "AvoidanceBurn", "A burn for one conjunction (Burn's fields, and what it does).")
       .def_readonly("miss_after_m", &AvoidanceBurn::miss_after_m, "(2,) [m]")
       .def_readonly("pc_after", &AvoidanceBurn::pc_after)
       .def_readonly("log_pc_after", &AvoidanceBurn::log_pc_after)

@@ -85,6 +85,21 @@ void bind_return(py::module_& m) {
             .field("dv_total_mps", r.manoeuvre.dv_total_mps)
             .str();
       });
+  py::class_<ReturnAfterBurn>(m, "ReturnAfterBurn", "The optimal return after one planner's burn.")
+      .def_readonly("state_at_tca", &ReturnAfterBurn::state_at_tca, "(6,) CW state at TCA after the burn [m, m/s]")
+      .def_readonly("return_optimum", &ReturnAfterBurn::return_optimum)
+      .def_readonly("dv_total_mps", &ReturnAfterBurn::dv_total_mps, "|dv| of the burn + |dv_1| + |dv_2| [m/s]")
+      .def("__repr__", [](const ReturnAfterBurn& r) {
+        return ReprBuilder("ReturnAfterBurn")
+            .field("status", std::string(status_name(r.return_optimum.status)))
+            .field("dv_total_mps", r.dv_total_mps)
+            .str();
+      });
+  m.def("return_after_burn", &return_after_burn, py::arg("reference"), py::arg("burn"), py::arg("window"),
+        py::arg("options") = ReturnSearchOptions{},
+        "The optimal CW return about `reference` in `window` [s after TCA] after any planner's burn (a Burn: box "
+        "exit, one Pc, several Pc; not_needed is no impulse). The keep-out at TCA is the caller's to check. "
+        "InvalidArgument for a failed or blackout burn (no impulse), a burn time <= 0, or a bad window.");
   m.def("optimise_return", &optimise_return, py::arg("orbit"), py::arg("state_at_tca"), py::arg("window"),
         py::arg("options") = ReturnSearchOptions{},
         "Minimum |dv_1| + |dv_2| over return burns in `window` from the CW state at TCA (global to the grid's "

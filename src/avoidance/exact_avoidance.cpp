@@ -22,6 +22,19 @@ constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 Vector2d unit(double alpha) { return Vector2d(std::cos(alpha), std::sin(alpha)); }
 }  // namespace
 
+AvoidanceBurn avoidance_burn_at(const AvoidanceProblem& problem, double t_before_tca_s, const Vector3d& dv_rtn_mps) {
+  AvoidanceBurn burn;
+  burn.t_before_tca_s = t_before_tca_s;
+  burn.dv_rtn_mps = dv_rtn_mps;
+  burn.dv_norm_mps = dv_rtn_mps.norm();
+  burn.miss_after_m = problem.miss_before_m() + problem.miss_from_impulse(t_before_tca_s) * dv_rtn_mps;
+  const Pc2dResult pc = problem.pc(burn.miss_after_m);
+  burn.pc_after = pc.pc;
+  burn.log_pc_after = pc.log_pc;
+  burn.violation_after = problem.violation(burn.miss_after_m);
+  return burn;
+}
+
 ExactAvoidancePlanner::ExactAvoidancePlanner(const AvoidanceProblem& problem, const ExactAvoidanceOptions& options)
     : ExactAvoidancePlanner(std::make_shared<const AvoidanceProblem>(problem), options) {}
 

@@ -88,17 +88,25 @@ ExecutionErrorBurn ExecutionErrorPlanner::evaluate(double t, const Vector3d& dv,
   return burn;
 }
 
-namespace {
-
-/// The no-error plan's burn as the execution-error burn of today's plan (Pc without the error =
-/// Pc with it; no no-error |dv| when it failed).
-ExecutionErrorBurn without_error(const AvoidanceBurn& exact) {
+ExecutionErrorBurn as_execution_error_burn(const AvoidanceBurn& plan_without_error) {
   ExecutionErrorBurn burn;
-  static_cast<AvoidanceBurn&>(burn) = exact;
-  burn.pc_after_without_error = exact.pc_after;
-  burn.dv_without_error_mps = exact.status == PlanStatus::failed ? nan_value : exact.dv_norm_mps;
+  static_cast<AvoidanceBurn&>(burn) = plan_without_error;
+  burn.pc_after_without_error = plan_without_error.pc_after;
+  burn.dv_without_error_mps =
+      plan_without_error.status == PlanStatus::failed ? nan_value : plan_without_error.dv_norm_mps;
   return burn;
 }
+
+ExecutionErrorBurn failed_execution_error_burn(double t_before_tca_s, double dv_without_error_mps, std::string why) {
+  ExecutionErrorBurn out;
+  out.t_before_tca_s = t_before_tca_s;
+  out.dv_without_error_mps = dv_without_error_mps;
+  out.status = PlanStatus::failed;
+  out.message = std::move(why);
+  return out;
+}
+
+namespace {
 
 bool found_burn(const AvoidanceBurn& exact) {
   return exact.status == PlanStatus::ok || exact.status == PlanStatus::uncertified;
@@ -139,15 +147,11 @@ ExecutionErrorBurn ExecutionErrorPlanner::burn_of(double t, ExecutionErrorBurn b
   const AvoidanceProblem& p = problem();
   burn.rays = search.rays;
   if (!(search.found.s < p.escape_margin_mps())) {
-    ExecutionErrorBurn failed;
-    failed.t_before_tca_s = t;
-    failed.dv_without_error_mps = burn.dv_without_error_mps;
-    failed.rays = search.rays;
-    failed.status = PlanStatus::failed;
     std::ostringstream why;
     why << "with the execution error no burn direction meets the Pc threshold below the escape margin "
         << p.escape_margin_mps() << " m/s ((sqrt 2 - 1) n a) at this time";
-    failed.message = why.str();
+    ExecutionErrorBurn failed = failed_execution_error_burn(t, burn.dv_without_error_mps, why.str());
+    failed.rays = search.rays;
     return failed;
   }
   burn = evaluate(t, search.found.s * search.found.u, burn);
@@ -170,21 +174,17 @@ ExecutionErrorBurn ExecutionErrorPlanner::burn_of(double t, ExecutionErrorBurn b
 
 ExecutionErrorBurn ExecutionErrorPlanner::plan_at(double t) const {
   const AvoidanceBurn exact = exact_.plan_at(t);  // validates t
-  ExecutionErrorBurn burn = without_error(exact);
+  ExecutionErrorBurn burn = as_execution_error_burn(exact);
   if (error_.none() || exact.status == PlanStatus::not_needed) return burn;  // C_dv(0) = 0
   try {
     return burn_of(t, burn, search_directions(t, exact));
   } catch (const std::exception& e) {
-    ExecutionErrorBurn failed;
-    failed.t_before_tca_s = t;
-    failed.status = PlanStatus::failed;
-    failed.message = std::string("execution-error plan: ") + e.what();
-    return failed;
+    return failed_execution_error_burn(t, nan_value, std::string("execution-error plan: ") + e.what());
   }
 }
 
 ExecutionErrorBurn ExecutionErrorPlanner::best_in(const BurnWindow& window, double step_s) const {
-  if (error_.none()) return without_error(exact_.best_in(window, step_s));  // today's plan, exactly
+  if (error_.none()) return as_execution_error_burn(exact_.best_in(window, step_s));  // today's plan, exactly
   window.validate();
   detail::require_positive("burn-time step [s]", step_s);
   if (window.is_fixed()) return plan_at(window.t_min_before_tca_s);

@@ -13,23 +13,6 @@ namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
-ExecutionErrorBurn as_execution_error_burn(const FixedAxisBurn& b) {
-  ExecutionErrorBurn out;
-  static_cast<AvoidanceBurn&>(out) = b;
-  out.pc_after_without_error = b.pc_after;
-  out.dv_without_error_mps = b.status == PlanStatus::failed ? nan_value : b.dv_norm_mps;
-  return out;
-}
-
-ExecutionErrorBurn failed_burn(double t, double dv_without_error_mps, std::string why) {
-  ExecutionErrorBurn out;
-  out.t_before_tca_s = t;
-  out.dv_without_error_mps = dv_without_error_mps;
-  out.status = PlanStatus::failed;
-  out.message = std::move(why);
-  return out;
-}
-
 /// The scale of one side's scan: the error-free end there, or the burn that moves the miss by
 /// one sigma along a (when the error-free end was not found).
 double side_scale(double error_free_end, const AvoidanceProblem& p, double a_norm) {
@@ -62,7 +45,8 @@ ExecutionErrorBurn FixedAxisExecutionErrorPlanner::plan_at(double t) const {
     const double a_norm = (p.miss_from_impulse(t) * u).norm();
     const double null_below = options_.axis.null_axis_fraction * p.miss_from_impulse(t).norm();
     if (!(a_norm > null_below))
-      return failed_burn(t, burn.dv_without_error_mps, "the thrust axis does not move the miss at this burn time");
+      return failed_execution_error_burn(t, burn.dv_without_error_mps,
+                                         "the thrust axis does not move the miss at this burn time");
     // Each side's first crossing (ExecutionErrorPlanner::ray scans from s_ref scan_start_fraction).
     double best_s = std::numeric_limits<double>::infinity();
     int best_sign = 0, rays = 0, evaluations = 0;
@@ -79,21 +63,15 @@ ExecutionErrorBurn FixedAxisExecutionErrorPlanner::plan_at(double t) const {
       why << "with the execution error neither sign along the thrust axis meets the Pc threshold below the escape "
              "margin "
           << p.escape_margin_mps() << " m/s at this time";
-      return failed_burn(t, burn.dv_without_error_mps, why.str());
+      return failed_execution_error_burn(t, burn.dv_without_error_mps, why.str());
     }
     const Vector3d dv = ((best_sign * best_s) * u).array() + 0.0;  // + 0: no -0 components in the output
-    const Pc2dResult with = pc_with_execution_error(p, t, dv, exec_.error(), options_.ray.pc_options);
-    burn.dv_rtn_mps = dv;
-    burn.dv_norm_mps = best_s;
-    burn.miss_after_m = p.miss_before_m() + p.miss_from_impulse(t) * dv;
-    burn.burn_covariance_m2 = plane_burn_covariance_m2(p.miss_from_impulse(t), dv, exec_.error());
-    burn.pc_after = with.pc;
-    burn.log_pc_after = with.log_pc;
-    burn.violation_after = with.log_pc - std::log(p.requirement().max_pc);
-    burn.pc_after_without_error = p.pc(burn.miss_after_m).pc;
+    burn = exec_.evaluate(t, dv, burn);
+    burn.dv_norm_mps = best_s;  // |s|, not |s u|: the axis is a unit vector up to rounding
     burn.rays = rays;
     if (!(burn.violation_after <= 0.0))
-      return failed_burn(t, burn.dv_without_error_mps, "the axis crossing leaves Pc above the threshold");
+      return failed_execution_error_burn(t, burn.dv_without_error_mps,
+                                         "the axis crossing leaves Pc above the threshold");
     burn.status = PlanStatus::uncertified;
     std::ostringstream msg;
     msg << "execution error (" << exec_.error().magnitude_fraction * 100.0 << " % magnitude, "
@@ -105,7 +83,8 @@ ExecutionErrorBurn FixedAxisExecutionErrorPlanner::plan_at(double t) const {
     burn.message = msg.str();
     return burn;
   } catch (const std::exception& e) {
-    return failed_burn(t, burn.dv_without_error_mps, std::string("fixed-axis execution-error plan: ") + e.what());
+    return failed_execution_error_burn(t, burn.dv_without_error_mps,
+                                       std::string("fixed-axis execution-error plan: ") + e.what());
   }
 }
 

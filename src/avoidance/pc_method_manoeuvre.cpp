@@ -16,8 +16,8 @@ namespace cavoid {
 
 void states_after_burn(const AvoidanceProblem& problem, const Conjunction& conjunction, double t_before_tca_s,
                        const Vector3d& dv_rtn_mps, Vector6d& x1, Vector6d& x2) {
-  x1 << conjunction.object1.r_m, conjunction.object1.v_mps;
-  x2 << conjunction.object2.r_m, conjunction.object2.v_mps;
+  x1 = inertial_state(conjunction.object1);
+  x2 = inertial_state(conjunction.object2);
   problem.check_burn_time(t_before_tca_s);
   const bool first = problem.manoeuvring_object() == 1;
   const ConjunctionObject& k = first ? conjunction.object1 : conjunction.object2;

@@ -68,14 +68,7 @@ std::string refused_pc_after(PcMethod method, double pc_after, bool ok, double m
 
 void set_found_burn(const AvoidanceProblem& problem, double t_before_tca_s, const Vector3d& dv_rtn_mps,
                     const std::string& message, AvoidanceBurn& b) {
-  b.t_before_tca_s = t_before_tca_s;
-  b.dv_rtn_mps = dv_rtn_mps;
-  b.dv_norm_mps = dv_rtn_mps.norm();
-  b.miss_after_m = problem.miss_before_m() + problem.miss_from_impulse(t_before_tca_s) * dv_rtn_mps;
-  const Pc2dResult p2 = problem.pc(b.miss_after_m);
-  b.pc_after = p2.pc;
-  b.log_pc_after = p2.log_pc;
-  b.violation_after = problem.violation(b.miss_after_m);
+  b = avoidance_burn_at(problem, t_before_tca_s, dv_rtn_mps);
   b.status = PlanStatus::uncertified;
   b.message = message;
 }

@@ -89,15 +89,7 @@ struct BurnGeometry {
 
 /// The burn record for impulse dv at t, re-evaluated at TCA with the Pc kernel.
 AvoidanceBurn assess(const AvoidanceProblem& problem, double t, const Vector3d& dv) {
-  AvoidanceBurn burn;
-  burn.t_before_tca_s = t;
-  burn.dv_rtn_mps = dv;
-  burn.dv_norm_mps = dv.norm();
-  burn.miss_after_m = problem.miss_before_m() + problem.miss_from_impulse(t) * dv;
-  const Pc2dResult pc = problem.pc(burn.miss_after_m);
-  burn.pc_after = pc.pc;
-  burn.log_pc_after = pc.log_pc;
-  burn.violation_after = problem.violation(burn.miss_after_m);
+  AvoidanceBurn burn = avoidance_burn_at(problem, t, dv);
   const bool feasible = burn.violation_after <= 0.0;
   burn.status = feasible ? AvoidanceStatus::ok : AvoidanceStatus::failed;
   burn.message = feasible ? "meets the requirement (chosen for the least total, not the least |dv|)"
@@ -108,13 +100,11 @@ AvoidanceBurn assess(const AvoidanceProblem& problem, double t, const Vector3d& 
 /// The plan for a burn: its optimal return from the state at TCA, the total and the status.
 PcRestitutionPlan with_return(const AvoidanceProblem& problem, const AvoidanceBurn& burn, const ReturnWindow& window,
                               const ReturnSearchOptions& search) {
-  const CircularOrbit& orbit = problem.reference_orbit();
   PcRestitutionPlan plan;
   plan.burn = burn;
-  const Vector3d dv = burn.status == AvoidanceStatus::not_needed ? Vector3d::Zero() : burn.dv_rtn_mps;
-  const Vector6d x_tca = cw_state_at_tca_after_impulse(orbit.mean_motion_radps(), dv, burn.t_before_tca_s);
-  plan.return_optimum = optimise_return(orbit, x_tca, window, search);
-  plan.dv_total_mps = dv.norm() + plan.return_optimum.manoeuvre.dv_total_mps;
+  ReturnAfterBurn after = return_after_burn(problem.reference_orbit(), burn, window, search);
+  plan.return_optimum = std::move(after.return_optimum);
+  plan.dv_total_mps = after.dv_total_mps;
   plan.status = plan.return_optimum.status;
   plan.message = "return: " + plan.return_optimum.message;
   if (burn.status == AvoidanceStatus::uncertified) {

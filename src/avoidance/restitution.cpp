@@ -369,22 +369,44 @@ void check_plan_inputs(const CircularOrbit& orbit, const ProximityBox& box, doub
   options.validate();
 }
 
+}  // namespace
+
+ReturnAfterBurn return_after_burn(const CircularOrbit& reference, const Burn& burn, const ReturnWindow& window,
+                                  const ReturnSearchOptions& options) {
+  if (!plan_has_burn(burn.status))
+    throw invalid_argument(std::string("return_after_burn: a ") + plan_status_name(burn.status) +
+                           " burn has no impulse to return from");
+  detail::require_positive("t_before_tca_s", burn.t_before_tca_s);
+  const Vector3d dv = burn.status == PlanStatus::not_needed ? Vector3d::Zero() : burn.dv_rtn_mps;
+  ReturnAfterBurn after;
+  after.state_at_tca = cw_state_at_tca_after_impulse(reference.mean_motion_radps(), dv, burn.t_before_tca_s);
+  after.return_optimum = optimise_return(reference, after.state_at_tca, window, options);
+  after.dv_total_mps = dv.norm() + after.return_optimum.manoeuvre.dv_total_mps;
+  return after;
+}
+
+namespace {
+
 /// The plan for avoidance impulse dv at t: its optimal return and the keep-out check.
 RestitutionPlan finish_plan(const CircularOrbit& orbit, const ProximityBox& box, double t, const Vector3d& dv,
                             const ReturnWindow& window, const ReturnSearchOptions& search) {
-  const double n = orbit.mean_motion_radps();
+  Burn burn;
+  burn.status = PlanStatus::ok;
+  burn.t_before_tca_s = t;
+  burn.dv_rtn_mps = dv;
+  burn.dv_norm_mps = dv.norm();
+  ReturnAfterBurn after = return_after_burn(orbit, burn, window, search);
   RestitutionPlan plan;
   plan.t_avoid_before_tca_s = t;
   plan.dv_avoid_mps = dv;
-  plan.dv_avoid_norm_mps = dv.norm();
-  const Vector6d x_tca = cw_state_at_tca_after_impulse(n, dv, t);
-  plan.r_tca_m = x_tca.head<3>();
+  plan.dv_avoid_norm_mps = burn.dv_norm_mps;
+  plan.r_tca_m = after.state_at_tca.head<3>();
   int axis = 0;
   for (int i = 1; i < 3; ++i)
     if (std::abs(plan.r_tca_m(i)) / box.half_size_m(i) > std::abs(plan.r_tca_m(axis)) / box.half_size_m(axis)) axis = i;
   plan.exit_axis = static_cast<Axis>(axis);
-  plan.return_optimum = optimise_return(orbit, x_tca, window, search);
-  plan.dv_total_mps = plan.dv_avoid_norm_mps + plan.return_optimum.manoeuvre.dv_total_mps;
+  plan.return_optimum = std::move(after.return_optimum);
+  plan.dv_total_mps = after.dv_total_mps;
   plan.status = plan.return_optimum.status;
   plan.message = plan.return_optimum.message;
   // The keep-out: the box at TCA. Return burns start at t_1 >= 0 (window.validate), so

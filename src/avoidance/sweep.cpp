@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "cavoid/avoidance/box_exit_criterion.hpp"
+#include "cavoid/avoidance/nlopt_cross_check.hpp"
 #include "cavoid/core/errors.hpp"
 #include "cavoid/impulsive/propellant.hpp"
 #include "cavoid/relative/cw_transition_model.hpp"
@@ -49,6 +50,16 @@ std::vector<double> sweep_burn_times_s(const SweepSettings& settings) {
 
 namespace {
 
+/// The closed form's box exit as a planner burn (burn.hpp), for the NLopt cross-check.
+Burn closed_form_burn(const SweepRow& row) {
+  Burn burn;
+  burn.status = PlanStatus::ok;
+  burn.t_before_tca_s = row.t_before_tca_s;
+  burn.dv_rtn_mps = row.exact.dv_mps;
+  burn.dv_norm_mps = row.exact.dv_norm_mps;
+  return burn;
+}
+
 SweepRow compute_row(const SweepCase& c, const SweepSettings& settings, const LinearTransitionModel& model,
                      const TcaCriterion& criterion, double t) {
   SweepRow row{c.regime,
@@ -60,12 +71,11 @@ SweepRow compute_row(const SweepCase& c, const SweepSettings& settings, const Li
                std::nullopt,
                std::nullopt};
   if (settings.uses_nlopt()) {
-    row.nlopt = solve_nlopt(model, criterion, {BurnWindow::at(t), settings.dv_max_mps}, settings.nlopt);
-    // A status other than failed carries a number; it must be one.
-    if (row.nlopt->status != SolveStatus::failed && !std::isfinite(row.nlopt->dv_norm_mps)) {
-      row.nlopt->status = SolveStatus::failed;
-      row.nlopt->message = "non-finite NLopt result discarded (" + row.nlopt->message + ")";
-    }
+    // Checked against the minimum-delta-v exit (also with optimise_total: sweep.hpp).
+    NloptCrossCheck check =
+        nlopt_cross_check(closed_form_burn(row), model, criterion, settings.dv_max_mps, settings.nlopt);
+    row.nlopt = std::move(check.nlopt);
+    row.nlopt_rel_gap = check.rel_gap;
   }
   if (settings.restitution) {
     row.restitution =

@@ -37,10 +37,8 @@ struct QSample {
 }  // namespace
 
 Nc2dResult nc2d(const Conjunction& conjunction, double hbr_m, const Nc2dOptions& options) {
-  Vector6d x1, x2;
-  x1 << conjunction.object1.r_m, conjunction.object1.v_mps;
-  x2 << conjunction.object2.r_m, conjunction.object2.v_mps;
-  return nc2d(x1, covariance_rtn_to_inertial(conjunction.object1), x2, covariance_rtn_to_inertial(conjunction.object2),
+  const ConjunctionObject &o1 = conjunction.object1, &o2 = conjunction.object2;
+  return nc2d(inertial_state(o1), covariance_rtn_to_inertial(o1), inertial_state(o2), covariance_rtn_to_inertial(o2),
               hbr_m, options);
 }
 

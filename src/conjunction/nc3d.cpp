@@ -74,6 +74,12 @@ CoppolaBounds coppola_bounds(const Vector3d& r_m, const Vector3d& v_mps, const M
   return out;
 }
 
+Vector6d inertial_state(const ConjunctionObject& object) {
+  Vector6d x;
+  x << object.r_m, object.v_mps;
+  return x;
+}
+
 Matrix6d covariance_rtn_to_inertial(const ConjunctionObject& object) {
   const Matrix3d m = rtn_to_inertial(object.r_m, object.v_mps);
   Matrix6d big = Matrix6d::Zero();
@@ -84,10 +90,8 @@ Matrix6d covariance_rtn_to_inertial(const ConjunctionObject& object) {
 }
 
 Nc3dResult nc3d(const Conjunction& conjunction, double hbr_m, const Nc3dOptions& options) {
-  Vector6d x1, x2;
-  x1 << conjunction.object1.r_m, conjunction.object1.v_mps;
-  x2 << conjunction.object2.r_m, conjunction.object2.v_mps;
-  return nc3d(x1, covariance_rtn_to_inertial(conjunction.object1), x2, covariance_rtn_to_inertial(conjunction.object2),
+  const ConjunctionObject &o1 = conjunction.object1, &o2 = conjunction.object2;
+  return nc3d(inertial_state(o1), covariance_rtn_to_inertial(o1), inertial_state(o2), covariance_rtn_to_inertial(o2),
               hbr_m, options);
 }
 

@@ -82,8 +82,7 @@ void write_sweep_csv_row(std::ostream& out, const SweepSettings& settings, const
     csv.number("ddv_dt_mps_per_h", row.exact.ddv_dt_mps_per_s * 3600.0);
   if (settings.uses_nlopt()) {
     if (row.nlopt && row.nlopt->status != SolveStatus::failed) {
-      csv.number("dv_nlopt_mps", row.nlopt->dv_norm_mps)
-          .number("nlopt_rel_gap", row.nlopt->dv_norm_mps / row.exact.dv_norm_mps - 1.0);
+      csv.number("dv_nlopt_mps", row.nlopt->dv_norm_mps).number("nlopt_rel_gap", row.nlopt_rel_gap);
     } else {
       csv.empty().empty();
     }

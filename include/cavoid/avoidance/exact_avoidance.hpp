@@ -45,6 +45,11 @@ struct AvoidanceBurn : Burn {
   double violation_after = 0.0;
 };
 
+/// The record of impulse dv_rtn_mps [m/s] (RTN at the burn) t_before_tca_s [s] before TCA,
+/// re-evaluated at TCA with `problem`'s Pc kernel: the time, the impulse and its norm, the miss,
+/// Pc, log Pc and violation after it. Its status (failed) and message are the caller's to set.
+AvoidanceBurn avoidance_burn_at(const AvoidanceProblem& problem, double t_before_tca_s, const Vector3d& dv_rtn_mps);
+
 struct ExactAvoidanceOptions {
   // The boundary's angles and margin are the problem's (AvoidanceBoundaryOptions,
   // avoidance_boundary.hpp): the boundary is built once per problem.

@@ -134,6 +134,15 @@ struct ExecutionErrorBurn : AvoidanceBurn {
   int rays = 0;
 };
 
+/// The plan without execution error as an execution-error burn (a zero error, or the
+/// starting point of a plan with one): its fields, pc_after_without_error its Pc, and
+/// dv_without_error_mps its |dv| (NaN when it failed).
+ExecutionErrorBurn as_execution_error_burn(const AvoidanceBurn& plan_without_error);
+
+/// A failed execution-error burn t_before_tca_s [s] before TCA saying `why`, with the no-error
+/// plan's |dv| [m/s] (NaN when that failed too).
+ExecutionErrorBurn failed_execution_error_burn(double t_before_tca_s, double dv_without_error_mps, std::string why);
+
 class ExecutionErrorPlanner {
  public:
   /// Shares `problem` (a Pc requirement: max_pc). Throws cavoid::invalid_argument for a null
@@ -165,6 +174,11 @@ class ExecutionErrorPlanner {
   /// brute force.
   RayCrossing ray(double t_before_tca_s, const Vector3d& u, double s_ref, double ratio) const;
 
+  /// `burn` with impulse dv [m/s] t seconds before TCA re-evaluated with the execution error:
+  /// dv and its norm, the mean miss, the burn covariance, Pc, log Pc and violation with the
+  /// error, Pc without it. The status, message and search fields are left as they are.
+  ExecutionErrorBurn evaluate(double t_before_tca_s, const Vector3d& dv, ExecutionErrorBurn burn) const;
+
  private:
   /// The direction search's outcome: the best ray crossing, its seeds and rays counted.
   struct Search {
@@ -172,7 +186,6 @@ class ExecutionErrorPlanner {
     std::size_t starts = 0;
     int rays = 0;
   };
-  ExecutionErrorBurn evaluate(double t, const Vector3d& dv, ExecutionErrorBurn burn) const;
   /// min over burn directions of the first ray crossing, seeded by the no-error plan `exact`.
   Search search_directions(double t, const AvoidanceBurn& exact) const;
   /// The burn of the search: failed (no direction below the escape margin, or infeasible at

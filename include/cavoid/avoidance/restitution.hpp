@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cavoid/astro/circular_orbit.hpp"
+#include "cavoid/avoidance/burn.hpp"
 #include "cavoid/avoidance/nlopt_planner.hpp"
 #include "cavoid/core/eigen_types.hpp"
 #include "cavoid/core/errors.hpp"
@@ -150,6 +151,26 @@ struct ReturnGridMinimum {
 std::vector<ReturnGridMinimum> return_grid_minima(const CircularOrbit& orbit,
                                                   const std::vector<Vector6d>& states_at_tca,
                                                   const ReturnWindow& window, const ReturnSearchOptions& options = {});
+
+/// The optimal return after one avoidance burn of any planner (burn.hpp: the box exit of this
+/// file, one Pc, several Pc), written once for all of them.
+struct ReturnAfterBurn {
+  /// The CW state at TCA [m, m/s] after the burn (cw_state_at_tca_after_impulse).
+  Vector6d state_at_tca = Vector6d::Zero();
+  ReturnOptimum return_optimum;
+  /// |dv_rtn_mps| of the burn + the return's |dv_1| + |dv_2| [m/s].
+  double dv_total_mps = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The return in `window` after `burn`: its impulse dv_rtn_mps (none when not_needed)
+/// t_before_tca_s before TCA, from rest at the reference, propagated with CW about `reference`
+/// to TCA, then optimise_return. `window` counts from the TCA the burn time counts back to (for
+/// several conjunctions, the earliest). The keep-out, the criterion at TCA, is the caller's to
+/// check: return burns after TCA do not change the position at TCA. Throws
+/// cavoid::invalid_argument for a burn without an impulse (failed, blackout), a burn time <= 0,
+/// or a bad window or options.
+ReturnAfterBurn return_after_burn(const CircularOrbit& reference, const Burn& burn, const ReturnWindow& window,
+                                  const ReturnSearchOptions& options = {});
 
 /// Settings of the joint (avoidance + return) search.
 struct RestitutionOptions {

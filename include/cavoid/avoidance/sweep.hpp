@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,6 +99,9 @@ struct SweepRow {
   std::optional<RestitutionPlan> restitution;
   /// With restitution and a thruster: propellant for the total delta-v [kg].
   std::optional<double> propellant_total_kg;
+  /// With NLopt: |dv_nlopt| / dv_min - 1 against the minimum-delta-v exit (nlopt_cross_check.hpp);
+  /// NaN when NLopt failed.
+  double nlopt_rel_gap = std::numeric_limits<double>::quiet_NaN();
 
   /// The avoidance impulse [m/s] written in the row's avoidance columns, its norm and face.
   const Vector3d& avoidance_dv_mps() const { return restitution ? restitution->dv_avoid_mps : exact.dv_mps; }

@@ -119,4 +119,7 @@ Nc3dResult nc3d(const Conjunction& conjunction, double hbr_m, const Nc3dOptions&
 /// M = diag(R, R), R = rtn_to_inertial(r, v).
 Matrix6d covariance_rtn_to_inertial(const ConjunctionObject& object);
 
+/// An object's inertial state at TCA [m, m/s]: (r_m, v_mps), the CDM's frame.
+Vector6d inertial_state(const ConjunctionObject& object);
+
 }  // namespace cavoid
