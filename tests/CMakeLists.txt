@@ -248,7 +248,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(no_subcommand 2 "subcommand")
   cdm_cli_test(pc_columns 0 "file,message_id,tca_utc,object1,object2,ref_frame,miss_m,relative_speed_mps,hbr_m,pc,covariance_remediated" pc ${cdm_real})
   cdm_cli_test(pc_value 0 ",10,0.0015591439922" pc ${cdm_real})
-  # Issue 19: the appended method, usage, dilution and Monte Carlo columns; the warning.
+  # The Pc methods: the appended method, usage, dilution and Monte Carlo columns; the warning.
   cdm_cli_test(pc_method_columns 0
     "hbr_source,pc_method,pc_recommended,nc2d,nc3d,usage_violations,pc_max_dilution,dilution_scale_at_max,diluted\n"
     pc ${cdm_real})
@@ -409,7 +409,7 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw ${exec_options})
   cdm_cli_test(plan_execution_error_zero 0 "miss_before_m,miss_after_m,status,pc_method\n21600,"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --execution-error-pct 0 --pointing-error-deg 0)
-  # Issue 22's constraints under --pc-method nc2d/nc3d (pc_method_constraints.hpp), on
+  # The operational constraints under --pc-method nc2d/nc3d (pc_method_constraints.hpp), on
   # 000020580... (Nc2D 4.73e-5, 2-D Pc 1.86e-5): the trigger decides on Nc2D (its value checked against CARA in nc2d.test.cpp).
   set(cdm_20580 ${CAVOID_CDM_DATA_DIR}/cara-pc/000020580_conj_000002017_20230613_001923_20230608_063715.cdm)
   set(nc2d_plan plan ${cdm_20580} --pc-method nc2d --max-pc 1e-5 --from-h 1 --to-h 1)
@@ -525,7 +525,7 @@ if(CAVOID_BUILD_APPS)
     plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --aggregate-pc)
   cdm_cli_test(plan_several_nc2d_window 2 "plans one burn time"
     plan ${cdm_pair} --from-h 7 --to-h 6 --pc-method nc2d --out plan.csv)
-  # Issue 22's constraints for several FILEs under Nc2D (pc_method_several_constraints.hpp): the
+  # The operational constraints for several FILEs under Nc2D (pc_method_several_constraints.hpp): the
   # pair's largest Nc2D before the burn is ~1.6e-3 (pc_method_several_constraints.test.cpp).
   set(several_nc2d plan ${cdm_pair} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d)
   cdm_cli_test(plan_several_nc2d_trigger_not_needed 0 ",not_needed,false,," ${several_nc2d} --trigger-pc 0.01)
@@ -591,6 +591,13 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_axis_huge_components 0 ",ok,"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --thrust-axis 1e308,1e308,0)
   # The one-FILE method plan's failed row: pc_before empty (Nc2D not converged), not 0.
+  # A burn along the thrust axis at or beyond the escape margin ((sqrt 2 - 1) n a, 3085 m/s) is
+  # refused as the free planners refuse one (it was ok: 7878 m/s in-track 0.72 s before TCA with
+  # a 5 km HBR); one FILE, and several FILEs (it was ok with certified_global true).
+  cdm_cli_uncertified_test(plan_axis_beyond_escape_margin ",,,,,1,,147.81481867950538,,failed,2d\n"
+    plan ${cdm_real} --from-h 0.0002 --to-h 0.0002 --hbr-m 5000 --dynamics cw --thrust-axis intrack)
+  cdm_cli_uncertified_test(plan_several_axis_beyond_escape_margin ",,,,,1,,138.36364240104558,,failed,false,7877.89"
+    plan ${cdm_pair} --from-h 0.0002 --to-h 0.0002 --hbr-m 5000 --dynamics cw --thrust-axis intrack)
   cdm_cli_uncertified_test(plan_nc2d_failed_row ",,,,,,,147.81481867950538,,failed,nc2d\n"
     plan ${cdm_real} --from-h 6 --to-h 6 --dynamics cw --pc-method nc2d --hbr-m 1e150)
   cdm_cli_keeps_output(plan_several_other_primary 2 "OBJECT_DESIGNATOR" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out @OUT@)

@@ -401,7 +401,7 @@ void bind_sweep(py::module_& m) {
             if (settings.uses_nlopt()) {
               const bool ok = row.nlopt && row.nlopt->status != SolveStatus::failed;
               nlopt_dv.push_back(ok ? row.nlopt->dv_norm_mps : nan);
-              nlopt_gap.push_back(ok ? row.nlopt->dv_norm_mps / row.exact.dv_norm_mps - 1.0 : nan);
+              nlopt_gap.push_back(ok ? row.nlopt_rel_gap : nan);
               status.emplace_back(row.nlopt ? status_name(row.nlopt->status) : "failed");
             }
             if (settings.thruster) propellant.push_back(row.propellant_kg ? *row.propellant_kg : nan);

@@ -1,6 +1,7 @@
 """The algorithms written once over every planner's Burn: the NLopt cross-check and the return
 after a burn, on the box exit and a real conjunction's Pc burn, each against an independent
-method (NLopt against the closed form; a NumPy CW replay of the return)."""
+method (NLopt against the closed form; a replay of the return with a CW transition matrix
+written out in NumPy)."""
 
 import pathlib
 
@@ -27,17 +28,30 @@ def closed_form_burn(orbit, box, t):
     return cavoid.Burn(cavoid.PlanStatus.ok, t, m.dv_mps, "closed form")
 
 
-def replay(n, t_before, dv, ret):
-    """CW state after the avoidance burn and the two return burns, by the STM in NumPy."""
-    def propagate(x, dt):
-        return cavoid.cw_stm(n, dt) @ x
+def cw_stm(n, t):
+    """The Clohessy-Wiltshire state transition matrix (x radial, y in-track, z cross-track),
+    written out here from the closed-form solution, independently of cavoid's."""
+    s, c, nt = np.sin(n * t), np.cos(n * t), n * t
+    return np.array(
+        [
+            [4 - 3 * c, 0, 0, s / n, 2 * (1 - c) / n, 0],
+            [6 * (s - nt), 1, 0, -2 * (1 - c) / n, (4 * s - 3 * nt) / n, 0],
+            [0, 0, c, 0, 0, s / n],
+            [3 * n * s, 0, 0, c, 2 * s, 0],
+            [-6 * n * (1 - c), 0, 0, -2 * s, 4 * c - 3, 0],
+            [0, 0, -n * s, 0, 0, c],
+        ]
+    )
 
-    x = np.concatenate([np.zeros(3), dv])
-    x = propagate(x, t_before + ret.t_1_after_tca_s)
+
+def replay(n, t_before, dv, ret):
+    """CW states at TCA and after the two return burns, by the NumPy STM above."""
+    at_tca = cw_stm(n, t_before) @ np.concatenate([np.zeros(3), dv])
+    x = cw_stm(n, ret.t_1_after_tca_s) @ at_tca
     x[3:] += ret.dv_1_mps
-    x = propagate(x, ret.t_2_after_tca_s - ret.t_1_after_tca_s)
+    x = cw_stm(n, ret.t_2_after_tca_s - ret.t_1_after_tca_s) @ x
     x[3:] += ret.dv_2_mps
-    return x
+    return at_tca, x
 
 
 def test_burn_holds_the_common_fields_and_the_plans_derive_from_it():
@@ -58,7 +72,9 @@ def test_nlopt_cross_check_finds_the_closed_form_minimum():
         assert str(check.nlopt.status) == "ok"
         assert abs(check.rel_gap) <= NLOPT_AGREES_REL
         assert check.rel_gap == check.nlopt.dv_norm_mps / b.dv_norm_mps - 1.0
-    failed = cavoid.Burn(cavoid.PlanStatus.failed, 3600.0, np.zeros(3))
+    # The closed form's impulse on a failed burn: the status alone rules the gap out.
+    m = cavoid.box_exit_min_dv(orbit, 3600.0, leo.box)
+    failed = cavoid.Burn(cavoid.PlanStatus.failed, 3600.0, m.dv_mps)
     check = cavoid.nlopt_cross_check(failed, cavoid.CwTransitionModel(orbit), cavoid.BoxExitCriterion(leo.box))
     assert np.isnan(check.rel_gap) and check.nlopt.starts > 0
 
@@ -85,7 +101,8 @@ def test_return_after_burn_replayed_in_numpy():
         ret = after.return_optimum.manoeuvre
         assert str(after.return_optimum.status) == "ok"
         n = reference.mean_motion_radps()
-        x = replay(n, burn.t_before_tca_s, burn.dv_rtn_mps, ret)
+        at_tca, x = replay(n, burn.t_before_tca_s, burn.dv_rtn_mps, ret)
+        assert np.linalg.norm(at_tca[:3] - after.state_at_tca[:3]) <= REPLAY_ARRIVAL_REL * np.linalg.norm(at_tca[:3])
         assert np.linalg.norm(x[:3]) + np.linalg.norm(x[3:]) / n <= REPLAY_ARRIVAL_REL * ret.drift_scale_m
         total = np.linalg.norm(burn.dv_rtn_mps) + np.linalg.norm(ret.dv_1_mps) + np.linalg.norm(ret.dv_2_mps)
         assert after.dv_total_mps == pytest.approx(total, rel=1e-14)

@@ -470,6 +470,13 @@ AggregateAvoidanceBurn plan_free(const Maps& maps, const Violation& h, double t,
   return out;
 }
 
+/// The smallest escape margin of the problems' reference orbits [m/s].
+double smallest_escape_margin(const MultiConjunctionPlanner& planner) {
+  double escape = inf;
+  for (std::size_t i = 0; i < planner.size(); ++i) escape = std::min(escape, planner.problem(i).escape_margin_mps());
+  return escape;
+}
+
 }  // namespace
 
 AggregateAvoidanceBurn AggregatePcPlanner::plan_at(double t) const {
@@ -486,9 +493,24 @@ AggregateAvoidanceBurn AggregatePcPlanner::plan_at(double t) const {
       return w;
     };
     if (!(h(Vector3d::Zero()) > 0.0)) return unburnt(t);
-    if (options_.axis) return plan_along_axis(maps, h, max_pc_, impl_->t_eq, options_, std::move(out));
     const MultiConjunctionPlanner* equal = impl_->equal ? &*impl_->equal : nullptr;
-    return plan_free(maps, h, t, max_pc_, impl_->each, equal, options_, std::move(out));
+    AggregateAvoidanceBurn b = options_.axis
+                                   ? plan_along_axis(maps, h, max_pc_, impl_->t_eq, options_, std::move(out))
+                                   : plan_free(maps, h, t, max_pc_, impl_->each, equal, options_, std::move(out));
+    // The physical limit of every planner (exact_avoidance.cpp): a burn at or beyond the escape
+    // margin may leave Earth orbit, far outside the linear model. The row keeps the Pc before.
+    const double escape = smallest_escape_margin(impl_->each);
+    if (b.status == PlanStatus::failed || b.dv_norm_mps < escape) return b;
+    AggregateAvoidanceBurn refused = unburnt(t);
+    refused.status = PlanStatus::failed;
+    std::ostringstream why;
+    why << "the burn needs dv = " << b.dv_norm_mps << " m/s, at or beyond the escape margin " << escape
+        << " m/s of the orbit ((sqrt 2 - 1) n a): no burn within the model meets every requirement at this time";
+    refused.message = why.str();
+    refused.lower_bound_mps = b.lower_bound_mps;
+    refused.upper_bound_mps = nan;
+    refused.certified_global = false;
+    return refused;
   } catch (const convergence_error& e) {
     out = AggregateAvoidanceBurn{};
     out.t_before_tca_s = t;

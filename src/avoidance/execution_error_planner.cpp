@@ -83,7 +83,9 @@ ExecutionErrorBurn ExecutionErrorPlanner::evaluate(double t, const Vector3d& dv,
   const Pc2dResult with = pc_with_execution_error(p, t, dv, error_, options_.pc_options);
   burn.pc_after = with.pc;
   burn.log_pc_after = with.log_pc;
-  burn.violation_after = with.log_pc - std::log(p.requirement().max_pc);
+  // A zero error is the problem's own requirement (also a miss distance); otherwise the Pc one.
+  burn.violation_after =
+      error_.none() ? p.violation(burn.miss_after_m) : with.log_pc - std::log(p.requirement().max_pc);
   burn.pc_after_without_error = p.pc(burn.miss_after_m).pc;
   return burn;
 }

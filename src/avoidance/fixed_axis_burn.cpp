@@ -118,6 +118,20 @@ void burn_at_nearer_end(FixedAxisBurn& out, const AvoidanceProblem& p, const Vec
   out.message = msg.str();
 }
 
+/// The physical limit of every planner (exact_avoidance.cpp): a burn at or beyond the escape
+/// margin of the reference orbit may leave Earth orbit, far outside the linear model.
+FixedAxisBurn beyond_escape_margin(double t, double dv_norm_mps, const AvoidanceProblem& p) {
+  FixedAxisBurn out;
+  out.t_before_tca_s = t;
+  out.status = PlanStatus::failed;
+  std::ostringstream why;
+  why << "the burn along the thrust axis needs dv = " << dv_norm_mps << " m/s, at or beyond the escape margin "
+      << p.escape_margin_mps() << " m/s of the orbit ((sqrt 2 - 1) n a): no burn within the model meets the "
+      << "requirement at this time (burn earlier, or check the HBR and requirement)";
+  out.message = why.str();
+  return out;
+}
+
 }  // namespace
 
 FixedAxisBurn FixedAxisPlanner::plan_at(double t) const {
@@ -152,6 +166,7 @@ FixedAxisBurn FixedAxisPlanner::plan_at(double t) const {
       return out;
     }
     burn_at_nearer_end(out, p, axis_, m0, a, plus, minus);
+    if (!(out.dv_norm_mps < p.escape_margin_mps())) return beyond_escape_margin(t, out.dv_norm_mps, p);
   } catch (const convergence_error& e) {
     out = FixedAxisBurn{};
     out.t_before_tca_s = t;

@@ -16,7 +16,7 @@ NloptCrossCheck nlopt_cross_check(const Burn& burn, const LinearTransitionModel&
     r.message = "non-finite NLopt result discarded (" + r.message + ")";
   }
   const bool burn_has_impulse = plan_has_burn(burn.status) && burn.status != PlanStatus::not_needed;
-  if (r.status != PlanStatus::failed && burn_has_impulse && burn.dv_norm_mps > 0.0)
+  if (r.status != PlanStatus::failed && burn_has_impulse && burn.dv_norm_mps > 0.0 && std::isfinite(burn.dv_norm_mps))
     check.rel_gap = r.dv_norm_mps / burn.dv_norm_mps - 1.0;
   return check;
 }

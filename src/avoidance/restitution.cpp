@@ -377,7 +377,13 @@ ReturnAfterBurn return_after_burn(const CircularOrbit& reference, const Burn& bu
     throw invalid_argument(std::string("return_after_burn: a ") + plan_status_name(burn.status) +
                            " burn has no impulse to return from");
   detail::require_positive("t_before_tca_s", burn.t_before_tca_s);
+  const double phase = reference.mean_motion_radps() * burn.t_before_tca_s;
+  if (!(phase <= max_burn_phase_rad))
+    detail::throw_invalid("t_before_tca_s", burn.t_before_tca_s,
+                          "gives an orbit phase n t = " + detail::format_value(phase) + " rad beyond " +
+                              detail::format_value(max_burn_phase_rad) + " rad, where n t has no precision left");
   const Vector3d dv = burn.status == PlanStatus::not_needed ? Vector3d::Zero() : burn.dv_rtn_mps;
+  for (int i = 0; i < 3; ++i) detail::require_finite("dv_rtn_mps component", dv(i));
   ReturnAfterBurn after;
   after.state_at_tca = cw_state_at_tca_after_impulse(reference.mean_motion_radps(), dv, burn.t_before_tca_s);
   after.return_optimum = optimise_return(reference, after.state_at_tca, window, options);

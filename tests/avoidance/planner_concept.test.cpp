@@ -4,11 +4,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "avoidance/conjunction_pairs.hpp"
 #include "cavoid/avoidance/aggregate_pc.hpp"
 #include "cavoid/avoidance/box_exit_criterion.hpp"
 #include "cavoid/avoidance/exact_avoidance.hpp"
+#include "cavoid/avoidance/execution_error_planner.hpp"
 #include "cavoid/avoidance/nlopt_cross_check.hpp"
 #include "cavoid/avoidance/pc_criterion.hpp"
 #include "cavoid/avoidance/restitution.hpp"
@@ -148,16 +150,69 @@ TEST_CASE("nlopt_cross_check: no gap without a planner impulse, and NLopt still 
   const RegimePreset& leo = find_regime("leo");
   const CwTransitionModel model(leo.orbit());
   const BoxExitCriterion criterion(leo.box);
+  const Burn exact = box_exit_burn(leo.orbit(), leo.box, 3600.0);
+  // The closed form's impulse under every status without one: the status alone decides.
   for (PlanStatus s : {PlanStatus::failed, PlanStatus::not_needed, PlanStatus::blackout}) {
-    Burn b;
+    Burn b = exact;
     b.status = s;
-    b.t_before_tca_s = 3600.0;
     const NloptCrossCheck check = nlopt_cross_check(b, model, criterion, 100.0);
+    INFO(plan_status_name(s));
     CHECK(std::isnan(check.rel_gap));
     CHECK(check.nlopt.starts > 0);
     CHECK(check.nlopt.status == PlanStatus::ok);
   }
-  Burn late = box_exit_burn(leo.orbit(), leo.box, 3600.0);
+  // A usable burn without a finite, nonzero |dv| has no gap either.
+  for (double norm : {0.0, std::numeric_limits<double>::infinity()}) {
+    Burn b = exact;
+    b.dv_norm_mps = norm;
+    CHECK(std::isnan(nlopt_cross_check(b, model, criterion, 100.0).rel_gap));
+  }
+  CHECK(std::isfinite(nlopt_cross_check(exact, model, criterion, 100.0).rel_gap));
+  Burn late = exact;
   late.t_before_tca_s = -1.0;
   CHECK_THROWS_AS(nlopt_cross_check(late, model, criterion, 100.0), invalid_argument);
+}
+
+TEST_CASE("return_after_burn: a phase beyond the limit or a non-finite impulse is refused",
+          "[avoidance][restitution][concept]") {
+  const RegimePreset& leo = find_regime("leo");
+  Burn b = box_exit_burn(leo.orbit(), leo.box, 3600.0);
+  Burn far = b;
+  far.t_before_tca_s = 2.0 * max_burn_phase_rad / leo.orbit().mean_motion_radps();
+  CHECK_THROWS_WITH(return_after_burn(leo.orbit(), far, window), Catch::Matchers::Contains("orbit phase"));
+  Burn bad = b;
+  bad.dv_rtn_mps(1) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(return_after_burn(leo.orbit(), bad, window), Catch::Matchers::Contains("dv_rtn_mps"));
+}
+
+TEST_CASE("avoidance_burn_at re-evaluates the exact planner's burn; evaluate adds the execution error",
+          "[avoidance][concept]") {
+  const AvoidanceProblem p = cara_problem(1e-4);
+  const double t = 6.0 * 3600;
+  const AvoidanceBurn planned = ExactAvoidancePlanner(p).plan_at(t);
+  REQUIRE(planned.status == PlanStatus::ok);
+  const AvoidanceBurn again = avoidance_burn_at(p, t, planned.dv_rtn_mps);
+  CHECK(again.status == PlanStatus::failed);  // the caller's to set
+  CHECK((again.miss_after_m - planned.miss_after_m).norm() <= 1e-12 * planned.miss_after_m.norm());
+  CHECK_THAT(again.pc_after, Catch::Matchers::WithinRel(planned.pc_after, 1e-12));
+  CHECK(again.violation_after <= 0.0);
+  // A burn at TCA does not move the miss; a bad time or impulse is refused.
+  CHECK(avoidance_burn_at(p, 0.0, planned.dv_rtn_mps).miss_after_m == p.miss_before_m());
+  CHECK_THROWS_AS(avoidance_burn_at(p, -1.0, planned.dv_rtn_mps), invalid_argument);
+  CHECK_THROWS(avoidance_burn_at(p, t, Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0)));
+
+  const ExecutionError error{0.05, 0.01};
+  const ExecutionErrorPlanner planner(p, error);
+  const ExecutionErrorBurn with = planner.evaluate(t, planned.dv_rtn_mps, ExecutionErrorBurn{});
+  const Pc2dResult direct = pc_with_execution_error(p, t, planned.dv_rtn_mps, error);
+  CHECK(with.pc_after == direct.pc);
+  CHECK_THAT(with.violation_after, Catch::Matchers::WithinAbs(std::log(direct.pc / 1e-4), 1e-12));
+  CHECK(with.pc_after > planned.pc_after);  // the burn's scatter adds risk at this burn
+  CHECK_THAT(with.pc_after_without_error, Catch::Matchers::WithinRel(planned.pc_after, 1e-12));
+  // A zero error on a miss-distance requirement: the violation is the miss one.
+  const AvoidanceProblem miss(read_conjunction((std::filesystem::path(CAVOID_CDM_DATA_DIR) / cara_cdm).string()), 10.0,
+                              AvoidanceRequirement::miss_at_least(2000.0), 1);
+  const ExecutionErrorBurn none =
+      ExecutionErrorPlanner(miss, ExecutionError{}).evaluate(t, planned.dv_rtn_mps, ExecutionErrorBurn{});
+  CHECK_THAT(none.violation_after, Catch::Matchers::WithinAbs(std::log(2000.0 / none.miss_after_m.norm()), 1e-12));
 }

@@ -48,6 +48,9 @@ struct AvoidanceBurn : Burn {
 /// The record of impulse dv_rtn_mps [m/s] (RTN at the burn) t_before_tca_s [s] before TCA,
 /// re-evaluated at TCA with `problem`'s Pc kernel: the time, the impulse and its norm, the miss,
 /// Pc, log Pc and violation after it. Its status (failed) and message are the caller's to set.
+/// t = 0 is a burn at TCA, which does not move the miss. Throws cavoid::invalid_argument for a
+/// negative or non-finite t or a phase beyond the limit (AvoidanceProblem::check_burn_time), or
+/// a non-finite dv (the Pc kernel refuses a non-finite miss).
 AvoidanceBurn avoidance_burn_at(const AvoidanceProblem& problem, double t_before_tca_s, const Vector3d& dv_rtn_mps);
 
 struct ExactAvoidanceOptions {

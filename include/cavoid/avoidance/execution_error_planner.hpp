@@ -176,7 +176,9 @@ class ExecutionErrorPlanner {
 
   /// `burn` with impulse dv [m/s] t seconds before TCA re-evaluated with the execution error:
   /// dv and its norm, the mean miss, the burn covariance, Pc, log Pc and violation with the
-  /// error, Pc without it. The status, message and search fields are left as they are.
+  /// error (ln(Pc / max_pc); with a zero error the problem's own violation, also for a miss
+  /// distance), Pc without it. The status, message and search fields are left as they are.
+  /// Throws cavoid::invalid_argument for a bad t or a non-finite dv, as the Pc kernel does.
   ExecutionErrorBurn evaluate(double t_before_tca_s, const Vector3d& dv, ExecutionErrorBurn burn) const;
 
  private:

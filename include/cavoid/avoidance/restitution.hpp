@@ -167,8 +167,10 @@ struct ReturnAfterBurn {
 /// to TCA, then optimise_return. `window` counts from the TCA the burn time counts back to (for
 /// several conjunctions, the earliest). The keep-out, the criterion at TCA, is the caller's to
 /// check: return burns after TCA do not change the position at TCA. Throws
-/// cavoid::invalid_argument for a burn without an impulse (failed, blackout), a burn time <= 0,
-/// or a bad window or options.
+/// cavoid::invalid_argument for a burn without an impulse (failed, blackout), a burn time <= 0
+/// or with a phase n t beyond max_burn_phase_rad (impulsive/box_exit.hpp), a non-finite
+/// impulse, or a bad window or options. The return's own failure (no usable transfer time) is
+/// return_optimum.status, not an exception.
 ReturnAfterBurn return_after_burn(const CircularOrbit& reference, const Burn& burn, const ReturnWindow& window,
                                   const ReturnSearchOptions& options = {});
 
