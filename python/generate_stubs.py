@@ -36,6 +36,7 @@ class IoError(Error, OSError):
 # in __all__ but does not write out.
 ALIASES = '''
 SolveStatus: type[PlanStatus] = PlanStatus
+PcMethodSeveralConstraints: type[PcMethodConstraints] = PcMethodConstraints
 AvoidanceStatus: type[PlanStatus] = PlanStatus
 optimize_mu_I: typing.Callable[..., MuIOptimum] = optimise_mu_I
 '''

@@ -17,10 +17,10 @@ inline constexpr double identity_rel = 1e-12;
 /// with a factor 10 of margin for the rounding of the factors themselves.
 inline constexpr double product_rounding = 60 * 2.220446049250313e-16;
 
-/// CVODE (Adams, rtol = atol-scale 1e-13) against the analytic STM: the target.
+/// CVODE (Adams, rtol = atol-scale 1e-13) against the analytic STM: the required target.
 inline constexpr double cvode_vs_stm_rel = 1e-9;
 
-/// NLopt multistart against the closed form: the target.
+/// NLopt multistart against the closed form: the required target.
 inline constexpr double nlopt_vs_exact_rel = 1e-6;
 
 /// Closed-form results re-derived a second way (e.g. Eq. 6 vs Phi_rv): rounding only.

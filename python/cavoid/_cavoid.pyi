@@ -3244,6 +3244,7 @@ AvoidanceStatus = PlanStatus
 optimize_mu_I = optimise_mu_I
 
 SolveStatus: type[PlanStatus] = PlanStatus
+PcMethodSeveralConstraints: type[PcMethodConstraints] = PcMethodConstraints
 AvoidanceStatus: type[PlanStatus] = PlanStatus
 optimize_mu_I: typing.Callable[..., MuIOptimum] = optimise_mu_I
 class Dynamics:
@@ -3511,7 +3512,7 @@ def several_conjunctions(conjunctions: collections.abc.Sequence[Conjunction], hb
     """
 class PcMethodConstraints:
     """
-    The constraints of one Nc2D / Nc3D plan: operations (trigger_pc, compared with the method's Pc before the burn, and blackout windows), axis (a fixed thrust axis in RTN at the burn, normalised by the planner; None: any direction) and error (the burn's 1-sigma execution error; ExecutionError(): executed exactly).
+    The constraints of one Nc2D / Nc3D plan, of one conjunction or several (PcMethodSeveralConstraints is the same class): operations (trigger_pc, compared with the method's Pc before the burn, for several the largest or aggregate; blackout windows, for several in seconds before the earliest TCA), axis (a fixed thrust axis in RTN at the burn, normalised by the planner; None: any direction, for several the 2-D plan's direction) and error (the burn's 1-sigma execution error, for several mapped to each conjunction's TCA by its own map; ExecutionError(): executed exactly).
     """
     error: ExecutionError
     operations: OperationalConstraints
@@ -3552,22 +3553,6 @@ class PcMethodSeveralConstrainedBurn(PcMethodSeveralBurn):
     """
     @property
     def pc_after_without_error(self) -> list[float]:
-        ...
-class PcMethodSeveralConstraints:
-    """
-    The constraints of one several-conjunction Nc2D / Nc3D plan: operations (trigger_pc, compared with the largest or aggregate method Pc before the burn; blackout windows in seconds before the earliest TCA), axis (a fixed thrust axis in RTN at the burn; None: the 2-D plan's direction) and error (the burn's 1-sigma execution error, mapped to each conjunction's TCA by its own map).
-    """
-    operations: OperationalConstraints
-    error: ExecutionError
-    def __init__(self, operations: OperationalConstraints = ..., axis: numpy.typing.ArrayLike | None = None, error: ExecutionError = ...) -> None:
-        ...
-    @property
-    def axis(self) -> numpy.ndarray[tuple[typing.Literal[3], typing.Literal[1]], numpy.dtype[numpy.float64]] | None:
-        """
-        (3,) RTN unit vector or None
-        """
-    @axis.setter
-    def axis(self, arg0: numpy.typing.ArrayLike | None) -> None:
         ...
 class SeveralExecutionErrorOptions:
     """
@@ -3664,7 +3649,7 @@ def plan_pc_method_several_burn(planner: MultiConjunctionPlanner, conjunctions: 
     """
     The burn t [s] before the earliest TCA along the 2-D several-conjunction plan's direction, scaled to the first crossing of max_i Pc_i <= max_pc (aggregate: 1 - prod(1 - Pc_i) <= max_pc), Pc_i conjunction i's method ('2d', 'nc2d', 'nc3d'). conjunctions[i] is the one planner's problem i was built from. Status uncertified, not_needed or failed (never raises for a numerical failure).
     """
-def plan_pc_method_several_constrained_burn(planner: MultiConjunctionPlanner, conjunctions: collections.abc.Sequence[Conjunction], methods: collections.abc.Sequence[str], t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, aggregate: bool = False, constraints: PcMethodSeveralConstraints = ...) -> PcMethodSeveralConstrainedBurn:
+def plan_pc_method_several_constrained_burn(planner: MultiConjunctionPlanner, conjunctions: collections.abc.Sequence[Conjunction], methods: collections.abc.Sequence[str], t_before_first_tca_s: typing.SupportsFloat | typing.SupportsIndex, aggregate: bool = False, constraints: PcMethodConstraints = ...) -> PcMethodSeveralConstrainedBurn:
     """
     plan_pc_method_several_burn under `constraints`: status blackout (not evaluated), not_needed (the largest or aggregate method Pc before at or below the trigger), uncertified (a burn; with an axis the nearer end of the violating interval along +-axis; with an execution error each Pc_i includes it) or failed. InvalidArgument for an execution error with a '2d' method, a zero axis or a target above the trigger.
     """

@@ -1,5 +1,5 @@
 /// @file bind_nc.cpp
-/// Issue 19: the curvilinear collision expectations Nc2D and Nc3D of a conjunction, and a
+/// The curvilinear collision expectations Nc2D and Nc3D of a conjunction, and a
 /// burn sized on the chosen method's Pc.
 
 #include <string>

@@ -30,10 +30,12 @@ std::vector<PcMethod> methods_from_names(const std::vector<std::string>& names) 
 void bind_constrained(py::module_& m) {
   py::class_<PcMethodConstraints>(
       m, "PcMethodConstraints",
-      "The constraints of one Nc2D / Nc3D plan: operations (trigger_pc, compared with the "
-      "method's Pc before the burn, and blackout windows), axis (a fixed thrust axis in RTN "
-      "at the burn, normalised by the planner; None: any direction) and error (the burn's "
-      "1-sigma execution error; ExecutionError(): executed exactly).")
+      "The constraints of one Nc2D / Nc3D plan, of one conjunction or several (PcMethodSeveralConstraints is "
+      "the same class): operations (trigger_pc, compared with the method's Pc before the burn, for several "
+      "the largest or aggregate; blackout windows, for several in seconds before the earliest TCA), axis (a "
+      "fixed thrust axis in RTN at the burn, normalised by the planner; None: any direction, for several the "
+      "2-D plan's direction) and error (the burn's 1-sigma execution error, for several mapped to each "
+      "conjunction's TCA by its own map; ExecutionError(): executed exactly).")
       .def(py::init([](const OperationalConstraints& operations, const std::optional<Vector3d>& axis,
                        const ExecutionError& error) {
              return PcMethodConstraints{operations, axis, error};
@@ -126,21 +128,8 @@ void bind_several(py::module_& m) {
       "method ('2d', 'nc2d', 'nc3d'). conjunctions[i] is the one planner's problem i was built from. Status "
       "uncertified, not_needed or failed (never raises for a numerical failure).");
 
-  py::class_<PcMethodSeveralConstraints>(
-      m, "PcMethodSeveralConstraints",
-      "The constraints of one several-conjunction Nc2D / Nc3D plan: operations (trigger_pc, compared with the "
-      "largest or aggregate method Pc before the burn; blackout windows in seconds before the earliest TCA), axis "
-      "(a fixed thrust axis in RTN at the burn; None: the 2-D plan's direction) and error (the burn's 1-sigma "
-      "execution error, mapped to each conjunction's TCA by its own map).")
-      .def(py::init([](const OperationalConstraints& operations, const std::optional<Vector3d>& axis,
-                       const ExecutionError& error) {
-             return PcMethodSeveralConstraints{operations, axis, error};
-           }),
-           py::arg("operations") = OperationalConstraints{}, py::arg("axis") = py::none(),
-           py::arg("error") = ExecutionError{})
-      .def_readwrite("operations", &PcMethodSeveralConstraints::operations)
-      .def_readwrite("axis", &PcMethodSeveralConstraints::axis, "(3,) RTN unit vector or None")
-      .def_readwrite("error", &PcMethodSeveralConstraints::error);
+  // The several-conjunction plan takes the same constraints (a C++ alias of the same type).
+  m.attr("PcMethodSeveralConstraints") = m.attr("PcMethodConstraints");
   py::class_<PcMethodSeveralConstrainedBurn, PcMethodSeveralBurn>(
       m, "PcMethodSeveralConstrainedBurn",
       "PcMethodSeveralBurn with pc_after_without_error: with an execution error and a burn, each Pc_i of the same "

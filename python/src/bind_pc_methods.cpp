@@ -1,5 +1,5 @@
 /// @file bind_pc_methods.cpp
-/// Issue 19: where the 2-D Pc is wrong. Usage checks of the 2-D method, covariance dilution,
+/// Where the 2-D Pc is wrong. Usage checks of the 2-D method, covariance dilution,
 /// the CARA-style method selection, and the two-body Monte Carlo Pc from TCA.
 
 #include <pybind11/stl.h>

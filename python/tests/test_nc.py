@@ -1,4 +1,4 @@
-"""Issue 19 from Python: Nc2D and Nc3D against CARA's values on a real CDM, and a burn sized on
+"""Nc2D and Nc3D against CARA's values on a real CDM, and a burn sized on
 Nc2D whose Nc2D after is at the threshold."""
 
 import csv

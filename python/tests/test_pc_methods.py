@@ -1,4 +1,4 @@
-"""Issue 19 from Python: the 2-D usage flags against CARA's codes, method selection with CARA's
+"""The 2-D usage flags against CARA's codes, method selection with CARA's
 Nc2D/Nc3D, covariance dilution, and the Monte Carlo against CARA's interval on a high-Pc case."""
 
 import csv

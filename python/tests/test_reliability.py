@@ -1,4 +1,4 @@
-"""Issue 17 in Python: Pc = 1 for HBR >> sigma (once 0.5), never above 1; CW matrices refuse
+"""Reliability from Python: Pc = 1 for HBR >> sigma (once 0.5), never above 1; CW matrices refuse
 n <= 0, NaN and phases beyond 1e9 rad (once NaN matrices); asymmetric covariances refused."""
 
 import numpy as np

@@ -10,7 +10,7 @@ using namespace cavoid;
 
 namespace {
 
-// Independent truth: point mass + J2 written again here (the constants), fixed-step
+// Independent truth: point mass + J2 written again here (the required constants), fixed-step
 // RK4 at 1 s, the manoeuvred and the reference trajectories from the same start; their
 // difference is the deviation.
 constexpr double kMu = 3.986004418e14, kJ2 = 1.08262668e-3, kRe = 6378137.0;

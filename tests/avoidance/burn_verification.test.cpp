@@ -19,7 +19,7 @@ Conjunction cara_case() {
                           "/cara-pc/000038771_conj_000030802_20201216_182131_20201215_171306.cdm");
 }
 
-/// The verification's own tolerance, |Pc / max_pc - 1| <= 1e-3 (the issue's), for a result
+/// The verification's own tolerance, |Pc / max_pc - 1| <= 1e-3 (as required), for a result
 /// that says converged.
 constexpr double refined_rel = 1e-3;
 

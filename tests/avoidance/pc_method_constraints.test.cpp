@@ -1,8 +1,7 @@
-// Issue 22's constraints under Nc2D / Nc3D (pc_method_constraints.hpp), on the short real CDM
-// 000020580... (Nc2D 4.73e-5 where the 2-D Pc is 1.86e-5; ~3 ms per Nc2D, ~0.1-0.3 s per
-// Nc3D): the trigger and blackouts against plan_pc_method_burn, the fixed-axis burn against a
-// 1-D scan + bisection written here, the execution error against a Monte Carlo over executed
-// burns.
+// The operational constraints (trigger, blackouts, fixed axis, execution error) under Nc2D / Nc3D
+// (pc_method_constraints.hpp), on the short real CDM 000020580... (Nc2D 4.73e-5 where the 2-D Pc is 1.86e-5; ~3 ms per
+// Nc2D, ~0.1-0.3 s per Nc3D): the trigger and blackouts against plan_pc_method_burn, the fixed-axis burn against a 1-D
+// scan + bisection written here, the execution error against a Monte Carlo over executed burns.
 #include "cavoid/avoidance/pc_method_constraints.hpp"
 
 #include <catch2/catch.hpp>

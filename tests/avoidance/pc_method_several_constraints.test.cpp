@@ -1,4 +1,4 @@
-// Issue 22's constraints for several conjunctions sized on Nc2D (pc_method_several_constraints.hpp),
+// The operational constraints for several conjunctions sized on Nc2D (pc_method_several_constraints.hpp),
 // on the real CDM 000038771... and its synthetic copy with another secondary and a later TCA
 // (data/cdm/fixtures/several): the trigger and blackouts against the plain several-file plan,
 // the fixed-axis burn against a 1-D scan + bisection of F written here from burned states built

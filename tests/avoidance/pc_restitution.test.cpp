@@ -13,7 +13,7 @@
 using namespace cavoid;
 
 namespace {
-/// The target: the state after the return, integrated by CVODE from the reported
+/// The required target: the state after the return, integrated by CVODE from the reported
 /// burns, is zero to this fraction of the drift scale (CwReturn::drift_scale_m).
 constexpr double cvode_arrival_rel = 1e-9;
 /// Pc at TCA from CVODE's position may exceed the threshold by this fraction: the burn lands

@@ -1,4 +1,4 @@
-// Issue 17 in the planning layer: several-file plans refuse unidentifiable or far-apart
+// Reliability of the planning layer: several-file plans refuse unidentifiable or far-apart
 // conjunctions, burn times beyond the phase limit are refused (also when no burn is needed),
 // and a minimum burn beyond the orbit's escape margin is a failed row, never a number.
 #include <catch2/catch.hpp>

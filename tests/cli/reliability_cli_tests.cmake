@@ -1,4 +1,4 @@
-# Issue 17 (reliability, third pass): CLI tests, included from tests/CMakeLists.txt inside its
+# Reliability CLI tests (bad values, limits, no partial output), included from tests/CMakeLists.txt inside its
 # CLI section (cdm_cli_test, charge_cli_test and ${cdm_real} are defined there).
 
 set(cdm_cara_20580 ${CAVOID_CDM_DATA_DIR}/cara-pc/000020580_conj_000002017_20230613_001923_20230608_063715.cdm)

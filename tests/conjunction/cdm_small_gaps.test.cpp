@@ -1,4 +1,4 @@
-// Issue 17, class 11 (library part): leap seconds only at 23:59:60, frame names without case,
+// Small gaps of the CDM reader (library part): leap seconds only at 23:59:60, frame names without case,
 // non-ASCII in free text a warning and in a number an error (Orekit's CDMExample1 has a
 // Unicode minus in INTERNATIONAL_DESIGNATOR), ORBIT_CENTER and ITRF names checked, an
 // asymmetric covariance refused beyond rounding.

@@ -57,7 +57,7 @@ TEST_CASE("XML: a comment, CDATA or processing instruction inside a value does n
   const std::string text = slurp(twin_xml);
   const Cdm original = parse_cdm(text, "twin.xml");
   REQUIRE(original.object1.covariance(0, 0) == 7.683243528714081449);
-  // Issue 17: "<CR_R>7.683...<!-- -->e+02</CR_R> is read as 7.68". The whole text is read:
+  // "<CR_R>7.683...<!-- -->e+02</CR_R>" was read as 7.68. The whole text is read:
   // the value of each edit below is the concatenation of its text pieces.
   for (const char* edit : {"<CR_R units=\"m**2\">7.683243528714081449<!-- a comment -->e+00</CR_R>",
                            "<CR_R units=\"m**2\">7.683243528714081449<![CDATA[e+00]]></CR_R>",

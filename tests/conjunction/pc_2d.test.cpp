@@ -15,7 +15,7 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-/// The accuracy target for Pc, relative.
+/// The required accuracy target for Pc, relative.
 constexpr double pc_target_rel = 1e-10;
 /// Brute iterated Gauss-Legendre (20 points x 4 sub-panels between sigma-placed cuts) against
 /// itself at 24 x 6: agree to ~1e-14 on these cases; 1e-10 is the target it certifies.

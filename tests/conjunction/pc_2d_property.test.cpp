@@ -87,7 +87,7 @@ TEST_CASE("2-D Pc agrees with an independent polar quadrature for HBR / sigma fr
 }
 
 TEST_CASE("HBR >> sigma: Pc is 1 when the density sits inside the disk, never above", "[conjunction][pc]") {
-  // Issue 17: ratios >= ~2000 returned exactly 0.5, flagged converged.
+  // Ratios >= ~2000 once returned exactly 0.5, flagged converged.
   for (double ratio : {2e3, 1e4, 1e6, 1e8}) {
     const Pc2dResult r = pc_2d(Vector2d(0, 0), Matrix2d::Identity(), ratio, no_clipping());
     INFO("HBR / sigma = " << ratio << ": Pc " << r.pc);

@@ -22,7 +22,7 @@ namespace {
 ChargeSchedule plan(double mu_I, ScheduleBranch branch = ScheduleBranch::periapsis) {
   return plan_three_phase(eq65, pair50, request(mu_I, branch));
 }
-/// The requirement for CVODE against conics with no shielding [m]; also the
+/// The required requirement for CVODE against conics with no shielding [m]; also the
 /// default Encke tolerances' target against a tighter Cowell reference (SimulationOptions).
 constexpr double cvode_vs_conic_m = 1e-9;
 /// Exit direction without shielding [deg]: CVODE's 1e-9 m over the 15 m exit radius is

@@ -11,7 +11,7 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-/// The issue's agreement of the two verification methods [m].
+/// The required agreement of the two verification methods [m].
 constexpr double methods_agree_m = 1e-9;
 
 ChargeSchedule eq65_plan() {
@@ -35,7 +35,7 @@ TEST_CASE("the Debye sweep grid: even and geometric spacing, one point, bad rang
 }
 
 TEST_CASE("a geometric Debye grid over the whole double range stays finite and inside it", "[charge][debye]") {
-  // Issue 17: cavoid-charge sweep --kind debye --log --from 1e-30 --to 1.7e308 wrote debye_m = inf
+  // cavoid-charge sweep --kind debye --log --from 1e-30 --to 1.7e308 once wrote debye_m = inf
   // (to / from overflowed).
   const DebyeSweepGrid wide{1e-30, 1.7e308, 5, true};
   REQUIRE_NOTHROW(wide.validate());

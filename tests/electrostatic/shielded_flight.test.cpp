@@ -14,9 +14,9 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-/// The accuracy target for the quadrature's position (relative to the separation).
+/// The required accuracy target for the quadrature's position (relative to the separation).
 constexpr double position_rel = 1e-12;
-/// The agreement of the two verification methods (quadrature and CVODE) [m].
+/// The required agreement of the two verification methods (quadrature and CVODE) [m].
 constexpr double methods_agree_m = 1e-9;
 /// Energy and angular momentum recomputed from the propagated state: the state is built
 /// from them, so only rounding of the state (a few ulps of r and v) separates them.

@@ -17,7 +17,7 @@
 namespace cavoid {
 
 struct GravityModel {
-  /// EGM-96 / WGS-84 values, the constants: mu [m^3/s^2], J2 (dimensionless,
+  /// EGM-96 / WGS-84 values, the required constants: mu [m^3/s^2], J2 (dimensionless,
   /// EGM-96 C20 = -4.84165371736e-4 unnormalised), equatorial radius R [m].
   double mu_m3ps2 = 3.986004418e14;
   double j2 = 1.08262668e-3;

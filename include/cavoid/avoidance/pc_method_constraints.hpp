@@ -1,6 +1,6 @@
 #pragma once
 /// @file pc_method_constraints.hpp
-/// Issue 22's constraints (operational_constraints.hpp, fixed_axis_burn.hpp,
+/// The operational constraints (operational_constraints.hpp, fixed_axis_burn.hpp,
 /// execution_error.hpp) under a burn sized on Nc2D or Nc3D (pc_method_manoeuvre.hpp), at one
 /// burn time, in any combination.
 ///
@@ -52,11 +52,14 @@ double pc_after_burn_with_error(const AvoidanceProblem& problem, const Conjuncti
                                 double t_before_tca_s, const Vector3d& dv_rtn_mps, const ExecutionError& error,
                                 const PcMethodManoeuvreOptions& options = {}, bool* converged = nullptr);
 
-/// The constraints of one Nc2D / Nc3D plan (each optional).
+/// The constraints of one Nc2D / Nc3D plan (each optional), of one conjunction or of several
+/// (PcMethodSeveralConstraints, pc_method_several_constraints.hpp).
 struct PcMethodConstraints {
-  /// Trigger (compared with the method's Pc before the burn) and blackout windows.
+  /// Trigger (compared with the method's Pc before the burn; several conjunctions: the largest or
+  /// aggregate) and blackout windows (several: seconds before the earliest TCA).
   OperationalConstraints operations;
-  /// Fixed thrust axis in RTN at the burn (normalised here); none: any direction.
+  /// Fixed thrust axis in RTN at the burn (normalised by the planner); none: any direction (several
+  /// conjunctions: the 2-D plan's direction).
   std::optional<Vector3d> axis;
   /// The burn's 1-sigma execution error; none(): executed exactly.
   ExecutionError error;

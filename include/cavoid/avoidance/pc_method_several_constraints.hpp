@@ -1,6 +1,6 @@
 #pragma once
 /// @file pc_method_several_constraints.hpp
-/// Issue 22's constraints (operational_constraints.hpp, fixed_axis_burn.hpp,
+/// The operational constraints (operational_constraints.hpp, fixed_axis_burn.hpp,
 /// execution_error.hpp) for one burn over several conjunctions sized on Nc2D / Nc3D
 /// (pc_method_several.hpp), at one burn time (seconds before the earliest TCA), in any
 /// combination: the several-conjunction counterpart of pc_method_constraints.hpp. F(dv) is
@@ -31,19 +31,16 @@
 
 #include "cavoid/avoidance/execution_error.hpp"
 #include "cavoid/avoidance/operational_constraints.hpp"
+#include "cavoid/avoidance/pc_method_constraints.hpp"
 #include "cavoid/avoidance/pc_method_several.hpp"
 
 namespace cavoid {
 
-/// The constraints of one several-conjunction Nc2D / Nc3D plan (each optional).
-struct PcMethodSeveralConstraints {
-  /// Trigger (compared with F(0)) and blackout windows (seconds before the earliest TCA).
-  OperationalConstraints operations;
-  /// Fixed thrust axis in RTN at the burn (normalised here); none: the 2-D plan's direction.
-  std::optional<Vector3d> axis;
-  /// The burn's 1-sigma execution error; none(): executed exactly.
-  ExecutionError error;
-};
+/// The constraints of a several-conjunction plan are those of one (pc_method_constraints.hpp):
+/// the trigger compares F(0), the blackout windows count before the earliest TCA, no axis is
+/// the 2-D several-conjunction plan's direction, and the execution error is mapped to each
+/// conjunction's TCA by its own map.
+using PcMethodSeveralConstraints = PcMethodConstraints;
 
 struct PcMethodSeveralConstrainedBurn : PcMethodSeveralBurn {
   /// With an execution error and a burn: Pc_i at the burn without the error, in order

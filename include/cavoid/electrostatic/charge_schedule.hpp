@@ -32,7 +32,7 @@ enum class ScheduleBranch { periapsis, apoapsis, circular };
 const char* branch_name(ScheduleBranch branch);
 
 /// The largest |mu_I| / |mu_I,c| plan_three_phase accepts (an invalid_argument beyond).
-/// The property test covers ratios up to 1e4 over random geometries; the issue's
+/// The property test covers ratios up to 1e4 over random geometries; the paper's
 /// mu_I = -100 case of Eq. (65) (4.7e4) is tested on its own; near 1e6, t_B falls to ~1e-7
 /// of t_p,I and the root of r_p,II = gamma r_s drowns in rounding. The schedule has long
 /// converged to its strong-Phase-I limit by then.
