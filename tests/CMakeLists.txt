@@ -423,6 +423,9 @@ if(CAVOID_BUILD_APPS)
     ${nc2d_plan} --trigger-pc 5e-6 --out plan.csv)
   cdm_cli_uncertified_test(plan_pc_method_axis "nc2d burn along the axis" ${nc2d_plan} --thrust-axis intrack)
   cdm_cli_test(plan_pc_method_zero_axis 2 "--thrust-axis" ${nc2d_plan} --thrust-axis 0,0,0 --out plan.csv)
+  # A burn of negative s along the radial axis: its in-track and cross-track cells are 0, not -0.
+  cdm_cli_uncertified_test(plan_pc_method_axis_no_negative_zero ",-0.02965340427377793,0,0,4.73"
+    ${nc2d_plan} --thrust-axis radial)
   cdm_cli_uncertified_test(plan_pc_method_execution_error
     "execution_error_pct,pointing_error_deg,pc_after_without_execution_error,pc_method\n3600,"
     ${nc2d_plan} --execution-error-pct 30 --pointing-error-deg 11.459)
@@ -515,6 +518,9 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_several_other_primary 2 "has OBJECT_DESIGNATOR '000038771' but ${cdm_several}/other_primary.cdm has '000038772'" plan ${cdm_real} ${cdm_several}/other_primary.cdm --out plan.csv)
   cdm_cli_test(plan_several_window_at_tca 2 "--to-h" plan ${cdm_pair} --from-h 1 --to-h 0 --out plan.csv)
   cdm_cli_test(plan_several_nlopt 2 "--nlopt takes one FILE" plan ${cdm_pair} --nlopt --out plan.csv)
+  # Under Nc2D the one-FILE options get the same refusal (it advised --pc-method 2d, which refuses them).
+  cdm_cli_test(plan_several_nc2d_nlopt 2 "--nlopt takes one FILE" plan ${cdm_pair} --pc-method nc2d --nlopt --from-h 6 --to-h 6 --out plan.csv)
+  cdm_cli_test(plan_several_nc2d_oem 2 "--oem takes one FILE" plan ${cdm_pair} --pc-method nc2d --oem p.oem --from-h 6 --to-h 6 --out plan.csv)
   # Several FILEs sized on Nc2D (pc_method_several.hpp): one burn time, uncertified, the columns.
   cdm_cli_uncertified_test(plan_several_nc2d_columns
     "certified_global,dv_lower_bound_mps,pc_after_1,pc_after_2,pc_method\n21600,"

@@ -40,8 +40,8 @@ void add_problem_options(CLI::App& cmd, ProblemInputs& in, bool directories) {
   cmd.add_option("--dynamics", in.dynamics,
                  "Linear model of the burn: cw (Clohessy-Wiltshire about the vis-viva circle, the earlier answer),\n"
                  "kepler (exact linearised two-body map about the actual orbit, any e < 1) or j2 (linearised\n"
-                 "point mass + J2, integrated). Default j2; cw (the only one there) with --optimise-total, and\n"
-                 "with --trigger-pc, --blackout-h, --thrust-axis or --aggregate-pc and several FILEs")
+                 "point mass + J2, integrated). Default j2, with one FILE or several and with the operational\n"
+                 "constraints; cw with --optimise-total (the joint avoidance + return search is CW only)")
       ->check(CLI::IsMember({"cw", "kepler", "j2"}));
 }
 

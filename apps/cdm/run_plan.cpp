@@ -52,16 +52,18 @@ int run_plan_of_several(const PlanInputs& in) {
   const ExecutionError exec_error = execution_error(in);
   // nc2d, nc3d, or auto where a FILE's recommended method is one of them: one burn time along
   // the 2-D plan's direction (plan_pc_method.hpp); every FILE 2d: the 2-D several-file plan.
+  // One-FILE options first, whatever the method (a method plan would advise --pc-method 2d,
+  // which refuses them too).
+  if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
+  if (!in.oem.empty()) throw invalid_argument("--oem takes one FILE (plan was given several)");
   const std::vector<PcMethod> methods = plan_pc_methods_several(in);
   if (std::any_of(methods.begin(), methods.end(), [](PcMethod m) { return m != PcMethod::pc2d; }))
     return run_plan_several_on_method(in, methods);
-  if (in.nlopt) throw invalid_argument("--nlopt takes one FILE (plan was given several)");
   std::optional<PropellantModel> prop;
   if (!in.thruster.empty()) prop = PropellantModel{find_thruster(in.thruster), in.mass_kg.value_or(1.0)};
   // j2 by default, with or without the operational constraints (run_plan_several_operations).
   const Dynamics dynamics = plan_dynamics(in, false, "");
   check_from_h_for(dynamics, in);
-  if (!in.oem.empty()) throw invalid_argument("--oem takes one FILE (plan was given several)");
   if (!exec_error.none()) {
     // kepler, j2: verified with the burn covariance (SeveralBurnVerifier, docs/conjunction.md).
     const AvoidanceRequirement req = requirement(in);

@@ -84,8 +84,8 @@ PlanBurn axis_burn(const Inputs& in, detail::SeveralMethodPc& f, const Vector3d&
                    out);
   const bool take_plus = plus.found && (!minus.found || plus.root.x <= -minus.root.x);
   const detail::AxisSide& side = take_plus ? plus : minus;
-  const Vector3d dv = side.root.x * u;
-  out.pc_after = f(dv);  // re-evaluated
+  const Vector3d dv = (side.root.x * u).array() + 0.0;  // + 0: no -0 components in the output
+  out.pc_after = f(dv);                                 // re-evaluated
   const bool ok = f.ok;
   const std::vector<double> after = f.pc;
   double pc_below = nan;

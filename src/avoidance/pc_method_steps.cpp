@@ -68,7 +68,8 @@ std::string refused_pc_after(PcMethod method, double pc_after, bool ok, double m
 
 void set_found_burn(const AvoidanceProblem& problem, double t_before_tca_s, const Vector3d& dv_rtn_mps,
                     const std::string& message, AvoidanceBurn& b) {
-  b = avoidance_burn_at(problem, t_before_tca_s, dv_rtn_mps);
+  // + 0: no -0 components in the output (an axis burn of negative s along a unit axis).
+  b = avoidance_burn_at(problem, t_before_tca_s, Vector3d(dv_rtn_mps.array() + 0.0));
   b.status = PlanStatus::uncertified;
   b.message = message;
 }

@@ -37,9 +37,10 @@ struct QSample {
 }  // namespace
 
 Nc2dResult nc2d(const Conjunction& conjunction, double hbr_m, const Nc2dOptions& options) {
-  const ConjunctionObject &o1 = conjunction.object1, &o2 = conjunction.object2;
-  return nc2d(inertial_state(o1), covariance_rtn_to_inertial(o1), inertial_state(o2), covariance_rtn_to_inertial(o2),
-              hbr_m, options);
+  return detail::on_inertial_pair(conjunction,
+                                  [&](const Vector6d& x1, const Matrix6d& p1, const Vector6d& x2, const Matrix6d& p2) {
+                                    return nc2d(x1, p1, x2, p2, hbr_m, options);
+                                  });
 }
 
 namespace {
@@ -47,9 +48,7 @@ namespace {
 /// The preconditions of nc2d (see its header).
 void check_nc2d_inputs(const Vector6d& x1, const Matrix6d& p1, const Vector6d& x2, const Matrix6d& p2, double hbr_m,
                        const Nc2dOptions& options) {
-  detail::require_finite_orbit_pair(x1, p1, x2, p2);
-  detail::require_positive("hbr_m", hbr_m);
-  detail::require_positive("mu_m3ps2", options.mu_m3ps2);
+  detail::require_orbit_pair_inputs(x1, p1, x2, p2, hbr_m, options.mu_m3ps2);
   detail::require_positive("relative_tolerance", options.relative_tolerance);
   detail::require_positive("time_tolerance", options.time_tolerance);
   if (options.max_iterations < 2) detail::throw_invalid("max_iterations", options.max_iterations, "must be >= 2");

@@ -90,9 +90,10 @@ Matrix6d covariance_rtn_to_inertial(const ConjunctionObject& object) {
 }
 
 Nc3dResult nc3d(const Conjunction& conjunction, double hbr_m, const Nc3dOptions& options) {
-  const ConjunctionObject &o1 = conjunction.object1, &o2 = conjunction.object2;
-  return nc3d(inertial_state(o1), covariance_rtn_to_inertial(o1), inertial_state(o2), covariance_rtn_to_inertial(o2),
-              hbr_m, options);
+  return detail::on_inertial_pair(conjunction,
+                                  [&](const Vector6d& x1, const Matrix6d& p1, const Vector6d& x2, const Matrix6d& p2) {
+                                    return nc3d(x1, p1, x2, p2, hbr_m, options);
+                                  });
 }
 
 namespace {
@@ -100,9 +101,7 @@ namespace {
 /// The preconditions of nc3d (see its header).
 void check_nc3d_inputs(const Vector6d& x1, const Matrix6d& p1, const Vector6d& x2, const Matrix6d& p2, double hbr_m,
                        const Nc3dOptions& options) {
-  detail::require_finite_orbit_pair(x1, p1, x2, p2);
-  detail::require_positive("hbr_m", hbr_m);
-  detail::require_positive("mu_m3ps2", options.mu_m3ps2);
+  detail::require_orbit_pair_inputs(x1, p1, x2, p2, hbr_m, options.mu_m3ps2);
   if (!(options.gamma > 0.0 && options.gamma < 1.0)) detail::throw_invalid("gamma", options.gamma, "must be in (0, 1)");
   if (options.samples < 5) detail::throw_invalid("samples", options.samples, "must be >= 5");
   detail::require_positive("relative_tolerance", options.relative_tolerance);

@@ -1,7 +1,9 @@
 #pragma once
-// Private to src/conjunction: the checks and the frame turn shared by the curvilinear
-// expectations of two orbits (nc2d.cpp, nc3d.cpp).
+// Private to src/conjunction: the checks, the inputs of a conjunction and the frame turn shared
+// by the curvilinear expectations of two orbits (nc2d.cpp, nc3d.cpp).
 
+#include "cavoid/conjunction/conjunction.hpp"
+#include "cavoid/conjunction/nc3d.hpp"
 #include "cavoid/core/eigen_types.hpp"
 #include "cavoid/core/errors.hpp"
 
@@ -18,6 +20,22 @@ inline void require_finite_orbit_pair(const Vector6d& x1, const Matrix6d& p1, co
     require_finite("object 1 covariance element", p1(i));
     require_finite("object 2 covariance element", p2(i));
   }
+}
+
+/// The preconditions nc2d and nc3d share: finite states and covariances, hbr_m > 0, mu > 0.
+inline void require_orbit_pair_inputs(const Vector6d& x1, const Matrix6d& p1, const Vector6d& x2, const Matrix6d& p2,
+                                      double hbr_m, double mu_m3ps2) {
+  require_finite_orbit_pair(x1, p1, x2, p2);
+  require_positive("hbr_m", hbr_m);
+  require_positive("mu_m3ps2", mu_m3ps2);
+}
+
+/// f(x1, P1, x2, P2) on a conjunction's two objects: their inertial states at TCA and RTN
+/// covariances rotated into the inertial frame (covariance_rtn_to_inertial, nc3d.hpp).
+template <class F>
+auto on_inertial_pair(const Conjunction& conjunction, F f) {
+  const ConjunctionObject &o1 = conjunction.object1, &o2 = conjunction.object2;
+  return f(inertial_state(o1), covariance_rtn_to_inertial(o1), inertial_state(o2), covariance_rtn_to_inertial(o2));
 }
 
 /// 1 + h_z / |h| for the orbit of (r, v): 0 for a retrograde-equatorial orbit.

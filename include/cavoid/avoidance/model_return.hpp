@@ -46,14 +46,12 @@ struct ModelReturnOptions {
   void validate() const;
 };
 
-struct ModelReturn {
-  /// ok: the Newton correction met position_tolerance_m; uncertified: it did not (message says
-  /// by how much); failed: no grid point was a usable transfer.
-  SolveStatus status = SolveStatus::failed;
-  std::string message;
-  /// t_1, t_2 after TCA [s]; dv_1, dv_2 [m/s] in the manoeuvring object's own RTN frame at each
-  /// burn (from its state just before the burn); dv_total_mps = |dv_1| + |dv_2|.
-  CwReturn manoeuvre;
+/// The return under the nonlinear dynamics. status ok: the Newton correction met
+/// position_tolerance_m; uncertified: it did not (message says by how much); failed: no grid
+/// point was a usable transfer. manoeuvre: t_1, t_2 after TCA [s]; dv_1, dv_2 [m/s] in the
+/// manoeuvring object's own RTN frame at each burn (from its state just before the burn);
+/// dv_total_mps = |dv_1| + |dv_2|.
+struct ModelReturn : TwoImpulseReturn {
   /// The linear model's |dv_1| + |dv_2| at the chosen times (before the Newton correction).
   double linear_total_mps = 0.0;
   /// |r(t_2) - r_nominal(t_2)| of the nonlinear propagation with the final dv_1 [m].

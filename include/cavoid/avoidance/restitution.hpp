@@ -101,14 +101,18 @@ struct ReturnSearchOptions {
 /// orbit, window or options.
 int return_grid_intervals(const CircularOrbit& orbit, const ReturnWindow& window, const ReturnSearchOptions& options);
 
-/// The optimum return over a window.
-struct ReturnOptimum {
-  /// ok: the best refined minimum is a local minimum inside its (re-centred) neighbourhood
-  /// or on the window's edge; uncertified: it did not settle (see optimise_return);
-  /// failed: no grid point was a usable transfer.
+/// What every return search gives (optimise_return under CW, ModelReturnPlanner under kepler
+/// and j2, model_return.hpp): its status, why, and the two burns.
+struct TwoImpulseReturn {
   SolveStatus status = SolveStatus::failed;
   std::string message;
   CwReturn manoeuvre;
+};
+
+/// The optimum return over a window. status ok: the best refined minimum is a local minimum
+/// inside its (re-centred) neighbourhood or on the window's edge; uncertified: it did not settle
+/// (see optimise_return); failed: no grid point was a usable transfer.
+struct ReturnOptimum : TwoImpulseReturn {
   /// Grid intervals across the window, grid points evaluated, refinement evaluations.
   int grid_intervals = 0;
   long grid_evaluations = 0;
