@@ -570,7 +570,7 @@ if(CAVOID_BUILD_APPS)
   cdm_cli_test(plan_several_auto_mixed_window 2
     "--pc-method auto with several FILEs (2d for ${cdm_real}, nc2d for ${cdm_several}/other_orbit_nc2d.cdm) plans one burn time"
     plan ${cdm_mixed} --from-h 7 --to-h 6 --out plan.csv)
-  cdm_cli_test(plan_several_auto_mixed_nlopt 2 "--nlopt needs --pc-method 2d (--pc-method auto with several FILEs"
+  cdm_cli_test(plan_several_auto_mixed_nlopt 2 "--nlopt takes one FILE (plan was given several)"
     plan ${cdm_mixed} --from-h 6 --to-h 6 --nlopt --out plan.csv)
   cdm_cli_test(plan_several_auto_mixed_execution_error 2 "the FILEs' methods differ"
     plan ${cdm_mixed} --from-h 6 --to-h 6 --dynamics cw --execution-error-pct 5 --out plan.csv)
